@@ -1,0 +1,70 @@
+# SPDX-License-Identifier: Apache-2.0
+cmake_minimum_required(VERSION 3.25)
+project(celfx VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "OpenFX plugin suite for 2D and anime compositing")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)   # core is linked into .ofx shared objects
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CELFX_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(CELFX_BUILD_TESTS "Build the test suite" ON)
+option(CELFX_ENABLE_GPU "Build the EGL/OpenGL ES paths" ON)
+
+# Build types: Debug, Release, RelWithDebInfo, and Sanitize (ASan + UBSan).
+set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined")
+set(CMAKE_C_FLAGS_SANITIZE "${CMAKE_CXX_FLAGS_SANITIZE}")
+set(CMAKE_EXE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
+set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
+set(CMAKE_MODULE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(CelfxWarnings)
+include(CelfxPlugin)
+
+find_package(Threads REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(OpenColorIO CONFIG REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+if(CELFX_ENABLE_GPU)
+  find_package(OpenGL COMPONENTS EGL GLES3)
+  if(NOT OpenGL_EGL_FOUND)
+    message(STATUS "celfx: EGL not found, GPU paths disabled")
+    set(CELFX_ENABLE_GPU OFF)
+  endif()
+endif()
+
+# Where bundles and the runner land inside the build tree, laid out exactly as
+# they are installed, so tests run the same bundles a user installs.
+set(CELFX_BUNDLE_DIR "${CMAKE_BINARY_DIR}/OFX/Plugins")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+add_subdirectory(core)
+add_subdirectory(ofx_support)
+
+# Every plugins/<Name>/ with a CMakeLists.txt is a node: adding one touches
+# only its own folder.
+file(GLOB celfx_plugin_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/plugins/*")
+list(SORT celfx_plugin_dirs)
+foreach(dir IN LISTS celfx_plugin_dirs)
+  if(IS_DIRECTORY "${dir}" AND EXISTS "${dir}/CMakeLists.txt")
+    add_subdirectory("${dir}")
+  endif()
+endforeach()
+
+if(CELFX_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

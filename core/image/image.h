@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// ImageView and Image: float32 interleaved pixels addressed in the canonical
+// pixel frame (see roi.h).
+//
+// ImageView is non-owning: it wraps any buffer without copying, including OFX
+// host images (bottom-up rows, padded or negative rowBytes, bounds that do not
+// start at 0,0). A view is cheap to copy; constness of the pixels follows the
+// element type (ImageView<const float> for inputs, ImageView<float> outputs).
+//
+// Image owns its pixels (rows bottom-up, tightly packed) and hands out views.
+
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "core/image/roi.h"
+
+namespace celfx {
+
+template <typename T>
+class BasicImageView {
+  static_assert(std::is_same_v<std::remove_const_t<T>, float>, "celfx images are float32");
+
+ public:
+  BasicImageView() = default;
+  /// `origin` points at the pixel (bounds.x1, bounds.y1) — the bottom-left one.
+  /// `row_bytes` is the byte distance from row y to row y+1 (may be negative
+  /// or padded). `nchannels` floats are interleaved per pixel.
+  BasicImageView(T* origin, const Roi& bounds, int nchannels, std::ptrdiff_t row_bytes)
+      : origin_(origin), bounds_(bounds), nchannels_(nchannels), row_bytes_(row_bytes) {}
+
+  /// Views of mutable pixels convert to views of const pixels.
+  template <typename U, typename = std::enable_if_t<std::is_same_v<const U, T> && !std::is_same_v<U, T>>>
+  BasicImageView(const BasicImageView<U>& other)  // NOLINT(google-explicit-constructor)
+      : origin_(other.origin()), bounds_(other.bounds()), nchannels_(other.nchannels()),
+        row_bytes_(other.row_bytes()) {}
+
+  bool valid() const { return origin_ != nullptr && !bounds_.empty() && nchannels_ > 0; }
+  explicit operator bool() const { return valid(); }
+  const Roi& bounds() const { return bounds_; }
+  int width() const { return bounds_.width(); }
+  int height() const { return bounds_.height(); }
+  int nchannels() const { return nchannels_; }
+  std::ptrdiff_t row_bytes() const { return row_bytes_; }
+  T* origin() const { return origin_; }
+
+  /// Pointer to the first channel of pixel (x, y); no bounds check.
+  T* pixel(int x, int y) const {
+    using Byte = std::conditional_t<std::is_const_v<T>, const std::byte, std::byte>;
+    auto* row = reinterpret_cast<Byte*>(origin_) + std::ptrdiff_t(y - bounds_.y1) * row_bytes_;
+    return reinterpret_cast<T*>(row) + std::ptrdiff_t(x - bounds_.x1) * nchannels_;
+  }
+  /// Pointer to pixel (x, y), or nullptr when it lies outside the bounds.
+  T* pixel_checked(int x, int y) const { return bounds_.contains(x, y) ? pixel(x, y) : nullptr; }
+  /// Channel c at (x, y), 0 outside the bounds (black, transparent edges).
+  float sample(int x, int y, int c) const {
+    const T* p = pixel_checked(x, y);
+    return (p && c < nchannels_) ? p[c] : 0.0f;
+  }
+
+  /// The same pixels restricted to `r` (intersected with the bounds).
+  BasicImageView cropped(const Roi& r) const {
+    Roi rr = roi_intersection(bounds_, r);
+    if (rr.empty()) return BasicImageView(origin_, Roi(), nchannels_, row_bytes_);
+    return BasicImageView(pixel(rr.x1, rr.y1), rr, nchannels_, row_bytes_);
+  }
+
+ private:
+  T* origin_ = nullptr;
+  Roi bounds_;
+  int nchannels_ = 0;
+  std::ptrdiff_t row_bytes_ = 0;
+};
+
+using ImageView = BasicImageView<float>;
+using ConstImageView = BasicImageView<const float>;
+
+/// An owning float image; rows bottom-up, tightly packed, zero-initialised.
+class Image {
+ public:
+  Image() = default;
+  Image(const Roi& bounds, int nchannels)
+      : bounds_(bounds), nchannels_(nchannels),
+        pixels_(size_t(bounds.npixels()) * size_t(nchannels > 0 ? nchannels : 0), 0.0f) {
+    if (nchannels <= 0) throw std::invalid_argument("Image: nchannels must be positive");
+  }
+
+  bool empty() const { return pixels_.empty(); }
+  const Roi& bounds() const { return bounds_; }
+  int width() const { return bounds_.width(); }
+  int height() const { return bounds_.height(); }
+  int nchannels() const { return nchannels_; }
+  std::ptrdiff_t row_bytes() const { return std::ptrdiff_t(width()) * nchannels_ * sizeof(float); }
+  float* data() { return pixels_.data(); }
+  const float* data() const { return pixels_.data(); }
+
+  ImageView view() { return ImageView(pixels_.data(), bounds_, nchannels_, row_bytes()); }
+  ConstImageView view() const { return ConstImageView(pixels_.data(), bounds_, nchannels_, row_bytes()); }
+  ConstImageView cview() const { return view(); }
+
+  float* pixel(int x, int y) { return view().pixel(x, y); }
+  const float* pixel(int x, int y) const { return view().pixel(x, y); }
+
+ private:
+  Roi bounds_;
+  int nchannels_ = 0;
+  std::vector<float> pixels_;
+};
+
+/// Copies `src` into a new Image with the same bounds and channels.
+Image image_copy(ConstImageView src);
+
+}  // namespace celfx

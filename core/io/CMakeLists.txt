@@ -1,0 +1,4 @@
+# Owned by the io module. Sources: layers, EXR/PNG read and write, sequences.
+add_library(celfx_io STATIC layers.cpp)
+celfx_warnings(celfx_io)
+target_link_libraries(celfx_io PUBLIC celfx_image OpenImageIO::OpenImageIO)

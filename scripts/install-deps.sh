@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages celfx builds and tests with. Idempotent:
+# packages already present are skipped, so re-running is cheap.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libopenimageio-dev openimageio-tools
+  libopenexr-dev libimath-dev
+  libopencolorio-dev
+  libopencv-dev
+  libeigen3-dev
+  libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
+  libgtest-dev libgmock-dev googletest
+  libcli11-dev libfmt-dev nlohmann-json3-dev libpugixml-dev
+  libclang-rt-14-dev clang-14
+  python3
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ "${#missing[@]}" -eq 0 ]; then
+  echo "install-deps: all packages present"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,24 @@
+# SPDX-License-Identifier: Apache-2.0
+# Test tree mirrors the source tree. Shared small inputs live in tests/data.
+set(CELFX_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
+set(CELFX_TEST_OUT "${CMAKE_BINARY_DIR}/test_output")
+file(MAKE_DIRECTORY "${CELFX_TEST_OUT}")
+
+# celfx_add_gtest(<name> SOURCES ... LIBRARIES ...): one gtest executable,
+# its cases registered with CTest one by one.
+function(celfx_add_gtest name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  celfx_warnings(${name})
+  target_link_libraries(${name} PRIVATE ${T_LIBRARIES} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    CELFX_TEST_DATA="${CELFX_TEST_DATA}" CELFX_TEST_OUT="${CELFX_TEST_OUT}"
+    CELFX_BUNDLE_DIR="${CELFX_BUNDLE_DIR}" CELFX_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OCIO=")
+endfunction()
+
+foreach(sub core/image core/io core/color core/algo core/effect ofx harness golden runner)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
+    add_subdirectory(${sub})
+  endif()
+endforeach()
