@@ -25,7 +25,10 @@ function(celfx_add_plugin name)
 
   set(CELFX_BUNDLE_NAME "${name}")
   configure_file("${CELFX_INFO_PLIST_IN}" "${bundle}/Contents/Info.plist" @ONLY)
+  # The node's icons, plus the suite's group icon (Natron shows
+  # Resources/<first group>.png on the menu entry).
   file(GLOB icons CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/icons/*.png")
+  list(APPEND icons "${PROJECT_SOURCE_DIR}/share/icons/celfx.png")
   foreach(icon IN LISTS icons)
     get_filename_component(icon_name "${icon}" NAME)
     configure_file("${icon}" "${bundle}/Contents/Resources/${icon_name}" COPYONLY)

@@ -95,6 +95,7 @@ class Image {
   int height() const { return bounds_.height(); }
   int nchannels() const { return nchannels_; }
   std::ptrdiff_t row_bytes() const { return std::ptrdiff_t(width()) * nchannels_ * sizeof(float); }
+  size_t npixels_bytes() const { return pixels_.size() * sizeof(float); }
   float* data() { return pixels_.data(); }
   const float* data() const { return pixels_.data(); }
 

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "core/gpu/egl_context.h"
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GLES3/gl3.h>
+
+#include <cstring>
+
+namespace celfx::gpu {
+namespace {
+
+EGLDisplay open_display() {
+  // Prefer the surfaceless platform (headless by construction); fall back to
+  // the default display, which is what older drivers offer.
+  auto get_platform_display =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  const char* exts = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  if (get_platform_display && exts && std::strstr(exts, "EGL_MESA_platform_surfaceless")) {
+    EGLDisplay d = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (d != EGL_NO_DISPLAY) return d;
+  }
+  return eglGetDisplay(EGL_DEFAULT_DISPLAY);
+}
+
+}  // namespace
+
+Status EglContext::create(std::unique_ptr<EglContext>& dst) {
+  dst.reset();
+  EGLDisplay display = open_display();
+  if (display == EGL_NO_DISPLAY) return Status::error("EGL: no display available");
+  EGLint major = 0, minor = 0;
+  if (!eglInitialize(display, &major, &minor)) return Status::error("EGL: eglInitialize failed");
+  if (!eglBindAPI(EGL_OPENGL_ES_API)) {
+    eglTerminate(display);
+    return Status::error("EGL: OpenGL ES API not available");
+  }
+  const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
+                                   EGL_NONE};
+  EGLConfig config = nullptr;
+  EGLint nconfigs = 0;
+  if (!eglChooseConfig(display, config_attribs, &config, 1, &nconfigs) || nconfigs < 1) {
+    // Surfaceless contexts need no surface type.
+    const EGLint any_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT, EGL_NONE};
+    if (!eglChooseConfig(display, any_attribs, &config, 1, &nconfigs) || nconfigs < 1) {
+      eglTerminate(display);
+      return Status::error("EGL: no OpenGL ES 3 configuration");
+    }
+  }
+  const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0, EGL_NONE};
+  EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, context_attribs);
+  if (context == EGL_NO_CONTEXT) {
+    eglTerminate(display);
+    return Status::error("EGL: could not create an OpenGL ES 3 context");
+  }
+  std::unique_ptr<EglContext> ctx(new EglContext);
+  ctx->display_ = display;
+  ctx->context_ = context;
+  Status s = ctx->make_current();
+  if (!s) return s;
+  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  ctx->renderer_ = renderer ? renderer : "unknown";
+  ctx->release_current();
+  dst = std::move(ctx);
+  return Status::ok();
+}
+
+EglContext::~EglContext() {
+  if (display_) {
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (context_) eglDestroyContext(display_, context_);
+    eglTerminate(display_);
+  }
+}
+
+Status EglContext::make_current() {
+  if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+    return Status::error("EGL: eglMakeCurrent failed (surfaceless contexts unsupported?)");
+  return Status::ok();
+}
+
+void EglContext::release_current() { eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
+
+}  // namespace celfx::gpu
