@@ -11,30 +11,39 @@
 namespace celfx {
 namespace {
 
-// Below this sigma the recursive filter's approximation error grows (Young &
-// van Vliet quote their fit for sigma >= 0.5, but the response is visibly
-// non-Gaussian under ~2), while a direct kernel costs at most 19 taps.
-constexpr float kRecursiveMinSigma = 3.0f;
+// Below this sigma a sampled kernel is short (at most 19 taps) and exact;
+// above it the extended box cascade costs the same whatever sigma is.
+constexpr float kBoxMinSigma = 3.0f;
 constexpr float kMaxSigma = 2000.0f;
+// Passes of the extended box cascade. Four passes approximate the Gaussian
+// closely (the result is a smooth piecewise cubic) with a support of about
+// 3.5 sigma.
+constexpr int kBoxPasses = 4;
 // Columns filtered together in the vertical pass: wide enough to use whole
 // cache lines, narrow enough that a strip of a 4K column stays in L2.
 constexpr int kStripWidth = 16;
 
-// Coefficients of eqs. (8)-(10) of Young & van Vliet, "Recursive
-// implementation of the Gaussian filter", Signal Processing 44 (1995),
-// normalised by b0.
-struct Recursive {
-  double B, b1, b2, b3;
+// The extended box filter of Gwosdek, Grewenig, Bruhn & Weickert,
+// "Theoretical foundations of Gaussian convolution by extended box
+// filtering" (SSVM 2011): a box of radius r plus a fractional weight alpha at
+// +-(r+1), chosen so that kBoxPasses passes have exactly the variance sigma^2.
+// Unlike a recursive filter its support is finite, so a pixel's value does
+// not depend on how far the region processed extends around it.
+struct ExtendedBox {
+  int r = 0;
+  double c_inner = 0, c_outer = 0;  // weight of taps |j| <= r, and of |j| = r+1
 };
 
-Recursive recursive_coefficients(double sigma) {
-  const double q = sigma >= 2.5 ? 0.98711 * sigma - 0.96330 : 3.97156 - 4.14554 * std::sqrt(1.0 - 0.26891 * sigma);
-  const double q2 = q * q, q3 = q2 * q;
-  const double b0 = 1.57825 + 2.44413 * q + 1.4281 * q2 + 0.422205 * q3;
-  const double b1 = (2.44413 * q + 2.85619 * q2 + 1.26661 * q3) / b0;
-  const double b2 = -(1.4281 * q2 + 1.26661 * q3) / b0;
-  const double b3 = 0.422205 * q3 / b0;
-  return {1.0 - (b1 + b2 + b3), b1, b2, b3};
+ExtendedBox extended_box(double sigma) {
+  const double v = sigma * sigma / kBoxPasses;  // variance per pass
+  ExtendedBox b;
+  b.r = int(std::floor((std::sqrt(1.0 + 12.0 * v) - 1.0) / 2.0));
+  const double r = b.r;
+  const double alpha = (2 * r + 1) * (r * (r + 1) / 3.0 - v) / (2.0 * (v - (r + 1) * (r + 1)));
+  const double norm = 2 * r + 1 + 2 * alpha;
+  b.c_inner = 1.0 / norm;
+  b.c_outer = alpha / norm;
+  return b;
 }
 
 std::vector<double> gaussian_kernel(double sigma, int radius) {
@@ -45,68 +54,69 @@ std::vector<double> gaussian_kernel(double sigma, int radius) {
   return k;
 }
 
-// Filters `len` samples of `width` interleaved values each, in place
-// (buf[i * width + j] is value j of sample i). Samples before the first and
-// after the last read as 0.
+// Filters `len` samples of `width` interleaved values each
+// (buf[i * width + j] is value j of sample i). Samples outside [0, len) read
+// as 0; results are exact at samples at least support() from either end.
 class LineFilter {
  public:
   explicit LineFilter(double sigma) : sigma_(sigma) {
-    if (sigma_ >= kRecursiveMinSigma) {
-      rec_ = recursive_coefficients(sigma_);
-    } else if (sigma_ > 0) {
+    if (sigma_ >= kBoxMinSigma)
+      box_ = extended_box(sigma_);
+    else if (sigma_ > 0)
       kernel_ = gaussian_kernel(sigma_, int(std::ceil(3.0 * sigma_)));
-    }
   }
-  bool recursive() const { return sigma_ >= kRecursiveMinSigma; }
 
   void run(std::vector<double>& buf, std::vector<double>& scratch, int len, int width) const {
     if (sigma_ <= 0) return;
-    if (recursive())
-      run_recursive(buf.data(), len, width);
-    else
-      run_kernel(buf, scratch, len, width);
+    scratch.resize(buf.size());
+    if (sigma_ >= kBoxMinSigma) {
+      for (int pass = 0; pass < kBoxPasses; ++pass) {
+        box_pass(buf.data(), scratch.data(), len, width);
+        buf.swap(scratch);
+      }
+    } else {
+      kernel_pass(buf.data(), scratch.data(), len, width);
+      buf.swap(scratch);
+    }
   }
 
  private:
-  void run_recursive(double* d, int len, int width) const {
-    const double B = rec_.B, b1 = rec_.b1, b2 = rec_.b2, b3 = rec_.b3;
-    // Causal pass, zero initial state (the line is padded with zeros).
+  // out[i] = c_inner * sum_{|j|<=r} in[i+j] + c_outer * (in[i-r-1] + in[i+r+1]),
+  // with a running sum so the cost per sample is constant.
+  void box_pass(const double* in, double* out, int len, int width) const {
+    const int r = box_.r;
+    std::vector<double> sum(size_t(width), 0.0);
+    for (int i = 0; i <= r && i < len; ++i)
+      for (int j = 0; j < width; ++j) sum[size_t(j)] += in[size_t(i) * size_t(width) + size_t(j)];
     for (int i = 0; i < len; ++i) {
-      double* x = d + size_t(i) * size_t(width);
-      const double* p1 = i >= 1 ? x - width : nullptr;
-      const double* p2 = i >= 2 ? x - 2 * width : nullptr;
-      const double* p3 = i >= 3 ? x - 3 * width : nullptr;
-      for (int j = 0; j < width; ++j)
-        x[j] = B * x[j] + b1 * (p1 ? p1[j] : 0.0) + b2 * (p2 ? p2[j] : 0.0) + b3 * (p3 ? p3[j] : 0.0);
-    }
-    // Anti-causal pass.
-    for (int i = len - 1; i >= 0; --i) {
-      double* x = d + size_t(i) * size_t(width);
-      const double* n1 = i + 1 < len ? x + width : nullptr;
-      const double* n2 = i + 2 < len ? x + 2 * width : nullptr;
-      const double* n3 = i + 3 < len ? x + 3 * width : nullptr;
-      for (int j = 0; j < width; ++j)
-        x[j] = B * x[j] + b1 * (n1 ? n1[j] : 0.0) + b2 * (n2 ? n2[j] : 0.0) + b3 * (n3 ? n3[j] : 0.0);
+      const double* lo = i - r - 1 >= 0 ? in + size_t(i - r - 1) * size_t(width) : nullptr;
+      const double* hi = i + r + 1 < len ? in + size_t(i + r + 1) * size_t(width) : nullptr;
+      const double* drop = i - r >= 0 ? in + size_t(i - r) * size_t(width) : nullptr;
+      double* o = out + size_t(i) * size_t(width);
+      for (int j = 0; j < width; ++j) {
+        const double l = lo ? lo[j] : 0.0, h = hi ? hi[j] : 0.0;
+        o[j] = box_.c_inner * sum[size_t(j)] + box_.c_outer * (l + h);
+        sum[size_t(j)] += h - (drop ? drop[j] : 0.0);
+      }
     }
   }
 
-  void run_kernel(std::vector<double>& buf, std::vector<double>& out, int len, int width) const {
+  void kernel_pass(const double* in, double* out, int len, int width) const {
     const int r = int(kernel_.size() / 2);
-    out.assign(size_t(len) * size_t(width), 0.0);
+    std::fill(out, out + size_t(len) * size_t(width), 0.0);
     for (int i = 0; i < len; ++i) {
-      double* o = out.data() + size_t(i) * size_t(width);
+      double* o = out + size_t(i) * size_t(width);
       const int k0 = std::max(-r, -i), k1 = std::min(r, len - 1 - i);
       for (int k = k0; k <= k1; ++k) {
         const double w = kernel_[size_t(k + r)];
-        const double* x = buf.data() + size_t(i + k) * size_t(width);
+        const double* x = in + size_t(i + k) * size_t(width);
         for (int j = 0; j < width; ++j) o[j] += w * x[j];
       }
     }
-    buf.swap(out);
   }
 
   double sigma_;
-  Recursive rec_{};
+  ExtendedBox box_;
   std::vector<double> kernel_;
 };
 
@@ -114,9 +124,8 @@ class LineFilter {
 
 int gaussian_blur_support(float sigma) {
   if (!(sigma > 0)) return 0;
-  // The kernel is cut at 3 sigma; the recursive filter's response is
-  // infinite, so read 5 sigma (the Gaussian's mass beyond is < 1e-6).
-  return sigma < kRecursiveMinSigma ? int(std::ceil(3.0f * sigma)) : int(std::ceil(5.0f * sigma));
+  if (sigma < kBoxMinSigma) return int(std::ceil(3.0f * sigma));
+  return kBoxPasses * (extended_box(sigma).r + 1);
 }
 
 Status gaussian_blur(ImageView dst, ConstImageView src, float sigma_x, float sigma_y, Roi roi, int nthreads) {

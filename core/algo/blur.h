@@ -11,10 +11,11 @@ namespace celfx {
 /// (eq. 4.4's G_sigma, used for the shadow's simplification and blur).
 /// A sigma of 0 leaves that axis unfiltered.
 ///
-/// For sigma >= 3 a third-order recursive filter (Young & van Vliet 1995,
-/// forward and backward passes) gives O(1) cost per pixel whatever sigma is;
-/// below that, where the recursive approximation is poor and a kernel is
-/// short anyway, a sampled and normalised kernel of radius ceil(3 sigma).
+/// For sigma >= 3 a cascade of four extended box filters (Gwosdek et al.
+/// 2011) with exactly the variance sigma^2 gives O(1) cost per pixel whatever
+/// sigma is, and a finite support, so a region renders the same pixels as the
+/// whole frame; below that a sampled, normalised kernel of radius
+/// ceil(3 sigma).
 /// Exceptions to the rules: dst may have fewer bounds than needed by roi only
 /// if roi is inside dst (checked); sigma must be finite and in [0, 2000].
 Status gaussian_blur(ImageView dst, ConstImageView src, float sigma_x, float sigma_y, Roi roi = {},
