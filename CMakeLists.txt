@@ -31,7 +31,9 @@ include(CelfxPlugin)
 find_package(Threads REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
-find_package(OpenColorIO CONFIG REQUIRED)
+# Debian 12 installs OpenColorIO's package file straight into /usr/share/cmake,
+# where find_package does not look by itself.
+find_package(OpenColorIO CONFIG REQUIRED HINTS /usr/share/cmake)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 CONFIG REQUIRED)
