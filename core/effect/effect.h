@@ -131,6 +131,9 @@ struct EffectDesc {
 /// host that wants all layers (celfx) can render each in turn.
 inline constexpr const char* kOutputLayerParam = "outputLayer";
 inline constexpr const char* kOutputLayersSpecParam = "celfxOutputLayers";
+/// Name of the boolean parameter of nodes that have a GPU path; `celfx --gpu`
+/// turns it on for every node that declares it.
+inline constexpr const char* kUseGpuParam = "useGPU";
 
 /// Parameter values evaluated at one time, spatial ones already scaled.
 class ParamValues {

@@ -1,0 +1,348 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "ofx_support/runner/pipeline.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/effect/effect.h"
+#include "ofx_support/runner/param_text.h"
+
+namespace celfx::runner {
+namespace {
+
+// Stacks kept around the frame being written: nodes that read neighbouring
+// frames (image lag, in-betweens) find them built; farther ones are rebuilt.
+constexpr double kKeepFrames = 4;
+constexpr const char* kRGBA = "OfxImageComponentRGBA";
+
+std::string frame_text(double t) {
+  std::ostringstream os;
+  os << t;
+  return os.str();
+}
+
+std::string dims(const Roi& r) { return std::to_string(r.width()) + "x" + std::to_string(r.height()); }
+
+Roi scaled(const Roi& r, double s) {
+  if (s == 1.0) return r;
+  return Roi(int(std::floor(r.x1 * s)), int(std::floor(r.y1 * s)), int(std::ceil(r.x2 * s)), int(std::ceil(r.y2 * s)));
+}
+
+}  // namespace
+
+const std::shared_ptr<const Layer>* Stack::find(const std::string& name) const {
+  for (const auto& l : layers)
+    if (l->name == name) return &l;
+  return nullptr;
+}
+
+void Stack::put(std::shared_ptr<const Layer> layer) {
+  for (auto& l : layers)
+    if (l->name == layer->name) {
+      l = std::move(layer);
+      return;
+    }
+  layers.push_back(std::move(layer));
+}
+
+std::vector<OutputLayer> parse_output_layers(const std::string& spec) {
+  std::vector<OutputLayer> out;
+  std::istringstream is(spec);
+  std::string item;
+  while (std::getline(is, item, ';')) {
+    const auto colon = item.find(':');
+    if (item.empty() || colon == std::string::npos) continue;
+    OutputLayer l;
+    l.name = item.substr(0, colon);
+    std::istringstream cs(item.substr(colon + 1));
+    std::string c;
+    while (std::getline(cs, c, ',')) l.channels.push_back(c);
+    if (!l.name.empty() && !l.channels.empty() && l.channels.size() <= 4) out.push_back(l);
+  }
+  return out;
+}
+
+struct Pipeline::Node {
+  size_t index = 0;
+  std::string plugin_id;
+  std::unique_ptr<host::Instance> instance;
+  std::vector<OutputLayer> outputs;
+  size_t default_output = 0;
+  bool has_layer_choice = false;
+  // Selecting the output layer and rendering it are one step.
+  std::mutex mutex;
+  // Why the last fetch of an input failed, to explain a plugin's failure.
+  std::mutex fetch_mutex;
+  std::string fetch_error;
+
+  void note_fetch_error(const std::string& e) {
+    std::lock_guard<std::mutex> lock(fetch_mutex);
+    fetch_error = e;
+  }
+  std::string take_fetch_error() {
+    std::lock_guard<std::mutex> lock(fetch_mutex);
+    return std::exchange(fetch_error, std::string());
+  }
+};
+
+Pipeline::~Pipeline() {
+  // Instances go before the readers their clip sources point into.
+  nodes_.clear();
+}
+
+Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::PluginCache& cache,
+                        std::shared_ptr<FrameReader> input, std::pair<int, int> range, const Options& options) {
+  std::unique_ptr<Pipeline> p(new Pipeline);
+  p->options_ = options;
+  p->input_ = std::move(input);
+  {
+    std::shared_ptr<const LayerSet> first;
+    if (Status s = p->input_->read(first, range.first); !s) return s;
+    if (!first) return Status::bad_input("no file for the first frame " + std::to_string(range.first) + " of " +
+                                         p->input_->spec());
+    p->display_window_ = first->display_window;
+  }
+  Pipeline* self = p.get();
+  for (size_t k = 0; k < job.fx.size(); ++k) {
+    const FxSpec& fx = job.fx[k];
+    host::Plugin* plugin = cache.find(fx.plugin_id);
+    if (!plugin) {
+      std::string known;
+      for (const auto& info : cache.plugins()) known += (known.empty() ? "" : ", ") + info.id;
+      return Status::bad_param("unknown plugin '" + fx.plugin_id + "' (found: " + (known.empty() ? "none" : known) +
+                               "; see celfx list)");
+    }
+    auto inst = plugin->create_instance();
+    if (!inst) return inst.status();
+    auto node = std::make_unique<Node>();
+    node->index = k;
+    node->plugin_id = fx.plugin_id;
+    node->instance = std::move(inst.value());
+    host::Instance& fxi = *node->instance;
+    const host::EffectDescriptor& desc = fxi.descriptor();
+    fxi.set_threads(unsigned(options.threads));
+    if (options.log && options.verbose)
+      fxi.set_message_callback([log = options.log](const std::string& id, const host::Message& m) {
+        log(id + ": " + host::to_string(m.type) + ": " + m.text);
+      });
+
+    // Output layers: as the celfx adapter publishes them; a third-party
+    // plugin's single output becomes the main layer.
+    if (const host::ParamInfo* spec = desc.find_param(kOutputLayersSpecParam))
+      node->outputs = parse_output_layers(spec->default_string);
+    if (node->outputs.empty()) node->outputs.push_back({kMainLayer, {"R", "G", "B", "A"}});
+    if (const host::ParamInfo* choice = desc.find_param(kOutputLayerParam)) {
+      node->has_layer_choice = true;
+      node->default_output = size_t(std::max(0.0, choice->default_value[0]));
+      if (node->default_output >= node->outputs.size()) node->default_output = 0;
+    }
+
+    for (const std::string& text : fx.assignments) {
+      ParamAssignment a;
+      if (Status s = parse_assignment(a, text, desc, fx.plugin_id); !s) return s;
+      if (Status s = apply_assignment(fxi, a); !s) return s;
+    }
+    if (options.gpu && desc.find_param(kUseGpuParam))
+      if (Status s = fxi.set_value(kUseGpuParam, true); !s) return s;
+
+    for (const host::ClipInfo& clip : desc.clips) {
+      if (clip.name == "Output") continue;
+      host::ClipSource src;
+      src.first_frame = range.first;
+      src.last_frame = range.second;
+      src.components = kRGBA;
+      const ClipSpec* attached = nullptr;
+      for (const auto& c : fx.clips)
+        if (c.clip == clip.name) attached = &c;
+      if (attached) {
+        std::unique_ptr<FrameReader> reader;
+        if (Status s = FrameReader::open(reader, attached->path, ""); !s) return s;
+        std::shared_ptr<const LayerSet> probe;
+        if (Status s = reader->read(probe, range.first); !s) return s;
+        if (probe) {
+          if (probe->display_window != self->display_window_)
+            return Status::bad_input("clip " + clip.name + " (" + reader->path(range.first) + "): frame size " +
+                                     dims(probe->display_window) + " differs from the input's " +
+                                     dims(self->display_window_));
+          const std::string want = attached->layer.empty() ? std::string(kMainLayer) : attached->layer;
+          if (!probe->find(want)) {
+            std::string have;
+            for (const auto& l : probe->layers) have += (have.empty() ? "" : ", ") + l.name;
+            return Status::bad_input("clip " + clip.name + ": " + reader->path(range.first) + " has no layer '" +
+                                     want + "' (it has: " + have + ")");
+          }
+        }
+        FrameReader* r = reader.get();
+        const std::string layer = attached->layer.empty() ? std::string(kMainLayer) : attached->layer;
+        Node* n = node.get();
+        const Roi dw = self->display_window_;
+        src.fetch = [r, layer, n, dw](double t) -> std::optional<host::Frame> {
+          std::shared_ptr<const LayerSet> set;
+          if (Status s = r->read(set, int(std::lround(t))); !s) {
+            n->note_fetch_error(s.message());
+            return std::nullopt;
+          }
+          if (!set) return std::nullopt;
+          if (set->display_window != dw) {
+            n->note_fetch_error(r->path(int(std::lround(t))) + ": frame size " + dims(set->display_window) +
+                                " differs from the input's " + dims(dw));
+            return std::nullopt;
+          }
+          const Layer* l = set->find(layer);
+          if (!l) return std::nullopt;
+          std::shared_ptr<const Layer> keep(set, l);
+          return host::Frame{rgba_of_layer(keep), true, set->pixel_aspect};
+        };
+        self->attached_.push_back(std::move(reader));
+      } else {
+        const bool is_source = clip.name == "Source";
+        if (!is_source) {
+          std::shared_ptr<const Stack> probe;
+          if (Status s = self->stack_before(probe, k, range.first); !s) return s;
+          if (!find_layer_nocase(probe->layers, clip.name)) {
+            if (clip.optional) continue;  // unconnected, as a host leaves an unplugged input
+            return Status::bad_input("clip " + clip.name + " of " + fx.plugin_id + " needs a layer named '" +
+                                     clip.name + "' or --clip " + clip.name + "=FILE");
+          }
+        }
+        Node* n = node.get();
+        const std::string name = clip.name;
+        src.fetch = [self, k, n, name, is_source](double t) -> std::optional<host::Frame> {
+          std::shared_ptr<const Stack> st;
+          if (Status s = self->stack_before(st, k, t); !s) {
+            n->note_fetch_error(s.message());
+            return std::nullopt;
+          }
+          std::shared_ptr<const Layer> layer;
+          if (is_source) {
+            if (auto* l = st->find(st->current)) layer = *l;
+          } else {
+            layer = find_layer_nocase(st->layers, name);
+          }
+          if (!layer) return std::nullopt;
+          return host::Frame{rgba_of_layer(layer), true, st->pixel_aspect};
+        };
+      }
+      if (Status s = fxi.connect(clip.name, std::move(src)); !s) return s;
+    }
+    p->nodes_.push_back(std::move(node));
+  }
+  dst = std::move(p);
+  return Status::ok();
+}
+
+Status Pipeline::stack_before(std::shared_ptr<const Stack>& dst, size_t node, double time) {
+  std::promise<std::pair<Status, std::shared_ptr<const Stack>>> promise;
+  StackFuture future;
+  bool mine = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = stacks_.find({node, time});
+    if (it != stacks_.end()) {
+      future = it->second;
+    } else {
+      future = promise.get_future().share();
+      stacks_.emplace(std::make_pair(node, time), future);
+      mine = true;
+    }
+  }
+  if (mine) {
+    // Built outside the lock: building renders nodes, which may fetch other
+    // frames from other threads.
+    std::shared_ptr<const Stack> built;
+    Status s;
+    try {
+      s = build(built, node, time);
+    } catch (const std::exception& e) {
+      s = Status::error(e.what());
+    }
+    promise.set_value({s, built});
+  }
+  const auto& result = future.get();
+  dst = result.second;
+  return result.first;
+}
+
+Status Pipeline::build(std::shared_ptr<const Stack>& dst, size_t node, double time) {
+  auto out = std::make_shared<Stack>();
+  if (node == 0) {
+    const int frame = int(std::lround(time));
+    std::shared_ptr<const LayerSet> set;
+    if (Status s = input_->read(set, frame); !s) return s;
+    out->display_window = scaled(display_window_, options_.scale);
+    if (set) {
+      if (set->display_window != display_window_)
+        return Status::bad_input(input_->path(frame) + ": frame size " + dims(set->display_window) +
+                                 " differs from the first frame's " + dims(display_window_));
+      out->has_input = true;
+      out->pixel_aspect = set->pixel_aspect;
+      out->metadata = set->metadata;
+      for (const Layer& l : set->layers) out->layers.push_back(std::shared_ptr<const Layer>(set, &l));
+    }
+  } else {
+    std::shared_ptr<const Stack> before;
+    if (Status s = stack_before(before, node - 1, time); !s) return s;
+    *out = *before;
+    if (Status s = render_node(*out, *nodes_[node - 1], time); !s) return s;
+  }
+  dst = out;
+  return Status::ok();
+}
+
+Status Pipeline::render_node(Stack& out, Node& node, double time) {
+  std::lock_guard<std::mutex> lock(node.mutex);
+  host::Instance& fx = *node.instance;
+  const std::string where = node.plugin_id + " (node " + std::to_string(node.index + 1) + ") at frame " +
+                            frame_text(time);
+  auto failed = [&](const Status& s) {
+    std::string msg = where + ": " + s.message();
+    const std::string fetch = node.take_fetch_error();
+    if (!fetch.empty()) msg += "\n  while reading its input: " + fetch;
+    return Status::error(msg, s.code() == StatusCode::Ok ? StatusCode::Failed : s.code());
+  };
+  auto rod = fx.region_of_definition(time, options_.scale);
+  if (!rod) return failed(rod.status());
+  Roi bounds = rod.value();
+  if (bounds.empty()) bounds = out.display_window;
+  for (size_t i = 0; i < node.outputs.size(); ++i) {
+    const OutputLayer& o = node.outputs[i];
+    if (node.has_layer_choice)
+      if (Status s = fx.set_value(kOutputLayerParam, int(i)); !s) return failed(s);
+    Image rgba(bounds, 4);
+    if (auto r = fx.render(time, options_.scale, bounds, rgba.view()); !r) return failed(r.status());
+    auto layer = std::make_shared<Layer>();
+    layer->name = o.name;
+    layer->channels = o.channels;
+    layer->storage = StorageType::Float;
+    if (o.channels.size() == 4) {
+      layer->image = std::move(rgba);
+    } else {
+      layer->image = Image(bounds, int(o.channels.size()));
+      for (int y = bounds.y1; y < bounds.y2; ++y)
+        for (int x = bounds.x1; x < bounds.x2; ++x)
+          for (size_t c = 0; c < o.channels.size(); ++c) layer->image.pixel(x, y)[c] = rgba.pixel(x, y)[c];
+    }
+    out.put(std::move(layer));
+  }
+  if (node.has_layer_choice)
+    if (Status s = fx.set_value(kOutputLayerParam, int(node.default_output)); !s) return failed(s);
+  out.current = node.outputs[node.default_output].name;
+  return Status::ok();
+}
+
+Status Pipeline::evaluate(std::shared_ptr<const Stack>& dst, int frame) {
+  return stack_before(dst, nodes_.size(), double(frame));
+}
+
+void Pipeline::forget_far_from(int frame) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto it = stacks_.begin(); it != stacks_.end();) {
+    const bool ready = it->second.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+    if (ready && std::fabs(it->first.second - frame) > kKeepFrames)
+      it = stacks_.erase(it);
+    else
+      ++it;
+  }
+}
+
+}  // namespace celfx::runner
