@@ -16,6 +16,8 @@ namespace {
 constexpr const char* kSize = "size";
 constexpr const char* kChannels = "channels";
 constexpr const char* kSource = "Source";
+// The output layer: added beside the input's layers, so a chain keeps both.
+constexpr const char* kBlurLayer = "blur";
 
 enum ChannelsChoice { kAllChannels = 0, kAlphaOnly = 1 };
 
@@ -36,7 +38,7 @@ EffectDesc describe_blur() {
                          .with_hint("Standard deviation of the Gaussian along x and y, in pixels."));
   d.params.push_back(ParamDesc::choice(kChannels, "Channels", {"RGBA", "Alpha only"}, kAllChannels)
                          .with_hint("Blur every channel, or the alpha alone (colour passes through)."));
-  d.outputs.push_back({kMainLayer, {"R", "G", "B", "A"}, "Image"});
+  d.outputs.push_back({kBlurLayer, {"R", "G", "B", "A"}, "Blurred image"});
   return d;
 }
 
