@@ -65,7 +65,7 @@ Options:
   --compression C      EXR compression: zip (default), zips, piz, dwaa, none, ...
   -d half|float        store every layer as half or float (default: inputs keep
                        theirs, node outputs float)
-  --scale S            render scale (proxy), e.g. 0.5
+  --scale S            render scale (proxy), e.g. 0.5; only node outputs are written
   --threads N          threads per node (default: all cores)
   --gpu                use the GPU path of nodes that have one
   --plugin-path DIR    search DIR for .ofx.bundle before OFX_PLUGIN_PATH

@@ -4,6 +4,7 @@
 // application loads. Exit status: 0 success, 1 failure, 2 bad command line.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -136,12 +137,17 @@ class ProgressBar {
   size_t total_;
 };
 
-LayerSet to_layer_set(const Stack& stack) {
+// At a render scale below 1 (proxy) only the nodes' outputs are written:
+// the input's layers are at full resolution and would not line up.
+LayerSet to_layer_set(const Stack& stack, bool node_outputs_only) {
   LayerSet out;
   out.display_window = stack.display_window;
   out.pixel_aspect = stack.pixel_aspect;
   out.metadata = stack.metadata;
-  for (const auto& l : stack.layers) out.layers.push_back(*l);
+  for (const auto& l : stack.layers)
+    if (!node_outputs_only ||
+        std::find(stack.node_outputs.begin(), stack.node_outputs.end(), l->name) != stack.node_outputs.end())
+      out.layers.push_back(*l);
   return out;
 }
 
@@ -205,7 +211,7 @@ int cmd_process(const Job& job) {
     if (pipeline) {
       std::shared_ptr<const Stack> stack;
       if (Status s = pipeline->evaluate(stack, frame); !s) return fail(s.message());
-      result = to_layer_set(*stack);
+      result = to_layer_set(*stack, job.scale != 1.0);
       main_layer = stack->current;
       pipeline->forget_far_from(frame);
     } else {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "ofx_support/runner/pipeline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -322,6 +323,8 @@ Status Pipeline::render_node(Stack& out, Node& node, double time) {
         for (int x = bounds.x1; x < bounds.x2; ++x)
           for (size_t c = 0; c < o.channels.size(); ++c) layer->image.pixel(x, y)[c] = rgba.pixel(x, y)[c];
     }
+    if (std::find(out.node_outputs.begin(), out.node_outputs.end(), o.name) == out.node_outputs.end())
+      out.node_outputs.push_back(o.name);
     out.put(std::move(layer));
   }
   if (node.has_layer_choice)

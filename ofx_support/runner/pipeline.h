@@ -33,6 +33,7 @@ struct Stack {
   std::vector<std::shared_ptr<const Layer>> layers;
   std::string current = kMainLayer;  ///< the layer that feeds the next node's Source
   bool has_input = false;            ///< the input had a file at this frame
+  std::vector<std::string> node_outputs;  ///< names of the layers nodes added
 
   const std::shared_ptr<const Layer>* find(const std::string& name) const;
   void put(std::shared_ptr<const Layer> layer);

@@ -1,0 +1,208 @@
+// SPDX-License-Identifier: Apache-2.0
+// celfx run as a user runs it: real files, real bundles, exit codes and
+// messages. Every bad input must give a clear message naming the culprit, a
+// non-zero exit and no output file.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+#include "core/io/exr_io.h"
+#include "tests/harness/image_compare.h"
+
+namespace fs = std::filesystem;
+using namespace celfx;
+
+namespace {
+
+const std::string kData = CELFX_TEST_DATA;
+const std::string kOut = std::string(CELFX_TEST_OUT) + "/runner";
+
+struct Run {
+  int code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Run celfx(const std::string& args) {
+  fs::create_directories(kOut);
+  const std::string cmd = "OFX_PLUGIN_PATH='" + std::string(CELFX_BUNDLE_DIR) + "' OCIO= '" +
+                          std::string(CELFX_BIN_DIR) + "/celfx' --no-progress " + args + " 2>&1";
+  Run r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string out(const std::string& name) {
+  const std::string p = kOut + "/" + name;
+  fs::remove(p);
+  return p;
+}
+
+bool contains(const std::string& hay, const std::string& needle) { return hay.find(needle) != std::string::npos; }
+
+LayerSet read(const std::string& path) {
+  LayerSet s;
+  Status st = read_layers(s, path);
+  EXPECT_TRUE(st.is_ok()) << st.message();
+  return s;
+}
+
+// A small RGBA EXR whose pixel (x, y) can be poisoned.
+std::string write_rgba(const std::string& name, int w, int h, float poison = 0.0f) {
+  LayerSet s;
+  s.display_window = Roi(0, 0, w, h);
+  Layer l;
+  l.name = "rgba";
+  l.channels = {"R", "G", "B", "A"};
+  l.storage = StorageType::Float;
+  l.image = Image(Roi(0, 0, w, h), 4);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 4; ++c) l.image.pixel(x, y)[c] = 0.5f;
+  if (poison != 0.0f) l.image.pixel(w / 2, h / 2)[1] = poison;
+  s.layers.push_back(std::move(l));
+  const std::string path = kOut + "/" + name;
+  EXPECT_TRUE(write_layers(path, s).is_ok());
+  return path;
+}
+
+}  // namespace
+
+TEST(CelfxCli, ListShowsBundlesIdentifierFirst) {
+  Run r = celfx("list");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("org.celfx.Blur", 0), 0u) << r.output;
+}
+
+TEST(CelfxCli, InfoDescribesClipsParamsLayers) {
+  Run r = celfx("info org.celfx.Blur");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* s : {"Source", "size", "Double2D", "channels", "Alpha only", "blur (R,G,B,A)", "range [0, 2000]"})
+    EXPECT_TRUE(contains(r.output, s)) << s << "\n" << r.output;
+  EXPECT_FALSE(contains(r.output, "celfxOutputLayers")) << "hidden parameters stay hidden";
+  EXPECT_NE(celfx("info org.celfx.Nope").code, 0);
+}
+
+TEST(CelfxCli, PassthroughKeepsEveryLayer) {
+  const std::string in = kData + "/exr/Beachball_singlepart.0001.exr", o = out("passthrough.exr");
+  Run r = celfx("'" + in + "' -o '" + o + "'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  test::CompareResult cmp;
+  test::CompareThresholds exact;
+  exact.fail = 0;
+  ASSERT_TRUE(test::compare_layer_sets(cmp, read(o), read(in), exact).is_ok());
+  EXPECT_TRUE(cmp.pass) << cmp.report();
+  EXPECT_GE(cmp.channels.size(), 20u);
+}
+
+TEST(CelfxCli, NodeAddsItsLayerBesideTheInput) {
+  const std::string o = out("blur_chain.exr");
+  Run r = celfx("'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur size=3,3 -o '" + o + "'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  LayerSet s = read(o);
+  ASSERT_NE(s.find("rgba"), nullptr);
+  ASSERT_NE(s.find("blur"), nullptr);
+  EXPECT_EQ(s.display_window, Roi(0, 0, 400, 328));
+  // The blurred layer grows by the blur's support.
+  EXPECT_TRUE(s.find("blur")->image.bounds().contains(Roi(-5, -5, 405, 333)));
+}
+
+TEST(CelfxCli, SameOutputOnAnyThreadCount) {
+  const std::string a = out("t1.exr"), b = out("t2.exr");
+  const std::string in = "'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur size=7,5 -o ";
+  ASSERT_EQ(celfx(in + "'" + a + "' --threads 1").code, 0);
+  ASSERT_EQ(celfx(in + "'" + b + "' --threads 2").code, 0);
+  test::CompareResult cmp;
+  test::CompareThresholds exact;
+  exact.fail = 0;
+  ASSERT_TRUE(test::compare_layer_sets(cmp, read(a), read(b), exact).is_ok());
+  EXPECT_TRUE(cmp.pass) << cmp.report();
+}
+
+TEST(CelfxCli, ChainsAThirdPartyPlugin) {
+  if (!fs::exists(CELFX_TEST_PLUGIN_DIR)) GTEST_SKIP() << "no test plugins built";
+  const std::string o = out("chain_c.exr");
+  Run r = celfx("--plugin-path '" + std::string(CELFX_TEST_PLUGIN_DIR) + "' '" + kData +
+                "/silhouettes/horse.png' --fx org.celfx.test.CInvert --fx org.celfx.Blur size=2,2 -o '" + o + "'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  LayerSet s = read(o);
+  EXPECT_NE(s.find("blur"), nullptr);
+}
+
+TEST(CelfxCli, PreviewGoesThroughTheDisplayTransform) {
+  const std::string o = out("prev.exr"), png = out("prev.png");
+  Run r = celfx("'" + kData + "/characters/tux_walk/walk-0.png' --fx org.celfx.Blur size=1,1 -o '" + o +
+                "' --preview '" + png + "'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_TRUE(fs::exists(png));
+  EXPECT_TRUE(contains(r.output, png)) << "celfx says where it wrote";
+}
+
+// --- bad input: message, non-zero exit, no output
+
+struct BadCase {
+  std::string name, args, expect;
+};
+
+class CelfxBadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(CelfxBadInput, FailsClearlyAndWritesNothing) {
+  const BadCase& c = GetParam();
+  const std::string o = out("bad_" + c.name + ".exr");
+  std::string args = c.args;
+  for (auto [key, value] : {std::pair<std::string, std::string>{"{data}", kData}, {"{out}", kOut}})
+    for (size_t p; (p = args.find(key)) != std::string::npos;) args.replace(p, key.size(), value);
+  Run r = celfx(args + " -o '" + o + "'");
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, c.expect)) << "expected '" << c.expect << "' in:\n" << r.output;
+  EXPECT_TRUE(contains(r.output, "celfx: error:")) << r.output;
+  EXPECT_FALSE(fs::exists(o)) << "no output on failure";
+  for (const auto& e : fs::directory_iterator(kOut))
+    EXPECT_EQ(e.path().filename().string().find(".celfx-tmp"), std::string::npos) << "temporary file left behind";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CelfxBadInput,
+    ::testing::Values(
+        BadCase{"missing_file", "'{data}/nope.exr'", "nope.exr"},
+        BadCase{"missing_sequence", "'{data}/nope.####.exr'", "nope.####.exr"},
+        BadCase{"truncated", "'{out}/truncated.exr' --fx org.celfx.Blur", "truncated.exr"},
+        BadCase{"nan_pixel", "'{out}/nan.exr' --fx org.celfx.Blur", "nan.exr"},
+        BadCase{"inf_pixel", "'{out}/inf.exr'", "inf.exr"},
+        BadCase{"unknown_param", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur sigma=3", "unknown parameter 'sigma'"},
+        BadCase{"out_of_range", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur size=5000,1", "outside its range"},
+        BadCase{"wrong_dimension", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur size=3", "takes 2 numbers"},
+        BadCase{"bad_choice", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur channels=Blue", "not one of its options"},
+        BadCase{"nan_value", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur size=nan,1", "not a finite number"},
+        BadCase{"unknown_plugin", "'{data}/silhouettes/horse.png' --fx org.celfx.Nope", "unknown plugin 'org.celfx.Nope'"},
+        BadCase{"missing_layer", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur --clip 'Source={data}/exr/DisplayWindow_t01.exr:shadow'", "no layer 'shadow'"},
+        BadCase{"mismatched_sizes", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur --clip 'Source={data}/exr/DisplayWindow_t01.exr'", "differs from the input's"},
+        BadCase{"mismatched_sequence", "'{out}/mixed.#.exr' --frames 1-2 --fx org.celfx.Blur", "differs from the first frame's"},
+        BadCase{"deep_file", "'{data}/exr/v2_LowResLeftView_Trunks.exr'", "v2_LowResLeftView_Trunks.exr"}),
+    [](const ::testing::TestParamInfo<BadCase>& i) { return i.param.name; });
+
+class CelfxBadInputFiles : public ::testing::Environment {
+ public:
+  void SetUp() override {
+    fs::create_directories(kOut);
+    // A truncated EXR: the first half of a real file.
+    const std::string src = kData + "/exr/DisplayWindow_t01.exr";
+    std::ifstream in(src, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(kOut + "/truncated.exr", std::ios::binary).write(bytes.data(), std::streamsize(bytes.size() / 2));
+    write_rgba("nan.exr", 16, 16, NAN);
+    write_rgba("inf.exr", 16, 16, INFINITY);
+    write_rgba("mixed.1.exr", 16, 16);
+    write_rgba("mixed.2.exr", 20, 16);
+  }
+};
+const auto* const kBadFiles = ::testing::AddGlobalTestEnvironment(new CelfxBadInputFiles);
