@@ -64,6 +64,8 @@ foreach(dir IN LISTS celfx_plugin_dirs)
   endif()
 endforeach()
 
+add_subdirectory(bench)
+
 if(CELFX_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
