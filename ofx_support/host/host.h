@@ -342,7 +342,10 @@ struct Identity {
 // Instances
 
 class Plugin;
+namespace detail {
 struct InstanceState;
+struct PluginState;
+}  // namespace detail
 
 /// One effect instance in one context.
 class Instance {
@@ -363,6 +366,10 @@ class Instance {
   bool connected(const std::string& clip) const;
   /// Layout of the input images handed to the plugin (default: RoiClipped, tight).
   void set_image_layout(const ImageLayout& layout);
+  /// When on, render() first fills the window with a NaN pattern and, after
+  /// the plugin returns, posts a host warning counting the pixels it left
+  /// unwritten (they stay NaN). Off by default.
+  void set_check_output(bool on);
 
   // --- parameters
   /// Makes the parameter constant at `value` (deleting its keys). Numbers are
@@ -441,14 +448,12 @@ class Instance {
 
  private:
   friend class Plugin;
-  explicit Instance(std::unique_ptr<InstanceState> state);
-  std::unique_ptr<InstanceState> state_;
+  explicit Instance(std::unique_ptr<detail::InstanceState> state);
+  std::unique_ptr<detail::InstanceState> state_;
 };
 
 // ---------------------------------------------------------------------------
 // Plugins and the cache
-
-struct PluginState;
 
 class Plugin {
  public:
@@ -470,8 +475,8 @@ class Plugin {
 
  private:
   friend class PluginCache;
-  explicit Plugin(std::shared_ptr<PluginState> state);
-  std::shared_ptr<PluginState> state_;
+  explicit Plugin(std::shared_ptr<detail::PluginState> state);
+  std::shared_ptr<detail::PluginState> state_;
 };
 
 class PluginCache {

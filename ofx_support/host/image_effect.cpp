@@ -1,0 +1,333 @@
+// SPDX-License-Identifier: Apache-2.0
+// Image effect suite v1: effect and clip handles, clipGetImage /
+// clipReleaseImage, clipGetRegionOfDefinition, abort.
+//
+// clipGetImage on an input clip fetches the frame from the clip's
+// ClipSource (no frame → kOfxStatFailed), resamples it to the render scale
+// (box filter), converts it to the clip's components (RGBA or Alpha float)
+// and hands over bounds = (the region asked, else the plugin's RoI for this
+// render, else the RoD) ∩ the RoD, laid out as Instance::set_image_layout
+// says; padding bytes are filled with NaNs so a plugin reading them shows.
+// On Output it hands the render's output buffer, only during a render and
+// only at the render time. Images not released by the end of the action are
+// freed with a warning.
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+
+#include "ofx_support/host/internal.h"
+
+namespace celfx::host::detail {
+
+// --- handles -------------------------------------------------------------------
+
+ClipHandle::ClipHandle(EffectHandle* e, std::string n, bool instance, MessageSink* sink)
+    : name(std::move(n)), effect(e), is_instance(instance), is_output(name == kOfxImageEffectOutputClipName),
+      props(instance ? SetKind::ClipInstance : SetKind::ClipDescriptor,
+            std::string(instance ? "clip instance '" : "clip descriptor '") + name + "'", sink) {}
+
+ClipHandle::~ClipHandle() { magic = kMagicDead; }
+
+ClipHandle* ClipHandle::from(OfxImageClipHandle h) {
+  auto* c = reinterpret_cast<ClipHandle*>(h);
+  return c && c->magic == kMagicClip ? c : nullptr;
+}
+
+std::shared_ptr<const ClipSource> ClipHandle::source() const {
+  std::lock_guard<std::mutex> lock(source_mutex_);
+  return source_;
+}
+
+void ClipHandle::set_source(std::shared_ptr<const ClipSource> s) {
+  std::lock_guard<std::mutex> lock(source_mutex_);
+  source_ = std::move(s);
+}
+
+EffectHandle::EffectHandle(PluginState* p, InstanceState* inst, std::string ctx, std::string what,
+                           MessageSink* sink)
+    : plugin(p), instance(inst), context(std::move(ctx)),
+      props(inst ? SetKind::EffectInstance : SetKind::EffectDescriptor, what, sink),
+      params(this, "parameter set of " + what, sink) {}
+
+EffectHandle::~EffectHandle() { magic = kMagicDead; }
+
+EffectHandle* EffectHandle::from(const void* h) {
+  auto* e = static_cast<EffectHandle*>(const_cast<void*>(h));
+  return e && e->magic == kMagicEffect ? e : nullptr;
+}
+
+ClipHandle* EffectHandle::find_clip(std::string_view n) const {
+  for (const auto& c : clips)
+    if (c->name == n) return c.get();
+  return nullptr;
+}
+
+// --- images ----------------------------------------------------------------------
+
+namespace {
+std::mutex g_images_mutex;
+std::unordered_set<const PropertySet*>& live_images() {
+  static auto* s = new std::unordered_set<const PropertySet*>;
+  return *s;
+}
+}  // namespace
+
+ImageHandle::ImageHandle(std::string what, MessageSink* sink) : PropertySet(SetKind::Image, std::move(what), sink) {
+  define_image_props(*this);
+  std::lock_guard<std::mutex> lock(g_images_mutex);
+  live_images().insert(this);
+}
+
+ImageHandle::~ImageHandle() {
+  {
+    std::lock_guard<std::mutex> lock(g_images_mutex);
+    live_images().erase(this);
+  }
+  if (owner) {
+    std::lock_guard<std::mutex> lock(owner->mutex);
+    owner->images.erase(this);
+  }
+}
+
+ImageHandle* ImageHandle::from(OfxPropertySetHandle h) {
+  auto* p = reinterpret_cast<PropertySet*>(h);
+  std::lock_guard<std::mutex> lock(g_images_mutex);
+  return live_images().count(p) ? static_cast<ImageHandle*>(p) : nullptr;
+}
+
+namespace {
+
+std::string unique_id(InstanceState* inst, const std::string& clip, double time) {
+  std::ostringstream os;
+  os << "celfx:" << static_cast<const void*>(inst) << ":" << clip << ":" << time << ":"
+     << inst->image_counter.fetch_add(1);
+  return os.str();
+}
+
+void set_rect(PropertySet& ps, const char* name, const Roi& r) { ps.set_ints(name, {r.x1, r.y1, r.x2, r.y2}); }
+
+void adopt(ActionContext* ctx, ImageHandle* img) {
+  if (!ctx) return;
+  img->owner = ctx;
+  std::lock_guard<std::mutex> lock(ctx->mutex);
+  ctx->images.insert(img);
+}
+
+OfxStatus output_image(ClipHandle* clip, ActionContext* ctx, double time, OfxPropertySetHandle* out) {
+  InstanceState* inst = clip->effect->instance;
+  if (!ctx || ctx->instance != inst || !ctx->rendering) {
+    inst->warn_once("output-outside-render", "plugin asked for the Output image outside a render");
+    return kOfxStatFailed;
+  }
+  if (std::fabs(time - ctx->time) > 1e-6) {
+    inst->warn_once("output-other-time", "plugin asked for the Output image at time " + std::to_string(time) +
+                                             " while rendering time " + std::to_string(ctx->time));
+    return kOfxStatFailed;
+  }
+  const celfx::ImageView& o = ctx->output;
+  auto* img = new ImageHandle("Output image", inst);
+  img->set_pointer(kOfxImagePropData, o.origin());
+  set_rect(*img, kOfxImagePropBounds, o.bounds());
+  set_rect(*img, kOfxImagePropRegionOfDefinition, ctx->output_rod);
+  img->set_int(kOfxImagePropRowBytes, int(o.row_bytes()));
+  img->set_string(kOfxImageEffectPropComponents, o.nchannels() == 1 ? kOfxImageComponentAlpha
+                                                                        : kOfxImageComponentRGBA);
+  img->set_string(kOfxImageEffectPropPreMultiplication,
+                  clip->props.get_string(kOfxImageEffectPropPreMultiplication, 0, kOfxImagePreMultiplied));
+  img->set_double(kOfxImagePropPixelAspectRatio, clip->props.get_double(kOfxImagePropPixelAspectRatio, 0, 1.0));
+  img->set_doubles(kOfxImageEffectPropRenderScale, {ctx->scale_x, ctx->scale_y});
+  img->set_string(kOfxImagePropUniqueIdentifier, unique_id(inst, clip->name, time));
+  adopt(ctx, img);
+  *out = img->handle();
+  return kOfxStatOK;
+}
+
+OfxStatus input_image(ClipHandle* clip, ActionContext* ctx, double time, const OfxRectD* region,
+                      OfxPropertySetHandle* out) {
+  InstanceState* inst = clip->effect->instance;
+  const bool ours = ctx && ctx->instance == inst;
+  auto src = clip->source();
+  if (!src) return kOfxStatFailed;  // not connected
+  const double sx = ours ? ctx->scale_x : 1.0, sy = ours ? ctx->scale_y : 1.0;
+  std::optional<Frame> f = fetch_frame(*src, time, inst, clip->name);
+  if (!f || !f->image || f->image->empty()) return kOfxStatFailed;
+  const double par = f->pixel_aspect > 0 ? f->pixel_aspect : 1.0;
+  const RectD rod_c = source_rod(*src, time, par).value_or(RectD{});
+  const Roi rod = to_pixels(rod_c, sx, sy, par);
+
+  ImageLayout layout;
+  {
+    std::lock_guard<std::mutex> lock(inst->state_mutex);
+    layout = inst->layout;
+  }
+  Roi want = rod;
+  if (region) {
+    want = to_pixels(RectD{region->x1, region->y1, region->x2, region->y2}, sx, sy, par);
+  } else if (ours) {
+    auto it = ctx->rois.find(clip->name);
+    if (it != ctx->rois.end()) want = to_pixels(it->second, sx, sy, par);
+  }
+  const Roi bounds = layout.bounds == ImageLayout::Bounds::Whole
+                         ? rod
+                         : roi_intersection(want.expanded(std::max(0, layout.margin)), rod);
+  if (bounds.empty()) return kOfxStatFailed;
+
+  const std::string comps = clip->props.get_string(kOfxImageEffectPropComponents, 0, kOfxImageComponentRGBA);
+  const int nc = comps == kOfxImageComponentAlpha ? 1 : 4;
+  const size_t pad = size_t((std::max(0, layout.row_padding) + 3) / 4);  // in floats
+  const size_t row_floats = size_t(bounds.width()) * size_t(nc) + pad;
+  const size_t total = row_floats * size_t(bounds.height());
+
+  auto* img = new (std::nothrow) ImageHandle("image of clip '" + clip->name + "'", inst);
+  if (!img) return kOfxStatErrMemory;
+  img->storage.reset(new (std::nothrow) float[total]);
+  if (!img->storage) {
+    delete img;
+    return kOfxStatErrMemory;
+  }
+  std::fill(img->storage.get(), img->storage.get() + total, std::numeric_limits<float>::quiet_NaN());
+  const std::ptrdiff_t rb = std::ptrdiff_t(row_floats * sizeof(float));
+  float* origin = img->storage.get();
+  std::ptrdiff_t row_bytes = rb;
+  if (layout.top_down) {
+    origin += row_floats * size_t(bounds.height() - 1);
+    row_bytes = -rb;
+  }
+  celfx::ImageView view(origin, bounds, nc, row_bytes);
+  resample_into(f->image->cview(), sx, sy, view);
+
+  img->set_pointer(kOfxImagePropData, origin);
+  set_rect(*img, kOfxImagePropBounds, bounds);
+  set_rect(*img, kOfxImagePropRegionOfDefinition, rod);
+  img->set_int(kOfxImagePropRowBytes, int(row_bytes));
+  img->set_string(kOfxImageEffectPropComponents, comps);
+  img->set_string(kOfxImageEffectPropPreMultiplication,
+                  nc == 1 ? kOfxImageOpaque : (f->premultiplied ? kOfxImagePreMultiplied : kOfxImageUnPreMultiplied));
+  img->set_double(kOfxImagePropPixelAspectRatio, par);
+  img->set_doubles(kOfxImageEffectPropRenderScale, {sx, sy});
+  img->set_string(kOfxImagePropUniqueIdentifier, unique_id(inst, clip->name, time));
+  adopt(ours ? ctx : nullptr, img);
+  *out = img->handle();
+  return kOfxStatOK;
+}
+
+// --- the suite ----------------------------------------------------------------------
+
+OfxStatus getPropertySet(OfxImageEffectHandle h, OfxPropertySetHandle* out) {
+  EffectHandle* e = EffectHandle::from(h);
+  if (!e) return kOfxStatErrBadHandle;
+  if (!out) return kOfxStatErrValue;
+  *out = e->props.handle();
+  return kOfxStatOK;
+}
+
+OfxStatus getParamSet(OfxImageEffectHandle h, OfxParamSetHandle* out) {
+  EffectHandle* e = EffectHandle::from(h);
+  if (!e) return kOfxStatErrBadHandle;
+  if (!out) return kOfxStatErrValue;
+  *out = e->params.handle();
+  return kOfxStatOK;
+}
+
+OfxStatus clipDefine(OfxImageEffectHandle h, const char* name, OfxPropertySetHandle* out) {
+  EffectHandle* e = EffectHandle::from(h);
+  if (!e) return kOfxStatErrBadHandle;
+  if (!name || !*name) return kOfxStatErrValue;
+  if (e->instance || e->context.empty()) {
+    e->plugin->warn_once(std::string("clipDefine:") + name,
+                         "plugin defined clip '" + std::string(name) + "' outside DescribeInContext");
+    return kOfxStatErrUnsupported;
+  }
+  ClipHandle* c = e->find_clip(name);
+  if (!c) {
+    auto clip = std::make_unique<ClipHandle>(e, name, false, e->plugin);
+    clip->props.set_what("clip descriptor '" + std::string(name) + "' of " + e->plugin->info.id);
+    define_clip_descriptor_props(clip->props, name);
+    c = clip.get();
+    e->clips.push_back(std::move(clip));
+  }
+  if (out) *out = c->props.handle();
+  return kOfxStatOK;
+}
+
+OfxStatus clipGetHandle(OfxImageEffectHandle h, const char* name, OfxImageClipHandle* clip,
+                        OfxPropertySetHandle* props) {
+  EffectHandle* e = EffectHandle::from(h);
+  if (!e) return kOfxStatErrBadHandle;
+  if (!name) return kOfxStatErrUnknown;
+  ClipHandle* c = e->find_clip(name);
+  if (!c) return kOfxStatErrUnknown;
+  if (clip) *clip = c->handle();
+  if (props) *props = c->props.handle();
+  return kOfxStatOK;
+}
+
+OfxStatus clipGetPropertySet(OfxImageClipHandle h, OfxPropertySetHandle* out) {
+  ClipHandle* c = ClipHandle::from(h);
+  if (!c) return kOfxStatErrBadHandle;
+  if (!out) return kOfxStatErrValue;
+  *out = c->props.handle();
+  return kOfxStatOK;
+}
+
+OfxStatus clipGetImage(OfxImageClipHandle h, OfxTime time, const OfxRectD* region, OfxPropertySetHandle* out) {
+  ClipHandle* clip = ClipHandle::from(h);
+  if (!clip || !clip->is_instance || !clip->effect->instance) return kOfxStatErrBadHandle;
+  if (!out) return kOfxStatErrValue;
+  *out = nullptr;
+  if (!std::isfinite(time)) return kOfxStatErrValue;
+  ActionContext* ctx = current_context();
+  if (clip->is_output) return output_image(clip, ctx, time, out);
+  return input_image(clip, ctx, time, region, out);
+}
+
+OfxStatus clipReleaseImage(OfxPropertySetHandle h) {
+  ImageHandle* img = ImageHandle::from(h);
+  if (!img) return kOfxStatErrBadHandle;
+  delete img;
+  return kOfxStatOK;
+}
+
+OfxStatus clipGetRegionOfDefinition(OfxImageClipHandle h, OfxTime time, OfxRectD* bounds) {
+  ClipHandle* clip = ClipHandle::from(h);
+  if (!clip || !clip->is_instance || !clip->effect->instance) return kOfxStatErrBadHandle;
+  if (!bounds) return kOfxStatErrValue;
+  InstanceState* inst = clip->effect->instance;
+  RectD r;
+  if (clip->is_output) {
+    ActionContext* ctx = current_context();
+    bool inside_rod = false;
+    for (ActionContext* c = ctx; c; c = c->previous)
+      if (c->instance == inst && c->in_rod) inside_rod = true;
+    if (inside_rod) {
+      inst->warn_once("output-rod-in-rod",
+                      "plugin asked for the Output clip's RoD inside its own GetRegionOfDefinition");
+      r = default_rod(*inst, time);
+    } else {
+      auto rod = instance_rod(*inst, time, 1.0, 1.0);
+      r = rod.ok() ? rod.value() : default_rod(*inst, time);
+    }
+  } else if (auto src = clip->source()) {
+    const double par = clip->props.get_double(kOfxImagePropPixelAspectRatio, 0, 1.0);
+    r = source_rod(*src, time, par).value_or(RectD{});
+  }
+  *bounds = OfxRectD{r.x1, r.y1, r.x2, r.y2};
+  return kOfxStatOK;
+}
+
+int abortFn(OfxImageEffectHandle h) {
+  EffectHandle* e = EffectHandle::from(h);
+  if (!e || !e->instance) return 0;
+  return e->instance->abort.load() ? 1 : 0;
+}
+
+}  // namespace
+
+const OfxImageEffectSuiteV1 g_image_effect_suite = {
+    getPropertySet,     getParamSet,        clipDefine,          clipGetHandle,      clipGetPropertySet,
+    clipGetImage,       clipReleaseImage,   clipGetRegionOfDefinition, abortFn,      image_memory_alloc,
+    image_memory_free,  image_memory_lock,  image_memory_unlock,
+};
+
+}  // namespace celfx::host::detail
