@@ -4,43 +4,18 @@
 // Regions: OFX gives and takes regions of definition and interest in
 // canonical coordinates, render windows in pixels; effects see pixels at the
 // render scale only (coords.cpp converts, rounding outwards).
-#include <algorithm>
-
 #include "ofx_support/plugin/adapter.h"
 
 namespace celfx::ofx {
 namespace {
 
-Props effect_props(const HostSuites& s, OfxImageEffectHandle h) {
-  OfxPropertySetHandle p = nullptr;
-  OfxStatus st = s.effect->getPropertySet(h, &p);
-  if (st != kOfxStatOK || !p)
-    throw HostError(kOfxStatErrBadHandle,
-                    "the host gave no property set for the effect instance (OFX status " + std::to_string(st) + ")");
-  return Props(*s.prop, p);
-}
-
 Instance::Clip clip_handle(const HostSuites& s, OfxImageEffectHandle h, const std::string& name, const ClipDesc* d) {
   Instance::Clip c;
   c.desc = d;
   OfxStatus st = s.effect->clipGetHandle(h, name.c_str(), &c.handle, &c.props);
-  if (st != kOfxStatOK || !c.handle || !c.props)
-    throw HostError(kOfxStatFailed, "the host has no clip '" + name + "' (OFX status " + std::to_string(st) + ")");
+  if (st != kOfxStatOK || !c.handle || !c.props) throw_host_error(st, "the host has no clip '" + name + "'");
   return c;
 }
-
-// Everything an action hands the effect, built from its inArgs.
-struct Evaluation {
-  Evaluation(Instance& inst, const HostSuites& s, const Props& in)
-      : args(read_action_args(in)), values(read_params(inst, s, args)),
-        inputs(inst, s.shared_from_this(), args.scale_x, args.scale_y) {
-    fill_context(ctx, args, values, inputs, s);
-  }
-  ActionArgs args;
-  ParamValues values;
-  ClipInputs inputs;
-  ActionContext ctx;
-};
 
 std::vector<double> canonical(const Roi& r, const ActionArgs& a) {
   OfxRectD c = pixels_to_canonical(r, a.scale_x, a.scale_y);
@@ -68,16 +43,6 @@ OfxParamHandle Instance::param(std::string_view name) const {
   return it->second;
 }
 
-void fill_context(ActionContext& ctx, const ActionArgs& args, const ParamValues& values, const Inputs& inputs,
-                  const HostSuites& s) {
-  ctx.time = args.time;
-  ctx.render_scale_x = args.scale_x;
-  ctx.render_scale_y = args.scale_y;
-  ctx.params = &values;
-  ctx.inputs = &inputs;
-  ctx.nthreads = int(std::min(s.cpu_count(), 1024u));
-}
-
 void create_instance(const Plugin& plugin, const HostSuites& s, OfxImageEffectHandle h) {
   auto inst = std::make_unique<Instance>();
   inst->plugin = &plugin;
@@ -85,18 +50,13 @@ void create_instance(const Plugin& plugin, const HostSuites& s, OfxImageEffectHa
   for (const ClipDesc& c : plugin.desc.clips) inst->inputs.emplace(c.name, clip_handle(s, h, c.name, &c));
   inst->output = clip_handle(s, h, kOfxImageEffectOutputClipName, nullptr);
 
-  OfxParamSetHandle set = nullptr;
-  OfxStatus st = s.effect->getParamSet(h, &set);
-  if (st != kOfxStatOK || !set)
-    throw HostError(kOfxStatFailed, "the host gave no parameter set (OFX status " + std::to_string(st) + ")");
+  OfxParamSetHandle set = effect_params(s, h);
   std::vector<std::string> names{kOutputLayerParam, kOutputLayersSpecParam};
   for (const auto& p : plugin.desc.params) names.push_back(p.name);
   for (const auto& name : names) {
     OfxParamHandle ph = nullptr;
-    st = s.param->paramGetHandle(set, name.c_str(), &ph, nullptr);
-    if (st != kOfxStatOK || !ph)
-      throw HostError(kOfxStatFailed,
-                      "the host has no parameter '" + name + "' (OFX status " + std::to_string(st) + ")");
+    OfxStatus st = s.param->paramGetHandle(set, name.c_str(), &ph, nullptr);
+    if (st != kOfxStatOK || !ph) throw_host_error(st, "the host has no parameter '" + name + "'");
     inst->params.emplace(name, ph);
   }
 
@@ -119,14 +79,14 @@ void destroy_instance(const HostSuites& s, OfxImageEffectHandle h) {
 }
 
 OfxStatus region_of_definition(Instance& inst, const HostSuites& s, const Props& in, const Props& out) {
-  Evaluation e(inst, s, in);
+  Evaluation<ActionContext> e(inst, s, in);
   Roi rod = inst.effect->region_of_definition(e.ctx);
   out.set_doubles(kOfxImageEffectPropRegionOfDefinition, canonical(rod, e.args));
   return kOfxStatOK;
 }
 
 OfxStatus regions_of_interest(Instance& inst, const HostSuites& s, const Props& in, const Props& out) {
-  Evaluation e(inst, s, in);
+  Evaluation<ActionContext> e(inst, s, in);
   auto r = in.get_doubles<4>(kOfxImageEffectPropRegionOfInterest);
   const Roi window = canonical_to_pixels(OfxRectD{r[0], r[1], r[2], r[3]}, e.args.scale_x, e.args.scale_y);
   RoiMap rois;
@@ -141,7 +101,7 @@ OfxStatus regions_of_interest(Instance& inst, const HostSuites& s, const Props& 
 }
 
 OfxStatus frames_needed(Instance& inst, const HostSuites& s, const Props& in, const Props& out) {
-  Evaluation e(inst, s, in);
+  Evaluation<ActionContext> e(inst, s, in);
   FramesMap frames;
   for (const auto& [name, clip] : inst.inputs)
     if (e.inputs.connected(name)) frames[name] = {{e.args.time, e.args.time}};
@@ -160,7 +120,7 @@ OfxStatus frames_needed(Instance& inst, const HostSuites& s, const Props& in, co
 }
 
 OfxStatus is_identity(Instance& inst, const HostSuites& s, const Props& in, const Props& out) {
-  Evaluation e(inst, s, in);
+  Evaluation<ActionContext> e(inst, s, in);
   Roi window(in.get_int_or(kOfxImageEffectPropRenderWindow, 0, 0), in.get_int_or(kOfxImageEffectPropRenderWindow, 0, 1),
              in.get_int_or(kOfxImageEffectPropRenderWindow, 0, 2), in.get_int_or(kOfxImageEffectPropRenderWindow, 0, 3));
   const auto& layer = inst.plugin->desc.outputs[read_output_layer(inst, s, e.args.time)];

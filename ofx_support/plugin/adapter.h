@@ -8,6 +8,7 @@
 // exception firewall in entry.cpp turns every exception into an OFX status and
 // a message. No function declared here may be called outside that firewall.
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <map>
@@ -56,6 +57,11 @@ struct HostSuites : std::enable_shared_from_this<HostSuites> {
   /// An int property of the host descriptor, `def` when unreadable.
   int host_int(const char* name, int def) const noexcept;
 };
+
+/// Throws HostError "<what> (OFX status N)" for a failed host call; the action
+/// returns kOfxStatErrMemory or kOfxStatErrBadHandle when that is what the host
+/// said, else kOfxStatFailed.
+[[noreturn]] void throw_host_error(OfxStatus status, const std::string& what);
 
 /// Records the host (OfxPlugin::setHost and OfxSetHost).
 void store_host(OfxHost* host) noexcept;
@@ -139,15 +145,17 @@ struct Instance {
   OfxParamHandle param(std::string_view name) const;  ///< throws Error for an unknown parameter
 };
 
+/// The property set and the parameter set of an effect descriptor or
+/// instance; throw HostError when the host has none.
+Props effect_props(const HostSuites& s, OfxImageEffectHandle effect);
+OfxParamSetHandle effect_params(const HostSuites& s, OfxImageEffectHandle effect);
+
 /// Time and render scale of an action, from its inArgs (scale 1 when absent).
 struct ActionArgs {
   double time = 0;
   double scale_x = 1, scale_y = 1;
 };
 ActionArgs read_action_args(const Props& in_args);
-/// Fills the ActionContext fields every action shares.
-void fill_context(ActionContext& ctx, const ActionArgs& args, const ParamValues& values, const Inputs& inputs,
-                  const HostSuites& s);
 
 // -- coordinates (coords.cpp) ------------------------------------------------
 /// Canonical rectangle -> render-scaled pixels, rounding outwards. Values at
@@ -199,6 +207,29 @@ class ClipInputs final : public Inputs {
   const Instance& inst_;
   std::shared_ptr<const HostSuites> s_;
   double sx_, sy_;
+};
+
+/// What an action hands the effect, gathered from its inArgs: time and scale,
+/// the parameter values there, the clips, and the context pointing at them.
+template <typename Context>
+struct Evaluation {
+  Evaluation(const Instance& inst, const HostSuites& s, const Props& in)
+      : args(read_action_args(in)), values(read_params(inst, s, args)),
+        inputs(inst, s.shared_from_this(), args.scale_x, args.scale_y) {
+    ctx.time = args.time;
+    ctx.render_scale_x = args.scale_x;
+    ctx.render_scale_y = args.scale_y;
+    ctx.params = &values;
+    ctx.inputs = &inputs;
+    ctx.nthreads = int(std::min(s.cpu_count(), 1024u));
+  }
+  Evaluation(const Evaluation&) = delete;
+  Evaluation& operator=(const Evaluation&) = delete;
+
+  ActionArgs args;
+  ParamValues values;
+  ClipInputs inputs;
+  Context ctx;
 };
 
 // -- actions.cpp / render.cpp ------------------------------------------------

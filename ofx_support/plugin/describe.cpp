@@ -28,21 +28,10 @@ int sequential(SequentialRender s) {
   return 0;
 }
 
-Props effect_props(const HostSuites& s, OfxImageEffectHandle h) {
-  OfxPropertySetHandle p = nullptr;
-  OfxStatus st = s.effect->getPropertySet(h, &p);
-  if (st != kOfxStatOK || !p)
-    throw HostError(kOfxStatFailed, "the host gave no property set for the effect (OFX status " +
-                                        std::to_string(st) + ")");
-  return Props(*s.prop, p);
-}
-
 Props define_clip(const HostSuites& s, OfxImageEffectHandle h, const std::string& name) {
   OfxPropertySetHandle p = nullptr;
   OfxStatus st = s.effect->clipDefine(h, name.c_str(), &p);
-  if (st != kOfxStatOK || !p)
-    throw HostError(kOfxStatFailed,
-                    "the host could not define clip '" + name + "' (OFX status " + std::to_string(st) + ")");
+  if (st != kOfxStatOK || !p) throw_host_error(st, "the host could not define clip '" + name + "'");
   return Props(*s.prop, p);
 }
 
@@ -110,11 +99,7 @@ void describe_in_context(const Plugin& plugin, const HostSuites& s, OfxImageEffe
     p.set_int(kOfxImageEffectPropSupportsTiles, d.supports_tiles ? 1 : 0, Need::Optional);
   }
 
-  OfxParamSetHandle params = nullptr;
-  OfxStatus st = s.effect->getParamSet(descriptor, &params);
-  if (st != kOfxStatOK || !params)
-    throw HostError(kOfxStatFailed, "the host gave no parameter set (OFX status " + std::to_string(st) + ")");
-  define_params(d, s, params);
+  define_params(d, s, effect_params(s, descriptor));
 }
 
 }  // namespace celfx::ofx

@@ -50,9 +50,7 @@ Props define(const HostSuites& s, OfxParamSetHandle set, const char* type, const
   OfxPropertySetHandle h = nullptr;
   OfxStatus st = s.param->paramDefine(set, type, name.c_str(), &h);
   if (st != kOfxStatOK || !h)
-    throw HostError(st == kOfxStatErrMemory ? kOfxStatErrMemory : kOfxStatFailed,
-                    "the host could not define parameter '" + name + "' of type " + type + " (OFX status " +
-                        std::to_string(st) + ")");
+    throw_host_error(st, "the host could not define parameter '" + name + "' of type " + type);
   return Props(*s.prop, h);
 }
 

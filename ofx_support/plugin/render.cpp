@@ -77,22 +77,20 @@ std::string str(const Roi& r) {
 
 OfxStatus render(Instance& inst, const HostSuites& s, const Props& in) {
   const EffectDesc& d = inst.plugin->desc;
-  const ActionArgs args = read_action_args(in);
+  Evaluation<RenderContext> e(inst, s, in);
+  const double time = e.args.time;
   const Roi window = rect_to_roi(in.get_ints<4>(kOfxImageEffectPropRenderWindow));
-  const ParamValues values = read_params(inst, s, args);
-  const ClipInputs inputs(inst, s.shared_from_this(), args.scale_x, args.scale_y);
-  const OutputLayerDesc& layer = d.outputs[read_output_layer(inst, s, args.time)];
+  const OutputLayerDesc& layer = d.outputs[read_output_layer(inst, s, time)];
 
-  ImageRef out = fetch_image(s.shared_from_this(), inst.output.handle, args.time, nullptr);
-  if (!out) throw Error("the host gave no Output image at time " + std::to_string(args.time));
+  ImageRef out = fetch_image(s.shared_from_this(), inst.output.handle, time, nullptr);
+  if (!out) throw Error("the host gave no Output image at time " + std::to_string(time));
   const HostImage dst = image_layout(s, out.get(), kOfxImageEffectOutputClipName);
   if (!dst.data) throw Error("the host gave an Output image without pixels");
   if (!dst.bounds.contains(window))
     throw Error("the Output image bounds " + str(dst.bounds) + " do not contain the render window " + str(window));
   if (window.empty()) return kOfxStatOK;
 
-  RenderContext ctx;
-  fill_context(ctx, args, values, inputs, s);
+  RenderContext& ctx = e.ctx;
   ctx.window = window;
   Progress progress(s, inst.handle, d.label);
   OfxImageEffectHandle h = inst.handle;

@@ -77,13 +77,30 @@ std::shared_ptr<const HostSuites> current_suites() {
   return g_suites;
 }
 
+void throw_host_error(OfxStatus st, const std::string& what) {
+  const OfxStatus returned = st == kOfxStatErrMemory || st == kOfxStatErrBadHandle ? st : kOfxStatFailed;
+  throw HostError(returned, what + " (OFX status " + std::to_string(st) + ")");
+}
+
+Props effect_props(const HostSuites& s, OfxImageEffectHandle h) {
+  OfxPropertySetHandle p = nullptr;
+  OfxStatus st = s.effect->getPropertySet(h, &p);
+  if (st != kOfxStatOK || !p) throw_host_error(st, "the host gave no property set for the effect");
+  return Props(*s.prop, p);
+}
+
+OfxParamSetHandle effect_params(const HostSuites& s, OfxImageEffectHandle h) {
+  OfxParamSetHandle p = nullptr;
+  OfxStatus st = s.effect->getParamSet(h, &p);
+  if (st != kOfxStatOK || !p) throw_host_error(st, "the host gave no parameter set for the effect");
+  return p;
+}
+
 // -- Props ---------------------------------------------------------------------
 
 void Props::check(OfxStatus st, const char* name, const char* what, Need need) const {
   if (st == kOfxStatOK || need == Need::Optional) return;
-  throw HostError(st == kOfxStatErrMemory ? kOfxStatErrMemory : kOfxStatFailed,
-                  std::string("the host could not ") + what + " property " + name + " (OFX status " +
-                      std::to_string(st) + ")");
+  throw_host_error(st, std::string("the host could not ") + what + " property " + name);
 }
 
 void Props::set_int(const char* name, int value, Need need, int index) const {
