@@ -1,0 +1,9 @@
+# SPDX-License-Identifier: Apache-2.0
+# OpenFX tests: the host library against a C plugin (host/, c_plugin/), and
+# the adapter's own tests when present.
+set(CELFX_TEST_PLUGIN_DIR "${CMAKE_BINARY_DIR}/test_plugins")
+add_subdirectory(c_plugin)
+add_subdirectory(host)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/adapter/CMakeLists.txt)
+  add_subdirectory(adapter)
+endif()
