@@ -82,15 +82,6 @@ Status parse_command_line(Job& dst, const std::vector<std::string>& args) {
     return Status::ok();
   }
   size_t i = 0;
-  if (args[0] == "list") {
-    dst.mode = Job::Mode::List;
-    i = 1;
-  } else if (args[0] == "info") {
-    if (args.size() < 2) return Status::bad_param("info expects a plugin identifier");
-    dst.mode = Job::Mode::Info;
-    dst.info_id = args[1];
-    i = 2;
-  }
   auto need_value = [&](const std::string& opt) -> Status {
     if (i + 1 >= args.size()) return Status::bad_param(opt + " expects a value");
     return Status::ok();
@@ -156,6 +147,12 @@ Status parse_command_line(Job& dst, const std::vector<std::string>& args) {
       return Status::bad_param("unknown option '" + a + "' (see celfx --help)");
     } else if (!dst.fx.empty() && a.find('=') != std::string::npos && a[0] != '=') {
       dst.fx.back().assignments.push_back(a);
+    } else if (dst.mode == Job::Mode::Process && dst.input.empty() && dst.fx.empty() && a == "list") {
+      dst.mode = Job::Mode::List;
+    } else if (dst.mode == Job::Mode::Process && dst.input.empty() && dst.fx.empty() && a == "info") {
+      if (i + 1 >= args.size()) return Status::bad_param("info expects a plugin identifier");
+      dst.mode = Job::Mode::Info;
+      dst.info_id = args[++i];
     } else if (dst.mode == Job::Mode::Process && dst.input.empty() && dst.fx.empty()) {
       dst.input = a;
     } else {

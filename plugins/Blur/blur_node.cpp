@@ -28,7 +28,7 @@ EffectDesc describe_blur() {
   d.group = "celfx";
   d.help =
       "Gaussian blur of the input layer. Size is the standard deviation in pixels at full "
-      "resolution; the cost does not grow with it (recursive filter). Premultiplied input is "
+      "resolution; the cost does not grow with it (extended box cascade). Premultiplied input is "
       "assumed: pixels outside the input read as transparent black.";
   d.clips.push_back({kSource, "Image", "The layer to blur.", false, {Components::RGBA}});
   d.params.push_back(ParamDesc::real2d(kSize, "Size", 4.0, 4.0)

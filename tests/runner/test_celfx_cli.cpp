@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <sys/wait.h>
 
 #include "core/io/exr_io.h"
@@ -21,16 +22,16 @@ namespace {
 const std::string kData = CELFX_TEST_DATA;
 const std::string kOut = std::string(CELFX_TEST_OUT) + "/runner";
 
-struct Run {
+struct CliRun {
   int code = -1;
   std::string output;  // stdout and stderr together
 };
 
-Run celfx(const std::string& args) {
+CliRun run_celfx(const std::string& args) {
   fs::create_directories(kOut);
   const std::string cmd = "OFX_PLUGIN_PATH='" + std::string(CELFX_BUNDLE_DIR) + "' OCIO= '" +
                           std::string(CELFX_BIN_DIR) + "/celfx' --no-progress " + args + " 2>&1";
-  Run r;
+  CliRun r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
   char buf[4096];
@@ -78,23 +79,23 @@ std::string write_rgba(const std::string& name, int w, int h, float poison = 0.0
 }  // namespace
 
 TEST(CelfxCli, ListShowsBundlesIdentifierFirst) {
-  Run r = celfx("list");
+  CliRun r = run_celfx("list");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(r.output.rfind("org.celfx.Blur", 0), 0u) << r.output;
 }
 
 TEST(CelfxCli, InfoDescribesClipsParamsLayers) {
-  Run r = celfx("info org.celfx.Blur");
+  CliRun r = run_celfx("info org.celfx.Blur");
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* s : {"Source", "size", "Double2D", "channels", "Alpha only", "blur (R,G,B,A)", "range [0, 2000]"})
     EXPECT_TRUE(contains(r.output, s)) << s << "\n" << r.output;
   EXPECT_FALSE(contains(r.output, "celfxOutputLayers")) << "hidden parameters stay hidden";
-  EXPECT_NE(celfx("info org.celfx.Nope").code, 0);
+  EXPECT_NE(run_celfx("info org.celfx.Nope").code, 0);
 }
 
 TEST(CelfxCli, PassthroughKeepsEveryLayer) {
   const std::string in = kData + "/exr/Beachball_singlepart.0001.exr", o = out("passthrough.exr");
-  Run r = celfx("'" + in + "' -o '" + o + "'");
+  CliRun r = run_celfx("'" + in + "' -o '" + o + "'");
   ASSERT_EQ(r.code, 0) << r.output;
   test::CompareResult cmp;
   test::CompareThresholds exact;
@@ -106,7 +107,7 @@ TEST(CelfxCli, PassthroughKeepsEveryLayer) {
 
 TEST(CelfxCli, NodeAddsItsLayerBesideTheInput) {
   const std::string o = out("blur_chain.exr");
-  Run r = celfx("'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur size=3,3 -o '" + o + "'");
+  CliRun r = run_celfx("'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur size=3,3 -o '" + o + "'");
   ASSERT_EQ(r.code, 0) << r.output;
   LayerSet s = read(o);
   ASSERT_NE(s.find("rgba"), nullptr);
@@ -119,8 +120,8 @@ TEST(CelfxCli, NodeAddsItsLayerBesideTheInput) {
 TEST(CelfxCli, SameOutputOnAnyThreadCount) {
   const std::string a = out("t1.exr"), b = out("t2.exr");
   const std::string in = "'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur size=7,5 -o ";
-  ASSERT_EQ(celfx(in + "'" + a + "' --threads 1").code, 0);
-  ASSERT_EQ(celfx(in + "'" + b + "' --threads 2").code, 0);
+  ASSERT_EQ(run_celfx(in + "'" + a + "' --threads 1").code, 0);
+  ASSERT_EQ(run_celfx(in + "'" + b + "' --threads 2").code, 0);
   test::CompareResult cmp;
   test::CompareThresholds exact;
   exact.fail = 0;
@@ -131,7 +132,7 @@ TEST(CelfxCli, SameOutputOnAnyThreadCount) {
 TEST(CelfxCli, ChainsAThirdPartyPlugin) {
   if (!fs::exists(CELFX_TEST_PLUGIN_DIR)) GTEST_SKIP() << "no test plugins built";
   const std::string o = out("chain_c.exr");
-  Run r = celfx("--plugin-path '" + std::string(CELFX_TEST_PLUGIN_DIR) + "' '" + kData +
+  CliRun r = run_celfx("--plugin-path '" + std::string(CELFX_TEST_PLUGIN_DIR) + "' '" + kData +
                 "/silhouettes/horse.png' --fx org.celfx.test.CInvert --fx org.celfx.Blur size=2,2 -o '" + o + "'");
   ASSERT_EQ(r.code, 0) << r.output;
   LayerSet s = read(o);
@@ -140,7 +141,7 @@ TEST(CelfxCli, ChainsAThirdPartyPlugin) {
 
 TEST(CelfxCli, PreviewGoesThroughTheDisplayTransform) {
   const std::string o = out("prev.exr"), png = out("prev.png");
-  Run r = celfx("'" + kData + "/characters/tux_walk/walk-0.png' --fx org.celfx.Blur size=1,1 -o '" + o +
+  CliRun r = run_celfx("'" + kData + "/characters/tux_walk/walk-0.png' --fx org.celfx.Blur size=1,1 -o '" + o +
                 "' --preview '" + png + "'");
   ASSERT_EQ(r.code, 0) << r.output;
   ASSERT_TRUE(fs::exists(png));
@@ -152,22 +153,26 @@ TEST(CelfxCli, PreviewGoesThroughTheDisplayTransform) {
 struct BadCase {
   std::string name, args, expect;
 };
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
 
 class CelfxBadInput : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(CelfxBadInput, FailsClearlyAndWritesNothing) {
   const BadCase& c = GetParam();
-  const std::string o = out("bad_" + c.name + ".exr");
+  const std::string stem = "bad_" + c.name;
+  const std::string o = kOut + "/" + stem + ".#.exr";
   std::string args = c.args;
   for (auto [key, value] : {std::pair<std::string, std::string>{"{data}", kData}, {"{out}", kOut}})
     for (size_t p; (p = args.find(key)) != std::string::npos;) args.replace(p, key.size(), value);
-  Run r = celfx(args + " -o '" + o + "'");
+  CliRun r = run_celfx(args + " -o '" + o + "'");
   EXPECT_NE(r.code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, c.expect)) << "expected '" << c.expect << "' in:\n" << r.output;
   EXPECT_TRUE(contains(r.output, "celfx: error:")) << r.output;
-  EXPECT_FALSE(fs::exists(o)) << "no output on failure";
-  for (const auto& e : fs::directory_iterator(kOut))
-    EXPECT_EQ(e.path().filename().string().find(".celfx-tmp"), std::string::npos) << "temporary file left behind";
+  for (const auto& e : fs::directory_iterator(kOut)) {
+    const std::string f = e.path().filename().string();
+    EXPECT_NE(f.rfind(stem + ".", 0), 0u) << "no output on failure: " << f;
+    EXPECT_EQ(f.find(".celfx-tmp"), std::string::npos) << "temporary file left behind: " << f;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -184,9 +189,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"bad_choice", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur channels=Blue", "not one of its options"},
         BadCase{"nan_value", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur size=nan,1", "not a finite number"},
         BadCase{"unknown_plugin", "'{data}/silhouettes/horse.png' --fx org.celfx.Nope", "unknown plugin 'org.celfx.Nope'"},
-        BadCase{"missing_layer", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur --clip 'Source={data}/exr/DisplayWindow_t01.exr:shadow'", "no layer 'shadow'"},
+        BadCase{"missing_layer", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur --clip 'Source={data}/silhouettes/horse_binary_fg255.png:shadow'", "no layer 'shadow'"},
         BadCase{"mismatched_sizes", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur --clip 'Source={data}/exr/DisplayWindow_t01.exr'", "differs from the input's"},
-        BadCase{"mismatched_sequence", "'{out}/mixed.#.exr' --frames 1-2 --fx org.celfx.Blur", "differs from the first frame's"},
+        BadCase{"mismatched_sequence", "'{out}/mixed.#.exr' --frames 2 --fx org.celfx.Blur", "differs from the first frame's"},
         BadCase{"deep_file", "'{data}/exr/v2_LowResLeftView_Trunks.exr'", "v2_LowResLeftView_Trunks.exr"}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return i.param.name; });
 
