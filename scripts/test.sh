@@ -13,7 +13,7 @@ ctest --test-dir build --output-on-failure -j "$jobs"
 
 echo "== ASan + UBSan build"
 bash scripts/build.sh build-sanitize -DCMAKE_BUILD_TYPE=Sanitize -DCELFX_WERROR=ON
-ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:suppressions=$(pwd)/tests/sanitizers/lsan.supp" \
+ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" \
 LSAN_OPTIONS="suppressions=$(pwd)/tests/sanitizers/lsan.supp" \
 UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
   ctest --test-dir build-sanitize --output-on-failure -j "$jobs"
