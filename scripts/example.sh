@@ -10,6 +10,6 @@ mkdir -p out/example
 # Eight frames of a walk cycle (SuperTux, see tests/data/SOURCES.md); `@` is
 # one digit of the frame number.
 ./build/bin/celfx tests/data/characters/tux_walk/walk-@.png \
-  --fx org.celfx.Blur size=3,3 channels="Alpha only" \
+  --fx org.celfx.Blur size=2,2 \
   -o out/example/tux_blur.####.exr --preview out/example/tux_blur.####.png
 echo "example: multi-layer EXRs and PNG previews are in $(pwd)/out/example/"
