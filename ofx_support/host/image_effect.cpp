@@ -30,8 +30,7 @@ ClipHandle::ClipHandle(EffectHandle* e, std::string n, bool instance, MessageSin
 ClipHandle::~ClipHandle() { magic = kMagicDead; }
 
 ClipHandle* ClipHandle::from(OfxImageClipHandle h) {
-  auto* c = reinterpret_cast<ClipHandle*>(h);
-  return c && c->magic == kMagicClip ? c : nullptr;
+  return has_magic(h, kMagicClip) ? reinterpret_cast<ClipHandle*>(h) : nullptr;
 }
 
 std::shared_ptr<const ClipSource> ClipHandle::source() const {
@@ -53,8 +52,7 @@ EffectHandle::EffectHandle(PluginState* p, InstanceState* inst, std::string ctx,
 EffectHandle::~EffectHandle() { magic = kMagicDead; }
 
 EffectHandle* EffectHandle::from(const void* h) {
-  auto* e = static_cast<EffectHandle*>(const_cast<void*>(h));
-  return e && e->magic == kMagicEffect ? e : nullptr;
+  return has_magic(h, kMagicEffect) ? static_cast<EffectHandle*>(const_cast<void*>(h)) : nullptr;
 }
 
 ClipHandle* EffectHandle::find_clip(std::string_view n) const {
@@ -67,8 +65,8 @@ ClipHandle* EffectHandle::find_clip(std::string_view n) const {
 
 namespace {
 std::mutex g_images_mutex;
-std::unordered_set<const PropertySet*>& live_images() {
-  static auto* s = new std::unordered_set<const PropertySet*>;
+std::unordered_set<const void*>& live_images() {  // image handles
+  static auto* s = new std::unordered_set<const void*>;
   return *s;
 }
 }  // namespace
@@ -76,13 +74,13 @@ std::unordered_set<const PropertySet*>& live_images() {
 ImageHandle::ImageHandle(std::string what, MessageSink* sink) : PropertySet(SetKind::Image, std::move(what), sink) {
   define_image_props(*this);
   std::lock_guard<std::mutex> lock(g_images_mutex);
-  live_images().insert(this);
+  live_images().insert(handle());
 }
 
 ImageHandle::~ImageHandle() {
   {
     std::lock_guard<std::mutex> lock(g_images_mutex);
-    live_images().erase(this);
+    live_images().erase(handle());
   }
   if (owner) {
     std::lock_guard<std::mutex> lock(owner->mutex);
@@ -91,9 +89,9 @@ ImageHandle::~ImageHandle() {
 }
 
 ImageHandle* ImageHandle::from(OfxPropertySetHandle h) {
-  auto* p = reinterpret_cast<PropertySet*>(h);
   std::lock_guard<std::mutex> lock(g_images_mutex);
-  return live_images().count(p) ? static_cast<ImageHandle*>(p) : nullptr;
+  if (!live_images().count(h)) return nullptr;
+  return static_cast<ImageHandle*>(PropertySet::from(h));
 }
 
 namespace {
@@ -150,6 +148,12 @@ OfxStatus input_image(ClipHandle* clip, ActionContext* ctx, double time, const O
   auto src = clip->source();
   if (!src) return kOfxStatFailed;  // not connected
   const double sx = ours ? ctx->scale_x : 1.0, sy = ours ? ctx->scale_y : 1.0;
+  if (ours && ctx->rendering && std::fabs(time - ctx->time) > 1e-6 && !inst->desc->temporal_clip_access &&
+      clip->props.get_int(kOfxImageEffectPropTemporalClipAccess) == 0) {
+    inst->warn_once("temporal:" + clip->name,
+                    "plugin fetched clip '" + clip->name + "' at time " + std::to_string(time) + " while rendering time " +
+                        std::to_string(ctx->time) + " without declaring kOfxImageEffectPropTemporalClipAccess");
+  }
   std::optional<Frame> f = fetch_frame(*src, time, inst, clip->name);
   if (!f || !f->image || f->image->empty()) return kOfxStatFailed;
   const double par = f->pixel_aspect > 0 ? f->pixel_aspect : 1.0;

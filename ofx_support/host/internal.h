@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -36,6 +37,15 @@ enum : uint32_t {
 };
 
 struct ActionContext;
+
+/// Whether the 4 bytes at `p` hold `magic`. Read as raw bytes, so a handle of
+/// the wrong kind is rejected without a member access through a bad pointer.
+inline bool has_magic(const void* p, uint32_t magic) {
+  if (!p) return false;
+  uint32_t m;
+  std::memcpy(&m, p, sizeof m);
+  return m == magic;
+}
 
 // ---------------------------------------------------------------------------
 // Messages
@@ -91,7 +101,10 @@ class PropertySet {
   PropertySet(const PropertySet&) = delete;
   PropertySet& operator=(const PropertySet&) = delete;
 
-  OfxPropertySetHandle handle() { return reinterpret_cast<OfxPropertySetHandle>(this); }
+  /// The handle is the address of a small standard-layout header inside the
+  /// set (magic + back pointer), so checking a handle never touches a
+  /// polymorphic object through a bad pointer.
+  OfxPropertySetHandle handle() { return reinterpret_cast<OfxPropertySetHandle>(&header_); }
   /// nullptr unless `h` is a live property set.
   static PropertySet* from(OfxPropertySetHandle h);
 
@@ -142,7 +155,11 @@ class PropertySet {
   Property& host_prop_locked(const std::string& name, PropType t);
   OfxStatus check_plugin_access(const char* name, PropType t, Property*& prop, bool setting);
 
-  uint32_t magic_ = kMagicPropSet;
+  struct Header {
+    uint32_t magic;
+    PropertySet* self;
+  };
+  Header header_{kMagicPropSet, this};
   SetKind kind_;
   std::string what_;
   MessageSink* sink_;

@@ -182,6 +182,12 @@ void PluginCache::Impl::load_bundle(const fs::path& bundle_path) {
       diag(bundle, "plugin '" + id + "': " + loaded.status().message());
       continue;
     }
+    const auto& ctxs = loaded.value()->info.contexts;
+    if (std::find(ctxs.begin(), ctxs.end(), kOfxImageEffectContextFilter) == ctxs.end() &&
+        std::find(ctxs.begin(), ctxs.end(), kOfxImageEffectContextGeneral) == ctxs.end()) {
+      diag(bundle, "plugin '" + id + "' supports none of this host's contexts (Filter, General); listed, but "
+                   "it cannot be instantiated");
+    }
     add(std::move(loaded.value()));
   }
 }

@@ -100,9 +100,7 @@ Param::Param(ParamSet* s, const ParamTypeDesc* t, std::string n, bool instance, 
 Param::~Param() { magic = kMagicDead; }
 
 Param* Param::from(OfxParamHandle h) {
-  auto* p = reinterpret_cast<Param*>(h);
-  if (!p || p->magic != kMagicParam) return nullptr;
-  return p;
+  return has_magic(h, kMagicParam) ? reinterpret_cast<Param*>(h) : nullptr;
 }
 
 ParamValue Param::evaluate(double time) const {
@@ -203,9 +201,7 @@ ParamSet::ParamSet(EffectHandle* e, std::string what, MessageSink* sink)
 ParamSet::~ParamSet() { magic = kMagicDead; }
 
 ParamSet* ParamSet::from(OfxParamSetHandle h) {
-  auto* s = reinterpret_cast<ParamSet*>(h);
-  if (!s || s->magic != kMagicParamSet) return nullptr;
-  return s;
+  return has_magic(h, kMagicParamSet) ? reinterpret_cast<ParamSet*>(h) : nullptr;
 }
 
 Param* ParamSet::find(std::string_view name) const {

@@ -45,12 +45,13 @@ void Property::resize(int n) {
 PropertySet::PropertySet(SetKind kind, std::string what, MessageSink* sink)
     : kind_(kind), what_(std::move(what)), sink_(sink) {}
 
-PropertySet::~PropertySet() { magic_ = kMagicDead; }
+PropertySet::~PropertySet() { header_.magic = kMagicDead; }
 
 PropertySet* PropertySet::from(OfxPropertySetHandle h) {
-  auto* ps = reinterpret_cast<PropertySet*>(h);
-  if (!ps || ps->magic_ != kMagicPropSet) return nullptr;
-  return ps;
+  if (!has_magic(h, kMagicPropSet)) return nullptr;
+  Header hd;
+  std::memcpy(&hd, h, sizeof hd);
+  return hd.self;
 }
 
 namespace {

@@ -140,8 +140,7 @@ struct HostMutex {
 };
 
 HostMutex* mutex_from(OfxMutexHandle h) {
-  auto* m = reinterpret_cast<HostMutex*>(h);
-  return m && m->magic == kMagicMutex ? m : nullptr;
+  return has_magic(h, kMagicMutex) ? reinterpret_cast<HostMutex*>(h) : nullptr;
 }
 
 OfxStatus mutexCreate(OfxMutexHandle* out, int lock_count) {

@@ -28,6 +28,7 @@ static const char kShift[] = "shift";
 static const char kTint[] = "tint";
 static const char kClamp[] = "clampOutput";
 static const char kReset[] = "reset";
+static const char kAnalyse[] = "analyse";
 static const char kAdvanced[] = "advanced";
 static const char kPage[] = "Controls";
 static const char kMaskClip[] = "Mask";
@@ -40,6 +41,10 @@ static const OfxImageEffectSuiteV1* gEffect = NULL;
 static const OfxParameterSuiteV1* gParam = NULL;
 static const OfxMultiThreadSuiteV1* gThread = NULL;
 static const OfxMessageSuiteV1* gMessage = NULL;
+static const OfxMessageSuiteV2* gMessage2 = NULL;
+static const OfxProgressSuiteV1* gProgress = NULL;
+static const OfxTimeLineSuiteV1* gTimeline = NULL;
+static const OfxMemorySuiteV1* gMemory = NULL;
 
 typedef struct InstanceData {
   OfxImageClipHandle source, mask, output;
@@ -56,8 +61,11 @@ static OfxStatus on_load(void) {
   if (!gProp || !gEffect || !gParam) return kOfxStatErrMissingHostFeature;
   /* Optional suites: work without them. Message v2 starts like v1. */
   gThread = (const OfxMultiThreadSuiteV1*)gHost->fetchSuite(gHost->host, kOfxMultiThreadSuite, 1);
-  gMessage = (const OfxMessageSuiteV1*)gHost->fetchSuite(gHost->host, kOfxMessageSuite, 2);
-  if (!gMessage) gMessage = (const OfxMessageSuiteV1*)gHost->fetchSuite(gHost->host, kOfxMessageSuite, 1);
+  gMessage2 = (const OfxMessageSuiteV2*)gHost->fetchSuite(gHost->host, kOfxMessageSuite, 2);
+  gMessage = (const OfxMessageSuiteV1*)gHost->fetchSuite(gHost->host, kOfxMessageSuite, 1);
+  gProgress = (const OfxProgressSuiteV1*)gHost->fetchSuite(gHost->host, kOfxProgressSuite, 1);
+  gTimeline = (const OfxTimeLineSuiteV1*)gHost->fetchSuite(gHost->host, kOfxTimeLineSuite, 1);
+  gMemory = (const OfxMemorySuiteV1*)gHost->fetchSuite(gHost->host, kOfxMemorySuite, 1);
   return kOfxStatOK;
 }
 
@@ -159,6 +167,10 @@ static OfxStatus describe_in_context(OfxImageEffectHandle effect, OfxPropertySet
   p = define_param(params, kOfxParamTypePushButton, kReset, "Reset mix", "Sets the mix back to 1", NULL);
   if (!p) return kOfxStatFailed;
 
+  p = define_param(params, kOfxParamTypePushButton, kAnalyse, "Analyse", "Reports on the clip (log message)",
+                   NULL);
+  if (!p) return kOfxStatFailed;
+
   p = define_param(params, kOfxParamTypePage, kPage, "Controls", NULL, NULL);
   if (!p) return kOfxStatFailed;
   gProp->propSetString(p, kOfxParamPropPageChild, 0, kMix);
@@ -166,6 +178,7 @@ static OfxStatus describe_in_context(OfxImageEffectHandle effect, OfxPropertySet
   gProp->propSetString(p, kOfxParamPropPageChild, 2, kTint);
   gProp->propSetString(p, kOfxParamPropPageChild, 3, kAdvanced);
   gProp->propSetString(p, kOfxParamPropPageChild, 4, kReset);
+  gProp->propSetString(p, kOfxParamPropPageChild, 5, kAnalyse);
   return kOfxStatOK;
 }
 
@@ -269,6 +282,40 @@ static OfxStatus is_identity(OfxImageEffectHandle effect, OfxPropertySetHandle i
   return kOfxStatReplyDefault;
 }
 
+/* The "analyse" button: what an analysis pass uses besides images, each
+ * suite only if the host has it. */
+static OfxStatus analyse(OfxImageEffectHandle effect) {
+  double now = 0, first = 0, last = 0;
+  void* scratch = NULL;
+  OfxImageMemoryHandle mem = NULL;
+  if (gProgress) {
+    gProgress->progressStart(effect, "Analysing");
+    gProgress->progressUpdate(effect, 0.5);
+    gProgress->progressEnd(effect);
+  }
+  if (gTimeline) {
+    gTimeline->getTime(effect, &now);
+    gTimeline->getTimeBounds(effect, &first, &last);
+  }
+  if (gMemory && gMemory->memoryAlloc(effect, 1024, &scratch) == kOfxStatOK) {
+    memset(scratch, 0, 1024);
+    gMemory->memoryFree(scratch);
+  }
+  if (gEffect->imageMemoryAlloc(effect, 4096, &mem) == kOfxStatOK) {
+    void* data = NULL;
+    if (gEffect->imageMemoryLock(mem, &data) == kOfxStatOK) {
+      memset(data, 0, 4096);
+      gEffect->imageMemoryUnlock(mem);
+    }
+    gEffect->imageMemoryFree(mem);
+  }
+  if (gMessage) {
+    gMessage->message(effect, kOfxMessageLog, "cinvert.analyse", "analysed at time %g of %g..%g", now, first, last);
+  }
+  if (gMessage2) gMessage2->setPersistentMessage(effect, kOfxMessageWarning, "", "analysis is stale after edits");
+  return kOfxStatOK;
+}
+
 static OfxStatus instance_changed(OfxImageEffectHandle effect, OfxPropertySetHandle in_args) {
   char* type = NULL;
   char* name = NULL;
@@ -279,6 +326,7 @@ static OfxStatus instance_changed(OfxImageEffectHandle effect, OfxPropertySetHan
   if (type && name && strcmp(type, kOfxTypeParameter) == 0 && strcmp(name, kReset) == 0) {
     return gParam->paramSetValue(d->mix, 1.0);
   }
+  if (type && name && strcmp(type, kOfxTypeParameter) == 0 && strcmp(name, kAnalyse) == 0) return analyse(effect);
   return kOfxStatOK;
 }
 

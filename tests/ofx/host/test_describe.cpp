@@ -44,7 +44,7 @@ TEST(Describe, ParametersInDefinitionOrder) {
   std::vector<std::string> names;
   for (const auto& p : desc.params) names.push_back(p.name);
   EXPECT_EQ(names, (std::vector<std::string>{"mix", "mode", "tint", "advanced", "shift", "clampOutput", "reset",
-                                             "Controls"}));
+                                             "analyse", "Controls"}));
 
   const ParamInfo* mix = desc.find_param("mix");
   ASSERT_NE(mix, nullptr);
@@ -104,7 +104,7 @@ TEST(Describe, ParametersInDefinitionOrder) {
   const ParamInfo* page = desc.find_param("Controls");
   ASSERT_NE(page, nullptr);
   EXPECT_EQ(page->type, "OfxParamTypePage");
-  EXPECT_EQ(page->children, (std::vector<std::string>{"mix", "mode", "tint", "advanced", "reset"}));
+  EXPECT_EQ(page->children, (std::vector<std::string>{"mix", "mode", "tint", "advanced", "reset", "analyse"}));
 }
 
 TEST(Describe, EffectProperties) {

@@ -137,8 +137,9 @@ TEST(Loader, BrokenBundlesAreDiagnosedAndTheScanGoesOn) {
   EXPECT_TRUE(contains(nested->bundle_path, "studio/tools/Nested.ofx.bundle"));
   EXPECT_EQ(c.plugins().size(), 1u);
 
-  // Scanning the real test folder too: the same id again is a duplicate, reported.
-  c.scan({plugin_dir()});
+  // Loading the real bundles too: the same id again is a duplicate, reported.
+  c.add_bundle(bundle("CInvert"));
+  c.add_bundle(bundle("CMisbehaving"));
   EXPECT_TRUE(contains(diagnostic_for(c, "CInvert.ofx.bundle"), "also in")) << diagnostics_text(c);
   EXPECT_NE(find_info(c, kMisbehaving), nullptr);
   // It still renders.
@@ -147,13 +148,18 @@ TEST(Loader, BrokenBundlesAreDiagnosedAndTheScanGoesOn) {
 }
 
 TEST(Loader, ScanDefaultReadsOfxPluginPath) {
+  // A folder holding only a copy of the CInvert bundle.
+  const fs::path dir = fs::path(out_dir()) / "ofx_host_scan_default";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy(bundle("CInvert"), dir / "CInvert.ofx.bundle", fs::copy_options::recursive);
   const char* old = std::getenv("OFX_PLUGIN_PATH");
   const std::string saved = old ? old : "";
-  setenv("OFX_PLUGIN_PATH", ("/nonexistent/a::" + plugin_dir()).c_str(), 1);
+  setenv("OFX_PLUGIN_PATH", ("/nonexistent/a::" + dir.string()).c_str(), 1);
   const auto dirs = default_plugin_dirs();
   ASSERT_EQ(dirs.size(), 3u);
   EXPECT_EQ(dirs[0], "/nonexistent/a");
-  EXPECT_EQ(dirs[1], plugin_dir());
+  EXPECT_EQ(dirs[1], dir.string());
   EXPECT_EQ(dirs[2], "/usr/OFX/Plugins");
   PluginCache c;
   c.scan_default();
@@ -169,7 +175,7 @@ TEST(Loader, InstancesOutliveTheCache) {
   std::unique_ptr<Instance> inst;
   {
     PluginCache c;
-    c.scan({plugin_dir()});
+    c.add_bundle(bundle("CInvert"));
     auto r = c.find(kCInvert)->create_instance();
     ASSERT_TRUE(r) << r.status().message();
     inst = std::move(r.value());

@@ -113,7 +113,7 @@ TEST(Keys, HostSideValuesAreValidated) {
 }
 
 // The parameter suite on its own: a parameter set without an effect.
-struct SuiteFixture : ::testing::Test {
+struct ParamSuite : ::testing::Test {
   detail::ParamSet set{nullptr, "test params", nullptr};
   const OfxParameterSuiteV1* ps = &detail::g_parameter_suite;
   OfxParamHandle define(const char* type, const char* name) {
@@ -125,7 +125,7 @@ struct SuiteFixture : ::testing::Test {
   }
 };
 
-TEST_F(SuiteFixture, KeysThroughTheCApi) {
+TEST_F(ParamSuite, KeysThroughTheCApi) {
   OfxParamHandle d = define(kOfxParamTypeDouble, "d");
   OfxParamHandle i2 = define(kOfxParamTypeInteger2D, "i2");
   OfxParamHandle s = define(kOfxParamTypeString, "s");

@@ -20,11 +20,15 @@ inline const char* kMisbehaving = "org.celfx.test.Misbehaving";
 inline std::string plugin_dir() { return CELFX_TEST_PLUGIN_DIR; }
 inline std::string out_dir() { return CELFX_TEST_OUT; }
 
-/// The test plugins, scanned once per test process.
+inline std::string bundle(const char* name) { return plugin_dir() + "/" + name + ".ofx.bundle"; }
+
+/// Our two test bundles, loaded once per test process (only those: other
+/// engineers' test bundles share the folder).
 inline PluginCache& cache() {
   static PluginCache* c = [] {
     auto* pc = new PluginCache;
-    pc->scan({plugin_dir()});
+    pc->add_bundle(bundle("CInvert"));
+    pc->add_bundle(bundle("CMisbehaving"));
     return pc;
   }();
   return *c;
