@@ -376,3 +376,33 @@ TEST(Render, BadRenderRequestsAreRefused) {
 
 }  // namespace
 }  // namespace celfx::host::test
+
+namespace celfx::host::test {
+namespace {
+
+TEST(Render, ActionsThePluginDoesNotTrapGetTheSpecDefaults) {
+  auto inst = make_instance(kCInvert, "OfxImageEffectContextGeneral");
+  ASSERT_TRUE(inst->connect("Source", ClipSource::still(pattern(Roi(0, 0, 8, 8), 4), 2, 10)));
+  auto frames = inst->frames_needed(5);
+  ASSERT_TRUE(frames) << frames.status().message();
+  EXPECT_EQ(frames->at("Source"), (std::vector<std::pair<double, double>>{{5, 5}}));
+  EXPECT_EQ(frames->at("Mask"), (std::vector<std::pair<double, double>>{{5, 5}}));
+  EXPECT_EQ(frames->count("Output"), 0u);
+  auto domain = inst->time_domain();
+  ASSERT_TRUE(domain) << domain.status().message();
+  EXPECT_EQ(domain.value(), std::make_pair(2.0, 10.0));
+  EXPECT_TRUE(inst->begin_sequence(2, 10, 1, 1.0));
+  celfx::Image out(Roi(0, 0, 8, 8), 4);
+  EXPECT_TRUE(inst->render(3, 1.0, out.bounds(), out.view()));
+  EXPECT_TRUE(inst->end_sequence(2, 10, 1, 1.0));
+  EXPECT_TRUE(inst->purge_caches());
+  EXPECT_TRUE(inst->sync_private_data());
+  auto prefs = inst->clip_preferences();
+  ASSERT_TRUE(prefs);
+  EXPECT_EQ(prefs->output_premultiplication, "OfxImageAlphaPremultiplied");
+  EXPECT_EQ(prefs->clips.at("Output").components, "OfxImageComponentRGBA");
+  EXPECT_EQ(prefs->clips.at("Output").depth, "OfxBitDepthFloat");
+}
+
+}  // namespace
+}  // namespace celfx::host::test
