@@ -211,6 +211,9 @@ int cmd_process(const Job& job) {
     if (pipeline) {
       std::shared_ptr<const Stack> stack;
       if (Status s = pipeline->evaluate(stack, frame); !s) return fail(s.message());
+      if (!stack->has_input)
+        std::cerr << "celfx: warning: frame " << frame << ": no input file " << input->path(frame)
+                  << " (the nodes rendered without it)\n";
       result = to_layer_set(*stack, job.scale != 1.0);
       main_layer = stack->current;
       pipeline->forget_far_from(frame);

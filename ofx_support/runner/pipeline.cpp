@@ -220,7 +220,15 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
           } else {
             layer = find_layer_nocase(st->layers, name);
           }
-          if (!layer) return std::nullopt;
+          if (!layer) {
+            // Absent for the plugin (it may cope: key drawings have gaps);
+            // named for the user in case the plugin then fails.
+            const int frame = int(std::lround(t));
+            n->note_fetch_error(st->has_input ? "no layer for clip " + name + " at frame " + std::to_string(frame)
+                                              : "no file " + self->input_->path(frame) + " for frame " +
+                                                    std::to_string(frame));
+            return std::nullopt;
+          }
           return host::Frame{rgba_of_layer(layer), true, st->pixel_aspect};
         };
       }

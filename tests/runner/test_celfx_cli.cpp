@@ -195,6 +195,23 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"deep_file", "'{data}/exr/v2_LowResLeftView_Trunks.exr'", "v2_LowResLeftView_Trunks.exr"}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return i.param.name; });
 
+TEST(CelfxCli, MissingFrameOfASequenceIsAbsentAndNamed) {
+  // Key-drawing sequences have gaps: a node sees the frame as absent (here
+  // Blur's region of definition is then empty, so its output is black) and
+  // the user is told which file was missing.
+  write_rgba("gap.1.exr", 8, 8);
+  write_rgba("gap.3.exr", 8, 8);
+  const std::string o = kOut + "/gap_out.#.exr";
+  CliRun r = run_celfx("'" + kOut + "/gap.#.exr' --frames 1-3 --fx org.celfx.Blur -o '" + o + "'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "warning: frame 2: no input file " + kOut + "/gap.2.exr")) << r.output;
+  LayerSet two = read(kOut + "/gap_out.2.exr"), one = read(kOut + "/gap_out.1.exr");
+  ASSERT_NE(two.find("blur"), nullptr);
+  EXPECT_EQ(two.find("rgba"), nullptr) << "no input layers at a missing frame";
+  EXPECT_EQ(two.find("blur")->image.view().sample(4, 4, 3), 0.0f);
+  EXPECT_GT(one.find("blur")->image.view().sample(4, 4, 3), 0.4f);
+}
+
 class CelfxBadInputFiles : public ::testing::Environment {
  public:
   void SetUp() override {
