@@ -202,7 +202,7 @@ TEST(CelfxCli, MissingFrameOfASequenceIsAbsentAndNamed) {
   write_rgba("gap.1.exr", 8, 8);
   write_rgba("gap.3.exr", 8, 8);
   const std::string o = kOut + "/gap_out.#.exr";
-  CliRun r = run_celfx("'" + kOut + "/gap.#.exr' --frames 1-3 --fx org.celfx.Blur -o '" + o + "'");
+  CliRun r = run_celfx("'" + kOut + "/gap.#.exr' --frames 1-3 --fx org.celfx.Blur size=0.5,0.5 -o '" + o + "'");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "warning: frame 2: no input file " + kOut + "/gap.2.exr")) << r.output;
   LayerSet two = read(kOut + "/gap_out.2.exr"), one = read(kOut + "/gap_out.1.exr");
