@@ -1,0 +1,1 @@
+celfx_add_gtest(test_core_gpu SOURCES test_egl_context.cpp LIBRARIES celfx_gpu)
