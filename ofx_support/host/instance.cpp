@@ -202,15 +202,7 @@ celfx::Status Instance::set_key(const std::string& name, double t, const ParamVa
 celfx::Status Instance::delete_keys(const std::string& name) {
   Param* p = state_->effect->params.find(name);
   if (!p) return no_param(*state_, name);
-  {
-    std::lock_guard<std::mutex> lock(p->mutex);
-    if (!p->keys.empty()) {
-      p->value = p->keys.back().v;
-      p->svalue = p->keys.back().s;
-    }
-    p->keys.clear();
-  }
-  p->update_animating_prop();
+  p->delete_all_keys();
   after_host_edit(*state_, name);
   return celfx::Status::ok();
 }

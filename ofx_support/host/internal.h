@@ -228,6 +228,8 @@ class Param {
   /// Clamps numbers to kOfxParamPropMin/Max.
   ParamValue clamped(const ParamValue& v) const;
   void update_animating_prop();
+  /// Deletes every key, keeping the last key's value as the constant value.
+  void delete_all_keys();
 
   uint32_t magic = kMagicParam;
   std::string name;

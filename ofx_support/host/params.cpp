@@ -141,6 +141,18 @@ ParamValue Param::clamped(const ParamValue& v) const {
   return r;
 }
 
+void Param::delete_all_keys() {
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!keys.empty()) {
+      value = keys.back().v;
+      svalue = keys.back().s;
+    }
+    keys.clear();
+  }
+  update_animating_prop();
+}
+
 void Param::update_animating_prop() {
   bool animating;
   {
@@ -519,15 +531,7 @@ OfxStatus paramDeleteKey(OfxParamHandle h, OfxTime time) {
 OfxStatus paramDeleteAllKeys(OfxParamHandle h) {
   Param* p = Param::from(h);
   if (!p) return kOfxStatErrBadHandle;
-  {
-    std::lock_guard<std::mutex> lock(p->mutex);
-    if (!p->keys.empty()) {
-      p->value = p->keys.back().v;
-      p->svalue = p->keys.back().s;
-    }
-    p->keys.clear();
-  }
-  p->update_animating_prop();
+  p->delete_all_keys();
   note_plugin_edit(*p);
   return kOfxStatOK;
 }
