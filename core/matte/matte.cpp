@@ -305,7 +305,7 @@ Status matte_impl(ImageView dst, ConstImageView image, ConstImageView scribbles,
   // neighbourhood is symmetric, so the orientation does not matter.
   const SrgbEncoder encode;
   cv::Mat img8(h, w, CV_8UC3), mask(h, w, CV_8UC1, cv::Scalar(cv::GC_PR_BGD));
-  std::vector<cv::Point> red;
+  std::vector<cv::Point> red, all;
   long long n_red = 0, n_blue = 0;
   const int sch = scribbles.nchannels();
   for (int j = 0; j < h; ++j)
@@ -329,6 +329,7 @@ Status matte_impl(ImageView dst, ConstImageView image, ConstImageView scribbles,
       } else if (n_bg > 0) {
         mask.at<std::uint8_t>(j, i) = cv::GC_BGD;
       }
+      if (opt.bound_by_strokes && (n_obj > 0 || n_bg > 0)) all.emplace_back(i, j);
     }
   n_red = (long long)red.size();
   for (int j = 0; j < h; ++j)
@@ -344,16 +345,27 @@ Status matte_impl(ImageView dst, ConstImageView image, ConstImageView scribbles,
     return Status::bad_input(f + ": the scribbles hold no blue (background) stroke " + rule +
                              "; paint some of the background in blue");
 
-  // Probable object inside the red strokes' convex hull (blue stays definite).
-  {
+  // Probable object inside the red strokes' convex hull (blue stays
+  // definite); with the bound, definite background outside all strokes' hull.
+  auto hull_mask = [&](const std::vector<cv::Point>& pts) {
     std::vector<cv::Point> hull;
-    cv::convexHull(red, hull);
-    cv::Mat hull_mask(h, w, CV_8UC1, cv::Scalar(0));
-    cv::fillConvexPoly(hull_mask, hull, cv::Scalar(1), cv::LINE_8);
+    cv::convexHull(pts, hull);
+    cv::Mat hm(h, w, CV_8UC1, cv::Scalar(0));
+    cv::fillConvexPoly(hm, hull, cv::Scalar(1), cv::LINE_8);
+    return hm;
+  };
+  {
+    const cv::Mat inside_red = hull_mask(red);
+    const cv::Mat inside_all = opt.bound_by_strokes ? hull_mask(all) : cv::Mat();
     for (int j = 0; j < h; ++j)
-      for (int i = 0; i < w; ++i)
-        if (hull_mask.at<std::uint8_t>(j, i) && mask.at<std::uint8_t>(j, i) == cv::GC_PR_BGD)
-          mask.at<std::uint8_t>(j, i) = cv::GC_PR_FGD;
+      for (int i = 0; i < w; ++i) {
+        std::uint8_t& v = mask.at<std::uint8_t>(j, i);
+        if (v != cv::GC_PR_BGD) continue;
+        if (inside_red.at<std::uint8_t>(j, i))
+          v = cv::GC_PR_FGD;
+        else if (opt.bound_by_strokes && !inside_all.at<std::uint8_t>(j, i))
+          v = cv::GC_BGD;
+      }
   }
   long long n_fg = 0;
   for (int j = 0; j < h; ++j)

@@ -100,6 +100,14 @@ struct MatteOptions {
   /// falls with f^2; thin structures under about f pixels may be lost.
   /// 0 (the default) always runs at full size. In [0, 1e6], and >= 16 if set.
   int max_work_side = 0;
+  /// GrabCut's colour models are global: without a bound, anything anywhere
+  /// in the plate that looks like the object (the other trees of a row of
+  /// autumn trees) joins the matte unless a blue stroke covers it. When
+  /// true, every pixel outside the convex hull of all strokes, red and blue,
+  /// is definite background, as outside GrabCut's rectangle: paint blue
+  /// around the object and only the inside is searched (the object must lie
+  /// within the strokes).
+  bool bound_by_strokes = false;
 };
 
 /// Extracts the object marked by red strokes in `scribbles` from the plate
@@ -114,7 +122,7 @@ struct MatteOptions {
 ///
 /// Initial labels: GC_FGD under red strokes, GC_BGD under blue ones,
 /// GC_PR_FGD inside the convex hull of all red stroke pixels, GC_PR_BGD
-/// elsewhere. Definite labels are hard constraints; probable ones only seed
+/// elsewhere (GC_BGD outside the hull of all strokes with bound_by_strokes). Definite labels are hard constraints; probable ones only seed
 /// the colour models and are re-estimated by every iteration, so the object
 /// may grow past the hull (and the hull of strokes on several objects may
 /// span the gap between them). Then `iterations` GrabCut iterations, and the

@@ -267,6 +267,30 @@ TEST(MatteFromScribbles, RedStrokesPickOneOfTwoObjects) {
   }
 }
 
+TEST(MatteFromScribbles, BoundByStrokesKeepsALookAlikeOut) {
+  // Two discs of one colour; red on A, blue around A only.
+  const Disc a{52, 72, 30, {0.85f, 0.35f, 0.05f}}, b{148, 72, 30, {0.85f, 0.35f, 0.05f}};
+  const Image plate = make_plate(kBounds, {a, b});
+  Image scr(kBounds, 4);
+  stroke(scr, 40, 70, 64, 76, kRed);
+  stroke(scr, 10, 20, 94, 18, kBlue);
+  stroke(scr, 96, 24, 98, 124, kBlue);
+  stroke(scr, 92, 130, 12, 128, kBlue);
+  stroke(scr, 8, 118, 8, 28, kBlue);
+  Image m(kBounds, 1);
+  ASSERT_TRUE(matte_from_scribbles(m.view(), plate.cview(), scr.cview()).is_ok());
+  const Iou global = iou(m.cview(), plate, {a, b});
+  MatteOptions opt;
+  opt.bound_by_strokes = true;
+  ASSERT_TRUE(matte_from_scribbles(m.view(), plate.cview(), scr.cview(), opt).is_ok());
+  const Iou bound = iou(m.cview(), plate, {a});
+  std::printf("look-alike: unbounded IoU with both discs %.4f; bounded IoU with A %.4f\n", global.hard, bound.hard);
+  EXPECT_GT(global.hard, 0.9) << "global colour models take the look-alike too";
+  EXPECT_GT(bound.hard, 0.95);
+  for (int y = 0; y < kBounds.y2; ++y)
+    for (int x = 100; x < kBounds.x2; ++x) ASSERT_EQ(m.pixel(x, y)[0], 0.0f) << x << "," << y;
+}
+
 TEST(MatteFromScribbles, ReducedWorkSizeOffOrigin) {
   // 3x the size at an offset origin; GrabCut at a third of it.
   const Roi b(-50, 20, -50 + 576, 20 + 432);
