@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// The data of the GPU shadow path: the scene model of core/shadow/scene.h
+// turned into what the two render passes need (no GL here, so it is tested
+// on any machine).
+//
+//  - The view model: the eye (pinhole point or orthographic direction) and the
+//    receiving plane, exactly as scene.h defines them.
+//  - One light space per light: a 4x4 clip-from-world matrix whose image
+//    plane is parallel to the billboard (z = 0) and whose frustum covers the
+//    caster box on it, so the shadow map is an unskewed, uniformly sampled
+//    copy of the caster. Point lights get an off-axis perspective frustum
+//    from the light; directional lights an oblique orthographic projection
+//    along the light direction. The billboard lies at NDC depth 0 for both;
+//    receivers beyond it (on the far side from the light) have NDC depth > 0.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/image/image.h"
+#include "core/shadow/scene.h"
+
+namespace celfx::shadow::gpu {
+
+using Mat4 = std::array<float, 16>;  ///< column-major, as glUniformMatrix4fv takes it
+
+/// A plane n . X + d = 0; n need not be unit length.
+struct Plane {
+  Vec3 n{0, 1, 0};
+  double d = 0;
+};
+
+/// How display pixel (x, y) sees the scene: its eye ray starts at
+/// (x + pixel_centre, y + pixel_centre, 0) and has direction `dir` (orthographic)
+/// or (start - eye) (pinhole).
+struct ViewModel {
+  bool ortho = false;
+  Vec3 eye{0, 0, -1};  ///< pinhole position
+  Vec3 dir{0, 0, 1};   ///< orthographic ray direction
+  Plane ground;
+  double lateral = 0;  ///< x shift of the shadow on the receiving surfaces
+};
+
+/// Where pixel (x, y)'s sample point is: (x + kPixelCentre, y + kPixelCentre).
+/// Display pixels and caster alpha pixels use the same convention.
+constexpr double kPixelCentre = 0.5;
+
+/// The view model of `scene` for a caster whose image bounds are `image`.
+ViewModel view_model(const Scene& scene, const Roi& image);
+
+/// The ground plane of scene.h: through (0, level, 0), normal
+/// Rz(rotation) * (0, cos(gradient), -sin(gradient)).
+Plane ground_plane(const Ground& g);
+
+/// The shadow map's light space for one light.
+struct LightSpace {
+  bool active = false;   ///< false: the light casts nothing (see `why`)
+  std::string why;       ///< the reason an inactive light casts nothing
+  Mat4 clip_from_world{};
+  float depth_bias = 0;  ///< NDC depth a receiver must exceed the occluder's by
+};
+
+/// Light space of `light` for the billboard box `box` (world units = pixels
+/// on z = 0). Inactive when the light lies in the billboard plane (a point
+/// light at z = 0, a directional light travelling parallel to it) or on the
+/// far side of the receiving plane `ground` (the lit side is where its
+/// normal points).
+LightSpace light_space(const Light& light, const Plane& ground, const Roi& box);
+
+/// Shadow-map size for a caster box of w x h pixels: `scale` texels per pixel
+/// (2 by default), reduced so that neither side exceeds max_texture and the
+/// map holds at most max_texels texels.
+struct MapSize {
+  int width = 0, height = 0;
+};
+MapSize shadow_map_size(int w, int h, int max_texture, double scale = 2.0, double max_texels = 8.0 * 1024 * 1024);
+
+/// Smallest box holding every pixel of `alpha` channel `channel` above 0
+/// (or NaN-free positive); empty when there is none.
+Roi alpha_support(ConstImageView alpha, int channel);
+
+/// Applies a column-major matrix to (x, y, z, 1); for tests.
+std::array<double, 4> transform(const Mat4& m, const Vec3& p);
+
+}  // namespace celfx::shadow::gpu
