@@ -5,7 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <limits>
+#include <cstdio>
 #include <new>
 #include <string>
 #include <utility>
@@ -26,6 +26,12 @@ constexpr std::uint64_t kGrabCutSeed = 0x63656c66'786d6174ULL;
 // GrabCut's GMMs have 5 components; k-means needs a sample per component.
 constexpr int kMinSamples = 5;
 
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 std::string size_str(const Roi& r) {
   return std::to_string(r.width()) + "x" + std::to_string(r.height()) + " at (" + std::to_string(r.x1) + "," +
          std::to_string(r.y1) + ")";
@@ -34,11 +40,11 @@ std::string size_str(const Roi& r) {
 Status check_thresholds(const char* fn, const ScribbleThresholds& t) {
   const std::string f = fn;
   if (!(t.min_alpha >= 0.0f && t.min_alpha < 1.0f))
-    return Status::bad_param(f + ": scribble min_alpha " + std::to_string(t.min_alpha) + " is not in [0, 1)");
+    return Status::bad_param(f + ": scribble min_alpha " + num(t.min_alpha) + " is not in [0, 1)");
   if (!(t.min_level > 0.0f && t.min_level <= 1e6f))
-    return Status::bad_param(f + ": scribble min_level " + std::to_string(t.min_level) + " is not in (0, 1e6]");
+    return Status::bad_param(f + ": scribble min_level " + num(t.min_level) + " is not in (0, 1e6]");
   if (!(t.max_ratio >= 0.0f && t.max_ratio < 1.0f))
-    return Status::bad_param(f + ": scribble max_ratio " + std::to_string(t.max_ratio) + " is not in [0, 1)");
+    return Status::bad_param(f + ": scribble max_ratio " + num(t.max_ratio) + " is not in [0, 1)");
   return Status::ok();
 }
 
@@ -285,7 +291,7 @@ Status matte_impl(ImageView dst, ConstImageView image, ConstImageView scribbles,
   if (opt.refine_radius < 0 || opt.refine_radius > 64)
     return Status::bad_param(f + ": refine_radius " + std::to_string(opt.refine_radius) + " is not in [0, 64]");
   if (!(opt.guided_eps > 0.0f && opt.guided_eps <= 1.0f))
-    return Status::bad_param(f + ": guided_eps " + std::to_string(opt.guided_eps) + " is not in (0, 1]");
+    return Status::bad_param(f + ": guided_eps " + num(opt.guided_eps) + " is not in (0, 1]");
   if (opt.max_work_side < 0 || opt.max_work_side > 1000000 || (opt.max_work_side > 0 && opt.max_work_side < 16))
     return Status::bad_param(f + ": max_work_side " + std::to_string(opt.max_work_side) +
                              " is neither 0 nor in [16, 1e6]");
@@ -335,9 +341,9 @@ Status matte_impl(ImageView dst, ConstImageView image, ConstImageView scribbles,
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) n_blue += mask.at<std::uint8_t>(j, i) == cv::GC_BGD;
   const ScribbleThresholds& t = opt.scribbles;
-  const std::string rule = "(unpremultiplied dominant channel >= " + std::to_string(t.min_level) +
-                           ", the others <= " + std::to_string(t.max_ratio) + " of it, alpha > " +
-                           std::to_string(t.min_alpha) + ")";
+  const std::string rule = "(unpremultiplied dominant channel >= " + num(t.min_level) +
+                           ", the others <= " + num(t.max_ratio) + " of it, alpha > " +
+                           num(t.min_alpha) + ")";
   if (n_red == 0)
     return Status::bad_input(f + ": the scribbles hold no red (object) stroke " + rule +
                              "; paint the object to extract in red");
@@ -373,8 +379,8 @@ Status matte_impl(ImageView dst, ConstImageView image, ConstImageView scribbles,
   const long long n_bg = (long long)w * h - n_fg;
   if (n_fg < kMinSamples || n_bg < kMinSamples)
     return Status::bad_input(f + ": GrabCut needs at least " + std::to_string(kMinSamples) +
-                             " object and background pixels, the strokes give " + std::to_string(n_fg) + " and " +
-                             std::to_string(n_bg) + (fac > 1 ? " (at the reduced work size)" : "") +
+                             " object and background pixels, the strokes give " + std::to_string(n_fg) + " object and " +
+                             std::to_string(n_bg) + " background" + (fac > 1 ? " (at the reduced work size)" : "") +
                              "; paint longer strokes");
 
   {

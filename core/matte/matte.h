@@ -13,10 +13,11 @@
 //  - There is no `roi`: a matte is a global solve over the whole plate, so
 //    every function works on the full bounds of its sources.
 //  - There is no `nthreads`: celfx's own loops run on the calling thread
-//    (they cost a few percent of GrabCut). OpenCV parallelises parts of
-//    GrabCut's k-means on its own pool (cv::setNumThreads, a process-wide
-//    setting this module never changes); those loops are per sample, so the
-//    result is bitwise identical for every OpenCV thread count (tested).
+//    (a small part of the cost; GrabCut is the rest). OpenCV parallelises
+//    parts of GrabCut's k-means on its own pool (cv::setNumThreads, a
+//    process-wide setting this module never changes); those loops are per
+//    sample, so the result is bitwise identical for every OpenCV thread
+//    count (tested).
 //  - Deterministic: GrabCut seeds its GMMs with k-means++ drawn from the
 //    calling thread's cv::theRNG(). matte_from_scribbles sets that generator
 //    to a fixed seed for the call and restores the caller's state afterwards,
@@ -74,7 +75,7 @@ Status scribbles_to_trimap(Image& dst, ConstImageView scribbles, const ScribbleT
 /// The edge refinement applied to GrabCut's hard (0/1) segmentation.
 enum class MatteRefine : std::uint8_t {
   None,     ///< the hard segmentation as 0 and 1 (aliased)
-  Feather,  ///< two passes of a (2r+1)^2 box mean: a soft ramp about 2r+1 pixels wide
+  Feather,  ///< two passes of a (2r+1)^2 box mean: a soft ramp 4r+1 pixels wide
   Guided,   ///< guided filter (He et al. 2010) with the plate's colour as guide:
             ///< edges follow the plate's own edges, soft where it is soft
 };
