@@ -125,9 +125,10 @@ std::vector<int> box_count(const std::vector<std::uint8_t>& in, int w, int h, in
   std::vector<int> prefix(size_t(w) + 1);
   for (int y = 0; y < h; ++y) {
     prefix[0] = 0;
-    for (int x = 0; x < w; ++x) prefix[size_t(x) + 1] = prefix[size_t(x)] + (in[size_t(y) * size_t(w) + size_t(x)] ? 1 : 0);
-    for (int x = 0; x < w; ++x)
-      horiz[size_t(y) * size_t(w) + size_t(x)] = prefix[size_t(std::min(x + r + 1, w))] - prefix[size_t(std::max(x - r, 0))];
+    const std::uint8_t* row = in.data() + size_t(y) * size_t(w);
+    for (int x = 0; x < w; ++x) prefix[size_t(x) + 1] = prefix[size_t(x)] + (row[x] ? 1 : 0);
+    int* hrow = horiz.data() + size_t(y) * size_t(w);
+    for (int x = 0; x < w; ++x) hrow[x] = prefix[size_t(std::min(x + r + 1, w))] - prefix[size_t(std::max(x - r, 0))];
   }
   std::vector<int> sum(size_t(w), 0);
   for (int y = 0; y < std::min(r, h); ++y)
@@ -379,9 +380,9 @@ Status matte_impl(ImageView dst, ConstImageView image, ConstImageView scribbles,
   const long long n_bg = (long long)w * h - n_fg;
   if (n_fg < kMinSamples || n_bg < kMinSamples)
     return Status::bad_input(f + ": GrabCut needs at least " + std::to_string(kMinSamples) +
-                             " object and background pixels, the strokes give " + std::to_string(n_fg) + " object and " +
-                             std::to_string(n_bg) + " background" + (fac > 1 ? " (at the reduced work size)" : "") +
-                             "; paint longer strokes");
+                             " object and background pixels, the strokes give " + std::to_string(n_fg) +
+                             " object and " + std::to_string(n_bg) + " background" +
+                             (fac > 1 ? " (at the reduced work size)" : "") + "; paint longer strokes");
 
   {
     RngSeedGuard seed;
@@ -393,7 +394,8 @@ Status matte_impl(ImageView dst, ConstImageView image, ConstImageView scribbles,
   std::vector<float> p(size_t(W) * size_t(H));
   if (fac == 1) {
     for (int y = 0; y < H; ++y)
-      for (int x = 0; x < W; ++x) p[size_t(y) * size_t(W) + size_t(x)] = (mask.at<std::uint8_t>(y, x) & 1) ? 1.0f : 0.0f;
+      for (int x = 0; x < W; ++x)
+        p[size_t(y) * size_t(W) + size_t(x)] = (mask.at<std::uint8_t>(y, x) & 1) ? 1.0f : 0.0f;
   } else {
     auto seg = [&](int j, int i) { return (mask.at<std::uint8_t>(j, i) & 1) ? 1.0f : 0.0f; };
     for (int y = 0; y < H; ++y) {

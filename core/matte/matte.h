@@ -123,10 +123,11 @@ struct MatteOptions {
 ///
 /// Initial labels: GC_FGD under red strokes, GC_BGD under blue ones,
 /// GC_PR_FGD inside the convex hull of all red stroke pixels, GC_PR_BGD
-/// elsewhere (GC_BGD outside the hull of all strokes with bound_by_strokes). Definite labels are hard constraints; probable ones only seed
-/// the colour models and are re-estimated by every iteration, so the object
-/// may grow past the hull (and the hull of strokes on several objects may
-/// span the gap between them). Then `iterations` GrabCut iterations, and the
+/// elsewhere (GC_BGD outside the hull of all strokes with bound_by_strokes).
+/// Definite labels are hard constraints; probable ones only seed the colour
+/// models and are re-estimated by every iteration, so the object may grow
+/// past the hull (and the hull of strokes on several objects may span the
+/// gap between them). Then `iterations` GrabCut iterations, and the
 /// refinement of opt.refine (which may soften, never move, pixels more than
 /// about 2 * refine_radius from an edge of the segmentation: those keep their
 /// exact 0 or 1).
