@@ -17,7 +17,7 @@ function(celfx_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OCIO=")
 endfunction()
 
-foreach(sub core/image core/io core/color core/algo core/effect core/matte core/gpu ofx harness golden runner)
+foreach(sub core/image core/io core/color core/algo core/effect core/matte core/shadow core/gpu ofx harness golden runner)
   if(sub STREQUAL "core/gpu" AND NOT CELFX_ENABLE_GPU)
     continue()
   endif()
