@@ -7,10 +7,6 @@
 namespace celfx::shadow::gpu {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-double rad(double deg) { return deg * kPi / 180.0; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 /// Row-major 4x4 in, column-major float out.
 Mat4 to_gl(const double (&r)[4][4]) {
   Mat4 m{};
@@ -21,27 +17,15 @@ Mat4 to_gl(const double (&r)[4][4]) {
 
 }  // namespace
 
-Plane ground_plane(const Ground& g) {
-  const double gr = rad(g.gradient_deg), rr = rad(g.rotation_deg);
-  // Rz(r) * (0, cos g, -sin g)
-  Plane p;
-  p.n = {-std::sin(rr) * std::cos(gr), std::cos(rr) * std::cos(gr), -std::sin(gr)};
-  p.d = -(p.n[1] * g.level);  // through (0, level, 0)
-  return p;
-}
-
 ViewModel view_model(const Scene& scene, const Roi& image) {
   ViewModel v;
   const Camera& c = scene.camera;
-  const double e = rad(c.elevation_deg);
+  const double e = radians(c.elevation_deg);
   v.dir = {0.0, -std::sin(e), std::cos(e)};
-  v.ortho = !(c.fov_deg > 0);
-  if (!v.ortho) {
-    double dist = c.distance;
-    if (!(dist > 0)) dist = 0.5 * double(image.height()) / std::tan(0.5 * rad(c.fov_deg));
-    v.eye = {c.centre_x - dist * v.dir[0], c.centre_y - dist * v.dir[1], -dist * v.dir[2]};
-  }
-  v.ground = ground_plane(scene.ground);
+  const std::optional<Vec3> eye = eye_position(c, double(image.height()));
+  v.ortho = !eye;
+  if (eye) v.eye = *eye;
+  v.ground = plane_of_ground(scene.ground);
   v.lateral = scene.ground.lateral;
   return v;
 }
@@ -56,17 +40,15 @@ LightSpace light_space(const Light& light, const Plane& ground, const Roi& box) 
   // NDC x, y of a billboard point (u, v): 2 (u - x1) / w - 1.
   const double ax = 2.0 / w, bx = -2.0 * box.x1 / w - 1.0;
   const double ay = 2.0 / h, by = -2.0 * box.y1 / h - 1.0;
+  if (!casts_from_billboard(light)) {
+    ls.why = "light in the billboard plane, or without a finite position or direction";
+    return ls;
+  }
+  ls.lights_ground = lights_side(light, ground);
   double r[4][4] = {};
   if (light.kind == LightKind::Point) {
     const Vec3& L = light.position;
-    if (!(std::abs(L[2]) > 1e-9)) {
-      ls.why = "light in the billboard plane";
-      return ls;
-    }
-    if (!(dot(ground.n, L) + ground.d > 0)) {
-      ls.why = "light below the receiving plane";
-      return ls;
-    }
+    ls.homogeneous = {float(L[0]), float(L[1]), float(L[2]), 1.0f};
     // Light view depth along the axis from the light towards the billboard:
     // dep = s (z - Lz), the billboard at dep_b = |Lz|. A point projects onto
     // the billboard at u = Lx + (x - Lx) dep_b / dep; clip.w = dep.
@@ -87,21 +69,8 @@ LightSpace light_space(const Light& light, const Plane& ground, const Roi& box) 
     // A receiver within 0.01 pixel of the billboard counts as lit.
     ls.depth_bias = float(1.0 - dep_b / (dep_b + 0.01));
   } else {
-    Vec3 D = light.position;
-    const double len = std::sqrt(dot(D, D));
-    if (!(len > 0) || !std::isfinite(len)) {
-      ls.why = "directional light without a direction";
-      return ls;
-    }
-    for (double& c : D) c /= len;
-    if (!(std::abs(D[2]) > 1e-9)) {
-      ls.why = "light parallel to the billboard plane";
-      return ls;
-    }
-    if (!(dot(ground.n, D) < 0)) {
-      ls.why = "light below the receiving plane";
-      return ls;
-    }
+    const Vec3 D = (1.0 / norm(light.position)) * light.position;
+    ls.homogeneous = {float(-D[0]), float(-D[1]), float(-D[2]), 0.0f};
     // Oblique orthographic: a point projects along D onto the billboard at
     // (x - z Dx/Dz, y - z Dy/Dz); its depth is the distance t = z / Dz it has
     // travelled past the billboard (NDC depth t / T).

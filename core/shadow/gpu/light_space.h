@@ -5,7 +5,8 @@
 // on any machine).
 //
 //  - The view model: the eye (pinhole point or orthographic direction) and the
-//    receiving plane, exactly as scene.h defines them.
+//    receiving plane, from the CPU path's own geometry (core/shadow/geometry.h)
+//    so that both paths implement one model.
 //  - One light space per light: a 4x4 clip-from-world matrix whose image
 //    plane is parallel to the billboard (z = 0) and whose frustum covers the
 //    caster box on it, so the shadow map is an unskewed, uniformly sampled
@@ -19,17 +20,12 @@
 #include <vector>
 
 #include "core/image/image.h"
+#include "core/shadow/geometry.h"
 #include "core/shadow/scene.h"
 
 namespace celfx::shadow::gpu {
 
 using Mat4 = std::array<float, 16>;  ///< column-major, as glUniformMatrix4fv takes it
-
-/// A plane n . X + d = 0; n need not be unit length.
-struct Plane {
-  Vec3 n{0, 1, 0};
-  double d = 0;
-};
 
 /// How display pixel (x, y) sees the scene: its eye ray starts at
 /// (x + pixel_centre, y + pixel_centre, 0) and has direction `dir` (orthographic)
@@ -49,23 +45,27 @@ constexpr double kPixelCentre = 0.5;
 /// The view model of `scene` for a caster whose image bounds are `image`.
 ViewModel view_model(const Scene& scene, const Roi& image);
 
-/// The ground plane of scene.h: through (0, level, 0), normal
-/// Rz(rotation) * (0, cos(gradient), -sin(gradient)).
-Plane ground_plane(const Ground& g);
-
 /// The shadow map's light space for one light.
 struct LightSpace {
-  bool active = false;   ///< false: the light casts nothing (see `why`)
+  bool active = false;   ///< false: the light casts nothing anywhere (see `why`)
+  bool lights_ground = false;  ///< the light is on the ground's lit side
   std::string why;       ///< the reason an inactive light casts nothing
   Mat4 clip_from_world{};
   float depth_bias = 0;  ///< NDC depth a receiver must exceed the occluder's by
+  /// The light as a homogeneous point: (L, 1) for a point light, (-D, 0)
+  /// (towards the light) for a directional one; a plane (n, d) is lit when
+  /// n . xyz + d w > 0 (object planes are tested per pixel with it).
+  std::array<float, 4> homogeneous{};
 };
 
 /// Light space of `light` for the billboard box `box` (world units = pixels
 /// on z = 0). Inactive when the light lies in the billboard plane (a point
-/// light at z = 0, a directional light travelling parallel to it) or on the
-/// far side of the receiving plane `ground` (the lit side is where its
-/// normal points).
+/// light within 1e-9 of z = 0, a directional light travelling parallel to
+/// it), has a non-finite or zero position/direction (geometry.h's
+/// casts_from_billboard), or the box is empty.
+/// `lights_ground` says whether it is on the lit side of `ground`
+/// (geometry.h's lights_side); a light on the other side casts nothing on the
+/// ground but may still light object planes.
 LightSpace light_space(const Light& light, const Plane& ground, const Roi& box);
 
 /// Shadow-map size for a caster box of w x h pixels: `scale` texels per pixel

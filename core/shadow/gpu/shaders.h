@@ -58,7 +58,7 @@ void main() {
 
 /// Per fragment: the eye ray of the display pixel, its analytic hit on the
 /// receiving plane (the ground, or an object's plane z = depth where the
-/// object map says so), the hit projected into each light's shadow map and
+/// object map says so), for each light on that plane's lit side the hit projected into each light's shadow map and
 /// percentage-closer filtered: 4x4 taps weighted as a 3-texel box at the
 /// sub-texel position ([1-f, 1, 1, f] / 3 per axis), each tap contributing
 /// coverage * (receiver deeper than the stored occluder). The mean over the
@@ -79,6 +79,8 @@ uniform highp sampler2D u_objects;  // RG32F over the tile: r > 0.5 = object, g 
 uniform int u_nlights;
 uniform mat4 u_light[MAX_LIGHTS];
 uniform float u_bias[MAX_LIGHTS];
+uniform int u_lights_ground[MAX_LIGHTS];  // 1: on the ground's lit side
+uniform vec4 u_light_h[MAX_LIGHTS];       // (L, 1) or (-D, 0): tests an object plane's lit side
 uniform float u_weight;          // 1 / (number of lights in the scene)
 uniform sampler2DArray u_depth;  // DEPTH_COMPONENT32F, one layer per light
 uniform sampler2DArray u_coverage;  // coverage, one layer per light
@@ -119,9 +121,11 @@ void main() {
   vec3 o = vec3(u_tile_origin + vec2(ip), 0.0);
   vec3 dir = u_ortho ? u_dir : o - u_eye;
   vec4 plane = u_ground;
+  bool on_object = false;
   if (u_has_objects) {
     vec2 ob = texelFetch(u_objects, ip, 0).rg;
-    if (ob.r > 0.5) plane = vec4(0.0, 0.0, 1.0, -ob.g);
+    on_object = ob.r > 0.5;
+    if (on_object) plane = vec4(0.0, 0.0, -1.0, ob.g);  // z = depth, lit from the camera's side
   }
   float denom = dot(plane.xyz, dir);
   float t = denom != 0.0 ? -(dot(plane.xyz, o) + plane.w) / denom : 0.0;
@@ -133,7 +137,10 @@ void main() {
   vec3 p = o + t * dir;
   p.x -= u_lateral;
   float s = 0.0;
-  for (int i = 0; i < u_nlights; ++i) s += pcf(i, p);
+  for (int i = 0; i < u_nlights; ++i) {
+    bool lit = on_object ? dot(plane, u_light_h[i]) > 0.0 : u_lights_ground[i] != 0;
+    if (lit) s += pcf(i, p);
+  }
   o_shadow = vec4(clamp(s * u_weight, 0.0, 1.0), 0.0, 0.0, 1.0);
 }
 )";

@@ -214,15 +214,20 @@ Status ShadowMapRenderer::Impl::view_pass(ImageView dst, const Roi& tile, const 
   glUniform4f(glGetUniformLocation(p, "u_ground"), float(view.ground.n[0]), float(view.ground.n[1]),
               float(view.ground.n[2]), float(view.ground.d));
   glUniform1f(glGetUniformLocation(p, "u_lateral"), float(view.lateral));
-  std::vector<float> matrices, biases;
+  std::vector<float> matrices, biases, homogeneous;
+  std::vector<GLint> lights_ground;
   for (const LightSpace* ls : lights) {
     matrices.insert(matrices.end(), ls->clip_from_world.begin(), ls->clip_from_world.end());
+    homogeneous.insert(homogeneous.end(), ls->homogeneous.begin(), ls->homogeneous.end());
     biases.push_back(ls->depth_bias);
+    lights_ground.push_back(ls->lights_ground ? 1 : 0);
   }
   const auto n = GLsizei(lights.size());
   glUniform1i(glGetUniformLocation(p, "u_nlights"), n);
   glUniformMatrix4fv(glGetUniformLocation(p, "u_light"), n, GL_FALSE, matrices.data());
   glUniform1fv(glGetUniformLocation(p, "u_bias"), n, biases.data());
+  glUniform1iv(glGetUniformLocation(p, "u_lights_ground"), n, lights_ground.data());
+  glUniform4fv(glGetUniformLocation(p, "u_light_h"), n, homogeneous.data());
   glUniform1f(glGetUniformLocation(p, "u_weight"), weight);
   glUniform2i(glGetUniformLocation(p, "u_map_size"), map.width, map.height);
   glActiveTexture(GL_TEXTURE0);
@@ -333,7 +338,7 @@ Status ShadowMapRenderer::render(ImageView dst, ConstImageView caster_alpha, con
     spaces.reserve(scene.lights.size());
     for (const Light& l : scene.lights) spaces.push_back(light_space(l, view.ground, box));
     for (const LightSpace& ls : spaces)
-      if (ls.active) active.push_back(&ls);
+      if (ls.active && (ls.lights_ground || !scene.objects.empty())) active.push_back(&ls);
   }
   if (active.empty()) {
     fill_zero();

@@ -38,15 +38,15 @@ Image reference_shadow(ConstImageView caster, const Scene& scene, const Roi& roi
   }
   const double g = rad(scene.ground.gradient_deg), r = rad(scene.ground.rotation_deg);
   const Vec3 n{-std::sin(r) * std::cos(g), std::cos(r) * std::cos(g), -std::sin(g)};
-  const Vec3 p0{0, scene.ground.level, 0};
+  const Vec3 p0{scene.ground.pivot_x, scene.ground.level, 0};
   for (int y = roi.y1; y < roi.y2; ++y)
     for (int x = roi.x1; x < roi.x2; ++x) {
       const Vec3 o{x + 0.5, y + 0.5, 0};
       const Vec3 d = ortho ? view : Vec3{o[0] - eye[0], o[1] - eye[1], o[2] - eye[2]};
-      Vec3 pn = n, pp = p0;  // receiving plane: normal and a point
+      Vec3 pn = n, pp = p0;  // receiving plane: normal (to the lit side) and a point
       for (const ObjectPlane& ob : scene.objects)
         if (ob.matte.sample(x, y, ob.channel) > 0.5f) {
-          pn = {0, 0, 1};
+          pn = {0, 0, -1};
           pp = {0, 0, ob.depth};
           break;
         }
@@ -60,14 +60,14 @@ Image reference_shadow(ConstImageView caster, const Scene& scene, const Roi& roi
         double qx = 0, qy = 0;
         if (l.kind == LightKind::Point) {
           const Vec3& L = l.position;
-          if (L[2] == 0 || dot(n, L) - dot(n, p0) <= 0) continue;
+          if (std::abs(L[2]) <= 1e-9 || dot(pn, L) - dot(pn, pp) <= 0) continue;
           const double s = P[2] / (P[2] - L[2]);  // P + s (L - P) has z = 0
           if (!(s > 0 && s < 1)) continue;
           qx = P[0] + s * (L[0] - P[0]);
           qy = P[1] + s * (L[1] - P[1]);
         } else {
           const Vec3& D = l.position;
-          if (D[2] == 0 || dot(n, D) >= 0) continue;
+          if (std::abs(D[2]) <= 1e-9 * std::sqrt(dot(D, D)) || dot(pn, D) >= 0) continue;
           const double tt = P[2] / D[2];  // distance travelled past the billboard
           if (!(tt > 0)) continue;
           qx = P[0] - tt * D[0];

@@ -24,8 +24,10 @@
 #include "gpu_fixture.h"
 #include "reference_shadow.h"
 
-#ifdef CELFX_HAVE_SHADOW_CPU
-#include "core/shadow/shadow.h"
+// The CPU path is compared with once it is in the tree.
+#if __has_include("core/shadow/shadow_on_plane.h")
+#include "core/shadow/shadow_on_plane.h"
+#define CELFX_HAVE_SHADOW_CPU 1
 #endif
 
 namespace {
@@ -167,5 +169,45 @@ INSTANTIATE_TEST_SUITE_P(GoldenScenes, GpuVsCpu, ::testing::Values(0, 1, 2),
                          [](const ::testing::TestParamInfo<int>& i) {
                            return std::string(golden_scenes()[size_t(i.param)].name);
                          });
+
+}  // namespace
+
+namespace {
+
+TEST(GpuVsReference, ObjectPlanesBehindTheCharacter) {
+  CELFX_GPU_OR_SKIP(r);
+  // A light in front (z < 0) casts the shadow back onto the ground behind the
+  // billboard and onto two background objects (§4.2.35): a box at depth 80
+  // (its matte over the right of the display) and, where that matte does not
+  // reach, a second object listed after it at depth 20 overlapping it.
+  const Image caster = character(Roi(0, 0, 256, 256));
+  const Roi roi(-64, -32, 320, 256);
+  Image matte(roi, 2);
+  for (int y = 70; y < 256; ++y)
+    for (int x = 150; x < 320; ++x) matte.pixel(x, y)[0] = 1.0f;
+  for (int y = 100; y < 256; ++y)
+    for (int x = 120; x < 200; ++x) matte.pixel(x, y)[1] = 0.8f;
+  Scene s;
+  s.camera.fov_deg = 0;
+  s.camera.elevation_deg = 20;
+  s.ground.level = 60;
+  s.objects.push_back({matte.cview(), 0, 80.0});
+  s.objects.push_back({matte.cview(), 1, 20.0});
+  s.lights.push_back({LightKind::Point, {40, 420, -260}});
+  s.lights.push_back({LightKind::Directional, {0.7, -0.6, 1}});
+  s.lights.push_back({LightKind::Point, {100, 400, 300}});  // behind the objects: lights neither
+  Image gpu(roi, 1);
+  Status st = r->render(gpu.view(), caster.cview(), s, roi);
+  ASSERT_TRUE(st.is_ok()) << st.message();
+  const Image ref = reference_shadow(caster.cview(), s, roi);
+  dump("objects", caster, gpu, ref);
+  check("reference", "objects", gpu, ref);
+#ifdef CELFX_HAVE_SHADOW_CPU
+  Image cpu(roi, 1);
+  st = shadow_on_plane(cpu.view(), caster.cview(), s, roi, 0);
+  ASSERT_TRUE(st.is_ok()) << st.message();
+  check("CPU path", "objects", gpu, cpu);
+#endif
+}
 
 }  // namespace

@@ -21,7 +21,7 @@ std::array<double, 3> ndc(const Mat4& m, const Vec3& p) {
 TEST(LightSpace, PointLightMapsTheCasterBoxOntoTheWholeMap) {
   const Roi box(100, 50, 200, 250);
   Light light{LightKind::Point, {20, 400, 300}};
-  LightSpace ls = light_space(light, ground_plane(Ground{}), box);
+  LightSpace ls = light_space(light, plane_of_ground(Ground{}), box);
   ASSERT_TRUE(ls.active) << ls.why;
   auto a = ndc(ls.clip_from_world, {100, 50, 0});
   auto b = ndc(ls.clip_from_world, {200, 250, 0});
@@ -37,7 +37,7 @@ TEST(LightSpace, PointLightProjectsAGroundPointWhereTheSegmentCrossesTheBillboar
   // in front. The segment P -> L crosses z = 0 at s = 100 / 400 = 1/4:
   // Q = P + (L - P) / 4 = (140, 100, 0).
   const Roi box(100, 50, 200, 250);
-  LightSpace ls = light_space({LightKind::Point, {20, 400, 300}}, ground_plane(Ground{}), box);
+  LightSpace ls = light_space({LightKind::Point, {20, 400, 300}}, plane_of_ground(Ground{}), box);
   auto p = ndc(ls.clip_from_world, {180, 0, -100});
   auto q = ndc(ls.clip_from_world, {140, 100, 0});
   EXPECT_NEAR(p[0], q[0], 1e-5);
@@ -51,7 +51,7 @@ TEST(LightSpace, PointLightProjectsAGroundPointWhereTheSegmentCrossesTheBillboar
 
 TEST(LightSpace, LightInFrontLooksTheOtherWay) {
   const Roi box(0, 0, 64, 64);
-  LightSpace ls = light_space({LightKind::Point, {32, 200, -150}}, ground_plane(Ground{}), box);
+  LightSpace ls = light_space({LightKind::Point, {32, 200, -150}}, plane_of_ground(Ground{}), box);
   ASSERT_TRUE(ls.active);
   EXPECT_GT(ndc(ls.clip_from_world, {32, 10, 50})[2], 0);   // behind the billboard
   EXPECT_LT(ndc(ls.clip_from_world, {32, 10, -50})[2], 0);  // in front of it
@@ -61,7 +61,7 @@ TEST(LightSpace, DirectionalLightProjectsAlongItsDirection) {
   // Light travelling D = (1, -2, -1): P = (150, 0, -40) came from
   // Q = P - D * (Pz / Dz) = P - 40 D = (110, 80, 0).
   const Roi box(100, 50, 200, 250);
-  LightSpace ls = light_space({LightKind::Directional, {1, -2, -1}}, ground_plane(Ground{}), box);
+  LightSpace ls = light_space({LightKind::Directional, {1, -2, -1}}, plane_of_ground(Ground{}), box);
   ASSERT_TRUE(ls.active) << ls.why;
   auto p = ndc(ls.clip_from_world, {150, 0, -40});
   auto q = ndc(ls.clip_from_world, {110, 80, 0});
@@ -76,29 +76,23 @@ TEST(LightSpace, DegenerateLightsCastNothing) {
   const Roi box(0, 0, 10, 10);
   Ground ground;
   ground.level = 100;
-  const Plane g = ground_plane(ground);
+  const Plane g = plane_of_ground(ground);
   EXPECT_FALSE(light_space({LightKind::Point, {5, 300, 0}}, g, box).active);       // in the billboard
-  EXPECT_FALSE(light_space({LightKind::Point, {5, 50, 100}}, g, box).active);      // below the ground
   EXPECT_FALSE(light_space({LightKind::Directional, {1, -1, 0}}, g, box).active);  // parallel to it
-  EXPECT_FALSE(light_space({LightKind::Directional, {0, 1, -1}}, g, box).active);  // from below
   EXPECT_FALSE(light_space({LightKind::Directional, {0, 0, 0}}, g, box).active);
-  EXPECT_FALSE(light_space({LightKind::Point, {5, 300, 100}}, g, Roi()).active);   // no caster
-  EXPECT_TRUE(light_space({LightKind::Point, {5, 300, 100}}, g, box).active);
-}
-
-TEST(LightSpace, GroundPlaneFollowsGradientAndRotation) {
-  Ground g;
-  g.level = 40;
-  Plane p = ground_plane(g);
-  EXPECT_NEAR(p.n[1], 1, 1e-12);
-  EXPECT_NEAR(p.n[1] * 40 + p.d, 0, 1e-12);  // (0, level, 0) on it
-  g.gradient_deg = 90;                        // a wall facing the camera
-  p = ground_plane(g);
-  EXPECT_NEAR(p.n[2], -1, 1e-12);
-  g.gradient_deg = 0;
-  g.rotation_deg = 180;  // a ceiling
-  p = ground_plane(g);
-  EXPECT_NEAR(p.n[1], -1, 1e-12);
+  EXPECT_FALSE(light_space({LightKind::Point, {5, std::nan(""), 100}}, g, box).active);
+  EXPECT_FALSE(light_space({LightKind::Point, {5, 300, 100}}, g, Roi()).active);  // no caster
+  // Below the ground: nothing on the ground, but object planes may be lit.
+  LightSpace below = light_space({LightKind::Point, {5, 50, 100}}, g, box);
+  EXPECT_TRUE(below.active);
+  EXPECT_FALSE(below.lights_ground);
+  LightSpace from_below = light_space({LightKind::Directional, {0, 1, -1}}, g, box);
+  EXPECT_TRUE(from_below.active);
+  EXPECT_FALSE(from_below.lights_ground);
+  LightSpace above = light_space({LightKind::Point, {5, 300, 100}}, g, box);
+  EXPECT_TRUE(above.active && above.lights_ground);
+  EXPECT_EQ(above.homogeneous[3], 1.0f);
+  EXPECT_EQ(from_below.homogeneous[1], -1.0f / std::sqrt(2.0f));  // towards the light
 }
 
 TEST(LightSpace, PinholeEyeSitsAtTheDistanceFromTheFieldOfView) {
