@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,9 +20,16 @@ constexpr float kMaxSigma = 2000.0f;
 // closely (the result is a smooth piecewise cubic) with a support of about
 // 3.5 sigma.
 constexpr int kBoxPasses = 4;
-// Columns filtered together in the vertical pass: wide enough to use whole
-// cache lines, narrow enough that a strip of a 4K column stays in L2.
-constexpr int kStripWidth = 16;
+// Values filtered together: the lanes of a line buffer (buf[i * lanes + l]
+// is lane l of sample i), stored in float with zero padding beyond both
+// ends so the inner loops have no bounds tests. The horizontal pass packs
+// kRowLanes / nchannels rows side by side, the vertical pass a strip of
+// kColumnLanes / nchannels columns (two buffers of a 4K strip, 2 x 560 KB,
+// stay in L2), so the inner loops run over a fixed number of independent
+// lanes and vectorise.
+constexpr int kRowLanes = 8;
+constexpr int kColumnLanes = 64;
+constexpr int kMaxStackLanes = 128;
 
 // The extended box filter of Gwosdek, Grewenig, Bruhn & Weickert,
 // "Theoretical foundations of Gaussian convolution by extended box
@@ -31,7 +39,7 @@ constexpr int kStripWidth = 16;
 // not depend on how far the region processed extends around it.
 struct ExtendedBox {
   int r = 0;
-  double c_inner = 0, c_outer = 0;  // weight of taps |j| <= r, and of |j| = r+1
+  float c_inner = 0, c_outer = 0;  // weight of taps |j| <= r, and of |j| = r+1
 };
 
 ExtendedBox extended_box(double sigma) {
@@ -41,22 +49,69 @@ ExtendedBox extended_box(double sigma) {
   const double r = b.r;
   const double alpha = (2 * r + 1) * (r * (r + 1) / 3.0 - v) / (2.0 * (v - (r + 1) * (r + 1)));
   const double norm = 2 * r + 1 + 2 * alpha;
-  b.c_inner = 1.0 / norm;
-  b.c_outer = alpha / norm;
+  b.c_inner = float(1.0 / norm);
+  b.c_outer = float(alpha / norm);
   return b;
 }
 
-std::vector<double> gaussian_kernel(double sigma, int radius) {
+std::vector<float> gaussian_kernel(double sigma, int radius) {
   std::vector<double> k(size_t(2 * radius + 1));
   double sum = 0;
   for (int i = -radius; i <= radius; ++i) sum += k[size_t(i + radius)] = std::exp(-0.5 * i * i / (sigma * sigma));
-  for (double& v : k) v /= sum;
-  return k;
+  std::vector<float> out(k.size());
+  for (size_t i = 0; i < k.size(); ++i) out[i] = float(k[i] / sum);
+  return out;
 }
 
-// Filters `len` samples of `width` interleaved values each
-// (buf[i * width + j] is value j of sample i). Samples outside [0, len) read
-// as 0; results are exact at samples at least support() from either end.
+// kL > 0: that many lanes, known at compile time; kL == 0: `lanes` lanes.
+// out[i] = c_inner * sum_{|j|<=r} in[i+j] + c_outer * (in[i-r-1] + in[i+r+1]),
+// with a running sum so the cost per sample is constant. `in` holds r + 1
+// zero samples before 0 and after len - 1.
+template <int kL>
+void box_pass(const float* in, float* out, int len, int lanes, const ExtendedBox& b) {
+  const int L = kL > 0 ? kL : lanes;
+  float stack[kMaxStackLanes];
+  std::vector<float> heap;
+  float* sum = stack;
+  if (L > kMaxStackLanes) {
+    heap.resize(size_t(L));
+    sum = heap.data();
+  }
+  const int r = b.r;
+  const float ci = b.c_inner, co = b.c_outer;
+  for (int l = 0; l < L; ++l) sum[l] = 0;
+  for (int j = -r; j <= r; ++j)
+    for (int l = 0; l < L; ++l) sum[l] += in[std::ptrdiff_t(j) * L + l];
+  for (int i = 0; i < len; ++i) {
+    const float* lo = in + std::ptrdiff_t(i - r - 1) * L;
+    const float* hi = in + std::ptrdiff_t(i + r + 1) * L;
+    const float* drop = in + std::ptrdiff_t(i - r) * L;
+    float* o = out + std::ptrdiff_t(i) * L;
+    for (int l = 0; l < L; ++l) {
+      o[l] = ci * sum[l] + co * (lo[l] + hi[l]);
+      sum[l] += hi[l] - drop[l];
+    }
+  }
+}
+
+// out[i] = sum_k w[k] in[i + k - radius]; `in` holds `radius` zero samples
+// beyond each end.
+template <int kL>
+void kernel_pass(const float* in, float* out, int len, int lanes, const std::vector<float>& w) {
+  const int L = kL > 0 ? kL : lanes;
+  const int radius = int(w.size() / 2);
+  for (int i = 0; i < len; ++i) {
+    float* o = out + std::ptrdiff_t(i) * L;
+    for (int l = 0; l < L; ++l) o[l] = 0;
+    for (int k = 0; k <= 2 * radius; ++k) {
+      const float wk = w[size_t(k)];
+      const float* x = in + std::ptrdiff_t(i + k - radius) * L;
+      for (int l = 0; l < L; ++l) o[l] += wk * x[l];
+    }
+  }
+}
+
+// The filter of one axis over padded line buffers.
 class LineFilter {
  public:
   explicit LineFilter(double sigma) : sigma_(sigma) {
@@ -66,59 +121,111 @@ class LineFilter {
       kernel_ = gaussian_kernel(sigma_, int(std::ceil(3.0 * sigma_)));
   }
 
-  void run(std::vector<double>& buf, std::vector<double>& scratch, int len, int width) const {
-    if (sigma_ <= 0) return;
-    scratch.resize(buf.size());
-    if (sigma_ >= kBoxMinSigma) {
-      for (int pass = 0; pass < kBoxPasses; ++pass) {
-        box_pass(buf.data(), scratch.data(), len, width);
-        buf.swap(scratch);
-      }
-    } else {
-      kernel_pass(buf.data(), scratch.data(), len, width);
-      buf.swap(scratch);
-    }
+  /// Zero samples a buffer needs before its sample 0 and after its last.
+  int pad() const {
+    if (sigma_ >= kBoxMinSigma) return box_.r + 1;
+    return int(kernel_.size() / 2);
+  }
+
+  /// Buffers a and b each hold (len + 2 pad()) samples of `lanes` lanes with
+  /// zero padding; a holds the line. Returns the buffer holding the result
+  /// (a or b); the padding of both stays zero.
+  float* run(float* a, float* b, int len, int lanes) const {
+    if (lanes == kRowLanes) return run_lanes<kRowLanes>(a, b, len, lanes);
+    if (lanes == kColumnLanes) return run_lanes<kColumnLanes>(a, b, len, lanes);
+    return run_lanes<0>(a, b, len, lanes);
   }
 
  private:
-  // out[i] = c_inner * sum_{|j|<=r} in[i+j] + c_outer * (in[i-r-1] + in[i+r+1]),
-  // with a running sum so the cost per sample is constant.
-  void box_pass(const double* in, double* out, int len, int width) const {
-    const int r = box_.r;
-    std::vector<double> sum(size_t(width), 0.0);
-    for (int i = 0; i <= r && i < len; ++i)
-      for (int j = 0; j < width; ++j) sum[size_t(j)] += in[size_t(i) * size_t(width) + size_t(j)];
-    for (int i = 0; i < len; ++i) {
-      const double* lo = i - r - 1 >= 0 ? in + size_t(i - r - 1) * size_t(width) : nullptr;
-      const double* hi = i + r + 1 < len ? in + size_t(i + r + 1) * size_t(width) : nullptr;
-      const double* drop = i - r >= 0 ? in + size_t(i - r) * size_t(width) : nullptr;
-      double* o = out + size_t(i) * size_t(width);
-      for (int j = 0; j < width; ++j) {
-        const double l = lo ? lo[j] : 0.0, h = hi ? hi[j] : 0.0;
-        o[j] = box_.c_inner * sum[size_t(j)] + box_.c_outer * (l + h);
-        sum[size_t(j)] += h - (drop ? drop[j] : 0.0);
-      }
+  template <int kL>
+  float* run_lanes(float* a, float* b, int len, int lanes) const {
+    if (!(sigma_ > 0)) return a;
+    const std::ptrdiff_t off = std::ptrdiff_t(pad()) * lanes;
+    float* in = a + off;
+    float* out = b + off;
+    const int passes = sigma_ >= kBoxMinSigma ? kBoxPasses : 1;
+    for (int p = 0; p < passes; ++p) {
+      if (sigma_ >= kBoxMinSigma)
+        box_pass<kL>(in, out, len, lanes, box_);
+      else
+        kernel_pass<kL>(in, out, len, lanes, kernel_);
+      std::swap(in, out);
     }
-  }
-
-  void kernel_pass(const double* in, double* out, int len, int width) const {
-    const int r = int(kernel_.size() / 2);
-    std::fill(out, out + size_t(len) * size_t(width), 0.0);
-    for (int i = 0; i < len; ++i) {
-      double* o = out + size_t(i) * size_t(width);
-      const int k0 = std::max(-r, -i), k1 = std::min(r, len - 1 - i);
-      for (int k = k0; k <= k1; ++k) {
-        const double w = kernel_[size_t(k + r)];
-        const double* x = in + size_t(i + k) * size_t(width);
-        for (int j = 0; j < width; ++j) o[j] += w * x[j];
-      }
-    }
+    return in - off;
   }
 
   double sigma_;
   ExtendedBox box_;
-  std::vector<double> kernel_;
+  std::vector<float> kernel_;
 };
+
+// How many rows or columns of nch values fill `lanes` lanes exactly, or
+// `otherwise` when nch does not divide it.
+int group_of(int lanes, int nch, int otherwise) { return lanes % nch == 0 ? lanes / nch : otherwise; }
+
+// A group of rows of the horizontal pass: `rows` source rows (nullptr: a
+// row of zeros) packed as the lanes of `line` (row r's channel c is lane
+// r * nch + c), over `count` samples. kNch > 0: nch known at compile time
+// (rows * nch == kRowLanes); 0: one row of nch lanes.
+template <int kNch>
+void pack_rows(float* line, const float* const* src_rows, int count, int nch) {
+  const int n = kNch > 0 ? kNch : nch, rows = kNch > 0 ? kRowLanes / kNch : 1, L = rows * n;
+  for (int r = 0; r < rows; ++r) {
+    const float* p = src_rows[r];
+    float* l = line + r * n;
+    if (p) {
+      for (int x = 0; x < count; ++x, p += n, l += L)
+        for (int c = 0; c < n; ++c) l[c] = p[c];
+    } else {
+      for (int x = 0; x < count; ++x, l += L)
+        for (int c = 0; c < n; ++c) l[c] = 0.0f;
+    }
+  }
+}
+
+template <int kNch>
+void unpack_rows(float* const* dst_rows, const float* line, int count, int nch) {
+  const int n = kNch > 0 ? kNch : nch, rows = kNch > 0 ? kRowLanes / kNch : 1, L = rows * n;
+  for (int r = 0; r < rows; ++r) {
+    float* d = dst_rows[r];
+    if (!d) continue;
+    const float* l = line + r * n;
+    for (int x = 0; x < count; ++x, d += n, l += L)
+      for (int c = 0; c < n; ++c) d[c] = l[c];
+  }
+}
+
+void pack(float* line, const float* const* src_rows, int count, int nch) {
+  switch (kRowLanes % nch == 0 ? nch : 0) {
+    case 1: return pack_rows<1>(line, src_rows, count, nch);
+    case 2: return pack_rows<2>(line, src_rows, count, nch);
+    case 4: return pack_rows<4>(line, src_rows, count, nch);
+    case 8: return pack_rows<8>(line, src_rows, count, nch);
+    default: return pack_rows<0>(line, src_rows, count, nch);
+  }
+}
+
+void unpack(float* const* dst_rows, const float* line, int count, int nch) {
+  switch (kRowLanes % nch == 0 ? nch : 0) {
+    case 1: return unpack_rows<1>(dst_rows, line, count, nch);
+    case 2: return unpack_rows<2>(dst_rows, line, count, nch);
+    case 4: return unpack_rows<4>(dst_rows, line, count, nch);
+    case 8: return unpack_rows<8>(dst_rows, line, count, nch);
+    default: return unpack_rows<0>(dst_rows, line, count, nch);
+  }
+}
+
+// Copies `count` rows of n values, from rows `src_stride` apart to rows
+// `dst_stride` apart; n == kColumnLanes is unrolled.
+void copy_strip(const float* s, std::ptrdiff_t src_stride, float* d, std::ptrdiff_t dst_stride, int count, int n) {
+  if (n == kColumnLanes) {
+    for (int i = 0; i < count; ++i, s += src_stride, d += dst_stride)
+      for (int j = 0; j < kColumnLanes; ++j) d[j] = s[j];
+  } else {
+    for (int i = 0; i < count; ++i, s += src_stride, d += dst_stride)
+      for (int j = 0; j < n; ++j) d[j] = s[j];
+  }
+}
 
 }  // namespace
 
@@ -143,48 +250,68 @@ Status gaussian_blur(ImageView dst, ConstImageView src, float sigma_x, float sig
 
   const int mx = gaussian_blur_support(sigma_x), my = gaussian_blur_support(sigma_y);
   const LineFilter fx(sigma_x), fy(sigma_y);
+  const int width = roi.width();
 
   // Horizontal pass into `tmp`, which covers roi grown vertically by the
-  // vertical pass' support. Rows are independent, so any thread split gives
-  // the same result.
+  // vertical pass' support; groups of rows filtered side by side as lanes.
+  // Every lane is computed alone, so any grouping or thread split gives the
+  // same result.
   const Roi tmp_roi(roi.x1, roi.y1 - my, roi.x2, roi.y2 + my);
-  std::vector<double> tmp(size_t(tmp_roi.npixels()) * size_t(nch), 0.0);
-  const int line_x1 = roi.x1 - mx, line_len = roi.width() + 2 * mx;
-  parallel_for(tmp_roi.y1, tmp_roi.y2, nthreads, [&](int y0, int y1) {
-    std::vector<double> buf, scratch;
-    for (int y = y0; y < y1; ++y) {
-      buf.assign(size_t(line_len) * size_t(nch), 0.0);
-      if (src.valid() && y >= src.bounds().y1 && y < src.bounds().y2) {
-        const int xa = std::max(line_x1, src.bounds().x1), xb = std::min(line_x1 + line_len, src.bounds().x2);
-        for (int x = xa; x < xb; ++x) {
-          const float* p = src.pixel(x, y);
-          double* b = buf.data() + size_t(x - line_x1) * size_t(nch);
-          for (int c = 0; c < nch; ++c) b[c] = p[c];
-        }
+  const int tmp_h = tmp_roi.height();
+  // Every value of tmp is written below, so it is left uninitialised.
+  std::unique_ptr<float[]> tmp(new float[size_t(tmp_roi.npixels()) * size_t(nch)]);
+  const std::ptrdiff_t tmp_stride = std::ptrdiff_t(width) * nch;
+  const int line_x1 = roi.x1 - mx, line_len = width + 2 * mx;
+  const int rows = group_of(kRowLanes, nch, 1), row_lanes = rows * nch;
+  const int ngroups = (tmp_h + rows - 1) / rows;
+  const Roi sb = src.valid() ? src.bounds() : Roi();
+  const int xa = std::clamp(sb.x1, line_x1, line_x1 + line_len), xb = std::clamp(sb.x2, xa, line_x1 + line_len);
+  parallel_for(0, ngroups, nthreads, [&](int g0, int g1) {
+    const int pad = fx.pad();
+    const size_t size = size_t(line_len + 2 * pad) * size_t(row_lanes);
+    std::vector<float> a(size, 0.0f), b(size, 0.0f);
+    float* const line = a.data() + size_t(pad) * size_t(row_lanes);
+    const float* src_rows[kRowLanes];
+    float* dst_rows[kRowLanes];
+    for (int g = g0; g < g1; ++g) {
+      const int y0 = tmp_roi.y1 + g * rows;
+      for (int r = 0; r < rows; ++r) {
+        const int y = y0 + r;
+        src_rows[r] = (y < tmp_roi.y2 && y >= sb.y1 && y < sb.y2 && xb > xa) ? src.pixel(xa, y) : nullptr;
+        dst_rows[r] = y < tmp_roi.y2 ? tmp.get() + std::ptrdiff_t(y - tmp_roi.y1) * tmp_stride : nullptr;
       }
-      fx.run(buf, scratch, line_len, nch);
-      double* t = tmp.data() + size_t(y - tmp_roi.y1) * size_t(roi.width()) * size_t(nch);
-      std::copy_n(buf.data() + size_t(mx) * size_t(nch), size_t(roi.width()) * size_t(nch), t);
+      std::fill(line, line + size_t(xa - line_x1) * size_t(row_lanes), 0.0f);
+      std::fill(line + size_t(xb - line_x1) * size_t(row_lanes), line + size_t(line_len) * size_t(row_lanes), 0.0f);
+      pack(line + size_t(xa - line_x1) * size_t(row_lanes), src_rows, xb - xa, nch);
+      const float* res = fx.run(a.data(), b.data(), line_len, row_lanes) + size_t(pad) * size_t(row_lanes);
+      unpack(dst_rows, res + size_t(mx) * size_t(row_lanes), width, nch);
     }
   });
 
   // Vertical pass over strips of columns of `tmp` into dst.
-  const int nstrips = (roi.width() + kStripWidth - 1) / kStripWidth;
-  const int tmp_h = tmp_roi.height();
+  const int cols = group_of(kColumnLanes, nch, kColumnLanes);
+  const int col_lanes = cols * nch;
+  const int nstrips = (width + cols - 1) / cols;
+  const std::ptrdiff_t dst_stride = dst.row_bytes() / std::ptrdiff_t(sizeof(float));
+  const bool dst_rows_in_floats = dst.row_bytes() % std::ptrdiff_t(sizeof(float)) == 0;
   parallel_for(0, nstrips, nthreads, [&](int s0, int s1) {
-    std::vector<double> buf, scratch;
+    const int pad = fy.pad();
+    const size_t size = size_t(tmp_h + 2 * pad) * size_t(col_lanes);
+    std::vector<float> a(size, 0.0f), b(size, 0.0f);
+    float* const line = a.data() + size_t(pad) * size_t(col_lanes);
     for (int s = s0; s < s1; ++s) {
-      const int xa = roi.x1 + s * kStripWidth, xb = std::min(roi.x2, xa + kStripWidth);
-      const int width = (xb - xa) * nch;
-      buf.resize(size_t(tmp_h) * size_t(width));
-      for (int i = 0; i < tmp_h; ++i)
-        std::copy_n(tmp.data() + (size_t(i) * size_t(roi.width()) + size_t(xa - roi.x1)) * size_t(nch),
-                    size_t(width), buf.data() + size_t(i) * size_t(width));
-      fy.run(buf, scratch, tmp_h, width);
-      for (int y = roi.y1; y < roi.y2; ++y) {
-        const double* b = buf.data() + size_t(y - tmp_roi.y1) * size_t(width);
-        float* d = dst.pixel(xa, y);
-        for (int j = 0; j < width; ++j) d[j] = float(b[j]);
+      const int x0 = roi.x1 + s * cols, x1 = std::min(roi.x2, x0 + cols);
+      const int n = (x1 - x0) * nch;
+      if (n < col_lanes)
+        for (int i = 0; i < tmp_h; ++i) std::fill(line + size_t(i) * size_t(col_lanes) + n, line + size_t(i + 1) * size_t(col_lanes), 0.0f);
+      copy_strip(tmp.get() + std::ptrdiff_t(x0 - roi.x1) * nch, tmp_stride, line, col_lanes, tmp_h, n);
+      const float* res = fy.run(a.data(), b.data(), tmp_h, col_lanes) + size_t(pad) * size_t(col_lanes);
+      const float* first = res + std::ptrdiff_t(roi.y1 - tmp_roi.y1) * col_lanes;
+      if (dst_rows_in_floats) {
+        copy_strip(first, col_lanes, dst.pixel(x0, roi.y1), dst_stride, roi.height(), n);
+      } else {
+        for (int y = roi.y1; y < roi.y2; ++y)
+          std::copy_n(first + std::ptrdiff_t(y - roi.y1) * col_lanes, size_t(n), dst.pixel(x0, y));
       }
     }
   });
