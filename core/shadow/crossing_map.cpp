@@ -71,6 +71,16 @@ CrossingMap crossing_map(const Camera& camera, double image_height, const Plane&
   return m;
 }
 
+std::vector<std::vector<CrossingMap>> scene_crossing_maps(const Scene& scene, double image_height) {
+  std::vector<Plane> planes{plane_of_ground(scene.ground)};
+  for (const ObjectPlane& o : scene.objects) planes.push_back(plane_of_object(o.depth));
+  std::vector<std::vector<CrossingMap>> maps(planes.size());
+  for (size_t i = 0; i < planes.size(); ++i)
+    for (const Light& l : scene.lights)
+      maps[i].push_back(crossing_map(scene.camera, image_height, planes[i], scene.ground.lateral, l));
+  return maps;
+}
+
 std::optional<Vec3> receiving_point_at(const CrossingMap& m, double x, double y) {
   if (!m.active) return std::nullopt;
   const double w = m.w(x, y);

@@ -50,6 +50,10 @@ struct CrossingMap {
 CrossingMap crossing_map(const Camera& camera, double image_height, const Plane& plane, double lateral,
                          const Light& light);
 
+/// The maps of a whole scene, [receiver][light]: receiver 0 is the ground,
+/// receiver i > 0 is scene.objects[i - 1]'s plane.
+std::vector<std::vector<CrossingMap>> scene_crossing_maps(const Scene& scene, double image_height);
+
 /// The crossing point Q of display point (x, y), or empty where the pixel
 /// does not see the plane or the segment to the light misses the billboard.
 /// Agrees with billboard_crossing(receiving_point(...)) to rounding.

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// Overhead lighting (thesis §4.2.32, "Handling Overhead Lighting"): a light
+// straight above a billboard casts no shadow (it lies in the billboard
+// plane), so within a threshold of straight above it is replaced by virtual
+// lights set axisymmetrically around it, which put a soft shadow under the
+// character's feet. They follow the character: the thesis moves them by the
+// median point's displacement between frames; here they are centred on this
+// frame's median point (the anchor), which is the same thing without state
+// carried between frames, so any frame renders alone.
+
+#include <vector>
+
+#include "core/shadow/geometry.h"
+
+namespace celfx::shadow {
+
+constexpr int kDefaultOverheadCount = 4;
+
+/// Whether `light` is within `threshold_deg` of straight above `anchor`:
+/// the angle between the vertical (0, 1, 0) and the direction from the
+/// anchor to the light (a directional light: against its travel) is at
+/// most the threshold. False for a point light at the anchor and for
+/// non-finite input.
+bool is_overhead(const Light& light, const Vec3& anchor, double threshold_deg);
+
+/// The lights that stand for `light` (§4.2.32): {light} when it is not
+/// overhead (is_overhead) or count <= 0; else `count` virtual lights on a
+/// horizontal circle of radius `spread` (pixels) centred straight above
+/// `anchor` at the light's height: point lights at
+/// (anchor.x + spread cos a_k, light.y, anchor.z + spread sin a_k),
+/// a_k = a_0 + 2 pi k / count, with a_0 = pi / count for an even count and
+/// -pi / 2 for an odd one, so that none lies in the billboard plane
+/// (where it would cast nothing) and the set is mirror-symmetric left to
+/// right. A directional light gives directional lights travelling from
+/// those points, taken at height light.distance (1000 pixels when 0), to
+/// the anchor; they keep its distance. Their shadows are averaged
+/// (shadow_on_plane), so where all overlap, under the feet, the shadow is
+/// full.
+std::vector<Light> overhead_virtual_lights(const Light& light, const Vec3& anchor, int count, double spread,
+                                           double threshold_deg);
+
+}  // namespace celfx::shadow

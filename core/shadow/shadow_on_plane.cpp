@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "core/shadow/shadow_on_plane.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/algo/parallel.h"
+#include "core/shadow/bilinear.h"
+#include "core/shadow/crossing_map.h"
+
+namespace celfx::shadow {
+namespace {
+
+// A crossing map's affine functions restricted to one row: f = c + a x.
+struct RowFn {
+  double c = 0, a = 0;
+  RowFn() = default;
+  RowFn(const Affine& f, double y) : c(f.c + f.b * y), a(f.a) {}
+  double operator()(double x) const { return c + a * x; }
+};
+
+struct RowMap {
+  RowFn px, py, pz, w, qx, qy, qw, side;
+  RowMap(const CrossingMap& m, double y)
+      : px(m.px, y), py(m.py, y), pz(m.pz, y), w(m.w, y), qx(m.qx, y), qy(m.qy, y), qw(m.qw, y), side(m.side, y) {}
+
+  /// Q at x, or false where the crossing does not exist.
+  bool crossing(double x, double& qxo, double& qyo) const {
+    if (!(w(x) > 0) || !(side(x) >= 0)) return false;
+    const double d = qw(x);
+    if (!(d > 0)) return false;
+    qxo = qx(x) / d;
+    qyo = qy(x) / d;
+    return std::isfinite(qxo) && std::isfinite(qyo);
+  }
+};
+
+// |PQ| and |PQ| / |QL| at x where the crossing exists.
+bool distances_at(const RowMap& r, const Light& light, double x, double& pq, double& ratio) {
+  double qx = 0, qy = 0;
+  if (!r.crossing(x, qx, qy)) return false;
+  const double w = r.w(x);
+  const Vec3 p{r.px(x) / w, r.py(x) / w, r.pz(x) / w};
+  const Vec3 q{qx, qy, 0};
+  pq = norm(p - q);
+  const double ql = light.kind == LightKind::Point ? norm(light.position - q) : light.distance;
+  ratio = ql > 0 ? pq / ql : 0.0;
+  if (!std::isfinite(pq) || !std::isfinite(ratio)) return false;
+  return true;
+}
+
+// Pixel index range [i0, i1] on a row whose centres x + 0.5 may satisfy
+// `conds`, within [x1, x2), widened by one pixel against rounding (the
+// pixels themselves are tested exactly).
+bool pixel_range(const std::vector<Affine>& conds, double y, int x1, int x2, int& i0, int& i1) {
+  double lo = double(x1) + 0.5, hi = double(x2) - 0.5;
+  if (!row_interval(conds, y, lo, hi)) return false;
+  i0 = std::max(x1, int(std::ceil(lo - 0.5)) - 1);
+  i1 = std::min(x2 - 1, int(std::floor(hi - 0.5)) + 1);
+  return i0 <= i1;
+}
+
+Status run(ImageView dst, ImageView distances, ConstImageView caster_alpha, const Scene& scene, Roi roi,
+           int nthreads) {
+  const char* fn = "shadow_on_plane";
+  if (!dst.valid()) return Status::bad_input(std::string(fn) + ": invalid destination image");
+  if (dst.nchannels() != 1)
+    return Status::bad_input(std::string(fn) + ": the destination has " + std::to_string(dst.nchannels()) +
+                             " channels, a matte has 1");
+  if (roi.empty()) roi = dst.bounds();
+  if (!dst.bounds().contains(roi)) return Status::bad_input(std::string(fn) + ": roi outside the destination");
+  const bool want_dist = distances.valid();
+  if (want_dist && (distances.nchannels() != 2 || !distances.bounds().contains(roi)))
+    return Status::bad_input(std::string(fn) + ": distances must have 2 channels and hold roi");
+  if (!std::isfinite(scene.camera.fov_deg) || !std::isfinite(scene.camera.elevation_deg))
+    return Status::bad_param(std::string(fn) + ": camera field of view and elevation must be finite");
+
+  const BilinearSampler alpha(caster_alpha, caster_alpha.valid() ? caster_alpha.nchannels() - 1 : 0);
+  const auto maps = scene_crossing_maps(scene, double(alpha.bounds().height()));
+  const size_t nlights = scene.lights.size();
+  const float inv_lights = nlights ? 1.0f / float(nlights) : 0.0f;
+  // Q must fall within one pixel of the alpha's bounds to read anything.
+  const Roi box = alpha.bounds().empty() ? Roi() : alpha.bounds().expanded(1);
+  std::vector<std::vector<std::vector<Affine>>> sample_conds(maps.size()), valid_conds(maps.size());
+  for (size_t k = 0; k < maps.size(); ++k)
+    for (const CrossingMap& m : maps[k]) {
+      sample_conds[k].push_back(crossing_conditions(m, box));
+      valid_conds[k].push_back(crossing_conditions(m, Roi()));
+    }
+
+  parallel_for(roi.y1, roi.y2, nthreads, [&](int ya, int yb) {
+    const int width = roi.width();
+    std::vector<unsigned> recv(size_t(width), 0);
+    std::vector<float> acc(static_cast<size_t>(width));
+    std::vector<double> dsum(want_dist ? size_t(width) * 2 : 0);
+    std::vector<unsigned> dcount(want_dist ? size_t(width) : 0);
+    for (int y = ya; y < yb; ++y) {
+      const double cy = y + 0.5;
+      // The receiving surface of each pixel: the first object covering it.
+      bool objects = false;
+      if (!scene.objects.empty())
+        for (int i = 0; i < width; ++i) {
+          unsigned r = 0;
+          for (size_t o = 0; o < scene.objects.size() && !r; ++o) {
+            const ObjectPlane& op = scene.objects[o];
+            if (op.matte.valid() && op.matte.sample(roi.x1 + i, y, op.channel) > 0.5f) r = unsigned(o + 1);
+          }
+          recv[size_t(i)] = r;
+          objects = objects || r;
+        }
+      std::fill(acc.begin(), acc.end(), 0.0f);
+      if (want_dist) {
+        std::fill(dsum.begin(), dsum.end(), 0.0);
+        std::fill(dcount.begin(), dcount.end(), 0u);
+      }
+      for (size_t k = 0; k < maps.size(); ++k) {
+        if (k > 0 && !objects) break;
+        for (size_t l = 0; l < nlights; ++l) {
+          const CrossingMap& m = maps[k][l];
+          if (!m.active) continue;
+          const RowMap rm(m, cy);
+          int i0 = 0, i1 = -1;
+          if (!box.empty() && pixel_range(sample_conds[k][l], cy, roi.x1, roi.x2, i0, i1))
+            for (int x = i0; x <= i1; ++x) {
+              const size_t i = size_t(x - roi.x1);
+              if (recv[i] != k) continue;
+              double qx = 0, qy = 0;
+              if (rm.crossing(x + 0.5, qx, qy)) acc[i] += alpha.at(qx, qy);
+            }
+          if (want_dist && pixel_range(valid_conds[k][l], cy, roi.x1, roi.x2, i0, i1))
+            for (int x = i0; x <= i1; ++x) {
+              const size_t i = size_t(x - roi.x1);
+              double pq = 0, ratio = 0;
+              if (recv[i] != k || !distances_at(rm, m.light, x + 0.5, pq, ratio)) continue;
+              dsum[2 * i] += pq;
+              dsum[2 * i + 1] += ratio;
+              ++dcount[i];
+            }
+        }
+      }
+      float* d = dst.pixel(roi.x1, y);
+      for (int i = 0; i < width; ++i) d[i] = std::min(1.0f, acc[size_t(i)] * inv_lights);
+      if (want_dist) {
+        float* dd = distances.pixel(roi.x1, y);
+        for (size_t i = 0; i < size_t(width); ++i) {
+          const double n = dcount[i] ? double(dcount[i]) : 1.0;
+          dd[2 * i] = float(dsum[2 * i] / n);
+          dd[2 * i + 1] = float(dsum[2 * i + 1] / n);
+        }
+      }
+    }
+  });
+  return Status::ok();
+}
+
+}  // namespace
+
+Status shadow_on_plane(ImageView dst, ConstImageView caster_alpha, const Scene& scene, Roi roi, int nthreads) {
+  return run(dst, ImageView(), caster_alpha, scene, roi, nthreads);
+}
+
+Status shadow_on_plane(ImageView dst, ImageView distances, ConstImageView caster_alpha, const Scene& scene,
+                       Roi roi, int nthreads) {
+  if (!distances.valid()) return Status::bad_input("shadow_on_plane: invalid distances image");
+  return run(dst, distances, caster_alpha, scene, roi, nthreads);
+}
+
+}  // namespace celfx::shadow
