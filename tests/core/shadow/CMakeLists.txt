@@ -4,4 +4,8 @@ celfx_add_gtest(test_core_shadow
     test_geometry.cpp
     test_shadow_on_plane.cpp
     test_shadow_region.cpp
+    test_alpha_analysis.cpp
+    test_overhead.cpp
+    test_image_lag.cpp
+    test_softness.cpp
   LIBRARIES celfx_shadow)
