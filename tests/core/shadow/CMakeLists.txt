@@ -8,4 +8,5 @@ celfx_add_gtest(test_core_shadow
     test_overhead.cpp
     test_image_lag.cpp
     test_softness.cpp
+    test_shadow_caster.cpp
   LIBRARIES celfx_shadow)
