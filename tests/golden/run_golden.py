@@ -6,7 +6,10 @@ A case is a folder plugins/<Node>/cases/<case>/ holding:
   case.json   {"description": "...",
                "args": ["{data}/...", "--fx", "org.celfx.X", "p=1", "-o", "{out}/x.exr"],
                "outputs": ["x.exr"],            # files the command writes under {out}
-               "thresholds": {...}}             # optional, overrides the defaults below
+               "thresholds": {...},             # optional, overrides the defaults below
+               "update_without": ["--gpu"]}     # optional: arguments left out when
+                                                # regenerating (the reference of a GPU
+                                                # case is the CPU path's output)
   ref/        the reference images, one per output, same file names
 
 {data} expands to tests/data, {case} to the case folder, {out} to the case's
@@ -54,7 +57,10 @@ def main():
     shutil.rmtree(args.out, ignore_errors=True)
     os.makedirs(args.out)
     subst = {"data": args.data, "case": args.case, "out": args.out}
-    cmd = [args.celfx] + [expand(a, subst) for a in case["args"]]
+    case_args = case["args"]
+    if args.update:
+        case_args = [a for a in case_args if a not in case.get("update_without", [])]
+    cmd = [args.celfx] + [expand(a, subst) for a in case_args]
     env = dict(os.environ, OFX_PLUGIN_PATH=args.plugin_path)
     env.pop("OCIO", None)  # goldens are made with the shipped config
     print("$", " ".join(cmd), flush=True)
