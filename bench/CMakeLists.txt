@@ -1,7 +1,13 @@
 # Benchmarks run on demand, never as tests: `cmake --build build --target bench`.
+if(TARGET celfx_shadow)
+  add_executable(shadow_caster_bench EXCLUDE_FROM_ALL shadow_caster_bench.cpp)
+  celfx_warnings(shadow_caster_bench)
+  target_link_libraries(shadow_caster_bench PRIVATE celfx_shadow ${OpenCV_LIBS})
+endif()
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_custom_target(bench
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/passthrough.py" --celfx "$<TARGET_FILE:celfx>"
-    DEPENDS celfx USES_TERMINAL COMMENT "celfx passthrough against oiiotool")
+    COMMAND "$<TARGET_FILE:shadow_caster_bench>"
+    DEPENDS celfx shadow_caster_bench USES_TERMINAL COMMENT "celfx benchmarks")
 endif()
