@@ -192,6 +192,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"missing_layer", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur --clip 'Source={data}/silhouettes/horse_binary_fg255.png:shadow'", "no layer 'shadow'"},
         BadCase{"mismatched_sizes", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur --clip 'Source={data}/exr/DisplayWindow_t01.exr'", "differs from the input's"},
         BadCase{"mismatched_sequence", "'{out}/mixed.#.exr' --frames 2 --fx org.celfx.Blur", "differs from the first frame's"},
+        BadCase{"shadow_background_size", "'{data}/characters/tux_small/walk-0.png' --fx org.celfx.ShadowCaster --clip 'Background={data}/backgrounds/bg_meadow.jpg'", "differs from the input's"},
+        BadCase{"shadow_nan_alpha", "'{out}/nan.exr' --fx org.celfx.ShadowCaster", "nan.exr"},
+        BadCase{"shadow_bad_elevation", "'{data}/characters/tux_small/walk-0.png' --fx org.celfx.ShadowCaster lightElevation=120", "outside its range"},
         BadCase{"deep_file", "'{data}/exr/v2_LowResLeftView_Trunks.exr'", "v2_LowResLeftView_Trunks.exr"}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return i.param.name; });
 

@@ -15,34 +15,28 @@
 
 namespace celfx::shadow::testing {
 
-struct SharedRenderer {
-  std::unique_ptr<gpu::ShadowMapRenderer> renderer;
-  std::string reason;
-  bool tried = false;
-};
-inline SharedRenderer& shared_state() {
-  static SharedRenderer s;
-  return s;
-}
-
-/// The renderer is released before main returns (not by a static
-/// destructor, which would run after Mesa's own exit handlers).
-class RendererEnvironment : public ::testing::Environment {
- public:
-  void TearDown() override { shared_state().renderer.reset(); }
-};
-inline ::testing::Environment* const kRendererEnvironment =
-    ::testing::AddGlobalTestEnvironment(new RendererEnvironment);
-
+/// The renderer lives as long as the process, as the plugin's does, and is
+/// never destroyed: destroying it terminates the EGL display, which unloads
+/// Mesa's driver before LeakSanitizer looks, so the driver's caches would
+/// read as leaks of an unknown module (see the report in
+/// test_shadow_map_renderer.cpp, DISABLED_TwoRenderers...).
 inline gpu::ShadowMapRenderer* shared_renderer(std::string& why) {
-  SharedRenderer& s = shared_state();
-  if (!s.tried) {
-    s.tried = true;
-    Status st = gpu::ShadowMapRenderer::create(s.renderer);
-    if (!st) s.reason = st.message();
-  }
-  why = s.reason;
-  return s.renderer.get();
+  struct Shared {
+    gpu::ShadowMapRenderer* renderer = nullptr;
+    std::string reason;
+  };
+  static Shared* const shared = [] {
+    auto* s = new Shared;  // never freed: reachable for the life of the process
+    std::unique_ptr<gpu::ShadowMapRenderer> r;
+    Status st = gpu::ShadowMapRenderer::create(r);
+    if (st)
+      s->renderer = r.release();
+    else
+      s->reason = st.message();
+    return s;
+  }();
+  why = shared->reason;
+  return shared->renderer;
 }
 
 #define CELFX_GPU_OR_SKIP(r)                                                     \

@@ -18,8 +18,8 @@ double bilinear(ConstImageView img, int c, double x, double y) {
   const int x0 = int(fx0), y0 = int(fy0);
   const double fx = sx - fx0, fy = sy - fy0;
   auto a = [&](int i, int j) {
-    const double v = img.sample(i, j, c);
-    return v > 0 ? std::min(v, 1.0) : 0.0;
+    const double v = img.sample(i, j, c);  // non-finite reads as 0, clamped to [0, 1]
+    return std::isfinite(v) && v > 0 ? std::min(v, 1.0) : 0.0;
   };
   return (1 - fy) * ((1 - fx) * a(x0, y0) + fx * a(x0 + 1, y0)) + fy * ((1 - fx) * a(x0, y0 + 1) + fx * a(x0 + 1, y0 + 1));
 }

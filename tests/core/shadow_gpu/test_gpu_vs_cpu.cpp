@@ -24,10 +24,9 @@
 #include "gpu_fixture.h"
 #include "reference_shadow.h"
 
-// The CPU path is compared with once it is in the tree.
-#if __has_include("core/shadow/shadow_on_plane.h")
+// CELFX_HAVE_SHADOW_CPU: celfx_shadow builds shadow_on_plane (CMakeLists.txt).
+#ifdef CELFX_HAVE_SHADOW_CPU
 #include "core/shadow/shadow_on_plane.h"
-#define CELFX_HAVE_SHADOW_CPU 1
 #endif
 
 namespace {

@@ -130,6 +130,17 @@ TEST(ShadowMapRenderer, DegenerateScenesGiveZerosAndNoNaN) {
   const Image out = render(*r, nan_caster, grazing, roi);
   for (int y = roi.y1; y < roi.y2; ++y)
     for (int x = roi.x1; x < roi.x2; ++x) ASSERT_TRUE(std::isfinite(out.pixel(x, y)[0]));
+  // Infinite alpha reads as 0 too (the CPU path's rule).
+  Image inf_caster = caster;
+  for (int y = 0; y < 128; ++y)
+    for (int x = 0; x < 128; ++x)
+      if (inf_caster.pixel(x, y)[3] > 0) inf_caster.pixel(x, y)[3] = INFINITY;
+  EXPECT_TRUE(all_zero(render(*r, inf_caster, ok, roi)));
+  // A camera that is not finite is a parameter error.
+  Scene bad = ok;
+  bad.camera.elevation_deg = std::nan("");
+  Image dst(roi, 1);
+  EXPECT_EQ(r->render(dst.view(), caster.cview(), bad, roi).code(), StatusCode::BadParam);
 }
 
 TEST(ShadowMapRenderer, WritesOnlyChannelZeroInsideTheRoi) {
