@@ -109,7 +109,7 @@ Roi alpha_support(ConstImageView alpha, int channel) {
   for (int y = b.y1; y < b.y2; ++y) {
     const float* p = alpha.pixel(b.x1, y) + channel;
     for (int x = b.x1; x < b.x2; ++x, p += alpha.nchannels()) {
-      if (*p > 0.0f) {  // false for NaN
+      if (clean_alpha(*p) > 0.0f) {  // NaN and inf read as 0 (shadow.h)
         x1 = std::min(x1, x);
         x2 = std::max(x2, x + 1);
         y1 = std::min(y1, y);

@@ -16,6 +16,7 @@
 //    receivers beyond it (on the far side from the light) have NDC depth > 0.
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -76,8 +77,15 @@ struct MapSize {
 };
 MapSize shadow_map_size(int w, int h, int max_texture, double scale = 2.0, double max_texels = 8.0 * 1024 * 1024);
 
+/// Alpha as both paths read it (core/shadow/shadow.h's rule): clamped to
+/// [0, 1], non-finite values (NaN, inf) as 0.
+inline float clean_alpha(float v) {
+  if (!(v >= 0.0f)) return 0.0f;                  // negative or NaN
+  return v <= 1.0f ? v : (std::isinf(v) ? 0.0f : 1.0f);
+}
+
 /// Smallest box holding every pixel of `alpha` channel `channel` above 0
-/// (or NaN-free positive); empty when there is none.
+/// (non-finite alpha reads as 0, as in the CPU path); empty when there is none.
 Roi alpha_support(ConstImageView alpha, int channel);
 
 /// Applies a column-major matrix to (x, y, z, 1); for tests.

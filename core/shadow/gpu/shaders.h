@@ -3,12 +3,19 @@
 // GLSL ES 3.00 sources of the two passes of the GPU shadow path. Conventions
 // (shared with light_space.h): world units are pixels, the billboard is
 // z = 0, pixel (x, y)'s sample point is (x + 0.5, y + 0.5).
+//
+// The sources have no #version line: the renderer prepends
+// "#version 300 es" and "#define PACKED 1" where float colour targets exist
+// (EXT_color_buffer_float): the shadow map's depth is then copied next to
+// the coverage in one RG32F texel, so a PCF tap is one fetch; else
+// PACKED 0: coverage in R8 (quantised to 1/255), depth read from the depth
+// texture itself.
 
 namespace celfx::shadow::gpu::glsl {
 
 /// Pass 1, per light: the billboard quad (z = 0, covering the caster box)
 /// seen from the light.
-inline constexpr const char* kShadowVertex = R"(#version 300 es
+inline constexpr const char* kShadowVertex = R"(
 layout(location = 0) in vec2 a_world;   // billboard point (x, y, 0)
 uniform mat4 u_clip_from_world;
 out vec2 v_world;
@@ -21,7 +28,7 @@ void main() {
 /// Writes depth (fixed function) and the caster's bilinearly filtered alpha
 /// as coverage; fragments with no alpha are discarded, so they leave the
 /// cleared depth (1, nothing there) and coverage 0.
-inline constexpr const char* kShadowFragment = R"(#version 300 es
+inline constexpr const char* kShadowFragment = R"(
 precision highp float;
 precision highp int;
 uniform highp sampler2D u_alpha;   // R32F, texel (i, j) = pixel u_alpha_origin + (i, j)
@@ -44,12 +51,16 @@ void main() {
   float a = mix(mix(texel(ij), texel(ij + ivec2(1, 0)), f.x),
                 mix(texel(ij + ivec2(0, 1)), texel(ij + ivec2(1, 1)), f.x), f.y);
   if (!(a > 0.0)) discard;
+#if PACKED
+  o_coverage = vec4(gl_FragCoord.z, min(a, 1.0), 0.0, 1.0);
+#else
   o_coverage = vec4(min(a, 1.0), 0.0, 0.0, 1.0);
+#endif
 }
 )";
 
 /// Pass 2: a full-screen triangle over one output tile.
-inline constexpr const char* kViewVertex = R"(#version 300 es
+inline constexpr const char* kViewVertex = R"(
 void main() {
   vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
   gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
@@ -63,7 +74,7 @@ void main() {
 /// sub-texel position ([1-f, 1, 1, f] / 3 per axis), each tap contributing
 /// coverage * (receiver deeper than the stored occluder). The mean over the
 /// lights is the shadow value in [0, 1].
-inline constexpr const char* kViewFragment = R"(#version 300 es
+inline constexpr const char* kViewFragment = R"(
 precision highp float;
 precision highp int;
 precision highp sampler2DArray;
@@ -82,16 +93,21 @@ uniform float u_bias[MAX_LIGHTS];
 uniform int u_lights_ground[MAX_LIGHTS];  // 1: on the ground's lit side
 uniform vec4 u_light_h[MAX_LIGHTS];       // (L, 1) or (-D, 0): tests an object plane's lit side
 uniform float u_weight;          // 1 / (number of lights in the scene)
-uniform sampler2DArray u_depth;  // DEPTH_COMPONENT32F, one layer per light
-uniform sampler2DArray u_coverage;  // coverage, one layer per light
+uniform sampler2DArray u_depth;     // DEPTH_COMPONENT32F, one layer per light (PACKED 0)
+uniform sampler2DArray u_coverage;  // PACKED: RG32F (depth, coverage); else R8 coverage
 uniform ivec2 u_map_size;        // texels in use (the textures may be larger)
 layout(location = 0) out vec4 o_shadow;
 
 float tap(int layer, ivec2 ij, ivec2 size, float receiver) {
   if (any(lessThan(ij, ivec2(0))) || any(greaterThanEqual(ij, size))) return 0.0;
   ivec3 t = ivec3(ij, layer);
-  float occluder = texelFetch(u_depth, t, 0).r * 2.0 - 1.0;  // NDC
+#if PACKED
+  vec2 dc = texelFetch(u_coverage, t, 0).rg;
+  return receiver > dc.r * 2.0 - 1.0 ? dc.g : 0.0;  // window depth -> NDC
+#else
+  float occluder = texelFetch(u_depth, t, 0).r * 2.0 - 1.0;
   return receiver > occluder ? texelFetch(u_coverage, t, 0).r : 0.0;
+#endif
 }
 
 float pcf(int i, vec3 p) {
@@ -99,6 +115,9 @@ float pcf(int i, vec3 p) {
   if (!(c.w > 0.0)) return 0.0;  // behind a point light
   vec3 ndc = c.xyz / c.w;
   float receiver = ndc.z - u_bias[i];
+  // Nearer the light than the nearest occluder, the billboard (NDC depth 0
+  // by construction of the light space): lit, no tap needed.
+  if (!(receiver > 0.0)) return 0.0;
   ivec2 size = u_map_size;
   vec2 st = (ndc.xy * 0.5 + 0.5) * vec2(size) - 0.5;  // texel space, centres on integers
   if (any(lessThan(st, vec2(-3.0))) || any(greaterThan(st, vec2(size) + 2.0))) return 0.0;
@@ -141,7 +160,8 @@ void main() {
     bool lit = on_object ? dot(plane, u_light_h[i]) > 0.0 : u_lights_ground[i] != 0;
     if (lit) s += pcf(i, p);
   }
-  o_shadow = vec4(clamp(s * u_weight, 0.0, 1.0), 0.0, 0.0, 1.0);
+  s *= u_weight;
+  o_shadow = vec4(s > 0.0 ? min(s, 1.0) : 0.0, 0.0, 0.0, 1.0);  // NaN -> 0
 }
 )";
 

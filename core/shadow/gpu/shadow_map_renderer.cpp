@@ -93,9 +93,11 @@ Status ShadowMapRenderer::Impl::init() {
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);
   glGetIntegerv(GL_MAX_VIEWPORT_DIMS, max_viewport);
   float_output = has_extension("GL_EXT_color_buffer_float");
-  Status s = build_program(glsl::kShadowVertex, glsl::kShadowFragment, "shadow-map", shadow_program);
+  const std::string head = std::string("#version 300 es\n#define PACKED ") + (float_output ? "1" : "0") + "\n";
+  Status s = build_program((head + glsl::kShadowVertex).c_str(), (head + glsl::kShadowFragment).c_str(),
+                           "shadow-map", shadow_program);
   if (!s) return s;
-  s = build_program(glsl::kViewVertex, glsl::kViewFragment, "view", view_program);
+  s = build_program((head + glsl::kViewVertex).c_str(), (head + glsl::kViewFragment).c_str(), "view", view_program);
   if (!s) return s;
   u_shadow_matrix = glGetUniformLocation(shadow_program, "u_clip_from_world");
   u_alpha_origin = glGetUniformLocation(shadow_program, "u_alpha_origin");
@@ -149,7 +151,7 @@ void ShadowMapRenderer::Impl::grow_maps(int w, int h, int layers) {
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_MODE, GL_NONE);
   glGenTextures(1, &coverage_array);
   glBindTexture(GL_TEXTURE_2D_ARRAY, coverage_array);
-  glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, float_output ? GL_R32F : GL_R8, map_cap[0], map_cap[1], map_cap[2]);
+  glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, float_output ? GL_RG32F : GL_R8, map_cap[0], map_cap[1], map_cap[2]);
   set_nearest(GL_TEXTURE_2D_ARRAY);
 }
 
@@ -161,7 +163,7 @@ void ShadowMapRenderer::Impl::upload_alpha(ConstImageView alpha, int channel, co
   for (int y = in.y1; y < in.y2; ++y) {
     const float* p = alpha.pixel(in.x1, y) + channel;
     float* q = staging.data() + size_t(y - box.y1) * size_t(w) + size_t(in.x1 - box.x1);
-    for (int x = in.x1; x < in.x2; ++x, p += alpha.nchannels()) *q++ = *p > 0.0f ? std::min(*p, 1.0f) : 0.0f;
+    for (int x = in.x1; x < in.x2; ++x, p += alpha.nchannels()) *q++ = clean_alpha(*p);  // as the CPU reads it
   }
   glBindTexture(GL_TEXTURE_2D, alpha_tex);
   glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RED, GL_FLOAT, staging.data());
@@ -174,7 +176,7 @@ Status ShadowMapRenderer::Impl::shadow_pass(const LightSpace& ls, int layer, con
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     return Status::error("GPU shadow: the shadow-map framebuffer is incomplete");
   glViewport(0, 0, map.width, map.height);
-  glClearColor(0, 0, 0, 0);
+  glClearColor(float_output ? 1.0f : 0.0f, 0, 0, 0);  // PACKED: (far depth, no coverage)
   glClearDepthf(1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
@@ -321,6 +323,8 @@ void ShadowMapRenderer::set_max_tile(int pixels) {
 
 Status ShadowMapRenderer::render(ImageView dst, ConstImageView caster_alpha, const Scene& scene, const Roi& roi) {
   if (!dst.valid()) return Status::bad_input("GPU shadow: no destination image");
+  if (!std::isfinite(scene.camera.fov_deg) || !std::isfinite(scene.camera.elevation_deg))
+    return Status::bad_param("GPU shadow: the camera's field of view and elevation must be finite");
   const Roi area = roi.empty() ? dst.bounds() : roi_intersection(roi, dst.bounds());
   if (area.empty()) return Status::ok();
   auto fill_zero = [&] {
