@@ -4,8 +4,8 @@
 // written from scene.h's text alone (independent of the GPU path's code):
 // per display pixel the eye ray, its hit on the receiving plane, the segment
 // to each light, the bilinear alpha where it crosses the billboard; the mean
-// over the lights. The GPU path is checked against it (and against the CPU
-// path, core/shadow, when that is built).
+// over the lights. The GPU path is checked against it and against the CPU
+// path (shadow_on_plane): two independent statements of one model.
 
 #include "core/image/image.h"
 #include "core/shadow/scene.h"

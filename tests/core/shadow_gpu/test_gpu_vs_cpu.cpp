@@ -24,10 +24,7 @@
 #include "gpu_fixture.h"
 #include "reference_shadow.h"
 
-// CELFX_HAVE_SHADOW_CPU: celfx_shadow builds shadow_on_plane (CMakeLists.txt).
-#ifdef CELFX_HAVE_SHADOW_CPU
 #include "core/shadow/shadow_on_plane.h"
-#endif
 
 namespace {
 
@@ -156,12 +153,10 @@ TEST_P(GpuVsCpu, WithinTheStatedTolerance) {
   const Image ref = reference_shadow(caster.cview(), g.scene, roi);
   dump(g.name, caster, gpu, ref);
   check("reference", g.name, gpu, ref);
-#ifdef CELFX_HAVE_SHADOW_CPU
   Image cpu(roi, 1);
   s = shadow_on_plane(cpu.view(), caster.cview(), g.scene, roi, 0);
   ASSERT_TRUE(s.is_ok()) << s.message();
   check("CPU path", g.name, gpu, cpu);
-#endif
 }
 
 INSTANTIATE_TEST_SUITE_P(GoldenScenes, GpuVsCpu, ::testing::Values(0, 1, 2),
@@ -201,12 +196,10 @@ TEST(GpuVsReference, ObjectPlanesBehindTheCharacter) {
   const Image ref = reference_shadow(caster.cview(), s, roi);
   dump("objects", caster, gpu, ref);
   check("reference", "objects", gpu, ref);
-#ifdef CELFX_HAVE_SHADOW_CPU
   Image cpu(roi, 1);
   st = shadow_on_plane(cpu.view(), caster.cview(), s, roi, 0);
   ASSERT_TRUE(st.is_ok()) << st.message();
   check("CPU path", "objects", gpu, cpu);
-#endif
 }
 
 }  // namespace
