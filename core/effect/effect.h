@@ -193,6 +193,9 @@ struct RenderContext : ActionContext {
   Roi window;  ///< pixels to write, render-scaled
   std::function<bool()> aborted = [] { return false; };
   std::function<void(double)> progress = [](double) {};
+  /// Tells the user something that is not an error (e.g. "no EGL device:
+  /// rendering on the CPU"); hosts show it as a warning.
+  std::function<void(const std::string&)> warn = [](const std::string&) {};
 };
 
 using RoiMap = std::map<std::string, Roi, std::less<>>;

@@ -20,6 +20,7 @@
 //    several threads.
 //  * RenderContext::nthreads is the multi-thread suite's CPU count (1 when
 //    the host has no such suite).
+#include <cstdio>
 #include <atomic>
 #include <mutex>
 #include <sstream>
@@ -96,6 +97,9 @@ OfxStatus render(Instance& inst, const HostSuites& s, const Props& in) {
   OfxImageEffectHandle h = inst.handle;
   ctx.aborted = [&s, &progress, h] { return progress.cancelled() || (s.effect->abort && s.effect->abort(h) != 0); };
   ctx.progress = [&progress](double fraction) { progress.update(fraction); };
+  ctx.warn = [&s, h, label = d.label](const std::string& text) {
+    if (!s.post_message(h, kOfxMessageWarning, label + ": " + text)) std::fprintf(stderr, "%s: %s\n", label.c_str(), text.c_str());
+  };
 
   if (dst.depth == Depth::Float && dst.nchannels == 4 && layer.channels.size() == 4) {
     ImageView view(static_cast<float*>(dst.data), dst.bounds, 4, dst.row_bytes);

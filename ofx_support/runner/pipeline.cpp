@@ -122,9 +122,14 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
     host::Instance& fxi = *node->instance;
     const host::EffectDescriptor& desc = fxi.descriptor();
     fxi.set_threads(unsigned(options.threads));
-    if (options.log && options.verbose)
-      fxi.set_message_callback([log = options.log](const std::string& id, const host::Message& m) {
-        log(id + ": " + host::to_string(m.type) + ": " + m.text);
+    // Warnings always reach the user (e.g. a GPU path falling back to the
+    // CPU); everything else only with -v. Errors come back with the failed
+    // action's status, so they are not printed twice.
+    if (options.log)
+      fxi.set_message_callback([log = options.log, verbose = options.verbose](const std::string& id,
+                                                                             const host::Message& m) {
+        if (verbose || m.type == host::MessageType::Warning)
+          log(id + ": " + host::to_string(m.type) + ": " + m.text);
       });
 
     // Output layers: as the celfx adapter publishes them; a third-party
