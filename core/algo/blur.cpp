@@ -4,10 +4,17 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 #include "core/algo/parallel.h"
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace celfx {
 namespace {
@@ -27,9 +34,76 @@ constexpr int kBoxPasses = 4;
 // kColumnLanes / nchannels columns (two buffers of a 4K strip, 2 x 560 KB,
 // stay in L2), so the inner loops run over a fixed number of independent
 // lanes and vectorise.
-constexpr int kRowLanes = 8;
+constexpr int kRowLanes = 16;
 constexpr int kColumnLanes = 64;
-constexpr int kMaxStackLanes = 128;
+constexpr int kMaxStackLanes = 64;
+
+// Blocks of float memory kept for reuse between calls: a first touch of
+// fresh memory costs a page fault per 4 KB (about 10 ms for a 4K
+// single-channel intermediate here), more than the filtering itself. At
+// most kPoolBytes are kept; the rest is freed.
+constexpr size_t kPoolBytes = size_t(256) << 20;
+
+class Pool {
+ public:
+  struct Block {
+    std::unique_ptr<float[]> data;
+    size_t size = 0;
+  };
+  static Pool& instance() {
+    static Pool pool;
+    return pool;
+  }
+  /// At least n floats, uninitialised: the smallest kept block that holds
+  /// them without wasting more than half of it, else a new one.
+  Block take(size_t n) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      size_t best = blocks_.size();
+      for (size_t i = 0; i < blocks_.size(); ++i)
+        if (blocks_[i].size >= n && blocks_[i].size <= 2 * n + 1024 &&
+            (best == blocks_.size() || blocks_[i].size < blocks_[best].size))
+          best = i;
+      if (best < blocks_.size()) {
+        Block b = std::move(blocks_[best]);
+        blocks_.erase(blocks_.begin() + std::ptrdiff_t(best));
+        kept_ -= b.size;
+        return b;
+      }
+    }
+    Block b;
+    b.data.reset(new float[n]);
+    b.size = n;
+    return b;
+  }
+  void give(Block b) {
+    if (!b.data) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if ((kept_ + b.size) * sizeof(float) > kPoolBytes) return;  // freed here
+    kept_ += b.size;
+    blocks_.push_back(std::move(b));
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<Block> blocks_;
+  size_t kept_ = 0;  // floats
+};
+
+// A pooled buffer of n floats; `zero` fills it with zeros.
+class Scratch {
+ public:
+  explicit Scratch(size_t n, bool zero = false) : b_(Pool::instance().take(n)) {
+    if (zero) std::fill(b_.data.get(), b_.data.get() + n, 0.0f);
+  }
+  ~Scratch() { Pool::instance().give(std::move(b_)); }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+  float* data() { return b_.data.get(); }
+
+ private:
+  Pool::Block b_;
+};
 
 // The extended box filter of Gwosdek, Grewenig, Bruhn & Weickert,
 // "Theoretical foundations of Gaussian convolution by extended box
@@ -63,52 +137,236 @@ std::vector<float> gaussian_kernel(double sigma, int radius) {
   return out;
 }
 
-// kL > 0: that many lanes, known at compile time; kL == 0: `lanes` lanes.
-// out[i] = c_inner * sum_{|j|<=r} in[i+j] + c_outer * (in[i-r-1] + in[i+r+1]),
-// with a running sum so the cost per sample is constant. `in` holds r + 1
-// zero samples before 0 and after len - 1.
-template <int kL>
-void box_pass(const float* in, float* out, int len, int lanes, const ExtendedBox& b) {
-  const int L = kL > 0 ? kL : lanes;
-  float stack[kMaxStackLanes];
-  std::vector<float> heap;
-  float* sum = stack;
-  if (L > kMaxStackLanes) {
-    heap.resize(size_t(L));
-    sum = heap.data();
-  }
-  const int r = b.r;
-  const float ci = b.c_inner, co = b.c_outer;
-  for (int l = 0; l < L; ++l) sum[l] = 0;
-  for (int j = -r; j <= r; ++j)
-    for (int l = 0; l < L; ++l) sum[l] += in[std::ptrdiff_t(j) * L + l];
-  for (int i = 0; i < len; ++i) {
-    const float* lo = in + std::ptrdiff_t(i - r - 1) * L;
-    const float* hi = in + std::ptrdiff_t(i + r + 1) * L;
-    const float* drop = in + std::ptrdiff_t(i - r) * L;
-    float* o = out + std::ptrdiff_t(i) * L;
-    for (int l = 0; l < L; ++l) {
-      o[l] = ci * sum[l] + co * (lo[l] + hi[l]);
-      sum[l] += hi[l] - drop[l];
+// The box passes of one line, fused: at step t pass k (0-based) computes
+// its output sample t - (k + 1)(r + 1), reading the previous pass' newest
+// 2r + 3 samples from a ring, so the working set stays in L1 whatever the
+// line's length. Each pass starts at the virtual sample -(r + 1) with a
+// zero running sum; stepping it to sample 0 adds in[0] .. in[r] in order,
+// exactly as summing the first window would, so the result is the
+// cascade's, bitwise, whatever the line's length.
+//
+// The lane arithmetic of one step (every active pass, every lane) is one
+// call of a LaneOps function, plain or vectorised (SSE2, or AVX2 where the
+// processor has it, chosen at run time): the same operations in the same
+// order in each, so every lane gets the same bits whichever ran it.
+struct StepPtrs {
+  const float* lo[kBoxPasses];
+  const float* hi[kBoxPasses];
+  const float* drop[kBoxPasses];
+  float* out[kBoxPasses];   // null: no output (outside the line, last pass)
+  bool zero[kBoxPasses];    // write zeros to out instead (ring rows outside the line)
+};
+
+// For passes [k0, k1) over n lanes: out = ci * sum + co * (lo + hi);
+// sum += hi - drop. sums: kBoxPasses * n floats.
+using StepFn = void (*)(float* sums, const StepPtrs& p, int k0, int k1, int n, float ci, float co);
+
+void step_plain(float* sums, const StepPtrs& p, int k0, int k1, int n, float ci, float co) {
+  for (int k = k0; k < k1; ++k) {
+    float* s = sums + std::ptrdiff_t(k) * n;
+    const float *lo = p.lo[k], *hi = p.hi[k], *drop = p.drop[k];
+    float* o = p.out[k];
+    for (int l = 0; l < n; ++l) {
+      if (o) o[l] = p.zero[k] ? 0.0f : ci * s[l] + co * (lo[l] + hi[l]);
+      s[l] += hi[l] - drop[l];
     }
   }
 }
 
-// out[i] = sum_k w[k] in[i + k - radius]; `in` holds `radius` zero samples
-// beyond each end.
-template <int kL>
-void kernel_pass(const float* in, float* out, int len, int lanes, const std::vector<float>& w) {
-  const int L = kL > 0 ? kL : lanes;
-  const int radius = int(w.size() / 2);
-  for (int i = 0; i < len; ++i) {
-    float* o = out + std::ptrdiff_t(i) * L;
-    for (int l = 0; l < L; ++l) o[l] = 0;
-    for (int k = 0; k <= 2 * radius; ++k) {
-      const float wk = w[size_t(k)];
-      const float* x = in + std::ptrdiff_t(i + k - radius) * L;
-      for (int l = 0; l < L; ++l) o[l] += wk * x[l];
+#if defined(__SSE2__)
+void step_sse(float* sums, const StepPtrs& p, int k0, int k1, int n, float ci, float co) {
+  const __m128 vci = _mm_set1_ps(ci), vco = _mm_set1_ps(co);
+  for (int k = k0; k < k1; ++k) {
+    float* s = sums + std::ptrdiff_t(k) * n;
+    const float *lo = p.lo[k], *hi = p.hi[k], *drop = p.drop[k];
+    float* o = p.out[k];
+    const bool z = p.zero[k];
+    for (int l = 0; l + 4 <= n; l += 4) {
+      const __m128 sv = _mm_loadu_ps(s + l), h = _mm_loadu_ps(hi + l);
+      if (o)
+        _mm_storeu_ps(o + l, z ? _mm_setzero_ps()
+                               : _mm_add_ps(_mm_mul_ps(vci, sv), _mm_mul_ps(vco, _mm_add_ps(_mm_loadu_ps(lo + l), h))));
+      _mm_storeu_ps(s + l, _mm_add_ps(sv, _mm_sub_ps(h, _mm_loadu_ps(drop + l))));
     }
   }
+}
+#endif
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define CELFX_BLUR_AVX2 1
+__attribute__((target("avx2"))) void step_avx2(float* sums, const StepPtrs& p, int k0, int k1, int n, float ci,
+                                               float co) {
+  const __m256 vci = _mm256_set1_ps(ci), vco = _mm256_set1_ps(co);
+  for (int k = k0; k < k1; ++k) {
+    float* s = sums + std::ptrdiff_t(k) * n;
+    const float *lo = p.lo[k], *hi = p.hi[k], *drop = p.drop[k];
+    float* o = p.out[k];
+    const bool z = p.zero[k];
+    for (int l = 0; l + 8 <= n; l += 8) {
+      const __m256 sv = _mm256_loadu_ps(s + l), h = _mm256_loadu_ps(hi + l);
+      if (o)
+        _mm256_storeu_ps(o + l, z ? _mm256_setzero_ps()
+                                  : _mm256_add_ps(_mm256_mul_ps(vci, sv),
+                                                  _mm256_mul_ps(vco, _mm256_add_ps(_mm256_loadu_ps(lo + l), h))));
+      _mm256_storeu_ps(s + l, _mm256_add_ps(sv, _mm256_sub_ps(h, _mm256_loadu_ps(drop + l))));
+    }
+  }
+}
+
+bool has_avx2() {
+  static const bool yes = __builtin_cpu_supports("avx2");
+  return yes;
+}
+#endif
+
+// The widest step for n lanes: AVX2 for multiples of 8, SSE2 for
+// multiples of 4, else plain.
+StepFn step_for(int n) {
+#if defined(CELFX_BLUR_AVX2)
+  if (n % 8 == 0 && has_avx2()) return step_avx2;
+#endif
+#if defined(__SSE2__)
+  if (n % 4 == 0) return step_sse;
+#endif
+  return step_plain;
+}
+
+// `in` (r + 1 zero samples beyond each end) to `out` over n lanes at
+// `in`/`out` (`lanes` apart per sample); `ring` holds
+// (kBoxPasses - 1) * (2r + 3) * n floats and `sums` kBoxPasses * n; `zeros`
+// at least n zeros.
+void box_cascade(int n, const float* in, float* out, int len, int lanes, const ExtendedBox& b, float* ring,
+                 float* sums, const float* zeros) {
+  const StepFn step = step_for(n);
+  const int r = b.r, R = 2 * r + 3, pad = r + 1;
+  std::fill(sums, sums + std::ptrdiff_t(kBoxPasses) * n, 0.0f);
+  std::fill(ring, ring + std::ptrdiff_t(kBoxPasses - 1) * R * n, 0.0f);
+  int newest[kBoxPasses - 1];  // slot of each ring's newest sample
+  for (int& h : newest) h = R - 1;
+  auto slot = [&](int k, int h) { return ring + (std::ptrdiff_t(k) * R + h) * n; };
+  auto source = [&](int m) { return (m >= -pad && m < len + pad) ? in + std::ptrdiff_t(m) * lanes : zeros; };
+  const int steps = len + kBoxPasses * (r + 1);
+  StepPtrs p{};
+  for (int t = 0; t < steps; ++t) {
+    int active = 0;
+    for (int k = 0; k < kBoxPasses; ++k) {
+      const int i = t - (k + 1) * (r + 1);  // pass k's output sample
+      if (i < -(r + 1)) break;              // not started yet, nor the later passes
+      active = k + 1;
+      if (k == 0) {
+        p.hi[0] = source(i + r + 1);
+        p.drop[0] = source(i - r);
+        p.lo[0] = source(i - r - 1);
+      } else {
+        const int h = newest[k - 1];
+        p.hi[k] = slot(k - 1, h);
+        p.drop[k] = slot(k - 1, h + 2 < R ? h + 2 : h + 2 - R);
+        p.lo[k] = slot(k - 1, h + 1 < R ? h + 1 : h + 1 - R);
+      }
+      const bool inside = i >= 0 && i < len;
+      p.zero[k] = false;
+      if (k + 1 < kBoxPasses) {
+        int& h = newest[k];
+        h = h + 1 < R ? h + 1 : 0;
+        p.out[k] = slot(k, h);
+        p.zero[k] = !inside;
+      } else {
+        p.out[k] = inside ? out + std::ptrdiff_t(i) * lanes : nullptr;
+      }
+    }
+    step(sums, p, 0, active, n, b.c_inner, b.c_outer);
+  }
+}
+
+// out[i] = sum_k w[k] in[i + k - radius] over n lanes; `in` holds `radius`
+// zero samples beyond each end.
+void kernel_plain(const float* in, float* out, int len, int lanes, int n, const std::vector<float>& w) {
+  const int radius = int(w.size() / 2);
+  float acc[kMaxStackLanes];
+  for (int i = 0; i < len; ++i) {
+    std::fill(acc, acc + n, 0.0f);
+    for (int k = 0; k <= 2 * radius; ++k) {
+      const float wk = w[size_t(k)];
+      const float* x = in + std::ptrdiff_t(i + k - radius) * lanes;
+      for (int l = 0; l < n; ++l) acc[l] += wk * x[l];
+    }
+    std::copy_n(acc, n, out + std::ptrdiff_t(i) * lanes);
+  }
+}
+
+#if defined(__SSE2__)
+// Sixteen lanes of kernel_plain with the accumulators in registers (the
+// same operations in the same order, so the same bits).
+void kernel_sse16(const float* in, float* out, int len, int lanes, const std::vector<float>& w) {
+  const int radius = int(w.size() / 2);
+  for (int i = 0; i < len; ++i) {
+    __m128 a0 = _mm_setzero_ps(), a1 = a0, a2 = a0, a3 = a0;
+    for (int k = 0; k <= 2 * radius; ++k) {
+      const __m128 wk = _mm_set1_ps(w[size_t(k)]);
+      const float* x = in + std::ptrdiff_t(i + k - radius) * lanes;
+      a0 = _mm_add_ps(a0, _mm_mul_ps(wk, _mm_loadu_ps(x)));
+      a1 = _mm_add_ps(a1, _mm_mul_ps(wk, _mm_loadu_ps(x + 4)));
+      a2 = _mm_add_ps(a2, _mm_mul_ps(wk, _mm_loadu_ps(x + 8)));
+      a3 = _mm_add_ps(a3, _mm_mul_ps(wk, _mm_loadu_ps(x + 12)));
+    }
+    float* o = out + std::ptrdiff_t(i) * lanes;
+    _mm_storeu_ps(o, a0);
+    _mm_storeu_ps(o + 4, a1);
+    _mm_storeu_ps(o + 8, a2);
+    _mm_storeu_ps(o + 12, a3);
+  }
+}
+#endif
+
+#if defined(CELFX_BLUR_AVX2)
+// Thirty-two lanes of kernel_plain in four AVX2 registers.
+__attribute__((target("avx2"))) void kernel_avx2_32(const float* in, float* out, int len, int lanes,
+                                                    const std::vector<float>& w) {
+  const int radius = int(w.size() / 2);
+  for (int i = 0; i < len; ++i) {
+    __m256 a0 = _mm256_setzero_ps(), a1 = a0, a2 = a0, a3 = a0;
+    for (int k = 0; k <= 2 * radius; ++k) {
+      const __m256 wk = _mm256_set1_ps(w[size_t(k)]);
+      const float* x = in + std::ptrdiff_t(i + k - radius) * lanes;
+      a0 = _mm256_add_ps(a0, _mm256_mul_ps(wk, _mm256_loadu_ps(x)));
+      a1 = _mm256_add_ps(a1, _mm256_mul_ps(wk, _mm256_loadu_ps(x + 8)));
+      a2 = _mm256_add_ps(a2, _mm256_mul_ps(wk, _mm256_loadu_ps(x + 16)));
+      a3 = _mm256_add_ps(a3, _mm256_mul_ps(wk, _mm256_loadu_ps(x + 24)));
+    }
+    float* o = out + std::ptrdiff_t(i) * lanes;
+    _mm256_storeu_ps(o, a0);
+    _mm256_storeu_ps(o + 8, a1);
+    _mm256_storeu_ps(o + 16, a2);
+    _mm256_storeu_ps(o + 24, a3);
+  }
+}
+#endif
+
+// The cascade over all lanes of a line (in chunks of at most
+// kMaxStackLanes); `scratch` is resized as needed.
+void box_line(const float* in, float* out, int len, int lanes, const ExtendedBox& b, std::vector<float>& scratch) {
+  const int R = 2 * b.r + 3;
+  static const float kZeros[kMaxStackLanes] = {};
+  scratch.resize(size_t(kBoxPasses - 1) * size_t(R) * kMaxStackLanes + size_t(kBoxPasses) * kMaxStackLanes);
+  float* ring = scratch.data();
+  float* sums = ring + size_t(kBoxPasses - 1) * size_t(R) * kMaxStackLanes;
+  for (int l0 = 0; l0 < lanes; l0 += kMaxStackLanes) {
+    const int n = std::min(kMaxStackLanes, lanes - l0);
+    box_cascade(n, in + l0, out + l0, len, lanes, b, ring, sums, kZeros);
+  }
+}
+
+void kernel_line(const float* in, float* out, int len, int lanes, const std::vector<float>& w) {
+  int l0 = 0;
+#if defined(CELFX_BLUR_AVX2)
+  if (has_avx2())
+    for (; l0 + 32 <= lanes; l0 += 32) kernel_avx2_32(in + l0, out + l0, len, lanes, w);
+#endif
+#if defined(__SSE2__)
+  for (; l0 + 16 <= lanes; l0 += 16) kernel_sse16(in + l0, out + l0, len, lanes, w);
+#endif
+  for (; l0 < lanes; l0 += kMaxStackLanes)
+    kernel_plain(in + l0, out + l0, len, lanes, std::min(kMaxStackLanes, lanes - l0), w);
 }
 
 // The filter of one axis over padded line buffers.
@@ -129,31 +387,19 @@ class LineFilter {
 
   /// Buffers a and b each hold (len + 2 pad()) samples of `lanes` lanes with
   /// zero padding; a holds the line. Returns the buffer holding the result
-  /// (a or b); the padding of both stays zero.
-  float* run(float* a, float* b, int len, int lanes) const {
-    if (lanes == kRowLanes) return run_lanes<kRowLanes>(a, b, len, lanes);
-    if (lanes == kColumnLanes) return run_lanes<kColumnLanes>(a, b, len, lanes);
-    return run_lanes<0>(a, b, len, lanes);
+  /// (a when sigma is 0, else b); the padding of both stays zero. `ring` is
+  /// scratch.
+  float* run(float* a, float* b, int len, int lanes, std::vector<float>& ring) const {
+    if (!(sigma_ > 0)) return a;
+    const std::ptrdiff_t off = std::ptrdiff_t(pad()) * lanes;
+    if (sigma_ >= kBoxMinSigma)
+      box_line(a + off, b + off, len, lanes, box_, ring);
+    else
+      kernel_line(a + off, b + off, len, lanes, kernel_);
+    return b;
   }
 
  private:
-  template <int kL>
-  float* run_lanes(float* a, float* b, int len, int lanes) const {
-    if (!(sigma_ > 0)) return a;
-    const std::ptrdiff_t off = std::ptrdiff_t(pad()) * lanes;
-    float* in = a + off;
-    float* out = b + off;
-    const int passes = sigma_ >= kBoxMinSigma ? kBoxPasses : 1;
-    for (int p = 0; p < passes; ++p) {
-      if (sigma_ >= kBoxMinSigma)
-        box_pass<kL>(in, out, len, lanes, box_);
-      else
-        kernel_pass<kL>(in, out, len, lanes, kernel_);
-      std::swap(in, out);
-    }
-    return in - off;
-  }
-
   double sigma_;
   ExtendedBox box_;
   std::vector<float> kernel_;
@@ -163,67 +409,54 @@ class LineFilter {
 // `otherwise` when nch does not divide it.
 int group_of(int lanes, int nch, int otherwise) { return lanes % nch == 0 ? lanes / nch : otherwise; }
 
-// A group of rows of the horizontal pass: `rows` source rows (nullptr: a
-// row of zeros) packed as the lanes of `line` (row r's channel c is lane
-// r * nch + c), over `count` samples. kNch > 0: nch known at compile time
-// (rows * nch == kRowLanes); 0: one row of nch lanes.
+// Packs `rows` source rows (nullptr: a row of zeros) as the lanes of
+// `line` over `count` samples: row r's channel c is lane r * nch + c. The
+// loop runs sample by sample, so each sample's lanes are written together
+// (one cache line) while the rows are read as parallel streams. kNch > 0:
+// nch known at compile time.
 template <int kNch>
-void pack_rows(float* line, const float* const* src_rows, int count, int nch) {
-  const int n = kNch > 0 ? kNch : nch, rows = kNch > 0 ? kRowLanes / kNch : 1, L = rows * n;
-  for (int r = 0; r < rows; ++r) {
-    const float* p = src_rows[r];
-    float* l = line + r * n;
-    if (p) {
-      for (int x = 0; x < count; ++x, p += n, l += L)
-        for (int c = 0; c < n; ++c) l[c] = p[c];
-    } else {
-      for (int x = 0; x < count; ++x, l += L)
-        for (int c = 0; c < n; ++c) l[c] = 0.0f;
+void pack_rows(float* line, const float* const* src_rows, int rows, int count, int nch) {
+  const int n = kNch > 0 ? kNch : nch, L = rows * n;
+  for (int x = 0; x < count; ++x, line += L)
+    for (int r = 0; r < rows; ++r) {
+      const float* p = src_rows[r];
+      for (int c = 0; c < n; ++c) line[r * n + c] = p ? p[std::ptrdiff_t(x) * n + c] : 0.0f;
     }
+}
+
+void pack(float* line, const float* const* src_rows, int rows, int count, int nch) {
+  switch (nch) {
+    case 1: return pack_rows<1>(line, src_rows, rows, count, nch);
+    case 4: return pack_rows<4>(line, src_rows, rows, count, nch);
+    default: return pack_rows<0>(line, src_rows, rows, count, nch);
   }
 }
 
+// Writes `count` samples of lane group r * nch .. of `line` (lanes L wide)
+// as one row of `cols` * nch values per strip into the strip-major buffer:
+// strip s's row starts at strips + s * strip_stride, the strips being
+// `cols` samples wide (the last may be narrower; its remaining lanes are
+// zeroed).
 template <int kNch>
-void unpack_rows(float* const* dst_rows, const float* line, int count, int nch) {
-  const int n = kNch > 0 ? kNch : nch, rows = kNch > 0 ? kRowLanes / kNch : 1, L = rows * n;
-  for (int r = 0; r < rows; ++r) {
-    float* d = dst_rows[r];
-    if (!d) continue;
-    const float* l = line + r * n;
-    for (int x = 0; x < count; ++x, d += n, l += L)
+void unpack_row(float* strips, std::ptrdiff_t strip_stride, const float* line, int L, int r, int count, int cols,
+                int nch) {
+  const int n = kNch > 0 ? kNch : nch;
+  for (int x0 = 0, s = 0; x0 < count; x0 += cols, ++s) {
+    float* d = strips + std::ptrdiff_t(s) * strip_stride;
+    const int m = std::min(cols, count - x0);
+    const float* l = line + std::ptrdiff_t(x0) * L + r * n;
+    for (int x = 0; x < m; ++x, l += L, d += n)
       for (int c = 0; c < n; ++c) d[c] = l[c];
+    for (int j = m * n; j < cols * n; ++j, ++d) *d = 0.0f;
   }
 }
 
-void pack(float* line, const float* const* src_rows, int count, int nch) {
-  switch (kRowLanes % nch == 0 ? nch : 0) {
-    case 1: return pack_rows<1>(line, src_rows, count, nch);
-    case 2: return pack_rows<2>(line, src_rows, count, nch);
-    case 4: return pack_rows<4>(line, src_rows, count, nch);
-    case 8: return pack_rows<8>(line, src_rows, count, nch);
-    default: return pack_rows<0>(line, src_rows, count, nch);
-  }
-}
-
-void unpack(float* const* dst_rows, const float* line, int count, int nch) {
-  switch (kRowLanes % nch == 0 ? nch : 0) {
-    case 1: return unpack_rows<1>(dst_rows, line, count, nch);
-    case 2: return unpack_rows<2>(dst_rows, line, count, nch);
-    case 4: return unpack_rows<4>(dst_rows, line, count, nch);
-    case 8: return unpack_rows<8>(dst_rows, line, count, nch);
-    default: return unpack_rows<0>(dst_rows, line, count, nch);
-  }
-}
-
-// Copies `count` rows of n values, from rows `src_stride` apart to rows
-// `dst_stride` apart; n == kColumnLanes is unrolled.
-void copy_strip(const float* s, std::ptrdiff_t src_stride, float* d, std::ptrdiff_t dst_stride, int count, int n) {
-  if (n == kColumnLanes) {
-    for (int i = 0; i < count; ++i, s += src_stride, d += dst_stride)
-      for (int j = 0; j < kColumnLanes; ++j) d[j] = s[j];
-  } else {
-    for (int i = 0; i < count; ++i, s += src_stride, d += dst_stride)
-      for (int j = 0; j < n; ++j) d[j] = s[j];
+void unpack(float* strips, std::ptrdiff_t strip_stride, const float* line, int L, int r, int count, int cols,
+            int nch) {
+  switch (nch) {
+    case 1: return unpack_row<1>(strips, strip_stride, line, L, r, count, cols, nch);
+    case 4: return unpack_row<4>(strips, strip_stride, line, L, r, count, cols, nch);
+    default: return unpack_row<0>(strips, strip_stride, line, L, r, count, cols, nch);
   }
 }
 
@@ -253,14 +486,28 @@ Status gaussian_blur(ImageView dst, ConstImageView src, float sigma_x, float sig
   const int width = roi.width();
 
   // Horizontal pass into `tmp`, which covers roi grown vertically by the
-  // vertical pass' support; groups of rows filtered side by side as lanes.
-  // Every lane is computed alone, so any grouping or thread split gives the
-  // same result.
+  // vertical pass' support, stored strip by strip: strip s holds columns
+  // [roi.x1 + s * cols, + cols) of every row, contiguous and with the
+  // vertical filter's zero padding above and below, so the vertical pass
+  // filters it in place with sequential memory access. Groups of rows are
+  // filtered side by side as lanes; every lane is computed alone, so any
+  // grouping or thread split gives the same result.
   const Roi tmp_roi(roi.x1, roi.y1 - my, roi.x2, roi.y2 + my);
   const int tmp_h = tmp_roi.height();
-  // Every value of tmp is written below, so it is left uninitialised.
-  std::unique_ptr<float[]> tmp(new float[size_t(tmp_roi.npixels()) * size_t(nch)]);
-  const std::ptrdiff_t tmp_stride = std::ptrdiff_t(width) * nch;
+  const int cols = group_of(kColumnLanes, nch, kColumnLanes), col_lanes = cols * nch;
+  const int nstrips = (width + cols - 1) / cols;
+  const int vpad = fy.pad();
+  const std::ptrdiff_t strip_stride = std::ptrdiff_t(tmp_h + 2 * vpad) * col_lanes;
+  // Every value of tmp is written below (rows by the horizontal pass, pads
+  // here), so it is left uninitialised.
+  Scratch tmp(size_t(nstrips) * size_t(strip_stride));
+  for (int st = 0; st < nstrips; ++st) {
+    float* t = tmp.data() + std::ptrdiff_t(st) * strip_stride;
+    std::fill(t, t + std::ptrdiff_t(vpad) * col_lanes, 0.0f);
+    std::fill(t + std::ptrdiff_t(vpad + tmp_h) * col_lanes, t + strip_stride, 0.0f);
+  }
+  float* const rows0 = tmp.data() + std::ptrdiff_t(vpad) * col_lanes;  // row tmp_roi.y1 of strip 0
+
   const int line_x1 = roi.x1 - mx, line_len = width + 2 * mx;
   const int rows = group_of(kRowLanes, nch, 1), row_lanes = rows * nch;
   const int ngroups = (tmp_h + rows - 1) / rows;
@@ -269,49 +516,43 @@ Status gaussian_blur(ImageView dst, ConstImageView src, float sigma_x, float sig
   parallel_for(0, ngroups, nthreads, [&](int g0, int g1) {
     const int pad = fx.pad();
     const size_t size = size_t(line_len + 2 * pad) * size_t(row_lanes);
-    std::vector<float> a(size, 0.0f), b(size, 0.0f);
+    Scratch a(size, true), b(size, true);
+    std::vector<float> ring;
     float* const line = a.data() + size_t(pad) * size_t(row_lanes);
     const float* src_rows[kRowLanes];
-    float* dst_rows[kRowLanes];
     for (int g = g0; g < g1; ++g) {
-      const int y0 = tmp_roi.y1 + g * rows;
+      const int y0 = tmp_roi.y1 + g * rows, nrows = std::min(rows, tmp_roi.y2 - y0);
       for (int r = 0; r < rows; ++r) {
         const int y = y0 + r;
-        src_rows[r] = (y < tmp_roi.y2 && y >= sb.y1 && y < sb.y2 && xb > xa) ? src.pixel(xa, y) : nullptr;
-        dst_rows[r] = y < tmp_roi.y2 ? tmp.get() + std::ptrdiff_t(y - tmp_roi.y1) * tmp_stride : nullptr;
+        src_rows[r] = (r < nrows && y >= sb.y1 && y < sb.y2 && xb > xa) ? src.pixel(xa, y) : nullptr;
       }
       std::fill(line, line + size_t(xa - line_x1) * size_t(row_lanes), 0.0f);
       std::fill(line + size_t(xb - line_x1) * size_t(row_lanes), line + size_t(line_len) * size_t(row_lanes), 0.0f);
-      pack(line + size_t(xa - line_x1) * size_t(row_lanes), src_rows, xb - xa, nch);
-      const float* res = fx.run(a.data(), b.data(), line_len, row_lanes) + size_t(pad) * size_t(row_lanes);
-      unpack(dst_rows, res + size_t(mx) * size_t(row_lanes), width, nch);
+      pack(line + size_t(xa - line_x1) * size_t(row_lanes), src_rows, rows, xb - xa, nch);
+      const float* res = fx.run(a.data(), b.data(), line_len, row_lanes, ring) + size_t(pad) * size_t(row_lanes);
+      for (int r = 0; r < nrows; ++r)
+        unpack(rows0 + std::ptrdiff_t(y0 + r - tmp_roi.y1) * col_lanes, strip_stride,
+               res + size_t(mx) * size_t(row_lanes), row_lanes, r, width, cols, nch);
     }
   });
 
-  // Vertical pass over strips of columns of `tmp` into dst.
-  const int cols = group_of(kColumnLanes, nch, kColumnLanes);
-  const int col_lanes = cols * nch;
-  const int nstrips = (width + cols - 1) / cols;
-  const std::ptrdiff_t dst_stride = dst.row_bytes() / std::ptrdiff_t(sizeof(float));
-  const bool dst_rows_in_floats = dst.row_bytes() % std::ptrdiff_t(sizeof(float)) == 0;
+  // Vertical pass over the strips, in place, into dst.
   parallel_for(0, nstrips, nthreads, [&](int s0, int s1) {
-    const int pad = fy.pad();
-    const size_t size = size_t(tmp_h + 2 * pad) * size_t(col_lanes);
-    std::vector<float> a(size, 0.0f), b(size, 0.0f);
-    float* const line = a.data() + size_t(pad) * size_t(col_lanes);
-    for (int s = s0; s < s1; ++s) {
-      const int x0 = roi.x1 + s * cols, x1 = std::min(roi.x2, x0 + cols);
+    Scratch scratch(size_t(strip_stride), true);
+    std::vector<float> ring;
+    for (int st = s0; st < s1; ++st) {
+      float* strip = tmp.data() + std::ptrdiff_t(st) * strip_stride;
+      const int x0 = roi.x1 + st * cols, x1 = std::min(roi.x2, x0 + cols);
       const int n = (x1 - x0) * nch;
-      if (n < col_lanes)
-        for (int i = 0; i < tmp_h; ++i) std::fill(line + size_t(i) * size_t(col_lanes) + n, line + size_t(i + 1) * size_t(col_lanes), 0.0f);
-      copy_strip(tmp.get() + std::ptrdiff_t(x0 - roi.x1) * nch, tmp_stride, line, col_lanes, tmp_h, n);
-      const float* res = fy.run(a.data(), b.data(), tmp_h, col_lanes) + size_t(pad) * size_t(col_lanes);
+      const float* res = fy.run(strip, scratch.data(), tmp_h, col_lanes, ring) + std::ptrdiff_t(vpad) * col_lanes;
       const float* first = res + std::ptrdiff_t(roi.y1 - tmp_roi.y1) * col_lanes;
-      if (dst_rows_in_floats) {
-        copy_strip(first, col_lanes, dst.pixel(x0, roi.y1), dst_stride, roi.height(), n);
-      } else {
-        for (int y = roi.y1; y < roi.y2; ++y)
-          std::copy_n(first + std::ptrdiff_t(y - roi.y1) * col_lanes, size_t(n), dst.pixel(x0, y));
+      for (int y = roi.y1; y < roi.y2; ++y) {
+        const float* r = first + std::ptrdiff_t(y - roi.y1) * col_lanes;
+        float* d = dst.pixel(x0, y);
+        if (n == kColumnLanes)
+          for (int j = 0; j < kColumnLanes; ++j) d[j] = r[j];
+        else
+          for (int j = 0; j < n; ++j) d[j] = r[j];
       }
     }
   });

@@ -14,6 +14,7 @@ add_library(celfx_shadow STATIC
   contact_hardening.cpp
   shadow_caster_scene.cpp
   shadow_caster.cpp
+  layers.cpp
 )
 celfx_warnings(celfx_shadow)
 target_link_libraries(celfx_shadow PUBLIC celfx_algo celfx_image)

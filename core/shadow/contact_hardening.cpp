@@ -8,6 +8,7 @@
 
 #include "core/algo/blur.h"
 #include "core/algo/parallel.h"
+#include "core/shadow/scratch.h"
 
 namespace celfx::shadow {
 namespace {
@@ -52,21 +53,22 @@ Status contact_hardening_blur(ImageView dst, ConstImageView shadow, ConstImageVi
   for (int i = 1; i < kContactHardeningLevels; ++i)
     level[size_t(i)] = max_sigma * std::ldexp(1.0, i - (kContactHardeningLevels - 1));
   // Level i is used by pixels with c in (level[i-1], level[i+1]).
-  Image blurred(roi, 1);
+  detail::ScratchImage blurred(roi, 1);
+  const ImageView bv = blurred.view();
   for (int y = roi.y1; y < roi.y2; ++y) std::fill_n(dst.pixel(roi.x1, y), size_t(w), 0.0f);
   for (int i = 0; i < kContactHardeningLevels; ++i) {
     const double below = i > 0 ? level[size_t(i - 1)] : -1.0;
     const double above = i + 1 < kContactHardeningLevels ? level[size_t(i + 1)] : 2 * kMaxSigma + 1;
     if (!(cmax > below && cmin < above)) continue;
     const double s = std::sqrt(base_sigma * base_sigma + level[size_t(i)] * level[size_t(i)]);
-    Status st = gaussian_blur(blurred.view(), shadow, float(s), float(s), roi, nthreads);
+    Status st = gaussian_blur(bv, shadow, float(s), float(s), roi, nthreads);
     if (!st) return st;
     const double lo = i > 0 ? level[size_t(i - 1)] : 0.0, mid = level[size_t(i)];
     const double hi = i + 1 < kContactHardeningLevels ? level[size_t(i + 1)] : mid;
     parallel_for(roi.y1, roi.y2, nthreads, [&](int y0, int y1) {
       for (int y = y0; y < y1; ++y) {
         float* d = dst.pixel(roi.x1, y);
-        const float* b = blurred.pixel(roi.x1, y);
+        const float* b = bv.pixel(roi.x1, y);
         const float* cp = c.data() + size_t(y - roi.y1) * size_t(w);
         for (int x = 0; x < w; ++x) {
           const double cv = cp[x];

@@ -4,7 +4,6 @@
 #include "core/shadow/shadow_caster.h"
 
 #include <algorithm>
-#include <cstring>
 #include <string>
 
 #include "core/algo/blur.h"
@@ -13,6 +12,8 @@
 #include "core/shadow/contact_hardening.h"
 #include "core/shadow/distance_fade.h"
 #include "core/shadow/image_lag.h"
+#include "core/shadow/layers.h"
+#include "core/shadow/scratch.h"
 #include "core/shadow/shadow_caster_plan.h"
 #include "core/shadow/shadow_on_plane.h"
 
@@ -71,63 +72,17 @@ Status check_inputs(const ShadowCasterOutputs& dst, const ShadowCasterInputs& in
 }
 
 // The alpha channel of the character over `r`, cleaned (shadow.h).
-Image extract_alpha(ConstImageView character, const Roi& r, int nthreads) {
-  Image a(r, 1);
+detail::ScratchImage extract_alpha(ConstImageView character, const Roi& r, int nthreads) {
+  detail::ScratchImage a(r, 1);
+  const ImageView av = a.view();
   parallel_for(r.y1, r.y2, nthreads, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float* s = character.pixel(r.x1, y) + 3;
-      float* d = a.pixel(r.x1, y);
+      float* d = av.pixel(r.x1, y);
       for (int x = 0; x < r.width(); ++x, s += 4) d[x] = clean_unit(*s);
     }
   });
   return a;
-}
-
-// A row of an RGBA image over [x1, x2): its pixels where y is inside the
-// bounds, and the x range they cover.
-struct RowSpan {
-  const float* p = nullptr;  // pixel at x1 (may point outside; only [xa, xb) is read)
-  int xa = 0, xb = 0;
-  RowSpan(ConstImageView v, int y, int x1, int x2) {
-    if (!v.valid() || y < v.bounds().y1 || y >= v.bounds().y2) return;
-    xa = std::max(x1, v.bounds().x1);
-    xb = std::min(x2, v.bounds().x2);
-    if (xa < xb) p = v.pixel(xa, y);
-  }
-  bool has(int x) const { return x >= xa && x < xb; }
-  const float* at(int x) const { return p + std::ptrdiff_t(x - xa) * 4; }
-};
-
-// The layers over rows [y0, y1) of the window (shadow_caster.h).
-void write_layers(const ShadowCasterOutputs& dst, const ShadowCasterInputs& in, ConstImageView matte, float opacity,
-                  const std::array<float, 3>& colour, const Roi& window, int y0, int y1) {
-  static const float kZero[4] = {0, 0, 0, 0};
-  const int x1 = window.x1, x2 = window.x2;
-  const Roi mb = matte.valid() ? matte.bounds() : Roi();
-  for (int y = y0; y < y1; ++y) {
-    const RowSpan ch(in.character, y, x1, x2), bg(in.background, y, x1, x2);
-    const float* m = (!mb.empty() && y >= mb.y1 && y < mb.y2) ? matte.pixel(mb.x1, y) : nullptr;
-    float* so = dst.shadow.valid() ? dst.shadow.pixel(x1, y) : nullptr;
-    float* co = dst.character.valid() ? dst.character.pixel(x1, y) : nullptr;
-    float* cp = dst.comp.valid() ? dst.comp.pixel(x1, y) : nullptr;
-    if (co) {
-      std::fill(co, co + std::ptrdiff_t(x2 - x1) * 4, 0.0f);
-      if (ch.p) std::memcpy(co + std::ptrdiff_t(ch.xa - x1) * 4, ch.p, size_t(ch.xb - ch.xa) * 4 * sizeof(float));
-    }
-    if (!so && !cp) continue;
-    const int ma = m ? std::max(x1, mb.x1) : x2, mz = m ? std::min(x2, mb.x2) : x2;
-    for (int x = x1; x < x2; ++x) {
-      const float a = (x >= ma && x < mz) ? opacity * clean_unit(m[x - mb.x1]) : 0.0f;
-      const float s[4] = {colour[0] * a, colour[1] * a, colour[2] * a, a};
-      if (so) std::copy_n(s, 4, so + std::ptrdiff_t(x - x1) * 4);
-      if (!cp) continue;
-      const float* c = ch.has(x) ? ch.at(x) : kZero;
-      const float* b = bg.has(x) ? bg.at(x) : kZero;
-      const float kc = 1.0f - c[3];
-      float* d = cp + std::ptrdiff_t(x - x1) * 4;
-      for (int i = 0; i < 4; ++i) d[i] = c[i] + kc * (s[i] + (1.0f - a) * b[i]);
-    }
-  }
 }
 
 }  // namespace
@@ -143,17 +98,17 @@ Status render_shadow_caster(ShadowCasterOutputs& dst, const ShadowCasterInputs& 
 
   const detail::FramePlan f = detail::plan_frame(p, in);
   const detail::WindowPlan w = detail::plan_window(f, p, window);
-  Image matte, distances, softened, lagged;
+  detail::ScratchImage matte, distances, softened, lagged;
   ConstImageView final_matte;
   if (!w.projected.empty() && !w.caster.empty()) {
     // 1. The caster: the character's alpha, simplified (eq. 4.4).
-    Image simplified;
+    detail::ScratchImage simplified;
     ConstImageView caster = in.character;
     if (f.simplify_support > 0 && !w.simplify.empty()) {
       const Roi raw_roi = roi_intersection(w.simplify.expanded(f.simplify_support), f.alpha);
-      const Image raw = extract_alpha(in.character, raw_roi, nthreads);
+      const detail::ScratchImage raw = extract_alpha(in.character, raw_roi, nthreads);
       if (stopper.stop()) return Status::aborted();
-      simplified = Image(w.simplify, 1);
+      simplified = detail::ScratchImage(w.simplify, 1);
       const float sigma = float(p.simplification_sigma);
       s = gaussian_blur(simplified.view(), raw.cview(), sigma, sigma, w.simplify, nthreads);
       if (!s) return s;
@@ -162,8 +117,8 @@ Status render_shadow_caster(ShadowCasterOutputs& dst, const ShadowCasterInputs& 
     // 2. The projection (§4.2.22), with distances where later stages need them.
     const bool contact = p.softness.light_size > 0 && p.softness.max_sigma > 0;
     const bool fade = p.range.tip_fade > 0;
-    matte = Image(w.projected, 1);
-    if (contact || fade) distances = Image(w.projected, 2);
+    matte = detail::ScratchImage(w.projected, 1);
+    if (contact || fade) distances = detail::ScratchImage(w.projected, 2);
     s = stopper.blocks(w.projected, [&](const Roi& b) {
       return distances.empty() ? shadow_on_plane(matte.view(), caster, f.scene, b, nthreads)
                                : shadow_on_plane(matte.view(), distances.view(), caster, f.scene, b, nthreads);
@@ -179,7 +134,7 @@ Status render_shadow_caster(ShadowCasterOutputs& dst, const ShadowCasterInputs& 
     final_matte = matte.cview();
     if (contact || p.blur_sigma > 0) {
       if (stopper.stop()) return Status::aborted();
-      softened = Image(w.blur, 1);
+      softened = detail::ScratchImage(w.blur, 1);
       s = contact ? contact_hardening_blur(softened.view(), matte.cview(), distances.cview(), 1,
                                            p.softness.light_size, p.blur_sigma, p.softness.max_sigma, w.blur,
                                            nthreads)
@@ -190,7 +145,7 @@ Status render_shadow_caster(ShadowCasterOutputs& dst, const ShadowCasterInputs& 
     }
     // 5. Image lag (eq. 4.6).
     if (p.lag.step != 0 && p.lag.repetitions > 0) {
-      lagged = Image(w.matte, 1);
+      lagged = detail::ScratchImage(w.matte, 1);
       const ConstImageView src = final_matte;
       s = stopper.blocks(w.matte, [&](const Roi& b) {
         return image_lag(lagged.view(), src, p.lag.dir_x, p.lag.dir_y, p.lag.step, p.lag.repetitions, p.lag.fade, b,
@@ -204,7 +159,9 @@ Status render_shadow_caster(ShadowCasterOutputs& dst, const ShadowCasterInputs& 
   const float opacity = float(f.opacity);
   return stopper.blocks(window, [&](const Roi& b) {
     parallel_for(b.y1, b.y2, nthreads,
-                 [&](int y0, int y1) { write_layers(dst, in, final_matte, opacity, p.colour, window, y0, y1); });
+                 [&](int y0, int y1) {
+      detail::write_layers(dst, in.character, in.background, final_matte, opacity, p.colour, window, y0, y1);
+    });
     return Status::ok();
   });
 }
