@@ -110,27 +110,32 @@ float tap(int layer, ivec2 ij, ivec2 size, float receiver) {
 #endif
 }
 
-float pcf(int i, vec3 p) {
+/// Weight of tap k (0..3) of the 3-texel box at sub-texel offset f.
+float box_weight(int k, float f) { return k == 0 ? 1.0 - f : (k == 3 ? f : 1.0); }
+
+float pcf(int i, vec3 p, bool lit) {
   vec4 c = u_light[i] * vec4(p, 1.0);
-  if (!(c.w > 0.0)) return 0.0;  // behind a point light
   vec3 ndc = c.xyz / c.w;
   float receiver = ndc.z - u_bias[i];
-  // Nearer the light than the nearest occluder, the billboard (NDC depth 0
-  // by construction of the light space): lit, no tap needed.
-  if (!(receiver > 0.0)) return 0.0;
   ivec2 size = u_map_size;
   vec2 st = (ndc.xy * 0.5 + 0.5) * vec2(size) - 0.5;  // texel space, centres on integers
-  if (any(lessThan(st, vec2(-3.0))) || any(greaterThan(st, vec2(size) + 2.0))) return 0.0;
+  // Taps are needed only where the light reaches this surface, the point is
+  // ahead of a point light (w > 0), farther than the nearest occluder (the
+  // billboard, NDC depth 0 by construction of the light space) and its
+  // footprint meets the map. The test sets the loop's trip count rather
+  // than returning early, so that a SIMD rasteriser (llvmpipe) skips the
+  // taps for whole blocks of pixels that need none.
+  bool needed = lit && c.w > 0.0 && receiver > 0.0 && all(greaterThanEqual(st, vec2(-3.0))) &&
+                all(lessThanEqual(st, vec2(size) + 2.0));
+  int rows = needed ? 4 : 0;
   vec2 i0 = floor(st);
   vec2 f = st - i0;
   ivec2 base = ivec2(i0) - 1;
-  float wx[4] = float[4](1.0 - f.x, 1.0, 1.0, f.x);
-  float wy[4] = float[4](1.0 - f.y, 1.0, 1.0, f.y);
   float sum = 0.0;
-  for (int y = 0; y < 4; ++y) {
+  for (int y = 0; y < rows; ++y) {
     float row = 0.0;
-    for (int x = 0; x < 4; ++x) row += wx[x] * tap(i, base + ivec2(x, y), size, receiver);
-    sum += wy[y] * row;
+    for (int x = 0; x < 4; ++x) row += box_weight(x, f.x) * tap(i, base + ivec2(x, y), size, receiver);
+    sum += box_weight(y, f.y) * row;
   }
   return sum / 9.0;
 }
@@ -158,7 +163,7 @@ void main() {
   float s = 0.0;
   for (int i = 0; i < u_nlights; ++i) {
     bool lit = on_object ? dot(plane, u_light_h[i]) > 0.0 : u_lights_ground[i] != 0;
-    if (lit) s += pcf(i, p);
+    s += pcf(i, p, lit);
   }
   s *= u_weight;
   o_shadow = vec4(s > 0.0 ? min(s, 1.0) : 0.0, 0.0, 0.0, 1.0);  // NaN -> 0

@@ -15,6 +15,7 @@
 #include "core/shadow/gpu/gl_program.h"
 #include "core/shadow/gpu/light_space.h"
 #include "core/shadow/gpu/shaders.h"
+#include "core/shadow/shadow_region.h"
 
 namespace celfx::shadow::gpu {
 namespace {
@@ -349,11 +350,22 @@ Status ShadowMapRenderer::render(ImageView dst, ConstImageView caster_alpha, con
     return Status::ok();
   }
 
-  std::lock_guard<std::mutex> lock(mutex_);
+  // Only the part of the area the shadow can reach is rendered (the CPU
+  // path's exact shadow_region, for a caster grown by the PCF footprint);
+  // the rest is 0.
   Impl& im = *impl_;
+  const MapSize map = shadow_map_size(box.width(), box.height(), im.max_texture);
+  const double texels_per_pixel = std::min(double(map.width) / box.width(), double(map.height) / box.height());
+  Scene resolved = scene;  // the pinhole distance fixed from the caster's height, as shadow_on_plane does
+  if (scene.camera.fov_deg > 0) resolved.camera.distance = pinhole_distance(scene.camera, caster_alpha.bounds().height());
+  const Roi reach = box.expanded(2 + int(std::ceil(2.0 / texels_per_pixel)));
+  const Roi region = roi_intersection(shadow_region(resolved, reach, area, 1.0), area);
+  fill_zero();
+  if (region.empty()) return Status::ok();
+
+  std::lock_guard<std::mutex> lock(mutex_);
   Current current(*im.ctx);
   if (!current.status()) return current.status();
-  const MapSize map = shadow_map_size(box.width(), box.height(), im.max_texture);
   im.upload_alpha(caster_alpha, channel, box);
   const int batch = std::min(int(active.size()), kMaxLightsPerPass);
   im.grow_maps(map.width, map.height, batch);
@@ -370,9 +382,9 @@ Status ShadowMapRenderer::render(ImageView dst, ConstImageView caster_alpha, con
       s = im.shadow_pass(*lights[i], int(i), box, map);
       if (!s) return s;
     }
-    for (int y = area.y1; y < area.y2; y += tile_h)
-      for (int x = area.x1; x < area.x2; x += tile_w) {
-        const Roi tile(x, y, std::min(x + tile_w, area.x2), std::min(y + tile_h, area.y2));
+    for (int y = region.y1; y < region.y2; y += tile_h)
+      for (int x = region.x1; x < region.x2; x += tile_w) {
+        const Roi tile(x, y, std::min(x + tile_w, region.x2), std::min(y + tile_h, region.y2));
         s = im.view_pass(dst, tile, view, scene, lights, weight, map, first > 0);
         if (!s) return s;
       }

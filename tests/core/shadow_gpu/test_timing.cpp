@@ -3,8 +3,10 @@
 // --gtest_also_run_disabled_tests --gtest_filter='*Timing*').
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 
+#include "core/shadow/shadow_on_plane.h"
 #include "gpu_fixture.h"
 
 namespace {
@@ -28,11 +30,19 @@ void time_frame(gpu::ShadowMapRenderer& r, int w, int h, int nlights) {
   for (int i = 0; i < nlights; ++i) s.lights.push_back({LightKind::Point, {w * 0.2 + 20 * i, h * 1.2, h * 0.8}});
   Image out(frame, 1);
   ASSERT_TRUE(r.render(out.view(), caster.cview(), s, frame).is_ok());  // warm: allocations, shader JIT
-  const int n = 3;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < n; ++i) ASSERT_TRUE(r.render(out.view(), caster.cview(), s, frame).is_ok());
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / n;
-  std::printf("GPU shadow %dx%d, %d light(s) on %s: %.1f ms\n", w, h, nlights, r.renderer().c_str(), ms);
+  // The best of 5 runs of each (the machine may be shared).
+  double ms = 1e30, cpu = 1e30;
+  for (int i = 0; i < 5; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ASSERT_TRUE(r.render(out.view(), caster.cview(), s, frame).is_ok());
+    const auto t1 = std::chrono::steady_clock::now();
+    ASSERT_TRUE(shadow_on_plane(out.view(), caster.cview(), s, frame, 2).is_ok());
+    const auto t2 = std::chrono::steady_clock::now();
+    ms = std::min(ms, std::chrono::duration<double, std::milli>(t1 - t0).count());
+    cpu = std::min(cpu, std::chrono::duration<double, std::milli>(t2 - t1).count());
+  }
+  std::printf("%dx%d, %d light(s): GPU on %s %.1f ms, CPU shadow_on_plane (2 threads) %.1f ms\n", w, h, nlights,
+              r.renderer().c_str(), ms, cpu);
 }
 
 TEST(ShadowMapRendererTiming, DISABLED_HdAndUhd) {
