@@ -81,7 +81,7 @@ struct ShadowMapRenderer::Impl {
   std::vector<float> staging;
   std::vector<unsigned char> staging8;
 
-  Status init();
+  Status init(bool allow_float);
   void destroy();
   void grow_maps(int w, int h, int layers);
   void upload_alpha(ConstImageView alpha, int channel, const Roi& box);
@@ -90,10 +90,10 @@ struct ShadowMapRenderer::Impl {
                    const std::vector<const LightSpace*>& lights, float weight, const MapSize& map, bool accumulate);
 };
 
-Status ShadowMapRenderer::Impl::init() {
+Status ShadowMapRenderer::Impl::init(bool allow_float) {
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);
   glGetIntegerv(GL_MAX_VIEWPORT_DIMS, max_viewport);
-  float_output = has_extension("GL_EXT_color_buffer_float");
+  float_output = allow_float && has_extension("GL_EXT_color_buffer_float");
   const std::string head = std::string("#version 300 es\n#define PACKED ") + (float_output ? "1" : "0") + "\n";
   Status s = build_program((head + glsl::kShadowVertex).c_str(), (head + glsl::kShadowFragment).c_str(),
                            "shadow-map", shadow_program);
@@ -289,7 +289,9 @@ Status ShadowMapRenderer::Impl::view_pass(ImageView dst, const Roi& tile, const 
   return Status::ok();
 }
 
-Status ShadowMapRenderer::create(std::unique_ptr<ShadowMapRenderer>& dst) {
+Status ShadowMapRenderer::create(std::unique_ptr<ShadowMapRenderer>& dst) { return create(dst, Options()); }
+
+Status ShadowMapRenderer::create(std::unique_ptr<ShadowMapRenderer>& dst, const Options& options) {
   dst.reset();
   std::unique_ptr<ShadowMapRenderer> r(new ShadowMapRenderer);
   r->impl_ = std::make_unique<Impl>();
@@ -298,7 +300,7 @@ Status ShadowMapRenderer::create(std::unique_ptr<ShadowMapRenderer>& dst) {
   {
     Current current(*r->impl_->ctx);
     if (!current.status()) return current.status();
-    s = r->impl_->init();
+    s = r->impl_->init(options.float_targets);
     if (!s) {
       r->impl_->destroy();
       return s;

@@ -52,6 +52,10 @@ class ShadowMapRenderer {
   /// Creates the EGL context and compiles the programs; on failure dst stays
   /// empty and the Status says why (callers fall back to the CPU path).
   static Status create(std::unique_ptr<ShadowMapRenderer>& dst);
+  struct Options {
+    bool float_targets = true;  ///< false: the 8-bit path even where float targets exist (tests)
+  };
+  static Status create(std::unique_ptr<ShadowMapRenderer>& dst, const Options& options);
   ~ShadowMapRenderer();
   ShadowMapRenderer(const ShadowMapRenderer&) = delete;
   ShadowMapRenderer& operator=(const ShadowMapRenderer&) = delete;
