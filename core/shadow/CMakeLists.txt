@@ -11,10 +11,12 @@ add_library(celfx_shadow STATIC
   overhead.cpp
   image_lag.cpp
   distance_fade.cpp
+  matte_blur.cpp
   contact_hardening.cpp
   shadow_caster_scene.cpp
   shadow_caster.cpp
   layers.cpp
+  scratch.cpp
 )
 celfx_warnings(celfx_shadow)
 target_link_libraries(celfx_shadow PUBLIC celfx_algo celfx_image)

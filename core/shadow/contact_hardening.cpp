@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "core/algo/blur.h"
 #include "core/algo/parallel.h"
+#include "core/shadow/matte_blur.h"
 #include "core/shadow/scratch.h"
 
 namespace celfx::shadow {
@@ -33,7 +33,7 @@ Status contact_hardening_blur(ImageView dst, ConstImageView shadow, ConstImageVi
 
   const double k = kSigmaPerPenumbraWidth * light_size;
   if (!(k > 0 && max_sigma > 0 && penumbra.valid()))
-    return gaussian_blur(dst, shadow, float(base_sigma), float(base_sigma), roi, nthreads);
+    return matte_blur(dst, shadow, base_sigma, roi, nthreads);
 
   // The contact sigma of every pixel of roi, and its range.
   const int w = roi.width(), h = roi.height();
@@ -61,7 +61,7 @@ Status contact_hardening_blur(ImageView dst, ConstImageView shadow, ConstImageVi
     const double above = i + 1 < kContactHardeningLevels ? level[size_t(i + 1)] : 2 * kMaxSigma + 1;
     if (!(cmax > below && cmin < above)) continue;
     const double s = std::sqrt(base_sigma * base_sigma + level[size_t(i)] * level[size_t(i)]);
-    Status st = gaussian_blur(bv, shadow, float(s), float(s), roi, nthreads);
+    Status st = matte_blur(bv, shadow, s, roi, nthreads);
     if (!st) return st;
     const double lo = i > 0 ? level[size_t(i - 1)] : 0.0, mid = level[size_t(i)];
     const double hi = i + 1 < kContactHardeningLevels ? level[size_t(i + 1)] : mid;

@@ -22,14 +22,14 @@ constexpr int kContactHardeningLevels = 6;
 /// ratio(p)), ratio(p) = channel `penumbra_channel` of `penumbra` (channel 1
 /// of shadow_on_plane's distances, |PQ| / |QL|; 0 outside its bounds).
 /// Cost is bounded whatever the sigmas: the shadow is blurred with
-/// gaussian_blur (cost flat in sigma) at kContactHardeningLevels fixed
+/// matte_blur (cost falling with sigma) at kContactHardeningLevels fixed
 /// levels c = 0, max_sigma / 16, / 8, / 4, / 2, max_sigma (each combined
 /// with base_sigma as above), only those that some pixel of roi needs, and
 /// each pixel interpolates linearly in c between its two levels.
 /// light_size 0 (or max_sigma 0) is a uniform blur of base_sigma.
 /// Exceptions to the rules: dst and shadow have 1 channel, penumbra any;
 /// sigmas and light_size finite and >= 0, max_sigma <= 2000 (BadParam); as
-/// for gaussian_blur, a region gives the whole frame's pixels bitwise when
+/// for matte_blur, a region gives the whole frame's pixels bitwise when
 /// it starts at or before the first non-zero column and row of the shadow
 /// (else to float rounding).
 Status contact_hardening_blur(ImageView dst, ConstImageView shadow, ConstImageView penumbra, int penumbra_channel,

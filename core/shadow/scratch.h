@@ -1,35 +1,61 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// Internal to core/shadow: an image buffer left uninitialised, for
-// intermediate results that a stage writes whole (zero-filling them first
-// would cost a pass over memory that is about to be overwritten).
+// Internal to core/shadow: image buffers for intermediate results that a
+// stage writes whole, left uninitialised (zero-filling would cost a pass
+// over memory about to be overwritten) and taken from a pool of blocks kept
+// between renders (a first touch of fresh memory costs a page fault per
+// 4 KB, about 10 ms per 4K single-channel frame here). At most
+// kScratchPoolBytes are kept; the rest is freed.
 
+#include <cstddef>
 #include <memory>
 
 #include "core/image/image.h"
 
 namespace celfx::shadow::detail {
 
+constexpr size_t kScratchPoolBytes = size_t(256) << 20;
+
+/// At least n floats from the pool (uninitialised), and back to it.
+std::unique_ptr<float[]> take_scratch(size_t n, size_t& size);
+void give_scratch(std::unique_ptr<float[]> block, size_t size);
+
 class ScratchImage {
  public:
   ScratchImage() = default;
-  ScratchImage(const Roi& bounds, int nchannels)
-      : bounds_(bounds), nch_(nchannels),
-        data_(bounds.empty() ? nullptr : new float[size_t(bounds.npixels()) * size_t(nchannels)]) {}
+  ScratchImage(const Roi& bounds, int nchannels) : bounds_(bounds), nch_(nchannels) {
+    if (!bounds.empty()) data_ = take_scratch(size_t(bounds.npixels()) * size_t(nchannels), size_);
+  }
+  ~ScratchImage() { give_scratch(std::move(data_), size_); }
+  ScratchImage(ScratchImage&& o) noexcept
+      : bounds_(o.bounds_), nch_(o.nch_), data_(std::move(o.data_)), size_(o.size_) {
+    o.size_ = 0;
+  }
+  ScratchImage& operator=(ScratchImage&& o) noexcept {
+    if (this != &o) {
+      give_scratch(std::move(data_), size_);
+      bounds_ = o.bounds_;
+      nch_ = o.nch_;
+      data_ = std::move(o.data_);
+      size_ = o.size_;
+      o.size_ = 0;
+    }
+    return *this;
+  }
+  ScratchImage(const ScratchImage&) = delete;
+  ScratchImage& operator=(const ScratchImage&) = delete;
+
   bool empty() const { return !data_; }
   const Roi& bounds() const { return bounds_; }
-  ImageView view() {
-    return ImageView(data_.get(), bounds_, nch_, std::ptrdiff_t(bounds_.width()) * nch_ * std::ptrdiff_t(sizeof(float)));
-  }
-  ConstImageView cview() const {
-    return ConstImageView(data_.get(), bounds_, nch_,
-                          std::ptrdiff_t(bounds_.width()) * nch_ * std::ptrdiff_t(sizeof(float)));
-  }
+  ImageView view() { return ImageView(data_.get(), bounds_, nch_, row_bytes()); }
+  ConstImageView cview() const { return ConstImageView(data_.get(), bounds_, nch_, row_bytes()); }
 
  private:
+  std::ptrdiff_t row_bytes() const { return std::ptrdiff_t(bounds_.width()) * nch_ * std::ptrdiff_t(sizeof(float)); }
   Roi bounds_;
   int nch_ = 1;
   std::unique_ptr<float[]> data_;
+  size_t size_ = 0;
 };
 
 }  // namespace celfx::shadow::detail

@@ -14,12 +14,14 @@
 //    channel). Non-finite alpha (NaN, inf) reads as 0 and alpha is clamped
 //    to [0, 1], so bad pixels never spread (the plugin reports them first).
 //  - A pixel's value depends on neither roi nor nthreads: a tile renders
-//    the same pixels as the whole frame, bitwise.
+//    the same pixels as the whole frame, bitwise. (Functions that blur keep
+//    this when roi starts at or before the input's first non-zero column
+//    and row, and say so; render_shadow_caster arranges it.)
 //
 // Pipeline (shadow_caster.h runs it): analyse the alpha (alpha_analysis.h),
-// simplify it (gaussian_blur, eq. 4.4), project it (shadow_on_plane.h,
+// simplify it (matte_blur.h, eq. 4.4), project it (shadow_on_plane.h,
 // §4.2.22), fade it with distance (distance_fade.h), soften it
-// (contact_hardening.h, or gaussian_blur for eq. 4.4's blur), lag it
+// (contact_hardening.h, or matte_blur for eq. 4.4's blur), lag it
 // (image_lag.h, eq. 4.6), scale it by the distance opacity (opacity.h,
 // eq. 4.3), composite.
 
@@ -28,6 +30,7 @@
 #include "core/shadow/distance_fade.h"
 #include "core/shadow/geometry.h"
 #include "core/shadow/image_lag.h"
+#include "core/shadow/matte_blur.h"
 #include "core/shadow/opacity.h"
 #include "core/shadow/overhead.h"
 #include "core/shadow/scene.h"

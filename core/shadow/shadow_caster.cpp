@@ -6,13 +6,13 @@
 #include <algorithm>
 #include <string>
 
-#include "core/algo/blur.h"
 #include "core/algo/parallel.h"
 #include "core/shadow/bilinear.h"
 #include "core/shadow/contact_hardening.h"
 #include "core/shadow/distance_fade.h"
 #include "core/shadow/image_lag.h"
 #include "core/shadow/layers.h"
+#include "core/shadow/matte_blur.h"
 #include "core/shadow/scratch.h"
 #include "core/shadow/shadow_caster_plan.h"
 #include "core/shadow/shadow_on_plane.h"
@@ -109,8 +109,7 @@ Status render_shadow_caster(ShadowCasterOutputs& dst, const ShadowCasterInputs& 
       const detail::ScratchImage raw = extract_alpha(in.character, raw_roi, nthreads);
       if (stopper.stop()) return Status::aborted();
       simplified = detail::ScratchImage(w.simplify, 1);
-      const float sigma = float(p.simplification_sigma);
-      s = gaussian_blur(simplified.view(), raw.cview(), sigma, sigma, w.simplify, nthreads);
+      s = matte_blur(simplified.view(), raw.cview(), p.simplification_sigma, w.simplify, nthreads);
       if (!s) return s;
       caster = simplified.cview();
     }
@@ -138,8 +137,7 @@ Status render_shadow_caster(ShadowCasterOutputs& dst, const ShadowCasterInputs& 
       s = contact ? contact_hardening_blur(softened.view(), matte.cview(), distances.cview(), 1,
                                            p.softness.light_size, p.blur_sigma, p.softness.max_sigma, w.blur,
                                            nthreads)
-                  : gaussian_blur(softened.view(), matte.cview(), float(p.blur_sigma), float(p.blur_sigma), w.blur,
-                                  nthreads);
+                  : matte_blur(softened.view(), matte.cview(), p.blur_sigma, w.blur, nthreads);
       if (!s) return s;
       final_matte = softened.cview();
     }

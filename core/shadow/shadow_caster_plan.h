@@ -11,7 +11,7 @@ namespace celfx::shadow::detail {
 struct FramePlan {
   Scene scene;
   double opacity = 0;
-  int simplify_support = 0;  ///< gaussian_blur_support of the simplification
+  int simplify_support = 0;  ///< matte_blur_support of the simplification
   int soften_support = 0;    ///< support of the blur after projection (base and contact)
   Roi alpha;      ///< non-zero region of the raw alpha (the analysis' bounds)
   Roi simplified; ///< non-zero region of the simplified alpha

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <string>
 
-#include "core/algo/blur.h"
 #include "core/shadow/geometry.h"
 #include "core/shadow/image_lag.h"
+#include "core/shadow/matte_blur.h"
 #include "core/shadow/opacity.h"
 #include "core/shadow/overhead.h"
 #include "core/shadow/shadow_caster_plan.h"
@@ -38,7 +38,7 @@ double ground_level(const ShadowCasterParams& p, const ShadowCasterInputs& in) {
 int soften_support(const ShadowCasterParams& p) {
   double s = p.blur_sigma;
   if (p.softness.light_size > 0) s = std::sqrt(s * s + p.softness.max_sigma * p.softness.max_sigma);
-  return gaussian_blur_support(float(s));
+  return matte_blur_support(s);
 }
 
 Status check(bool ok, const char* name, const std::string& rule) {
@@ -161,7 +161,7 @@ FramePlan plan_frame(const ShadowCasterParams& p, const ShadowCasterInputs& in) 
   FramePlan f;
   f.scene = shadow_caster_scene(p, in);
   f.opacity = shadow_caster_opacity(p, in);
-  f.simplify_support = gaussian_blur_support(float(p.simplification_sigma));
+  f.simplify_support = matte_blur_support(p.simplification_sigma);
   f.soften_support = soften_support(p);
   f.alpha = roi_intersection(in.analysis.bounds, in.character.bounds());
   if (f.alpha.empty() || !(f.opacity > 0)) return f;

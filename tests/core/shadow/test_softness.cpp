@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Distance fade and contact-hardening blur; the float fast path of the
+// Distance fade, contact-hardening blur, matte_blur; the float fast path of the
 // shared gaussian_blur on single-channel mattes.
 #include <gtest/gtest.h>
 
@@ -8,6 +8,7 @@
 #include "core/algo/blur.h"
 #include "core/shadow/contact_hardening.h"
 #include "core/shadow/distance_fade.h"
+#include "core/shadow/matte_blur.h"
 #include "shadow_test_util.h"
 
 using namespace celfx;
@@ -107,5 +108,71 @@ TEST(BlurSingleChannel, AgreesWithTheMultiChannelPath) {
     const Roi r(b.x1, b.y1, 120, 100);  // starts before the data
     ASSERT_TRUE(gaussian_blur(tile.view(), one.cview(), sigma, sigma, r, 3).is_ok());
     EXPECT_TRUE(same_pixels_over(o1, tile, r)) << sigma;
+  }
+}
+
+// matte_blur: gaussian_blur below kResampleSigma; above, resampled with the
+// variance kept: unit mass, sigma^2 variance, the Gaussian's edge ramp, and
+// close to gaussian_blur everywhere.
+TEST(MatteBlur, IsTheGaussianBlurBelowTheResampleSigma) {
+  const Image s = figure_alpha(Roi(0, 0, 120, 120), 60, 10, 20, 40);
+  for (double sigma : {0.0, 1.5, 5.0, 7.9}) {
+    Image a(s.bounds(), 1), b(s.bounds(), 1);
+    ASSERT_TRUE(matte_blur(a.view(), s.cview(), sigma).is_ok());
+    ASSERT_TRUE(gaussian_blur(b.view(), s.cview(), float(sigma), float(sigma)).is_ok());
+    EXPECT_TRUE(same_pixels(a, b)) << sigma;
+  }
+}
+
+class MatteBlurSigma : public ::testing::TestWithParam<double> {};
+
+TEST_P(MatteBlurSigma, KeepsMassVarianceAndRamp) {
+  const double sigma = GetParam();
+  const int m = matte_blur_support(sigma), size = 2 * m + 61, c = size / 2;
+  Image imp(Roi(0, 0, size, size), 1), out(imp.bounds(), 1);
+  imp.pixel(c, c)[0] = 1.0f;
+  ASSERT_TRUE(matte_blur(out.view(), imp.cview(), sigma).is_ok());
+  double mass = 0, mx = 0, vx = 0;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const double v = out.pixel(x, y)[0];
+      mass += v;
+      mx += v * (x + 0.5);
+    }
+  mx /= mass;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) vx += out.pixel(x, y)[0] * (x + 0.5 - mx) * (x + 0.5 - mx);
+  EXPECT_NEAR(mass, 1.0, 2e-3);
+  EXPECT_NEAR(std::sqrt(vx / mass), sigma, 0.03 * sigma) << "the variances add up to sigma^2";
+  // A step's 10-90% ramp, and the distance to gaussian_blur's result.
+  const int w = 4 * m + 40;
+  Image step(Roi(0, -2 * m - 10, w, 2 * m + 11), 1), a(step.bounds(), 1), b(step.bounds(), 1);
+  for (int y = step.bounds().y1; y < step.bounds().y2; ++y)
+    for (int x = w / 2; x < w; ++x) step.pixel(x, y)[0] = 1.0f;
+  ASSERT_TRUE(matte_blur(a.view(), step.cview(), sigma).is_ok());
+  ASSERT_TRUE(gaussian_blur(b.view(), step.cview(), float(sigma), float(sigma)).is_ok());
+  std::vector<double> row;
+  double worst = 0;
+  for (int x = 0; x < w; ++x) {
+    row.push_back(a.pixel(x, 0)[0]);
+    worst = std::max(worst, double(std::abs(a.pixel(x, 0)[0] - b.pixel(x, 0)[0])));
+  }
+  EXPECT_NEAR(ramp_10_90(row), 2.5631 * sigma, 0.04 * 2.5631 * sigma);
+  EXPECT_LT(worst, 0.01) << "within 1% of gaussian_blur";
+}
+
+INSTANTIATE_TEST_SUITE_P(Sigmas, MatteBlurSigma, ::testing::Values(8.0, 11.0, 20.0, 40.0, 90.0));
+
+TEST(MatteBlur, SamePixelsForTilesStartingBeforeTheDataAndAnyThreadCount) {
+  const Image s = figure_alpha(Roi(-30, -30, 300, 260), 130, 40, 40, 70);
+  for (double sigma : {9.0, 33.0}) {
+    Image whole(s.bounds(), 1), two(s.bounds(), 1), tile(s.bounds(), 1);
+    ASSERT_TRUE(matte_blur(whole.view(), s.cview(), sigma, {}, 1).is_ok());
+    ASSERT_TRUE(matte_blur(two.view(), s.cview(), sigma, {}, 2).is_ok());
+    EXPECT_TRUE(same_pixels(whole, two));
+    const Roi r(-30, -30, 171, 133);
+    ASSERT_TRUE(matte_blur(tile.view(), s.cview(), sigma, r, 3).is_ok());
+    EXPECT_TRUE(same_pixels_over(whole, tile, r)) << sigma;
+    EXPECT_TRUE(all_finite(whole));
   }
 }
