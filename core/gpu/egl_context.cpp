@@ -69,7 +69,9 @@ EglContext::~EglContext() {
   if (display_) {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_) eglDestroyContext(display_, context_);
-    eglTerminate(display_);
+    // No eglTerminate: every context of the process shares the one default
+    // display, and terminating it would break the others (and unload the
+    // driver before leak checkers run). EGL releases it at process exit.
   }
 }
 
