@@ -6,6 +6,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/algo/parallel.h"
@@ -38,71 +39,54 @@ constexpr int kRowLanes = 16;
 constexpr int kColumnLanes = 64;
 constexpr int kMaxStackLanes = 64;
 
-// Blocks of float memory kept for reuse between calls: a first touch of
-// fresh memory costs a page fault per 4 KB (about 10 ms for a 4K
-// single-channel intermediate here), more than the filtering itself. At
-// most kPoolBytes are kept; the rest is freed.
+// A buffer of n floats (uninitialised, or zeros) from blocks kept for reuse
+// between calls: a first touch of fresh memory costs a page fault per 4 KB
+// (about 10 ms for a 4K single-channel intermediate here), more than the
+// filtering itself. At most kPoolBytes are kept; the rest is freed.
 constexpr size_t kPoolBytes = size_t(256) << 20;
 
-class Pool {
- public:
-  struct Block {
-    std::unique_ptr<float[]> data;
-    size_t size = 0;
-  };
-  static Pool& instance() {
-    static Pool pool;
-    return pool;
-  }
-  /// At least n floats, uninitialised: the smallest kept block that holds
-  /// them without wasting more than half of it, else a new one.
-  Block take(size_t n) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      size_t best = blocks_.size();
-      for (size_t i = 0; i < blocks_.size(); ++i)
-        if (blocks_[i].size >= n && blocks_[i].size <= 2 * n + 1024 &&
-            (best == blocks_.size() || blocks_[i].size < blocks_[best].size))
-          best = i;
-      if (best < blocks_.size()) {
-        Block b = std::move(blocks_[best]);
-        blocks_.erase(blocks_.begin() + std::ptrdiff_t(best));
-        kept_ -= b.size;
-        return b;
-      }
-    }
-    Block b;
-    b.data.reset(new float[n]);
-    b.size = n;
-    return b;
-  }
-  void give(Block b) {
-    if (!b.data) return;
-    std::lock_guard<std::mutex> lock(mutex_);
-    if ((kept_ + b.size) * sizeof(float) > kPoolBytes) return;  // freed here
-    kept_ += b.size;
-    blocks_.push_back(std::move(b));
-  }
-
- private:
-  std::mutex mutex_;
-  std::vector<Block> blocks_;
-  size_t kept_ = 0;  // floats
-};
-
-// A pooled buffer of n floats; `zero` fills it with zeros.
 class Scratch {
  public:
-  explicit Scratch(size_t n, bool zero = false) : b_(Pool::instance().take(n)) {
-    if (zero) std::fill(b_.data.get(), b_.data.get() + n, 0.0f);
+  explicit Scratch(size_t n, bool zero = false) : size_(n) {
+    {
+      std::lock_guard<std::mutex> lock(pool().mutex);
+      auto& kept = pool().blocks;
+      auto best = kept.end();  // the smallest that fits without wasting half
+      for (auto it = kept.begin(); it != kept.end(); ++it)
+        if (it->second >= n && it->second <= 2 * n + 1024 && (best == kept.end() || it->second < best->second))
+          best = it;
+      if (best != kept.end()) {
+        data_ = std::move(best->first);
+        size_ = best->second;
+        pool().floats -= size_;
+        kept.erase(best);
+      }
+    }
+    if (!data_) data_.reset(new float[n]);
+    if (zero) std::fill(data_.get(), data_.get() + n, 0.0f);
   }
-  ~Scratch() { Pool::instance().give(std::move(b_)); }
+  ~Scratch() {
+    std::lock_guard<std::mutex> lock(pool().mutex);
+    if ((pool().floats + size_) * sizeof(float) > kPoolBytes) return;  // freed with data_
+    pool().floats += size_;
+    pool().blocks.emplace_back(std::move(data_), size_);
+  }
   Scratch(const Scratch&) = delete;
   Scratch& operator=(const Scratch&) = delete;
-  float* data() { return b_.data.get(); }
+  float* data() { return data_.get(); }
 
  private:
-  Pool::Block b_;
+  struct Pool {
+    std::mutex mutex;
+    std::vector<std::pair<std::unique_ptr<float[]>, size_t>> blocks;
+    size_t floats = 0;
+  };
+  static Pool& pool() {
+    static Pool p;
+    return p;
+  }
+  std::unique_ptr<float[]> data_;
+  size_t size_;
 };
 
 // The extended box filter of Gwosdek, Grewenig, Bruhn & Weickert,
@@ -318,30 +302,6 @@ void kernel_sse16(const float* in, float* out, int len, int lanes, const std::ve
 }
 #endif
 
-#if defined(CELFX_BLUR_AVX2)
-// Thirty-two lanes of kernel_plain in four AVX2 registers.
-__attribute__((target("avx2"))) void kernel_avx2_32(const float* in, float* out, int len, int lanes,
-                                                    const std::vector<float>& w) {
-  const int radius = int(w.size() / 2);
-  for (int i = 0; i < len; ++i) {
-    __m256 a0 = _mm256_setzero_ps(), a1 = a0, a2 = a0, a3 = a0;
-    for (int k = 0; k <= 2 * radius; ++k) {
-      const __m256 wk = _mm256_set1_ps(w[size_t(k)]);
-      const float* x = in + std::ptrdiff_t(i + k - radius) * lanes;
-      a0 = _mm256_add_ps(a0, _mm256_mul_ps(wk, _mm256_loadu_ps(x)));
-      a1 = _mm256_add_ps(a1, _mm256_mul_ps(wk, _mm256_loadu_ps(x + 8)));
-      a2 = _mm256_add_ps(a2, _mm256_mul_ps(wk, _mm256_loadu_ps(x + 16)));
-      a3 = _mm256_add_ps(a3, _mm256_mul_ps(wk, _mm256_loadu_ps(x + 24)));
-    }
-    float* o = out + std::ptrdiff_t(i) * lanes;
-    _mm256_storeu_ps(o, a0);
-    _mm256_storeu_ps(o + 8, a1);
-    _mm256_storeu_ps(o + 16, a2);
-    _mm256_storeu_ps(o + 24, a3);
-  }
-}
-#endif
-
 // The cascade over all lanes of a line (in chunks of at most
 // kMaxStackLanes); `scratch` is resized as needed.
 void box_line(const float* in, float* out, int len, int lanes, const ExtendedBox& b, std::vector<float>& scratch) {
@@ -358,10 +318,6 @@ void box_line(const float* in, float* out, int len, int lanes, const ExtendedBox
 
 void kernel_line(const float* in, float* out, int len, int lanes, const std::vector<float>& w) {
   int l0 = 0;
-#if defined(CELFX_BLUR_AVX2)
-  if (has_avx2())
-    for (; l0 + 32 <= lanes; l0 += 32) kernel_avx2_32(in + l0, out + l0, len, lanes, w);
-#endif
 #if defined(__SSE2__)
   for (; l0 + 16 <= lanes; l0 += 16) kernel_sse16(in + l0, out + l0, len, lanes, w);
 #endif

@@ -19,8 +19,10 @@ double distance_fade_factor(double d, double range_start, double range_end, doub
 
 Status distance_fade(ImageView dst, ConstImageView shadow, ConstImageView distance, int distance_channel,
                      double range_start, double range_end, double tip_fade, Roi roi, int nthreads) {
-  if (!dst.valid() || dst.nchannels() != 1) return Status::bad_input("distance_fade: the destination must be a matte (1 channel)");
-  if (shadow.valid() && shadow.nchannels() != 1) return Status::bad_input("distance_fade: the shadow must be a matte (1 channel)");
+  if (!dst.valid() || dst.nchannels() != 1)
+    return Status::bad_input("distance_fade: the destination must be a matte (1 channel)");
+  if (shadow.valid() && shadow.nchannels() != 1)
+    return Status::bad_input("distance_fade: the shadow must be a matte (1 channel)");
   if (roi.empty()) roi = dst.bounds();
   if (!dst.bounds().contains(roi)) return Status::bad_input("distance_fade: roi outside the destination");
   if (distance.valid() && (distance_channel < 0 || distance_channel >= distance.nchannels()))

@@ -45,8 +45,10 @@ Roi image_lag_extent(const Roi& shadow_bounds, double dir_x, double dir_y, doubl
 
 Status image_lag(ImageView dst, ConstImageView shadow, double dir_x, double dir_y, double step, int repetitions,
                  double fade, Roi roi, int nthreads) {
-  if (!dst.valid() || dst.nchannels() != 1) return Status::bad_input("image_lag: the destination must be a matte (1 channel)");
-  if (shadow.valid() && shadow.nchannels() != 1) return Status::bad_input("image_lag: the shadow must be a matte (1 channel)");
+  if (!dst.valid() || dst.nchannels() != 1)
+    return Status::bad_input("image_lag: the destination must be a matte (1 channel)");
+  if (shadow.valid() && shadow.nchannels() != 1)
+    return Status::bad_input("image_lag: the shadow must be a matte (1 channel)");
   if (roi.empty()) roi = dst.bounds();
   if (!dst.bounds().contains(roi)) return Status::bad_input("image_lag: roi outside the destination");
   if (!std::isfinite(dir_x) || !std::isfinite(dir_y) || !std::isfinite(step))

@@ -42,8 +42,10 @@ int matte_blur_support(double sigma) {
 Status matte_blur(ImageView dst, ConstImageView src, double sigma, Roi roi, int nthreads) {
   if (!std::isfinite(sigma) || sigma < 0 || sigma > kMaxSigma)
     return Status::bad_param("matte_blur: sigma " + std::to_string(sigma) + " outside [0, 2000]");
-  if (!dst.valid() || dst.nchannels() != 1) return Status::bad_input("matte_blur: the destination must be a matte (1 channel)");
-  if (src.valid() && src.nchannels() != 1) return Status::bad_input("matte_blur: the source must be a matte (1 channel)");
+  if (!dst.valid() || dst.nchannels() != 1)
+    return Status::bad_input("matte_blur: the destination must be a matte (1 channel)");
+  if (src.valid() && src.nchannels() != 1)
+    return Status::bad_input("matte_blur: the source must be a matte (1 channel)");
   if (roi.empty()) roi = dst.bounds();
   if (!dst.bounds().contains(roi)) return Status::bad_input("matte_blur: roi outside the destination");
   if (sigma < kResampleSigma) return gaussian_blur(dst, src, float(sigma), float(sigma), roi, nthreads);

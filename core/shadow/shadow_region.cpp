@@ -47,7 +47,8 @@ Roi scaled_about_centre(const Roi& r, double s) {
 
 Roi shadow_region(const Scene& scene, const Roi& caster_bounds, const Roi& display_window, double limit_scale) {
   if (caster_bounds.empty() || display_window.empty()) return Roi();
-  const Roi limit = scaled_about_centre(display_window, std::isfinite(limit_scale) && limit_scale > 0 ? limit_scale : 1.0);
+  const double scale = std::isfinite(limit_scale) && limit_scale > 0 ? limit_scale : 1.0;
+  const Roi limit = scaled_about_centre(display_window, scale);
   const auto maps = scene_crossing_maps(scene, double(caster_bounds.height()));
   const Roi box = caster_bounds.expanded(1);
   Roi out;
