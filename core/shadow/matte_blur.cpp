@@ -98,20 +98,28 @@ Status matte_blur(ImageView dst, ConstImageView src, double sigma, Roi roi, int 
   Status s = gaussian_blur(blurred.view(), low.cview(), float(rs.sigma_l), float(rs.sigma_l), out_l, nthreads);
   if (!s) return s;
   const ConstImageView bv = blurred.cview();
+  // Bilinear read back: per column its left tap and weight (the same for
+  // every row), per row the two taps' rows mixed first.
+  std::vector<int> tap(size_t(roi.width()));
+  std::vector<float> wx(size_t(roi.width()));
+  for (int x = roi.x1; x < roi.x2; ++x) {
+    const double u = (x + 0.5) / f - 0.5, fu = std::floor(u);
+    tap[size_t(x - roi.x1)] = int(fu) - out_l.x1;
+    wx[size_t(x - roi.x1)] = float(u - fu);
+  }
   parallel_for(roi.y1, roi.y2, nthreads, [&](int y0, int y1) {
+    std::vector<float> mixed(size_t(out_l.width()));
     for (int y = y0; y < y1; ++y) {
-      const double v = (y + 0.5) / f - 0.5;
-      const int j = int(std::floor(v));
-      const float ay = float(v - j);
+      const double v = (y + 0.5) / f - 0.5, fv = std::floor(v);
+      const int j = int(fv);
+      const float ay = float(v - fv);
       const float* r0 = bv.pixel(out_l.x1, j);
       const float* r1 = bv.pixel(out_l.x1, j + 1);
+      for (size_t i = 0; i < mixed.size(); ++i) mixed[i] = r0[i] + ay * (r1[i] - r0[i]);
       float* d = dst.pixel(roi.x1, y);
-      for (int x = roi.x1; x < roi.x2; ++x) {
-        const double u = (x + 0.5) / f - 0.5;
-        const int i = int(std::floor(u)) - out_l.x1;
-        const float ax = float(u - std::floor(u));
-        const float b = r0[i] + ax * (r0[i + 1] - r0[i]), t = r1[i] + ax * (r1[i + 1] - r1[i]);
-        d[x - roi.x1] = b + ay * (t - b);
+      for (size_t k = 0; k < tap.size(); ++k) {
+        const float* m = mixed.data() + tap[k];
+        d[k] = m[0] + wx[k] * (m[1] - m[0]);
       }
     }
   });
