@@ -176,7 +176,9 @@ ShadowCasterRegionsOfInterest shadow_caster_regions_of_interest(const ShadowCast
 /// when it returns true the render stops with Status::aborted() (outputs
 /// partly written). An empty alpha gives no shadow and no error.
 /// Character and background may have different bounds (each reads 0
-/// outside its own).
+/// outside its own). The character's own pixels pass through to `character`
+/// and `comp` unchanged, non-finite values included; the shadow never
+/// carries them (shadow.h). Outputs may not alias inputs.
 Status render_shadow_caster(ShadowCasterOutputs& dst, const ShadowCasterInputs& in, const ShadowCasterParams& p,
                             const Roi& window, int nthreads = 0, const std::function<bool()>& aborted = {});
 
