@@ -55,6 +55,7 @@ AlphaAnalysis analyse(ConstImageView alpha, int channel, float threshold, int nt
         int first = INT_MAX, last = INT_MIN;
         bool opaque = false;
         for (int i = 0; i < width; ++i, p += nch) {
+          if (*p == 0.0f) continue;  // most of a frame: one test
           const float v = clean_unit(*p);
           if (!(v > 0)) continue;
           first = std::min(first, i);
