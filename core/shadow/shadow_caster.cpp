@@ -88,7 +88,8 @@ detail::ScratchImage extract_alpha(ConstImageView character, const Roi& r, int n
 }  // namespace
 
 Status render_shadow_caster(ShadowCasterOutputs& dst, const ShadowCasterInputs& in, const ShadowCasterParams& p,
-                            const Roi& window, int nthreads, const std::function<bool()>& aborted) {
+                            const Roi& window, int nthreads, const std::function<bool()>& aborted,
+                            const ShadowProjector& projector) {
   Status s = check_inputs(dst, in, window);
   if (!s) return s;
   s = validate(p);
@@ -118,10 +119,22 @@ Status render_shadow_caster(ShadowCasterOutputs& dst, const ShadowCasterInputs& 
     const bool fade = p.range.tip_fade > 0;
     matte = detail::ScratchImage(w.projected, 1);
     if (contact || fade) distances = detail::ScratchImage(w.projected, 2);
-    s = stopper.blocks(w.projected, [&](const Roi& b) {
-      return distances.empty() ? shadow_on_plane(matte.view(), caster, f.scene, b, nthreads)
-                               : shadow_on_plane(matte.view(), distances.view(), caster, f.scene, b, nthreads);
-    });
+    if (projector) {
+      s = projector(matte.view(), caster, f.scene, w.projected);
+      if (!s) return s;
+      if (!distances.empty()) {
+        // Only the distances are wanted from the CPU; its matte is dropped.
+        detail::ScratchImage cpu_matte(w.projected, 1);
+        s = stopper.blocks(w.projected, [&](const Roi& b) {
+          return shadow_on_plane(cpu_matte.view(), distances.view(), caster, f.scene, b, nthreads);
+        });
+      }
+    } else {
+      s = stopper.blocks(w.projected, [&](const Roi& b) {
+        return distances.empty() ? shadow_on_plane(matte.view(), caster, f.scene, b, nthreads)
+                                 : shadow_on_plane(matte.view(), distances.view(), caster, f.scene, b, nthreads);
+      });
+    }
     if (!s) return s;
     // 3. Fade along the shadow.
     if (fade) {

@@ -179,7 +179,16 @@ ShadowCasterRegionsOfInterest shadow_caster_regions_of_interest(const ShadowCast
 /// outside its own). The character's own pixels pass through to `character`
 /// and `comp` unchanged, non-finite values included; the shadow never
 /// carries them (shadow.h). Outputs may not alias inputs.
+///
+/// `projector`, when set, replaces the CPU projection (shadow_on_plane) for
+/// the matte: the GPU path (core/shadow/gpu's ShadowMapRenderer::render has
+/// this shape) renders the scene's shadow of `caster` into channel 0 of
+/// `matte` over `roi`. The receiver distances that contact hardening and the
+/// distance fade need still come from the CPU path.
+using ShadowProjector =
+    std::function<Status(ImageView matte, ConstImageView caster, const Scene& scene, const Roi& roi)>;
 Status render_shadow_caster(ShadowCasterOutputs& dst, const ShadowCasterInputs& in, const ShadowCasterParams& p,
-                            const Roi& window, int nthreads = 0, const std::function<bool()>& aborted = {});
+                            const Roi& window, int nthreads = 0, const std::function<bool()>& aborted = {},
+                            const ShadowProjector& projector = {});
 
 }  // namespace celfx::shadow

@@ -137,11 +137,11 @@ EffectDesc describe() {
   p.push_back(ParamDesc::boolean(kScribbleBound, "Scribbles Bound the Object", true).on_page(kPageObjects)
                   .with_hint("Treat everything outside the strokes' hull as background (faster, and ignores "
                              "look-alike objects elsewhere in the plate)."));
-#if CELFX_SHADOW_GPU
+  // Declared whether or not the GPU path is built, so projects and scripts
+  // stay portable; without it the node says so and renders on the CPU.
   p.push_back(ParamDesc::boolean(kUseGpuParam, "Use GPU", false).on_page(kPageShadow)
                   .with_hint("Render the shadow map through EGL + OpenGL ES 3; falls back to the CPU with a "
                              "message when no EGL device is present."));
-#endif
 
   d.outputs.push_back({kShadowLayer, {"R", "G", "B", "A"}, "Shadow"});
   d.outputs.push_back({kCharacterLayer, {"R", "G", "B", "A"}, "Character"});

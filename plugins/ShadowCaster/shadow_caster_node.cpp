@@ -8,6 +8,9 @@
 #include <string>
 
 #include "core/matte/matte.h"
+#if CELFX_SHADOW_GPU
+#include "core/shadow/gpu/shadow_map_renderer.h"
+#endif
 #include "core/shadow/alpha_analysis.h"
 #include "core/shadow/shadow_caster.h"
 #include "ofx_support/plugin/bundle.h"
@@ -79,6 +82,39 @@ std::vector<Image> mattes_from_ids(ConstImageView ids) {
       if (k >= 1 && k <= kMaxObjects) out[size_t(k - 1)].pixel(x, y)[0] = 1.0f;
     }
   return out;
+}
+
+#if CELFX_SHADOW_GPU
+// One GPU renderer for the process, made on first use: an EGL context is
+// costly, and the renderer serialises its work on it anyway. When it cannot
+// be made (no EGL device), `why` says so and the node renders on the CPU.
+shadow::gpu::ShadowMapRenderer* gpu_renderer(std::string& why) {
+  static std::once_flag once;
+  static std::unique_ptr<shadow::gpu::ShadowMapRenderer> renderer;
+  static std::string error;
+  std::call_once(once, [] {
+    if (Status s = shadow::gpu::ShadowMapRenderer::create(renderer); !s) error = s.message();
+  });
+  why = error;
+  return renderer.get();
+}
+#endif
+
+// The GPU projection when asked for and available; empty (the CPU path)
+// otherwise, with a warning saying why.
+shadow::ShadowProjector projector_for(const RenderContext& ctx) {
+  if (!ctx.params->boolean(kUseGpuParam)) return {};
+#if CELFX_SHADOW_GPU
+  std::string why;
+  if (shadow::gpu::ShadowMapRenderer* r = gpu_renderer(why))
+    return [r](ImageView matte, ConstImageView caster, const shadow::Scene& scene, const Roi& roi) {
+      return r->render(matte, caster, scene, roi);
+    };
+  ctx.warn("no GPU (" + why + "): rendering the shadow on the CPU");
+#else
+  ctx.warn("built without the GPU path: rendering the shadow on the CPU");
+#endif
+  return {};
 }
 
 class ShadowCasterEffect final : public Effect {
@@ -159,7 +195,7 @@ class ShadowCasterEffect final : public Effect {
     if (layer == kShadowLayer) out.shadow = dst;
     else if (layer == kCharacterLayer) out.character = dst;
     else out.comp = dst;
-    Status s = shadow::render_shadow_caster(out, in, p, ctx.window, ctx.nthreads, ctx.aborted);
+    Status s = shadow::render_shadow_caster(out, in, p, ctx.window, ctx.nthreads, ctx.aborted, projector_for(ctx));
     if (s.code() == StatusCode::Aborted) throw Error(s);
     if (!s) throw Error("ShadowCaster: " + s.message(), s.code());
     ctx.progress(1.0);
