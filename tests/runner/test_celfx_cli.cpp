@@ -171,7 +171,10 @@ TEST_P(CelfxBadInput, FailsClearlyAndWritesNothing) {
   for (const auto& e : fs::directory_iterator(kOut)) {
     const std::string f = e.path().filename().string();
     EXPECT_NE(f.rfind(stem + ".", 0), 0u) << "no output on failure: " << f;
-    EXPECT_EQ(f.find(".celfx-tmp"), std::string::npos) << "temporary file left behind: " << f;
+    // Only this case's temporaries: CTest runs other cases (whose set-up
+    // writes shared inputs through temporaries) at the same time.
+    EXPECT_FALSE(f.find(stem) != std::string::npos && f.find(".celfx-tmp") != std::string::npos)
+        << "temporary file left behind: " << f;
   }
 }
 
