@@ -92,11 +92,9 @@ TEST(ShadowMapRendererLifetime, EightBitPathMatchesTheFloatPath) {
   EXPECT_EXIT(std::_Exit(eight_bit_matches(caster, s, ref) ? 0 : 1), ::testing::ExitedWithCode(0), "");
 }
 
-// Known problem, for core/gpu: EglContext's destructor calls eglTerminate on
-// the display every context of the process shares, so destroying one
-// renderer (or any EglContext) makes every other one fail in eglMakeCurrent.
-// Enable once EglContext counts its users per display.
-TEST(ShadowMapRendererLifetime, DISABLED_TwoRenderersOutliveEachOther) {
+// Destroying one renderer must leave the others working: EglContext never
+// terminates the display every context of the process shares.
+TEST(ShadowMapRendererLifetime, TwoRenderersOutliveEachOther) {
   if (!egl_available()) GTEST_SKIP() << "no EGL / OpenGL ES 3 context here";
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_EXIT(
