@@ -7,6 +7,7 @@
 #include "core/color/color.h"
 #include "core/io/exr_io.h"
 #include "core/io/validate.h"
+#include "ofx_support/runner/text.h"
 
 namespace celfx::runner {
 namespace {
@@ -15,10 +16,6 @@ namespace {
 // around the one rendered without holding a whole sequence in memory.
 constexpr size_t kCachedFrames = 8;
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return s;
-}
 
 }  // namespace
 
@@ -102,9 +99,9 @@ Status FrameReader::read(std::shared_ptr<const LayerSet>& dst, int frame) {
 
 std::shared_ptr<const Layer> find_layer_nocase(const std::vector<std::shared_ptr<const Layer>>& layers,
                                                const std::string& name) {
-  const std::string n = lower(name);
+  const std::string n = to_lower(name);
   for (const auto& l : layers)
-    if (lower(l->name) == n) return l;
+    if (to_lower(l->name) == n) return l;
   return nullptr;
 }
 

@@ -7,14 +7,13 @@
 #include "core/color/color.h"
 #include "core/io/exr_io.h"
 #include "ofx_support/runner/inputs.h"
+#include "ofx_support/runner/text.h"
 
 namespace celfx::runner {
 namespace {
 
 bool is_exr(const std::string& path) {
-  std::string ext = path.substr(path.find_last_of('.') + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext == "exr";
+  return to_lower(path.substr(path.find_last_of('.') + 1)) == "exr";
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "celfx_ofx/param.h"
+#include "ofx_support/runner/text.h"
 
 namespace celfx::runner {
 namespace {
@@ -21,10 +22,6 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return s;
-}
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t");
@@ -53,7 +50,7 @@ Status parse_value(host::ParamValue& dst, const std::string& text, const host::P
     return Status::ok();
   }
   if (p.type == kOfxParamTypeBoolean) {
-    const std::string t = lower(trim(text));
+    const std::string t = to_lower(trim(text));
     if (t == "1" || t == "true" || t == "on" || t == "yes") {
       dst = host::ParamValue(true);
     } else if (t == "0" || t == "false" || t == "off" || t == "no") {
@@ -70,7 +67,7 @@ Status parse_value(host::ParamValue& dst, const std::string& text, const host::P
       found = int(idx);
     } else {
       for (size_t i = 0; i < p.options.size(); ++i)
-        if (lower(p.options[i]) == lower(trim(text))) found = int(i);
+        if (to_lower(p.options[i]) == to_lower(trim(text))) found = int(i);
     }
     if (found < 0 || size_t(found) >= p.options.size()) {
       std::string opts;

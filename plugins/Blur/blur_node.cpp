@@ -47,12 +47,11 @@ class BlurEffect final : public Effect {
   Roi region_of_definition(const ActionContext& ctx) const override {
     const Roi src = ctx.inputs->region_of_definition(kSource, ctx.time);
     if (src.empty()) return src;
-    return Roi(src.x1 - support_x(ctx), src.y1 - support_y(ctx), src.x2 + support_x(ctx), src.y2 + support_y(ctx));
+    return grown_by_support(src, ctx);
   }
 
   void regions_of_interest(const ActionContext& ctx, const Roi& window, RoiMap& rois) const override {
-    rois[kSource] = Roi(window.x1 - support_x(ctx), window.y1 - support_y(ctx), window.x2 + support_x(ctx),
-                        window.y2 + support_y(ctx));
+    rois[kSource] = grown_by_support(window, ctx);
   }
 
   std::optional<std::pair<std::string, double>> identity(const ActionContext& ctx, const Roi&,
@@ -64,9 +63,7 @@ class BlurEffect final : public Effect {
 
   void render(const RenderContext& ctx, const std::string& /*layer*/, ImageView dst) override {
     const float sx = float(ctx.params->real(kSize, 0)), sy = float(ctx.params->real(kSize, 1));
-    const Roi need(ctx.window.x1 - gaussian_blur_support(sx), ctx.window.y1 - gaussian_blur_support(sy),
-                   ctx.window.x2 + gaussian_blur_support(sx), ctx.window.y2 + gaussian_blur_support(sy));
-    auto src = ctx.inputs->fetch(kSource, ctx.time, need);
+    auto src = ctx.inputs->fetch(kSource, ctx.time, grown_by_support(ctx.window, ctx));
     if (!src) throw Error("Blur: no Source image at frame " + std::to_string(ctx.time), StatusCode::BadInput);
     if (ctx.aborted()) throw Error("aborted", StatusCode::Aborted);
     throw_if_failed(gaussian_blur(dst, src->view, sx, sy, ctx.window, ctx.nthreads));
@@ -83,8 +80,13 @@ class BlurEffect final : public Effect {
   }
 
  private:
-  static int support_x(const ActionContext& ctx) { return gaussian_blur_support(float(ctx.params->real(kSize, 0))); }
-  static int support_y(const ActionContext& ctx) { return gaussian_blur_support(float(ctx.params->real(kSize, 1))); }
+  // `r` grown by how far the blur reads along each axis: the region of
+  // definition of a source, the region of interest of a window.
+  static Roi grown_by_support(const Roi& r, const ActionContext& ctx) {
+    const int sx = gaussian_blur_support(float(ctx.params->real(kSize, 0)));
+    const int sy = gaussian_blur_support(float(ctx.params->real(kSize, 1)));
+    return Roi(r.x1 - sx, r.y1 - sy, r.x2 + sx, r.y2 + sy);
+  }
 };
 
 }  // namespace
