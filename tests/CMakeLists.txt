@@ -17,11 +17,16 @@ function(celfx_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OCIO=")
 endfunction()
 
-foreach(sub core/image core/io core/color core/algo core/effect core/matte core/shadow core/gpu core/shadow_gpu ofx harness golden runner)
-  if((sub STREQUAL "core/gpu" OR sub STREQUAL "core/shadow_gpu") AND NOT CELFX_ENABLE_GPU)
-    continue()
+# Every tests/core/<module>/ mirrors core/<module>/; GPU modules skip
+# themselves when the GPU paths are off. The OFX, harness, golden and runner
+# trees come after the core ones.
+file(GLOB celfx_core_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*")
+list(SORT celfx_core_test_dirs)
+foreach(dir IN LISTS celfx_core_test_dirs ofx harness golden runner)
+  if(NOT IS_ABSOLUTE "${dir}")
+    set(dir "${CMAKE_CURRENT_SOURCE_DIR}/${dir}")
   endif()
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
-    add_subdirectory(${sub})
+  if(IS_DIRECTORY "${dir}" AND EXISTS "${dir}/CMakeLists.txt")
+    add_subdirectory("${dir}")
   endif()
 endforeach()

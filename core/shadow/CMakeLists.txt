@@ -20,3 +20,7 @@ add_library(celfx_shadow STATIC
 )
 celfx_warnings(celfx_shadow)
 target_link_libraries(celfx_shadow PUBLIC celfx_algo celfx_image)
+
+if(CELFX_ENABLE_GPU)
+  add_subdirectory(gpu)
+endif()
