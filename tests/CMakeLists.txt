@@ -22,7 +22,7 @@ endfunction()
 # trees come after the core ones.
 file(GLOB celfx_core_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*")
 list(SORT celfx_core_test_dirs)
-foreach(dir IN LISTS celfx_core_test_dirs ofx harness golden runner)
+foreach(dir IN LISTS celfx_core_test_dirs ITEMS ofx harness golden runner)
   if(NOT IS_ABSOLUTE "${dir}")
     set(dir "${CMAKE_CURRENT_SOURCE_DIR}/${dir}")
   endif()
