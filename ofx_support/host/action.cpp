@@ -53,9 +53,15 @@ bool is_failure(OfxStatus st) { return st != kOfxStatOK && st != kOfxStatReplyDe
 OfxStatus invoke_action(ActionContext& ctx, const void* handle, PropertySet* in, PropertySet* out) {
   if (!ctx.sink) ctx.sink = ctx.instance ? static_cast<MessageSink*>(ctx.instance) : ctx.plugin;
   ctx.previous = exchange_context(&ctx);
-  const OfxStatus st = ctx.plugin->ofx->mainEntry(ctx.action, handle, in ? in->handle() : nullptr,
-                                                  out ? out->handle() : nullptr);
+  OfxStatus st = ctx.plugin->ofx->mainEntry(ctx.action, handle, in ? in->handle() : nullptr,
+                                            out ? out->handle() : nullptr);
   exchange_context(ctx.previous);
+  {
+    // Strict mode: whatever the plugin answered, an action that did what a
+    // strict host refuses has failed (action_status says why).
+    std::lock_guard<std::mutex> lock(ctx.mutex);
+    if (!ctx.violation.empty() && !is_failure(st)) st = kOfxStatFailed;
+  }
 
   std::vector<ImageHandle*> leaked;
   {
@@ -86,7 +92,7 @@ celfx::Status action_status(const ActionContext& ctx, OfxStatus st, const std::s
   std::vector<Message> posted;
   {
     std::lock_guard<std::mutex> lock(ctx.mutex);
-    posted = ctx.posted;
+    posted = ctx.posted;  // a strict-mode violation is among the host's messages
   }
   bool any = false;
   for (const Message& m : posted) {

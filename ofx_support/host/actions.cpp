@@ -14,6 +14,8 @@
 #include <cmath>
 #include <cstring>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 #include "ofx_support/host/internal.h"
 
@@ -56,6 +58,17 @@ Result<T> fail(const ActionContext& ctx, OfxStatus st, const std::string& detail
 }
 
 bool is_input(const ClipHandle& c) { return !c.is_output; }
+
+// `r` cut into at most `n` horizontal bands of near-equal height, bottom up.
+std::vector<Roi> split_rows(const Roi& r, int n) {
+  n = std::max(1, std::min(n, r.height()));
+  std::vector<Roi> out;
+  for (int i = 0; i < n; ++i) {
+    const int y1 = r.y1 + int(int64_t(r.height()) * i / n), y2 = r.y1 + int(int64_t(r.height()) * (i + 1) / n);
+    out.push_back(Roi{r.x1, y1, r.x2, y2});
+  }
+  return out;
+}
 
 // A pixel pattern no plugin computes by accident: a quiet NaN with a payload.
 constexpr uint32_t kUnwrittenBits = 0x7FC0DEADu;
@@ -555,31 +568,52 @@ ActionResult Instance::render(double time, double scale, const Roi& window, celf
       std::fill(target.pixel(render_win.x1, y), target.pixel(render_win.x1, y) + size_t(render_win.width()) * nc, u);
   }
 
-  ActionContext ctx;
-  init_ctx(ctx, inst, kOfxImageEffectActionRender, time, scale, scale);
-  ctx.rendering = true;
-  ctx.window = render_win;
-  ctx.output = target;
-  ctx.output_rod = rod;
-  OfxStatus roi_code = kOfxStatOK;
-  if (auto s = run_roi(inst, time, scale, to_canonical(render_win, scale, scale, par), ctx.rois, &roi_code); !s) {
-    return ActionResult(s, roi_code);
-  }
+  // One GetRegionsOfInterest + Render for `tile` (the whole window, or one
+  // band of it in strict mode).
+  auto render_tile = [&](const Roi& tile) -> ActionResult {
+    ActionContext ctx;
+    init_ctx(ctx, inst, kOfxImageEffectActionRender, time, scale, scale);
+    ctx.rendering = true;
+    ctx.window = tile;
+    ctx.output = target;
+    ctx.output_rod = rod;
+    OfxStatus roi_code = kOfxStatOK;
+    if (auto s = run_roi(inst, time, scale, to_canonical(tile, scale, scale, par), ctx.rois, &roi_code); !s) {
+      return ActionResult(s, roi_code);
+    }
+    PropertySet in(SetKind::ActionArgs, args_name("inArgs", kOfxImageEffectActionRender), &inst);
+    in.def_double(kOfxPropTime, {time});
+    in.def_string(kOfxImageEffectPropFieldToRender, {kOfxImageFieldNone});
+    in.def_int(kOfxImageEffectPropRenderWindow, {tile.x1, tile.y1, tile.x2, tile.y2});
+    in.def_double(kOfxImageEffectPropRenderScale, {scale, scale});
+    in.def_int(kOfxImageEffectPropSequentialRenderStatus, {in_sequence ? 1 : 0});
+    in.def_int(kOfxImageEffectPropInteractiveRenderStatus, {0});
+    in.def_int(kOfxImageEffectPropRenderQualityDraft, {0});
+    const OfxStatus code = invoke_action(ctx, inst.effect->handle(), &in, nullptr);
+    if (code == kOfxStatReplyDefault) {
+      return ActionResult(
+          action_status(ctx, kOfxStatFailed, "it did not handle the render action (kOfxStatReplyDefault)"), code);
+    }
+    if (is_failure(code)) return ActionResult(action_status(ctx, code), code);
+    return ActionResult(celfx::Status::ok(), code);
+  };
 
-  PropertySet in(SetKind::ActionArgs, args_name("inArgs", kOfxImageEffectActionRender), &inst);
-  in.def_double(kOfxPropTime, {time});
-  in.def_string(kOfxImageEffectPropFieldToRender, {kOfxImageFieldNone});
-  in.def_int(kOfxImageEffectPropRenderWindow, {render_win.x1, render_win.y1, render_win.x2, render_win.y2});
-  in.def_double(kOfxImageEffectPropRenderScale, {scale, scale});
-  in.def_int(kOfxImageEffectPropSequentialRenderStatus, {in_sequence ? 1 : 0});
-  in.def_int(kOfxImageEffectPropInteractiveRenderStatus, {0});
-  in.def_int(kOfxImageEffectPropRenderQualityDraft, {0});
-  const OfxStatus st = invoke_action(ctx, inst.effect->handle(), &in, nullptr);
-  if (st == kOfxStatReplyDefault) {
-    return ActionResult(action_status(ctx, kOfxStatFailed, "it did not handle the render action (kOfxStatReplyDefault)"),
-                        st);
+  // Strict mode splits the window into bands rendered from several threads
+  // at once, as tiling hosts do; the first failure (in band order) wins.
+  std::vector<Roi> bands{render_win};
+  const bool concurrent = !serial.owns_lock() && inst.desc->thread_safety == kOfxImageEffectRenderFullySafe;
+  if (inst.strict.load() && tiles && concurrent) bands = split_rows(render_win, inst.strict_tiles.load());
+  std::vector<ActionResult> results(bands.size());
+  if (bands.size() == 1) {
+    results[0] = render_tile(bands[0]);
+  } else {
+    std::vector<std::thread> workers;
+    for (size_t i = 0; i < bands.size(); ++i) workers.emplace_back([&, i] { results[i] = render_tile(bands[i]); });
+    for (std::thread& t : workers) t.join();
   }
-  if (is_failure(st)) return ActionResult(action_status(ctx, st), st);
+  for (const ActionResult& r : results)
+    if (!r.ok()) return r;
+  const OfxStatus st = results[0].ofx_status();
 
   if (check) {
     int64_t left = 0;

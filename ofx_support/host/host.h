@@ -370,6 +370,20 @@ class Instance {
   /// the plugin returns, posts a host warning counting the pixels it left
   /// unwritten (they stay NaN). Off by default.
   void set_check_output(bool on);
+  /// Strict mode: the host behaves as the strictest real hosts may, so that
+  /// tests catch what a rich host forgives.
+  ///  - Images only inside the render action: a plugin that calls
+  ///    clipGetImage in any other action (Natron answers such a fetch by
+  ///    asking for the region of definition again, and recurses) gets no
+  ///    image, and that action fails with a message naming the clip.
+  ///  - Pixels only inside the declared regions of interest: an input image
+  ///    holds its clip's RoI for the render (the render window when the
+  ///    plugin declared none) and nothing more, whatever region is asked.
+  ///  - Renders split into tiles (horizontal bands), each with its own
+  ///    GetRegionsOfInterest and Render, run from several threads at once
+  ///    (for plugins that support tiles and declare FullySafe).
+  /// Off by default; `celfx` turns it on with CELFX_HOST_STRICT=1.
+  void set_strict(bool on, int tiles = 4);
 
   // --- parameters
   /// Makes the parameter constant at `value` (deleting its keys). Numbers are

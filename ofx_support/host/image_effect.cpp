@@ -148,6 +148,19 @@ OfxStatus input_image(ClipHandle* clip, ActionContext* ctx, double time, const O
   auto src = clip->source();
   if (!src) return kOfxStatFailed;  // not connected
   const double sx = ours ? ctx->scale_x : 1.0, sy = ours ? ctx->scale_y : 1.0;
+  const bool strict = inst->strict.load();
+  if (strict && !(ours && ctx->rendering)) {
+    const std::string action = ours ? ctx->action : "no action of this instance";
+    const std::string text = "plugin fetched an image of clip '" + clip->name + "' in " + action +
+                             "; only the render action may fetch images (Natron answers such a fetch by asking "
+                             "for the region of definition again, and recurses until the stack overflows)";
+    inst->warn_once("strict-fetch:" + clip->name + ":" + action, text);
+    if (ours) {
+      std::lock_guard<std::mutex> lock(ctx->mutex);
+      if (ctx->violation.empty()) ctx->violation = text;
+    }
+    return kOfxStatFailed;
+  }
   if (ours && ctx->rendering && std::fabs(time - ctx->time) > 1e-6 && !inst->desc->temporal_clip_access &&
       clip->props.get_int(kOfxImageEffectPropTemporalClipAccess) == 0) {
     inst->warn_once("temporal:" + clip->name,
@@ -172,9 +185,16 @@ OfxStatus input_image(ClipHandle* clip, ActionContext* ctx, double time, const O
     auto it = ctx->rois.find(clip->name);
     if (it != ctx->rois.end()) want = to_pixels(it->second, sx, sy, par);
   }
-  const Roi bounds = layout.bounds == ImageLayout::Bounds::Whole
+  if (strict) {
+    // Only what the plugin declared for this render: its RoI for the clip
+    // (the render window when it declared none), whatever it asks now.
+    auto it = ctx->rois.find(clip->name);
+    const Roi declared = it != ctx->rois.end() ? to_pixels(it->second, sx, sy, par) : ctx->window;
+    want = roi_intersection(want, declared);
+  }
+  const Roi bounds = layout.bounds == ImageLayout::Bounds::Whole && !strict
                          ? rod
-                         : roi_intersection(want.expanded(std::max(0, layout.margin)), rod);
+                         : roi_intersection(want.expanded(strict ? 0 : std::max(0, layout.margin)), rod);
   if (bounds.empty()) return kOfxStatFailed;
 
   const std::string comps = clip->props.get_string(kOfxImageEffectPropComponents, 0, kOfxImageComponentRGBA);

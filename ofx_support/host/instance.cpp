@@ -158,6 +158,10 @@ void Instance::set_image_layout(const ImageLayout& layout) {
 }
 
 void Instance::set_check_output(bool on) { state_->check_output = on; }
+void Instance::set_strict(bool on, int tiles) {
+  state_->strict = on;
+  state_->strict_tiles = std::max(1, tiles);
+}
 
 // --- parameters --------------------------------------------------------------------------
 

@@ -364,6 +364,8 @@ struct InstanceState : MessageSink {
   std::atomic<unsigned> threads{0};
   std::atomic<uint64_t> image_counter{0};
   std::atomic<bool> check_output{false};
+  std::atomic<bool> strict{false};
+  std::atomic<int> strict_tiles{4};
 
   mutable std::mutex state_mutex;  ///< guards the fields below
   double timeline_time = 0;
@@ -401,6 +403,9 @@ struct ActionContext {
   std::map<std::string, RectD, std::less<>> rois;  ///< canonical, from GetRegionsOfInterest
 
   Roi output_rod;  ///< the effect's RoD (pixels) while rendering
+  /// Strict mode: what the plugin did that a strict host refuses (the action
+  /// then fails with this text); guarded by `mutex`.
+  std::string violation;
 
   mutable std::mutex mutex;  ///< guards the two below (spawned threads post too)
   std::vector<Message> posted;

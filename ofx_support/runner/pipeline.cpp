@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "core/effect/effect.h"
@@ -122,6 +123,11 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
     host::Instance& fxi = *node->instance;
     const host::EffectDescriptor& desc = fxi.descriptor();
     fxi.set_threads(unsigned(options.threads));
+    // CELFX_HOST_STRICT=1: the host's strict mode (images only in render and
+    // only within the declared RoIs, tiled renders from several threads), so
+    // tests render every case as the strictest hosts would.
+    if (const char* strict = std::getenv("CELFX_HOST_STRICT"); strict && *strict && std::string(strict) != "0")
+      fxi.set_strict(true);
     // Warnings always reach the user (e.g. a GPU path falling back to the
     // CPU); everything else only with -v. Errors come back with the failed
     // action's status, so they are not printed twice.

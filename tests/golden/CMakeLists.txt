@@ -1,6 +1,13 @@
-# Golden-image cases: every plugins/<Node>/cases/<case>/case.json becomes one
-# CTest test `golden.<Node>.<case>`, run through the real celfx and bundles.
+# Golden-image cases: every plugins/<Node>/cases/<case>/case.json becomes
+# three CTest tests, all through the real bundles:
+#   golden.<Node>.<case>         celfx, compared with the case's ref/
+#   golden_strict.<Node>.<case>  the same in the host's strict mode, same ref/
+#   natron.<Node>.<case>         a real Natron 2.5 against celfx on the same
+#                                inputs; skipped (not passed) where Natron is
+#                                absent, as in a user's clone
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(CELFX_NATRON_DIR "${PROJECT_SOURCE_DIR}/../shared/hosts/natron" CACHE PATH
+    "Folder of natron-render (a headless Natron 2.5) for the natron.* tests")
 get_property(plugin_dirs GLOBAL PROPERTY CELFX_PLUGIN_DIRS)
 get_property(plugin_targets GLOBAL PROPERTY CELFX_PLUGIN_TARGETS)
 set(update_commands "")
@@ -17,6 +24,11 @@ foreach(dir IN LISTS plugin_dirs)
         --case "${case_dir}" --data "${CELFX_TEST_DATA}"
         --out "${CELFX_TEST_OUT}/golden/${node}/${case}" --plugin-path "${CELFX_BUNDLE_DIR}")
     add_test(NAME golden.${node}.${case} COMMAND ${cmd})
+    add_test(NAME golden_strict.${node}.${case} COMMAND ${cmd} --host strict
+             --out "${CELFX_TEST_OUT}/golden_strict/${node}/${case}")
+    add_test(NAME natron.${node}.${case} COMMAND ${cmd} --host natron --natron "${CELFX_NATRON_DIR}"
+             --out "${CELFX_TEST_OUT}/natron/${node}/${case}")
+    set_tests_properties(natron.${node}.${case} PROPERTIES SKIP_RETURN_CODE 77)
     list(APPEND update_commands COMMAND ${cmd} --update)
   endforeach()
 endforeach()

@@ -20,13 +20,31 @@ here, in one place: DEFAULT_THRESHOLDS. A failing comparison writes
 <output>.diff.exr next to the output.
 
 References change only through `--update` (see tests/golden/README.md).
+
+Host modes (--host):
+  celfx   (default) the case as written, compared with ref/.
+  strict  the same command with CELFX_HOST_STRICT=1: our host's strict mode
+          (images only in render and only within the declared RoIs, renders
+          split into tiles on several threads). Compared with the same ref/ at
+          the same thresholds: a node must give identical pixels in any host.
+  natron  the case rendered by a real Natron 2.5 (NatronRenderer, through the
+          natron-render script of --natron) and by celfx on the same inputs,
+          first converted to EXR by celfx so both hosts read the same linear
+          pixels; every output layer of the node is compared (Natron shows one
+          layer at a time on the Output clip, chosen by outputLayer). Exits 77
+          (CTest: skipped) when Natron is absent or the case uses what Natron
+          cannot be asked for from a script (proxy scale, GPU, a chain).
 """
 import argparse
+import glob
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
+
+SKIP = 77  # CTest SKIP_RETURN_CODE: reported as skipped, not passed
 
 # The CPU paths are deterministic, so results should match their references
 # to float precision; 1e-5 leaves room for a different compiler's rounding
@@ -50,19 +68,25 @@ def main():
     ap.add_argument("--out", required=True, help="output folder for this case")
     ap.add_argument("--plugin-path", required=True, help="OFX_PLUGIN_PATH for the run")
     ap.add_argument("--update", action="store_true", help="copy outputs over the references")
+    ap.add_argument("--host", choices=["celfx", "strict", "natron"], default="celfx",
+                    help="which host renders the case (see above)")
+    ap.add_argument("--natron", default="", help="folder of natron-render (for --host natron)")
     args = ap.parse_args()
 
     with open(os.path.join(args.case, "case.json")) as f:
         case = json.load(f)
     shutil.rmtree(args.out, ignore_errors=True)
     os.makedirs(args.out)
+    if args.host == "natron":
+        return run_in_natron(args, case)
     subst = {"data": args.data, "case": args.case, "out": args.out}
     case_args = case["args"]
     if args.update:
         case_args = [a for a in case_args if a not in case.get("update_without", [])]
     cmd = [args.celfx] + [expand(a, subst) for a in case_args]
-    env = dict(os.environ, OFX_PLUGIN_PATH=args.plugin_path)
-    env.pop("OCIO", None)  # goldens are made with the shipped config
+    env = celfx_env(args)
+    if args.host == "strict":
+        env["CELFX_HOST_STRICT"] = "1"
     print("$", " ".join(cmd), flush=True)
     run = subprocess.run(cmd, env=env)
     if run.returncode != 0:
@@ -83,12 +107,191 @@ def main():
             print(f"FAIL: no reference {reference} (create it with --update, see tests/golden/README.md)")
             ok = False
             continue
-        diff = result + ".diff.exr"
-        cmp = [args.idiff, "--fail", str(thresholds["fail"]), "--failpercent", str(thresholds["failpercent"]),
-               "--hardfail", str(thresholds["hardfail"]), "--warn", str(thresholds["warn"]),
-               "--diff", diff, result, reference]
-        if subprocess.run(cmp).returncode != 0:
+        if not compare(args, thresholds, result, reference):
             ok = False
+    return 0 if ok else 1
+
+
+def celfx_env(args):
+    env = dict(os.environ, OFX_PLUGIN_PATH=args.plugin_path)
+    env.pop("OCIO", None)  # goldens are made with the shipped config
+    return env
+
+
+def compare(args, thresholds, result, reference):
+    """celfx-idiff of two files at `thresholds`; a failure writes <result>.diff.exr."""
+    cmp = [args.idiff, "--fail", str(thresholds["fail"]), "--failpercent", str(thresholds["failpercent"]),
+           "--hardfail", str(thresholds["hardfail"]), "--warn", str(thresholds["warn"]),
+           "--diff", result + ".diff.exr", result, reference]
+    return subprocess.run(cmp).returncode == 0
+
+
+# --- Natron -------------------------------------------------------------------
+
+def parse_case_args(argv):
+    """The case's celfx command line as {input, frames, plugin, params, clips, output};
+    None (with a reason) for what a Natron script cannot be asked for."""
+    job = {"input": None, "frames": None, "plugin": None, "params": [], "clips": [], "output": None}
+    i = 0
+    while i < len(argv):
+        a = argv[i]
+        if a == "--frames":
+            job["frames"] = argv[i + 1]; i += 2
+        elif a == "--fx":
+            if job["plugin"]:
+                return None, "a chain of nodes"
+            job["plugin"] = argv[i + 1]; i += 2
+            while i < len(argv) and not argv[i].startswith("-"):
+                job["params"].append(argv[i]); i += 1
+        elif a == "--clip":
+            job["clips"].append(argv[i + 1]); i += 2
+        elif a == "-o":
+            job["output"] = argv[i + 1]; i += 2
+        elif a in ("--threads", "-d", "--compression"):
+            i += 2
+        elif a == "--preview":
+            i += 2
+        elif a in ("--scale", "--gpu"):
+            return None, "option " + a + " (NatronRenderer renders at scale 1, without OpenGL)"
+        elif a.startswith("-"):
+            return None, "option " + a
+        else:
+            job["input"] = a; i += 1
+    if not job["plugin"]:
+        return None, "no --fx node"
+    if any("@" in p.split("=", 1)[1] for p in job["params"] if "=" in p and re.search(r"@-?\d", p)):
+        return None, "keyframed parameters"
+    return job, ""
+
+
+def frame_pattern(path):
+    """celfx's frame tokens (####, %04d, @) as Natron's ####; None for a still."""
+    if re.search(r"#+|%0?\d*d|@+", path):
+        return re.sub(r"#+|%0?\d*d|@+", "####", path, count=1)
+    return None
+
+
+def json_value(text):
+    parts = text.split(",")
+    try:
+        nums = [float(p) for p in parts]
+        nums = [int(n) if n.is_integer() and "." not in p else n for n, p in zip(nums, parts)]
+        return nums if len(nums) > 1 else nums[0]
+    except ValueError:
+        return text
+
+
+def node_layers(args, plugin):
+    """(layer name, outputLayer label) of every output layer, from `celfx info`."""
+    info = subprocess.run([args.celfx, "info", plugin], env=celfx_env(args), capture_output=True, text=True).stdout
+    layers = re.findall(r"^  (\S+) \(([^)]*)\)$", info.split("Output layers:", 1)[-1], re.M)
+    m = re.search(r"^  outputLayer\s+Choice.*options: (.*)$", info, re.M)
+    labels = [o.strip() for o in m.group(1).split(",")] if m else []
+    if len(labels) != len(layers):
+        return [(name, None) for name, _ in layers[:1]]
+    return [(name, label) for (name, _), label in zip(layers, labels)]
+
+
+def clip_labels(args, plugin):
+    info = subprocess.run([args.celfx, "info", plugin], env=celfx_env(args), capture_output=True, text=True).stdout
+    block = info.split("Clips:", 1)[-1].split("Parameters:", 1)[0]
+    return {m.group(1): m.group(2) for m in re.finditer(r"^  (\S+)\s+(.+?)(?: \(.*\))?$", block, re.M)}
+
+
+def run_in_natron(args, case):
+    render = os.path.join(args.natron, "natron-render") if args.natron else ""
+    if not render or not os.access(render, os.X_OK):
+        print(f"SKIP: no Natron (natron-render not found in '{args.natron}'); the case runs in Natron where "
+              "shared/hosts/natron is present")
+        return SKIP
+    subst = {"data": args.data, "case": args.case, "out": args.out}
+    job, why = parse_case_args([expand(a, subst) for a in case["args"]])
+    if job is None:
+        print(f"SKIP: Natron is not asked for this case: {why}")
+        return SKIP
+    env = celfx_env(args)
+    frames = job["frames"]
+    first = int(frames.split("-")[0]) if frames else 1
+    last = int(frames.split("-")[-1]) if frames else 1
+
+    def to_exr(path, name):
+        """Converts one input (still or sequence) to linear EXR with celfx."""
+        pattern = frame_pattern(path)
+        out = os.path.join(args.out, name + (".####.exr" if pattern else ".exr"))
+        cmd = [args.celfx, path] + (["--frames", f"{first}-{last}"] if pattern else []) + ["-o", out]
+        if subprocess.run(cmd, env=env).returncode != 0:
+            raise RuntimeError("celfx could not convert " + path)
+        return out
+
+    source = to_exr(job["input"], "in")
+    clips = []
+    for spec in job["clips"]:
+        name, path = spec.split("=", 1)
+        if re.search(r":[A-Za-z]\w*$", path) and not os.path.exists(path):
+            print("SKIP: Natron is not asked for this case: a --clip with a layer")
+            return SKIP
+        clips.append((name, to_exr(path, "clip_" + name)))
+    still = frame_pattern(source) is None
+    if still:
+        first = last = 1  # Natron's Read of a still gives it at frame 1
+    fr = ["--frames", f"{first}-{last}"]
+    natron_env = dict(os.environ, OFX_PLUGIN_PATH=args.plugin_path)
+
+    def as_natron_reads(path):
+        """What Natron's Read hands a plugin: its Read unpremultiplies and
+        premultiplies again (RGB moves by ~1e-5 where alpha < 1), so celfx gets
+        the pixels of a Read -> Write round trip and both hosts feed the node
+        the same values."""
+        out = path.replace(".exr", ".natron_read.exr")
+        cmd = [render] + ([] if frame_pattern(path) is None else fr) + [path, out]
+        if subprocess.run(cmd, env=natron_env, capture_output=True).returncode != 0:
+            raise RuntimeError("Natron could not read " + path)
+        return out
+
+    cmd = [args.celfx, as_natron_reads(source)] + ([] if still else fr) + ["--fx", job["plugin"]] + job["params"]
+    for name, path in clips:
+        cmd += ["--clip", f"{name}={as_natron_reads(path)}"]
+    cel_out = os.path.join(args.out, "celfx" + (".exr" if still else ".####.exr"))
+    cmd += ["-o", cel_out]
+    print("$", " ".join(cmd), flush=True)
+    if subprocess.run(cmd, env=env).returncode != 0:
+        print("FAIL: celfx failed on the converted inputs")
+        return 1
+
+    params = {}
+    for p in job["params"]:
+        k, v = p.split("=", 1)
+        params[k] = json_value(v)
+    labels = clip_labels(args, job["plugin"])
+    thresholds = dict(DEFAULT_THRESHOLDS, **case.get("thresholds", {}))
+    ok = True
+    for layer, label in node_layers(args, job["plugin"]):
+        nat_out = os.path.join(args.out, "natron_" + layer + (".exr" if still else ".####.exr"))
+        p = dict(params)
+        if label:
+            p["outputLayer"] = label
+        cmd = [render, "--plugin", job["plugin"], "--param", json.dumps(p)] + fr
+        for name, path in clips:
+            cmd += ["--clip", f"{labels.get(name, name)}={path}"]
+        cmd += [source, nat_out]
+        print("$", " ".join(cmd), flush=True)
+        run = subprocess.run(cmd, env=natron_env)
+        if run.returncode != 0:
+            print(f"FAIL: Natron did not render layer {layer} (exit {run.returncode})")
+            ok = False
+            continue
+        for frame in range(first, last + 1):
+            nat = nat_out.replace("####", f"{frame:04d}")
+            cel = cel_out.replace("####", f"{frame:04d}")
+            mine = os.path.join(args.out, f"celfx_{layer}.{frame:04d}.exr")
+            chans = ",".join(f"{layer}.{c}" for c in "RGBA") if layer != "rgba" else "R,G,B,A"
+            if subprocess.run(["oiiotool", cel, "--ch", chans, "--chnames", "R,G,B,A", "-o", mine]).returncode != 0:
+                print(f"FAIL: no layer {layer} in {cel}")
+                ok = False
+                continue
+            print(f"compare {layer} frame {frame}: Natron {nat} vs celfx {mine}")
+            if not compare(args, thresholds, nat, mine):
+                ok = False
     return 0 if ok else 1
 
 
