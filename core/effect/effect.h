@@ -48,6 +48,10 @@ enum class ParamType { Double, Int, Bool, Choice, Double2D, Double3D, RGB, RGBA,
 /// overlays): a size (`X`, `XY`) scales, a position (`XYAbsolute`) scales too
 /// but hosts draw it as a point.
 enum class Spatial { None, Size, Position };
+/// The axis of a one-dimensional spatial parameter: a width or x position
+/// (`X`, `XAbsolute`, scaled by the render scale in x) or a height or y
+/// position (`Y`, `YAbsolute`, scaled in y).
+enum class Axis { X, Y };
 
 /// One typed parameter. Build with the named constructors and chain the
 /// optional settings:
@@ -65,6 +69,7 @@ struct ParamDesc {
   double display_min = -DBL_MAX, display_max = DBL_MAX;
   std::vector<std::string> options;  ///< Choice: option labels, index = value
   Spatial spatial_kind = Spatial::None;
+  Axis axis = Axis::X;  ///< one-dimensional spatial parameters only
   bool animates = true;
   bool secret = false;
 
@@ -84,6 +89,8 @@ struct ParamDesc {
   ParamDesc& with_hint(std::string h) { hint = std::move(h); return *this; }
   ParamDesc& on_page(std::string p) { page = std::move(p); return *this; }
   ParamDesc& spatial(Spatial s = Spatial::Size) { spatial_kind = s; return *this; }
+  /// A spatial parameter measured along y (a height, a y position).
+  ParamDesc& vertical() { axis = Axis::Y; return *this; }
   ParamDesc& not_animated() { animates = false; return *this; }
   ParamDesc& hidden() { secret = true; return *this; }
 
@@ -196,6 +203,10 @@ struct RenderContext : ActionContext {
   /// Tells the user something that is not an error (e.g. "no EGL device:
   /// rendering on the CPU"); hosts show it as a warning.
   std::function<void(const std::string&)> warn = [](const std::string&) {};
+  /// Records something for whoever watches closely (which code path ran,
+  /// what a solver reached); hosts keep it as a log message (`celfx -v`
+  /// prints it), never in the user's way.
+  std::function<void(const std::string&)> log = [](const std::string&) {};
 };
 
 using RoiMap = std::map<std::string, Roi, std::less<>>;

@@ -56,18 +56,22 @@ Status EglContext::create(std::unique_ptr<EglContext>& dst) {
   std::unique_ptr<EglContext> ctx(new EglContext);
   ctx->display_ = display;
   ctx->context_ = context;
-  Status s = ctx->make_current();
-  if (!s) return s;
-  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  ctx->renderer_ = renderer ? renderer : "unknown";
-  ctx->release_current();
+  {
+    Scope current(*ctx);
+    if (!current.status()) return current.status();
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    ctx->renderer_ = renderer ? renderer : "unknown";
+  }
   dst = std::move(ctx);
   return Status::ok();
 }
 
 EglContext::~EglContext() {
   if (display_) {
-    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    // Unbind only if ours is current on this thread: a host's own context,
+    // current here at exit, is left alone. A context current elsewhere is
+    // destroyed when it is released there (EGL defers it).
+    release_current();
     if (context_) eglDestroyContext(display_, context_);
     // No eglTerminate: every context of the process shares the one default
     // display, and terminating it would break the others (and unload the
@@ -81,6 +85,24 @@ Status EglContext::make_current() {
   return Status::ok();
 }
 
-void EglContext::release_current() { eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
+void EglContext::release_current() {
+  if (context_ && eglGetCurrentContext() == context_)
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+}
+
+EglContext::Scope::Scope(EglContext& ctx)
+    : ctx_(ctx), prev_display_(eglGetCurrentDisplay()), prev_draw_(eglGetCurrentSurface(EGL_DRAW)),
+      prev_read_(eglGetCurrentSurface(EGL_READ)), prev_context_(eglGetCurrentContext()),
+      status_(ctx.make_current()) {}
+
+EglContext::Scope::~Scope() {
+  if (!status_) return;  // nothing was changed
+  if (prev_context_ != EGL_NO_CONTEXT && prev_display_ != EGL_NO_DISPLAY) {
+    eglMakeCurrent(static_cast<EGLDisplay>(prev_display_), static_cast<EGLSurface>(prev_draw_),
+                   static_cast<EGLSurface>(prev_read_), static_cast<EGLContext>(prev_context_));
+  } else {
+    ctx_.release_current();
+  }
+}
 
 }  // namespace celfx::gpu

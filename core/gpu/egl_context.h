@@ -23,9 +23,36 @@ class EglContext {
   EglContext& operator=(const EglContext&) = delete;
 
   /// Binds the context to the calling thread (a context is current on one
-  /// thread at a time: callers serialise GPU work).
+  /// thread at a time: callers serialise GPU work). Prefer Scope, which puts
+  /// back whatever the thread had current before: a plugin runs on its
+  /// host's threads, and a host with an OpenGL viewer may have its own
+  /// context current there.
   Status make_current();
+  /// Unbinds this context from the calling thread if it is current there
+  /// (and nothing else).
   void release_current();
+
+  /// Makes the context current for the scope's lifetime, then restores the
+  /// thread's previous EGL display, surfaces and context exactly.
+  class Scope {
+   public:
+    explicit Scope(EglContext& ctx);
+    ~Scope();
+    Scope(const Scope&) = delete;
+    Scope& operator=(const Scope&) = delete;
+    const Status& status() const { return status_; }
+
+   private:
+    EglContext& ctx_;
+    void* prev_display_;
+    void* prev_draw_;
+    void* prev_read_;
+    void* prev_context_;
+    Status status_;
+  };
+
+  /// The EGLContext handle (for tests that check what is current).
+  void* native_context() const { return context_; }
   /// GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
   const std::string& renderer() const { return renderer_; }
 

@@ -107,8 +107,11 @@ void define_one(const ParamDesc& d, const HostSuites& s, OfxParamSetHandle set) 
   }
   if (d.spatial_kind != Spatial::None && d.type != ParamType::Int) {
     const bool pos = d.spatial_kind == Spatial::Position;
-    const char* kind = d.type == ParamType::Double ? (pos ? kOfxParamDoubleTypeXAbsolute : kOfxParamDoubleTypeX)
-                                                   : (pos ? kOfxParamDoubleTypeXYAbsolute : kOfxParamDoubleTypeXY);
+    const bool y = d.axis == Axis::Y;
+    const char* kind = d.type == ParamType::Double
+                           ? (y ? (pos ? kOfxParamDoubleTypeYAbsolute : kOfxParamDoubleTypeY)
+                                : (pos ? kOfxParamDoubleTypeXAbsolute : kOfxParamDoubleTypeX))
+                           : (pos ? kOfxParamDoubleTypeXYAbsolute : kOfxParamDoubleTypeXY);
     p.set_string(kOfxParamPropDoubleType, kind, Need::Optional);
     p.set_string(kOfxParamPropDefaultCoordinateSystem, kOfxParamCoordinatesCanonical, Need::Optional);
   }
@@ -231,7 +234,7 @@ ParamValues read_params(const Instance& inst, const HostSuites& s, const ActionA
                       std::to_string(st) + ")",
                   StatusCode::BadParam);
     if (d.spatial_kind != Spatial::None) {
-      v.v[0] *= args.scale_x;
+      v.v[0] *= d.type != ParamType::Double2D && d.axis == Axis::Y ? args.scale_y : args.scale_x;
       if (d.type == ParamType::Double2D) v.v[1] *= args.scale_y;
     }
     values.set(d.name, std::move(v));

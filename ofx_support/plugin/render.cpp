@@ -100,6 +100,7 @@ OfxStatus render(Instance& inst, const HostSuites& s, const Props& in) {
   ctx.warn = [&s, h, label = d.label](const std::string& text) {
     if (!s.post_message(h, kOfxMessageWarning, label + ": " + text)) std::fprintf(stderr, "%s: %s\n", label.c_str(), text.c_str());
   };
+  ctx.log = [&s, h, label = d.label](const std::string& text) { s.post_message(h, kOfxMessageLog, label + ": " + text); };
 
   if (dst.depth == Depth::Float && dst.nchannels == 4 && layer.channels.size() == 4) {
     ImageView view(static_cast<float*>(dst.data), dst.bounds, 4, dst.row_bytes);

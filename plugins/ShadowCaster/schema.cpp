@@ -23,7 +23,7 @@ EffectDesc describe() {
       "objects), for a whole sequence at once (Sugisaki 2010, section 4.2). The character stands as a "
       "vertical billboard; the ground starts at the lowest opaque row of its alpha. Outputs: shadow "
       "(matte in A, colour premultiplied), character (passthrough) and comp (character over shadow "
-      "over background). Every parameter can be keyed; any frame renders alone.";
+      "over background). Every parameter but the reference frame can be keyed; any frame renders alone.";
   d.clips.push_back({kSource, "Character", "The character layer: its alpha casts the shadow.", false,
                      {Components::RGBA}, /*temporal=*/true});
   d.clips.push_back({kBackground, "Background", "Optional background plate the shadow falls on.", true,
@@ -72,8 +72,9 @@ EffectDesc describe() {
   p.push_back(ParamDesc::integer(kGroundReferenceFrame, "Frame", 1).range(-1000000, 1000000).on_page(kPageGround)
                   .not_animated().with_hint("The reference frame when Reference Frame is 'Frame below'."));
   p.push_back(ParamDesc::real(kGroundLevel, "Manual Level", 0).range(-1e6, 1e6).display(0, 2160)
-                  .spatial(Spatial::Position).on_page(kPageGround)
-                  .with_hint("Height of the ground line in pixels, when Ground Level is Manual."));
+                  .spatial(Spatial::Position).vertical().on_page(kPageGround)
+                  .with_hint("Height (y, from the bottom of the frame) of the ground line in pixels, when "
+                             "Ground Level is Manual."));
   p.push_back(ParamDesc::real(kGroundLateral, "Lateral Translation", 0).range(-1e6, 1e6).display(-500, 500)
                   .spatial().on_page(kPageGround).with_hint("Shifts the shadow sideways, in pixels."));
   p.push_back(ParamDesc::real(kGroundGradient, "Gradient", 0).range(-89, 89).on_page(kPageGround)
@@ -111,7 +112,8 @@ EffectDesc describe() {
   p.push_back(ParamDesc::real(kFadeStart, "Fade Start", 0).range(0, 1e6).display(0, 2000).spatial()
                   .on_page(kPageShadow).with_hint("Distance from the contact where the shadow starts to fade."));
   p.push_back(ParamDesc::real(kFadeEnd, "Fade End", 0).range(0, 1e6).display(0, 2000).spatial()
-                  .on_page(kPageShadow).with_hint("Distance where the fade reaches Tip Fade (0: no fade)."));
+                  .on_page(kPageShadow).with_hint("Distance where the fade reaches Tip Fade; at or below Fade Start there is no fade "
+                             "(Tip Fade is ignored)."));
   p.push_back(ParamDesc::real(kTipFade, "Tip Fade", 0).range(0, 1).on_page(kPageShadow)
                   .with_hint("How much the shadow's tip fades away: 0 none, 1 vanishes."));
 
@@ -177,7 +179,11 @@ shadow::ShadowCasterParams shadow_params(const ParamValues& v) {
   p.softness.max_sigma = v.real(kMaxSoftness);
   p.range.start = v.real(kFadeStart);
   p.range.end = v.real(kFadeEnd);
-  p.range.tip_fade = v.real(kTipFade);
+  // The fade runs from Fade Start to Fade End; with no such range (the
+  // defaults, 0 and 0) there is no fade at all, whatever Tip Fade says: the
+  // core's hard step at Fade Start is no use to a compositor and surprised
+  // every user who set Tip Fade first.
+  p.range.tip_fade = p.range.end > p.range.start ? v.real(kTipFade) : 0.0;
   p.lag.dir_x = v.real(kLagDirection, 0);
   p.lag.dir_y = v.real(kLagDirection, 1);
   p.lag.step = v.real(kLagStep);

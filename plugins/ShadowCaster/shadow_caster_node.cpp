@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // ShadowCaster glue: fetches the clips, maps the parameters (schema.cpp) and
 // runs core/shadow's pipeline. No shadow algorithm lives here.
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -45,10 +46,11 @@ double reference_frame(const ActionContext& ctx) {
   }
 }
 
-// Analysis of the Source alpha at `time`; when the host gives no image (a
-// region action in a strict host, or a missing frame) the clip's bounds
-// stand in for the alpha's, which is conservative.
-AlphaAnalysis analyse_source(const ActionContext& ctx, double time, std::optional<InputImage>* keep = nullptr) {
+// Analysis of the Source alpha at `time`, for the render action only (the
+// one action in which hosts give images: Natron answers a fetch in a region
+// action by asking for the region of definition again, and recurses). When
+// there is no image (a missing frame) the clip's bounds stand in.
+AlphaAnalysis analyse_source(const RenderContext& ctx, double time, std::optional<InputImage>* keep = nullptr) {
   const Roi rod = ctx.inputs->region_of_definition(kSource, time);
   std::optional<InputImage> img = rod.empty() ? std::nullopt : ctx.inputs->fetch(kSource, time, rod);
   AlphaAnalysis a;
@@ -62,7 +64,7 @@ AlphaAnalysis analyse_source(const ActionContext& ctx, double time, std::optiona
   return a;
 }
 
-std::optional<double> reference_ground_level(const ActionContext& ctx, const AlphaAnalysis& current) {
+std::optional<double> reference_ground_level(const RenderContext& ctx, const AlphaAnalysis& current) {
   if (ctx.params->choice(kGroundMode) != kGroundAuto) return std::nullopt;
   const double ref = reference_frame(ctx);
   const AlphaAnalysis a = ref == ctx.time ? current : analyse_source(ctx, ref);
@@ -101,32 +103,55 @@ shadow::gpu::ShadowMapRenderer* gpu_renderer(std::string& why) {
 #endif
 
 // The GPU projection when asked for and available; empty (the CPU path)
-// otherwise, with a warning saying why.
-shadow::ShadowProjector projector_for(const RenderContext& ctx) {
-  if (!ctx.params->boolean(kUseGpuParam)) return {};
-#if CELFX_SHADOW_GPU
+// otherwise, with a warning saying why, once per instance (`warned`): a
+// host renders many frames and tiles, and one message says it all. Which
+// path ran is logged on every render (`celfx -v` shows it; the GPU golden
+// case checks it).
+shadow::ShadowProjector projector_for(const RenderContext& ctx, std::atomic<bool>& warned) {
+  if (!ctx.params->boolean(kUseGpuParam)) {
+    ctx.log("shadow projected on the CPU");
+    return {};
+  }
   std::string why;
-  if (shadow::gpu::ShadowMapRenderer* r = gpu_renderer(why))
+#if CELFX_SHADOW_GPU
+  if (shadow::gpu::ShadowMapRenderer* r = gpu_renderer(why)) {
+    ctx.log("shadow projected on the GPU (" + r->renderer() + ")");
     return [r](ImageView matte, ConstImageView caster, const shadow::Scene& scene, const Roi& roi) {
       return r->render(matte, caster, scene, roi);
     };
-  ctx.warn("no GPU (" + why + "): rendering the shadow on the CPU");
+  }
+  why = "no GPU (" + why + ")";
 #else
-  ctx.warn("built without the GPU path: rendering the shadow on the CPU");
+  why = "built without the GPU path";
 #endif
+  if (!warned.exchange(true)) ctx.warn(why + ": rendering the shadow on the CPU");
+  ctx.log("shadow projected on the CPU (GPU asked for: " + why + ")");
   return {};
 }
 
 class ShadowCasterEffect final : public Effect {
  public:
+  // From the clips' bounds alone (no image: see analyse_source): a region
+  // that holds the shadow of any alpha inside the Source bounds, whatever
+  // the ground level of the reference frame (shadow_caster_region_bound).
   Roi region_of_definition(const ActionContext& ctx) const override {
     const ShadowCasterParams p = checked_params(*ctx.params);
-    ShadowCasterInputs in = bounds_inputs(ctx);
-    in.analysis = analyse_source(ctx, ctx.time);
-    in.reference_ground_level = reference_ground_level(ctx, in.analysis);
-    return shadow::shadow_caster_region_of_definition(p, in);
+    const ShadowCasterInputs in = bounds_inputs(ctx);
+    std::optional<Roi> reference_bounds;
+    if (p.ground.auto_level) {
+      // The render falls back to this frame's own level when the reference
+      // alpha is empty, so the level lies in either frame's bounds.
+      const double ref = reference_frame(ctx);
+      if (ref != ctx.time)
+        reference_bounds = roi_union(ctx.inputs->region_of_definition(kSource, ref), in.character.bounds());
+    }
+    return shadow::shadow_caster_region_bound(p, in, reference_bounds);
   }
 
+  // The Source is analysed whole (ground level, median point, eq. 4.3), and
+  // Objects and Scribbles are read whole by the render, so their RoIs are
+  // their bounds; the Background only under the window (the comp), or whole
+  // when Scribbles segment it.
   void regions_of_interest(const ActionContext& ctx, const Roi& window, RoiMap& rois) const override {
     const ShadowCasterParams p = checked_params(*ctx.params);
     ShadowCasterInputs in = bounds_inputs(ctx);
@@ -135,7 +160,7 @@ class ShadowCasterEffect final : public Effect {
     for (auto& [clip, roi] : rois) {
       if (clip == kSource) roi = r.character;
       else if (clip == kBackground) roi = ctx.inputs->connected(kScribbles) ? in.background.bounds() : r.background;
-      else if (clip == kObjects) roi = r.objects;
+      else if (clip == kObjects) roi = ctx.inputs->region_of_definition(kObjects, ctx.time);
       else if (clip == kScribbles) roi = ctx.inputs->region_of_definition(kScribbles, ctx.time);
     }
   }
@@ -195,7 +220,8 @@ class ShadowCasterEffect final : public Effect {
     if (layer == kShadowLayer) out.shadow = dst;
     else if (layer == kCharacterLayer) out.character = dst;
     else out.comp = dst;
-    Status s = shadow::render_shadow_caster(out, in, p, ctx.window, ctx.nthreads, ctx.aborted, projector_for(ctx));
+    Status s = shadow::render_shadow_caster(out, in, p, ctx.window, ctx.nthreads, ctx.aborted,
+                                            projector_for(ctx, gpu_warned_));
     if (s.code() == StatusCode::Aborted) throw Error(s);
     if (!s) throw Error("ShadowCaster: " + s.message(), s.code());
     ctx.progress(1.0);
@@ -252,6 +278,7 @@ class ShadowCasterEffect final : public Effect {
     return h;
   }
 
+  std::atomic<bool> gpu_warned_{false};
   std::mutex matte_mutex_;
   std::shared_ptr<const Image> matte_;
   uint64_t matte_key_ = 0;

@@ -53,18 +53,9 @@ void grow_texture_2d(GLuint& tex, int& cap_w, int& cap_h, int w, int h, GLenum i
   set_nearest(GL_TEXTURE_2D);
 }
 
-class Current {
- public:
-  explicit Current(celfx::gpu::EglContext& c) : ctx_(c), status_(c.make_current()) {}
-  ~Current() {
-    if (status_) ctx_.release_current();
-  }
-  const Status& status() const { return status_; }
-
- private:
-  celfx::gpu::EglContext& ctx_;
-  Status status_;
-};
+// The renderer's context, current for one call on the host's thread, and
+// the host's own context (if it had one current there) put back after.
+using Current = celfx::gpu::EglContext::Scope;
 
 }  // namespace
 

@@ -4,6 +4,7 @@
 // paths fall back to the CPU there.
 #include <gtest/gtest.h>
 
+#include <EGL/egl.h>
 #include <GLES3/gl3.h>
 
 #include "core/gpu/egl_context.h"
@@ -34,4 +35,43 @@ TEST(EglContext, ClearsAFramebufferAndReadsItBack) {
   glDeleteFramebuffers(1, &fbo);
   glDeleteTextures(1, &tex);
   ctx->release_current();
+}
+
+// A plugin's GPU work runs on its host's threads; a host with its own
+// context current there must find it current again afterwards.
+TEST(EglContext, ScopeRestoresTheThreadsPreviousContext) {
+  std::unique_ptr<EglContext> host, ours;
+  celfx::Status s = EglContext::create(host);
+  if (!s) GTEST_SKIP() << "no EGL here: " << s.message();
+  ASSERT_TRUE(EglContext::create(ours).is_ok());
+  ASSERT_TRUE(host->make_current().is_ok());
+  ASSERT_EQ(eglGetCurrentContext(), host->native_context());
+  {
+    EglContext::Scope scope(*ours);
+    ASSERT_TRUE(scope.status().is_ok());
+    EXPECT_EQ(eglGetCurrentContext(), ours->native_context());
+    {
+      EglContext::Scope nested(*ours);  // re-entrant: the inner scope puts ours back
+      EXPECT_EQ(eglGetCurrentContext(), ours->native_context());
+    }
+    EXPECT_EQ(eglGetCurrentContext(), ours->native_context());
+  }
+  EXPECT_EQ(eglGetCurrentContext(), host->native_context());
+  // Destroying ours while the host's is current leaves the host's alone.
+  ours.reset();
+  EXPECT_EQ(eglGetCurrentContext(), host->native_context());
+  host->release_current();
+  EXPECT_EQ(eglGetCurrentContext(), EGL_NO_CONTEXT);
+}
+
+TEST(EglContext, ScopeWithNothingCurrentLeavesNothingCurrent) {
+  std::unique_ptr<EglContext> ours;
+  celfx::Status s = EglContext::create(ours);
+  if (!s) GTEST_SKIP() << "no EGL here: " << s.message();
+  ASSERT_EQ(eglGetCurrentContext(), EGL_NO_CONTEXT);
+  {
+    EglContext::Scope scope(*ours);
+    EXPECT_EQ(eglGetCurrentContext(), ours->native_context());
+  }
+  EXPECT_EQ(eglGetCurrentContext(), EGL_NO_CONTEXT);
 }
