@@ -14,8 +14,17 @@ packages=(
   libgtest-dev libgmock-dev googletest
   libcli11-dev libfmt-dev nlohmann-json3-dev libpugixml-dev
   libclang-rt-14-dev clang-14
-  python3
+  python3 python3-numpy python3-openimageio
 )
+
+# The Natron conformance tests (tests/golden, natron.*) run where the headless
+# Natron of ../shared/hosts/natron is present: install what it links to (its
+# own script, plus libwayland-egl1, which its list misses).
+here="$(cd "$(dirname "$0")/.." && pwd)"
+natron="$here/../shared/hosts/natron"
+if [ -x "$natron/install-runtime.sh" ]; then
+  packages+=(libwayland-egl1)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -24,8 +33,15 @@ for p in "${packages[@]}"; do
   fi
 done
 
+natron_runtime() {
+  if [ -x "$natron/install-runtime.sh" ]; then
+    bash "$natron/install-runtime.sh" || echo "install-deps: Natron runtime incomplete; natron.* tests will fail"
+  fi
+}
+
 if [ "${#missing[@]}" -eq 0 ]; then
   echo "install-deps: all packages present"
+  natron_runtime
   exit 0
 fi
 
@@ -35,3 +51,4 @@ echo "install-deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+natron_runtime

@@ -5,6 +5,12 @@
 #   natron.<Node>.<case>         a real Natron 2.5 against celfx on the same
 #                                inputs; skipped (not passed) where Natron is
 #                                absent, as in a user's clone
+# Debian's own interpreter first: the case checks (checks.py) use Debian's
+# python3-openimageio and python3-numpy, which another Python on PATH (a
+# pyenv shim, say) does not see.
+if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(CELFX_NATRON_DIR "${PROJECT_SOURCE_DIR}/../shared/hosts/natron" CACHE PATH
     "Folder of natron-render (a headless Natron 2.5) for the natron.* tests")

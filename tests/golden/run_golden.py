@@ -44,6 +44,9 @@ import shutil
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import checks  # noqa: E402
+
 SKIP = 77  # CTest SKIP_RETURN_CODE: reported as skipped, not passed
 
 # The CPU paths are deterministic, so results should match their references
@@ -109,7 +112,23 @@ def main():
             continue
         if not compare(args, thresholds, result, reference):
             ok = False
+    if args.host == "celfx" and (case.get("checks") or case.get("variants")):
+        if not run_variants(args, case, subst, env) or not checks.run_checks(case, args.out, args.data, args.case):
+            ok = False
     return 0 if ok else 1
+
+
+def run_variants(args, case, subst, env):
+    """Runs each variant of the case (checks.py) into {out}/<variant>/."""
+    for name, values in case.get("variants", {}).items():
+        vsubst = dict(subst, out=os.path.join(subst["out"], name))
+        os.makedirs(vsubst["out"], exist_ok=True)
+        cmd = [args.celfx] + [expand(a, vsubst) for a in checks.variant_args(case["args"], values)]
+        print("$", " ".join(cmd), flush=True)
+        if subprocess.run(cmd, env=env).returncode != 0:
+            print(f"FAIL: variant {name} of the case failed")
+            return False
+    return True
 
 
 def celfx_env(args):

@@ -1,0 +1,178 @@
+# SPDX-License-Identifier: Apache-2.0
+"""Independent facts a golden case checks beside its reference.
+
+A reference pins pixels; it cannot tell a right result from a wrong one that
+was recorded. So a case may state, in its case.json, facts that follow from
+the method and not from the reference (an analytic value, a symmetry, a
+monotonic change against a variant of the same command), and the harness
+checks them on every run, --update included:
+
+  "variants": {"nolag": ["lagRepetitions=0"]},   # optional: the case's command
+                                                 # again with these values set
+                                                 # (written under {out}/nolag/)
+  "checks": [
+    {"what": "eq. 4.3: the peak opacity is Iv (1 - d)",
+     "expect": "abs(img('hop.1.exr', 'shadow.A').max() - (1 - d1)) < 0.02",
+     "let": {"d1": "(foot('hop.0.exr') - foot('hop.1.exr')) / height('hop.0.exr')"}}
+  ]
+
+`let` names are evaluated first, in order; `expect` must be true. The names an
+expression sees:
+  img(file, channel)     a 2D float array over the file's display window
+                         (row 0 at the top, zeros outside the data window);
+                         file is relative to the case's output folder, or
+                         'variant/file' for a variant's output
+  data(path, channel)    the same for a file under tests/data (8-bit inputs
+                         as stored, 0..1)
+  ref(case, file, ch)    a file of another case's ref/ of the same node
+  height(file), width(file)    the display window's size
+  foot(file, t=0.5)      the lowest row (largest row index) whose alpha
+                         (channel A) exceeds t: the character's foot line
+  top(file, t=0.5)       the highest such row
+  rows(a, t), cols(a, t) the row / column indices where array a exceeds t
+  centroid_x(a)          the a-weighted mean column
+  median_x(a, t=0.5)     the median column of the pixels of a above t
+  np                     numpy
+"""
+import json
+import os
+
+import numpy as np
+
+try:
+    import OpenImageIO as oiio
+except ImportError:  # pragma: no cover - reported by run_checks
+    oiio = None
+
+
+class Images:
+    """Reads and caches EXR/PNG channels as display-window arrays."""
+
+    def __init__(self, out_dir, data_dir, case_dir):
+        self.out_dir, self.data_dir, self.case_dir = out_dir, data_dir, case_dir
+        self.cache = {}
+
+    def load(self, path, channel):
+        key = (path, channel)
+        if key in self.cache:
+            return self.cache[key]
+        inp = oiio.ImageInput.open(path)
+        if inp is None:
+            raise RuntimeError(f"cannot open {path}: {oiio.geterror()}")
+        spec = inp.spec()
+        names = list(spec.channelnames)
+        if channel not in names:
+            inp.close()
+            raise RuntimeError(f"{path} has no channel {channel} (has {', '.join(names)})")
+        c = names.index(channel)
+        pixels = inp.read_image(c, c + 1, oiio.FLOAT)
+        inp.close()
+        a = np.zeros((spec.full_height, spec.full_width), dtype=np.float64)
+        px = np.asarray(pixels, dtype=np.float64).reshape(spec.height, spec.width)
+        y0, x0 = spec.y - spec.full_y, spec.x - spec.full_x
+        ys = slice(max(0, y0), min(spec.full_height, y0 + spec.height))
+        xs = slice(max(0, x0), min(spec.full_width, x0 + spec.width))
+        a[ys, xs] = px[ys.start - y0:ys.stop - y0, xs.start - x0:xs.stop - x0]
+        self.cache[key] = a
+        return a
+
+    def out(self, name, channel):
+        return self.load(os.path.join(self.out_dir, name), channel)
+
+
+def rows(a, t=0.5):
+    return np.nonzero((a > t).any(axis=1))[0]
+
+
+def cols(a, t=0.5):
+    return np.nonzero((a > t).any(axis=0))[0]
+
+
+def centroid_x(a):
+    w = a.sum()
+    return float((a.sum(axis=0) * np.arange(a.shape[1])).sum() / w) if w > 0 else float("nan")
+
+
+def median_x(a, t=0.5):
+    _, xs = np.nonzero(a > t)
+    return float(np.median(xs)) if len(xs) else float("nan")
+
+
+def namespace(images, node_dir):
+    def img(name, channel):
+        return images.out(name, channel)
+
+    def foot(name, t=0.5):
+        r = rows(img(name, "A"), t)
+        return int(r.max()) if len(r) else -1
+
+    def top(name, t=0.5):
+        r = rows(img(name, "A"), t)
+        return int(r.min()) if len(r) else -1
+
+    return {
+        "np": np, "abs": abs, "min": min, "max": max, "all": all, "any": any, "range": range, "len": len,
+        "img": img,
+        "data": lambda path, channel: images.load(os.path.join(images.data_dir, path), channel),
+        "ref": lambda case, name, channel: images.load(os.path.join(node_dir, case, "ref", name), channel),
+        "height": lambda name: img(name, "A").shape[0],
+        "width": lambda name: img(name, "A").shape[1],
+        "foot": foot, "top": top, "rows": rows, "cols": cols, "centroid_x": centroid_x, "median_x": median_x,
+    }
+
+
+def run_checks(case, out_dir, data_dir, case_dir):
+    """Evaluates the case's checks; returns True when every one holds."""
+    checks = case.get("checks", [])
+    if not checks:
+        return True
+    if oiio is None:
+        print("FAIL: the case states checks but Python's OpenImageIO module is missing "
+              "(python3-openimageio; scripts/install-deps.sh installs it)")
+        return False
+    images = Images(out_dir, data_dir, case_dir)
+    ns = namespace(images, os.path.dirname(case_dir))
+    ok = True
+    for check in checks:
+        scope = dict(ns)
+        shown = {}
+        try:
+            for name, expr in check.get("let", {}).items():
+                scope[name] = eval(expr, scope)  # noqa: S307 - the project's own case files
+                shown[name] = scope[name]
+            held = bool(eval(check["expect"], scope))  # noqa: S307
+        except Exception as e:  # a check that cannot be evaluated fails
+            held = False
+            shown["error"] = repr(e)
+        values = ", ".join(f"{k} = {v:.6g}" if isinstance(v, (int, float, np.floating, np.integer)) else f"{k} = {v}"
+                           for k, v in shown.items())
+        print(f"{'ok  ' if held else 'FAIL'} check: {check['what']}" + (f" ({values})" if values else ""))
+        if not held:
+            print(f"     expected: {check['expect']}")
+            ok = False
+    return ok
+
+
+def variant_args(case_args, values):
+    """The case's command with `values` (name=value) set on its last --fx node."""
+    args = list(case_args)
+    names = {v.split("=", 1)[0] for v in values}
+    fx = max(i for i, a in enumerate(args) if a == "--fx")
+    end = fx + 2
+    while end < len(args) and not args[end].startswith("-"):
+        end += 1
+    kept = [a for a in args[fx + 2:end] if a.split("=", 1)[0] not in names]
+    removed = [v for v in values if v.startswith("-")]  # "--scale" etc.: options to drop
+    head = args[:fx + 2]
+    tail = args[end:]
+    for opt in removed:
+        for lst in (head, tail):
+            if opt in lst:
+                i = lst.index(opt)
+                takes_value = opt in ("--scale", "--threads", "-d", "--compression")
+                del lst[i:i + (2 if takes_value else 1)]
+    return head + kept + [v for v in values if not v.startswith("-")] + tail
+
+
+if __name__ == "__main__":  # pragma: no cover
+    print(json.dumps(variant_args(["in", "--fx", "x", "a=1", "-o", "o"], ["a=2", "b=3"])))
