@@ -32,6 +32,7 @@ CrossingMap crossing_map(const Camera& camera, double image_height, const Plane&
     const double s = -sign(h);  // makes w > 0 exactly where s > 0
     for (Affine& f : P) f = s * f;
     w = s * w;
+    m.shift = (1.0 / std::abs(h)) * w;  // 1 / s = -(n . (o - E)) / h
   } else {
     // P = o + t d, t = -(n . o + d0) / (n . d).
     const double e = radians(camera.elevation_deg);
@@ -45,6 +46,7 @@ CrossingMap crossing_map(const Camera& camera, double image_height, const Plane&
     const double s = sign(nd);
     for (Affine& f : P) f = s * f;
     w = s * w;
+    m.shift = Affine{1, 0, 0};
   }
   P[0] = P[0] - lateral * w;
   m.px = P[0];

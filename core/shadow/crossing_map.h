@@ -41,6 +41,13 @@ struct CrossingMap {
   Affine px, py, pz, w;  ///< the receiving point P (lateral applied); w > 0 where seen
   Affine qx, qy, qw;     ///< the crossing point Q; qw > 0 where valid
   Affine side;           ///< >= 0 where the crossing exists
+  /// How far the display point moves per pixel of a 3D move of the point it
+  /// sees parallel to the display plane: P + v (v.z = 0) is seen at
+  /// p + shift(p) (v.x, v.y). Positive where the plane is seen: 1 for an
+  /// orthographic camera, 1 / s for a pinhole (s the eye ray's parameter at
+  /// P, 1 on the display plane), which is affine in p (used to bound the
+  /// shadow of a moving scene, shadow_region_bound).
+  Affine shift;
   Light light;
 };
 

@@ -18,6 +18,22 @@ bool is_overhead(const Light& light, const Vec3& anchor, double threshold_deg) {
   return angle <= radians(threshold_deg);
 }
 
+bool may_be_overhead(const Light& light, double rise, const Roi& anchor_box, double threshold_deg) {
+  if (anchor_box.empty() || !std::isfinite(threshold_deg)) return false;
+  const Vec3 any_anchor{double(anchor_box.x1), double(anchor_box.y1), 0};
+  if (light.kind != LightKind::Point) return is_overhead(light, any_anchor, threshold_deg);
+  if (threshold_deg >= 90) return true;
+  const Vec3& l = light.position;
+  // The angle from the vertical is atan(horizontal / vertical): smallest
+  // where the horizontal distance is and the vertical one is largest.
+  const double dx = std::max({0.0, double(anchor_box.x1) - l[0], l[0] - double(anchor_box.x2)});
+  const double horizontal = std::hypot(dx, l[2]);
+  const double vertical = l[1] + std::max(0.0, rise) - double(anchor_box.y1);
+  if (!(vertical > 0)) return false;
+  constexpr double kSlack = 1e-9;  // rounding of is_overhead's acos
+  return horizontal <= std::tan(radians(std::max(0.0, threshold_deg))) * vertical * (1 + kSlack) + kSlack;
+}
+
 std::vector<Light> overhead_virtual_lights(const Light& light, const Vec3& anchor, int count, double spread,
                                            double threshold_deg) {
   if (count <= 0 || !std::isfinite(spread) || !is_overhead(light, anchor, threshold_deg)) return {light};

@@ -24,6 +24,14 @@ constexpr int kDefaultOverheadCount = 4;
 /// non-finite input.
 bool is_overhead(const Light& light, const Vec3& anchor, double threshold_deg);
 
+/// Whether is_overhead(light + (0, r, 0) for a point light, anchor,
+/// threshold_deg) can hold for some rise r in [0, rise] and some anchor
+/// (x, y, 0) with (x, y) in `anchor_box` (continuous, [x1, x2] x [y1, y2]):
+/// a point light is nearest the vertical at the highest rise and at the
+/// anchor nearest below it. May answer true where it cannot (never false
+/// where it can); for region bounds.
+bool may_be_overhead(const Light& light, double rise, const Roi& anchor_box, double threshold_deg);
+
 /// The lights that stand for `light` (§4.2.32): {light} when it is not
 /// overhead (is_overhead) or count <= 0; else `count` virtual lights on a
 /// horizontal circle of radius `spread` (pixels) centred straight above

@@ -161,11 +161,38 @@ double shadow_caster_opacity(const ShadowCasterParams& p, const ShadowCasterInpu
 /// the lag). Only the inputs' bounds are read, so views without pixels do.
 Roi shadow_caster_region_of_definition(const ShadowCasterParams& p, const ShadowCasterInputs& in);
 
-/// What render_shadow_caster reads of each input to render `window`. The
-/// character's analysis needs its whole frame, so `character` is its
-/// bounds; its pixels inside `caster` and `window` are read by the render.
+/// A region that holds shadow_caster_region_of_definition(p, in') for every
+/// in' whose character alpha lies inside in.character.bounds() (any lowest
+/// opaque row, any median point) and whose reference ground level, when
+/// `reference_bounds` is set, is any row of it (when unset: the level is any
+/// row of the character bounds, or p's manual level). Reads bounds only;
+/// for region actions, where hosts give no images.
+///
+/// How: the shadow is bounded (shadow_region_bound) over the scene at the
+/// lowest level the frame can have, moved up through the level range (the
+/// light rises with its ground line) and, where overhead lights can take
+/// over (may_be_overhead), with their circle moved across the character's
+/// width (the median point's range), caster = the character bounds grown by
+/// the simplification. An auto level with no opaque row is the display
+/// window's bottom (as in the render), bounded as one more level. The bound
+/// lies within the character's and background's bounds and the display
+/// window scaled by 2 about its centre (shadow_region's limit), grown by the
+/// blurs' support and swept by the lag.
+Roi shadow_caster_region_bound(const ShadowCasterParams& p, const ShadowCasterInputs& in,
+                               const std::optional<Roi>& reference_bounds);
+
+/// What render_shadow_caster reads of each input to render `window`, from
+/// bounds alone (for region actions, where hosts give no images): which
+/// caster and object pixels the projection reads depends on this frame's
+/// ground level and overhead lights (its analysis), so they are their whole
+/// bounds, as the character's is anyway (its analysis reads the whole
+/// frame); the background is read over `window` only. Rendering with each
+/// input holding only these regions gives the pixels of full inputs.
 struct ShadowCasterRegionsOfInterest {
-  Roi character, caster, background, objects;
+  Roi character;   ///< in.character's bounds
+  Roi caster;      ///< the same (kept for callers that read it)
+  Roi background;  ///< `window`
+  Roi objects;     ///< the union of the object mattes' bounds
 };
 ShadowCasterRegionsOfInterest shadow_caster_regions_of_interest(const ShadowCasterParams& p,
                                                                 const ShadowCasterInputs& in, const Roi& window);

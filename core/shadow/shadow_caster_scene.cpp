@@ -195,15 +195,67 @@ Roi shadow_caster_region_of_definition(const ShadowCasterParams& p, const Shadow
   return roi_union(roi_union(in.character.bounds(), in.background.bounds()), f.extent);
 }
 
+namespace {
+
+// The ground levels a region bound covers, as closed intervals.
+std::vector<std::pair<double, double>> level_ranges(const ShadowCasterParams& p, const ShadowCasterInputs& in,
+                                                    const std::optional<Roi>& reference_bounds) {
+  if (!p.ground.auto_level) return {{p.ground.level, p.ground.level}};
+  if (reference_bounds && !reference_bounds->empty())
+    return {{double(reference_bounds->y1), double(reference_bounds->y2 - 1)}};
+  const Roi& c = in.character.bounds();
+  // This frame's lowest opaque row, or none (the display's bottom).
+  return {{double(c.y1), double(c.y2 - 1)}, {double(in.display_window.y1), double(in.display_window.y1)}};
+}
+
+}  // namespace
+
+Roi shadow_caster_region_bound(const ShadowCasterParams& p, const ShadowCasterInputs& in,
+                               const std::optional<Roi>& reference_bounds) {
+  const Roi inputs = roi_union(in.character.bounds(), in.background.bounds());
+  const Roi character = in.character.bounds();
+  if (character.empty() || in.display_window.empty()) return inputs;
+  const int simplify_support = matte_blur_support(p.simplification_sigma);
+  const Roi caster = character.expanded(simplify_support);
+  Roi shadow;
+  for (const auto& [lowest, highest] : level_ranges(p, in, reference_bounds)) {
+    ShadowCasterParams at = p;
+    at.ground.auto_level = false;
+    at.ground.level = lowest;
+    ShadowCasterInputs bare;
+    bare.display_window = in.display_window;
+    bare.objects = in.objects;
+    Scene scene = shadow_caster_scene(at, bare);  // the light itself: no median, no overhead
+    SceneMotion motion;
+    motion.level_range = highest - lowest;
+    shadow = roi_union(shadow, shadow_region_bound(scene, motion, caster, in.display_window));
+    const Light& light = scene.lights.front();
+    if (p.overhead.count > 0 && may_be_overhead(light, motion.level_range, character, p.overhead.threshold_deg)) {
+      // Virtual lights around the leftmost median point, moved right across
+      // the character (threshold 180: whatever the anchor's height).
+      const Vec3 anchor{double(character.x1), double(character.y1), 0};
+      scene.lights = overhead_virtual_lights(light, anchor, p.overhead.count, p.overhead.spread, 180.0);
+      motion.anchor_range = double(character.width());
+      motion.follows_anchor.assign(scene.lights.size(), true);
+      shadow = roi_union(shadow, shadow_region_bound(scene, motion, caster, in.display_window));
+    }
+  }
+  if (shadow.empty()) return inputs;
+  const Roi extent =
+      image_lag_extent(shadow.expanded(soften_support(p)), p.lag.dir_x, p.lag.dir_y, p.lag.step, p.lag.repetitions);
+  return roi_union(inputs, extent);
+}
+
 ShadowCasterRegionsOfInterest shadow_caster_regions_of_interest(const ShadowCasterParams& p,
                                                                 const ShadowCasterInputs& in, const Roi& window) {
-  const detail::FramePlan f = detail::plan_frame(p, in);
-  const detail::WindowPlan w = detail::plan_window(f, p, window);
+  (void)p;
   ShadowCasterRegionsOfInterest r;
   r.character = in.character.bounds();
-  r.caster = w.simplify.empty() ? Roi() : w.simplify.expanded(f.simplify_support);
+  r.caster = in.character.bounds();
   r.background = window;
-  r.objects = w.projected;
+  // Which object pixels the projection reads depends on the frame's ground
+  // level and overhead lights, so on an analysis region actions cannot make.
+  for (const ObjectMatte& o : in.objects) r.objects = roi_union(r.objects, o.matte.bounds());
   return r;
 }
 

@@ -43,7 +43,95 @@ Roi scaled_about_centre(const Roi& r, double s) {
   return Roi(int(std::floor(cx - hw)), int(std::floor(cy - hh)), int(std::ceil(cx + hw)), int(std::ceil(cy + hh)));
 }
 
+// A rectangle in continuous display coordinates, as a polygon.
+std::vector<Point2> rectangle(double x1, double y1, double x2, double y2) {
+  return {{x1, y1}, {x2, y1}, {x2, y2}, {x1, y2}};
+}
+
+// How far below and left of the limit a display point may lie and still be
+// moved into it (shadow_region_bound's ground case): far enough for any
+// image, short of where doubles lose the pixel.
+constexpr double kPreimageReach = 1e8;
+
+// The polygon's vertices, each also moved by shift(p) * (dx, dy) for the
+// corners of [0, vx] x [0, vy] (vx, vy of any sign): the moved polygon's
+// bounding box is theirs (shift is affine, so its extremes are at vertices).
+std::vector<Point2> swept_vertices(const std::vector<Point2>& poly, const Affine& shift, double vx, double vy) {
+  std::vector<Point2> out;
+  for (const Point2& p : poly) {
+    const double a = std::max(0.0, shift(p.x, p.y));
+    for (double sx : {0.0, vx})
+      for (double sy : {0.0, vy}) out.push_back({p.x + a * sx, p.y + a * sy});
+  }
+  return out;
+}
+
+// The ground's case of shadow_region_bound for one light's map over the
+// caster box extended by (ex, ey) down and left: every display point the
+// moved shadow can reach, within the limit.
+Roi ground_bound(const CrossingMap& m, const Roi& caster_bounds, double ex, double ey, const Roi& limit) {
+  const Roi box(caster_bounds.x1 - int(std::ceil(ex)), caster_bounds.y1 - int(std::ceil(ey)), caster_bounds.x2,
+                caster_bounds.y2);
+  std::vector<Affine> conds = crossing_conditions(m, box.expanded(1));
+  // Points that a move of shift * (0..ex, 0..ey) can carry into the limit.
+  conds.push_back(Affine{-double(limit.x1), 1, 0} + ex * m.shift);
+  conds.push_back(Affine{double(limit.x2), -1, 0});
+  conds.push_back(Affine{-double(limit.y1), 0, 1} + ey * m.shift);
+  conds.push_back(Affine{double(limit.y2), 0, -1});
+  const std::vector<Point2> start = rectangle(limit.x1 - kPreimageReach, limit.y1 - kPreimageReach,
+                                              double(limit.x2), double(limit.y2));
+  return pixels_of(swept_vertices(clipped(start, conds), m.shift, ex, ey), limit);
+}
+
+// The object plane's case: the shadow moves by k (0..vx, 0..vy) in 3D.
+Roi object_bound(const CrossingMap& m, const Roi& caster_bounds, double vx, double vy, const Roi& area) {
+  const double a = std::abs(m.shift(0.5 * (area.x1 + area.x2), 0.5 * (area.y1 + area.y2)));
+  const int reach = int(std::ceil(a * std::max(std::abs(vx), std::abs(vy)))) + 1;
+  const std::vector<Point2> poly = clipped(polygon_of(area.expanded(reach)), crossing_conditions(m, caster_bounds.expanded(1)));
+  return pixels_of(swept_vertices(poly, m.shift, vx, vy), area);
+}
+
 }  // namespace
+
+Roi shadow_region_bound(const Scene& lowest, const SceneMotion& motion, const Roi& caster_bounds,
+                        const Roi& display_window, double limit_scale) {
+  if (caster_bounds.empty() || display_window.empty()) return Roi();
+  const double scale = std::isfinite(limit_scale) && limit_scale > 0 ? limit_scale : 1.0;
+  const Roi limit = scaled_about_centre(display_window, scale);
+  const double rise = std::isfinite(motion.level_range) ? std::max(0.0, motion.level_range) : 0.0;
+  const double slide = std::isfinite(motion.anchor_range) ? std::max(0.0, motion.anchor_range) : 0.0;
+  const auto maps = scene_crossing_maps(lowest, double(caster_bounds.height()));
+  const bool ground_slides = std::abs(plane_of_ground(lowest.ground).n[0]) < 1e-12;
+  Roi out;
+  for (size_t k = 0; k < maps.size(); ++k) {
+    Roi area = limit;
+    double depth = 0;
+    if (k > 0) {
+      const ObjectPlane& o = lowest.objects[k - 1];
+      area = o.matte.valid() ? roi_intersection(limit, o.matte.bounds()) : Roi();
+      if (area.empty()) continue;
+      depth = o.depth;
+    }
+    for (size_t l = 0; l < maps[k].size(); ++l) {
+      const CrossingMap& m = maps[k][l];
+      if (!m.active) continue;
+      const bool point = m.light.kind == LightKind::Point;
+      const double follow = point && l < motion.follows_anchor.size() && motion.follows_anchor[l] ? slide : 0.0;
+      if (k == 0) {
+        if (follow > 0 && !ground_slides) {
+          out = roi_union(out, limit);
+          continue;
+        }
+        out = roi_union(out, ground_bound(m, caster_bounds, follow, rise, limit));
+      } else {
+        const double lz = m.light.position[2];
+        const double ratio = point && lz != 0 ? depth / lz : 0.0;
+        out = roi_union(out, object_bound(m, caster_bounds, ratio * follow, point ? ratio * rise : 0.0, area));
+      }
+    }
+  }
+  return out;
+}
 
 Roi shadow_region(const Scene& scene, const Roi& caster_bounds, const Roi& display_window, double limit_scale) {
   if (caster_bounds.empty() || display_window.empty()) return Roi();

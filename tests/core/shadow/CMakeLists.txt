@@ -9,4 +9,5 @@ celfx_add_gtest(test_core_shadow
     test_image_lag.cpp
     test_softness.cpp
     test_shadow_caster.cpp
+    test_region_bound.cpp
   LIBRARIES celfx_shadow)
