@@ -229,13 +229,18 @@ def run_in_natron(args, case):
         print(f"SKIP: Natron is not asked for this case: {why}")
         return SKIP
     env = celfx_env(args)
-    frames = job["frames"]
-    first = int(frames.split("-")[0]) if frames else 1
-    last = int(frames.split("-")[-1]) if frames else 1
+    frames = [int(f) for f in re.findall(r"\d+", job["frames"] or "1")]  # "0-2", "0,4", "3"
+    first, last = min(frames), max(frames)  # a list (0,4) is rendered as its whole range
 
     def to_exr(path, name):
-        """Converts one input (still or sequence) to linear EXR with celfx."""
-        pattern = frame_pattern(path)
+        """Converts one input (still or sequence) to linear EXR with celfx; a
+        one-frame sequence becomes a still (Natron reads a lone file as one)."""
+        pattern = frame_pattern(path) if first != last else None
+        if frame_pattern(path) and first == last:
+            path_frame = re.sub(r"#+|%0?\d*d|@+", lambda m: str(first).zfill(len(m.group())) if m.group()[0] == "#"
+                                else (m.group() % first if m.group()[0] == "%" else str(first).zfill(len(m.group()))),
+                                path, count=1)
+            path = path_frame
         out = os.path.join(args.out, name + (".####.exr" if pattern else ".exr"))
         cmd = [args.celfx, path] + (["--frames", f"{first}-{last}"] if pattern else []) + ["-o", out]
         if subprocess.run(cmd, env=env).returncode != 0:
