@@ -32,6 +32,7 @@ expression sees:
   rows(a, t), cols(a, t) the row / column indices where array a exceeds t
   centroid_x(a)          the a-weighted mean column
   median_x(a, t=0.5)     the median column of the pixels of a above t
+  grow(mask, r)          a boolean mask dilated by r pixels (a square)
   np                     numpy
 """
 import json
@@ -98,6 +99,16 @@ def median_x(a, t=0.5):
     return float(np.median(xs)) if len(xs) else float("nan")
 
 
+def grow(mask, r):
+    out = mask.copy()
+    h, w = mask.shape
+    for dy in range(-r, r + 1):
+        for dx in range(-r, r + 1):
+            src = mask[max(0, -dy):h - max(0, dy), max(0, -dx):w - max(0, dx)]
+            out[max(0, dy):h - max(0, -dy), max(0, dx):w - max(0, -dx)] |= src
+    return out
+
+
 def namespace(images, node_dir):
     def img(name, channel):
         return images.out(name, channel)
@@ -118,6 +129,7 @@ def namespace(images, node_dir):
         "height": lambda name: img(name, "A").shape[0],
         "width": lambda name: img(name, "A").shape[1],
         "foot": foot, "top": top, "rows": rows, "cols": cols, "centroid_x": centroid_x, "median_x": median_x,
+        "grow": grow,
     }
 
 
@@ -139,7 +151,8 @@ def run_checks(case, out_dir, data_dir, case_dir):
         try:
             for name, expr in check.get("let", {}).items():
                 scope[name] = eval(expr, scope)  # noqa: S307 - the project's own case files
-                shown[name] = scope[name]
+                if np.ndim(scope[name]) == 0:
+                    shown[name] = scope[name]
             held = bool(eval(check["expect"], scope))  # noqa: S307
         except Exception as e:  # a check that cannot be evaluated fails
             held = False
