@@ -30,8 +30,10 @@ foreach(dir IN LISTS plugin_dirs)
         --case "${case_dir}" --data "${CELFX_TEST_DATA}"
         --out "${CELFX_TEST_OUT}/golden/${node}/${case}" --plugin-path "${CELFX_BUNDLE_DIR}")
     add_test(NAME golden.${node}.${case} COMMAND ${cmd})
+    set_tests_properties(golden.${node}.${case} PROPERTIES SKIP_RETURN_CODE 77)
     add_test(NAME golden_strict.${node}.${case} COMMAND ${cmd} --host strict
              --out "${CELFX_TEST_OUT}/golden_strict/${node}/${case}")
+    set_tests_properties(golden_strict.${node}.${case} PROPERTIES SKIP_RETURN_CODE 77)
     add_test(NAME natron.${node}.${case} COMMAND ${cmd} --host natron --natron "${CELFX_NATRON_DIR}"
              --out "${CELFX_TEST_OUT}/natron/${node}/${case}")
     set_tests_properties(natron.${node}.${case} PROPERTIES SKIP_RETURN_CODE 77)

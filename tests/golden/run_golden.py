@@ -7,9 +7,13 @@ A case is a folder plugins/<Node>/cases/<case>/ holding:
                "args": ["{data}/...", "--fx", "org.celfx.X", "p=1", "-o", "{out}/x.exr"],
                "outputs": ["x.exr"],            # files the command writes under {out}
                "thresholds": {...},             # optional, overrides the defaults below
-               "update_without": ["--gpu"]}     # optional: arguments left out when
+               "update_without": ["--gpu"],     # optional: arguments left out when
                                                 # regenerating (the reference of a GPU
                                                 # case is the CPU path's output)
+               "expect_log": "...",             # optional: celfx runs with -v and must
+                                                # print this (the code path that ran)
+               "skip_if_log": "..."}            # optional: printed instead, the case is
+                                                # skipped (e.g. no EGL device: no GPU path)
   ref/        the reference images, one per output, same file names
 
 {data} expands to tests/data, {case} to the case folder, {out} to the case's
@@ -90,11 +94,24 @@ def main():
     env = celfx_env(args)
     if args.host == "strict":
         env["CELFX_HOST_STRICT"] = "1"
+    watch = not args.update and ("expect_log" in case or "skip_if_log" in case)
+    if watch:
+        cmd.append("-v")
     print("$", " ".join(cmd), flush=True)
-    run = subprocess.run(cmd, env=env)
+    run = subprocess.run(cmd, env=env, capture_output=watch, text=watch)
+    if watch:
+        print(run.stdout + run.stderr, end="")
     if run.returncode != 0:
         print(f"FAIL: celfx exited with {run.returncode}")
         return 1
+    if watch:
+        said = run.stdout + run.stderr
+        if case.get("skip_if_log") and case["skip_if_log"] in said:
+            print(f"SKIP: celfx said '{case['skip_if_log']}': the path this case is about did not run here")
+            return SKIP
+        if case.get("expect_log") and case["expect_log"] not in said:
+            print(f"FAIL: celfx did not say '{case['expect_log']}' (the path this case is about did not run)")
+            return 1
 
     thresholds = dict(DEFAULT_THRESHOLDS, **case.get("thresholds", {}))
     ok = True
@@ -142,6 +159,8 @@ def compare(args, thresholds, result, reference):
     cmp = [args.idiff, "--fail", str(thresholds["fail"]), "--failpercent", str(thresholds["failpercent"]),
            "--hardfail", str(thresholds["hardfail"]), "--warn", str(thresholds["warn"]),
            "--diff", result + ".diff.exr", result, reference]
+    if thresholds.get("where"):
+        cmp[1:1] = ["--where", thresholds["where"]]
     return subprocess.run(cmp).returncode == 0
 
 

@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   app.add_option("--failpercent", t.fail_percent, "Percent of failing pixels allowed per channel");
   app.add_option("--hardfail", t.hard_fail, "Absolute error no pixel may exceed");
   app.add_option("--warn", t.warn, "Absolute error above which a pixel is reported");
+  app.add_option("--where", t.where,
+                 "Compare only where this channel (layer.channel) is above 0 in either image; "
+                 "--failpercent is then a share of those pixels");
   app.add_option("--diff", diff_path, "Write |result - reference| here when the comparison fails");
   app.add_option("result", result_path, "Image to check")->required();
   app.add_option("reference", reference_path, "Reference image")->required();

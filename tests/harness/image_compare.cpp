@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "tests/harness/image_compare.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -38,6 +39,26 @@ Status compare_layer_sets(CompareResult& dst, const LayerSet& result, const Laye
   }
   for (const auto& l : result.layers)
     if (!reference.find(l.name)) dst.structure_errors.push_back("layer '" + l.name + "' is not in the reference");
+  // The `where` mask: the channel in either image (absent: every pixel).
+  const Layer *mask_res = nullptr, *mask_ref = nullptr;
+  int mask_c = -1;
+  if (!t.where.empty()) {
+    const size_t dot = t.where.rfind('.');
+    const std::string layer = dot == std::string::npos ? std::string() : t.where.substr(0, dot);
+    const std::string channel = dot == std::string::npos ? t.where : t.where.substr(dot + 1);
+    mask_res = result.find(layer);
+    mask_ref = reference.find(layer);
+    if (mask_ref) {
+      const auto it = std::find(mask_ref->channels.begin(), mask_ref->channels.end(), channel);
+      if (it != mask_ref->channels.end()) mask_c = int(it - mask_ref->channels.begin());
+    }
+    if (!mask_res || !mask_ref || mask_c < 0 || mask_res->channels != mask_ref->channels)
+      dst.structure_errors.push_back("the --where channel '" + t.where + "' is not in both images");
+  }
+  auto counted = [&](int x, int y) {
+    if (mask_c < 0 || !mask_res || !mask_ref) return mask_c < 0 && t.where.empty();
+    return read(*mask_res, x, y, mask_c) > 0.0f || read(*mask_ref, x, y, mask_c) > 0.0f;
+  };
   for (const auto& ref : reference.layers) {
     const Layer* res = result.find(ref.name);
     if (!res) {
@@ -56,6 +77,7 @@ Status compare_layer_sets(CompareResult& dst, const LayerSet& result, const Laye
       double sum = 0;
       for (int y = area.y1; y < area.y2; ++y)
         for (int x = area.x1; x < area.x2; ++x) {
+          if (!counted(x, y)) continue;
           const float a = read(*res, x, y, int(c)), b = read(ref, x, y, int(c));
           double e;
           if (!std::isfinite(a) || !std::isfinite(b)) {

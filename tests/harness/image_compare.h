@@ -25,6 +25,11 @@ struct CompareThresholds {
   double fail_percent = 0.0;   ///< percent of failing pixels allowed per channel
   double hard_fail = std::numeric_limits<double>::infinity();  ///< no pixel may exceed this
   double warn = 1e-7;          ///< reported, never fails
+  /// When set ("layer.channel", e.g. "shadow.A"), only pixels where that
+  /// channel is above zero in the result or the reference are compared, so
+  /// fail_percent is a share of those pixels (e.g. of the shadow, not of a
+  /// frame that is mostly empty). Empty: every pixel.
+  std::string where;
 };
 
 struct ChannelStats {

@@ -87,3 +87,31 @@ TEST(ImageCompare, WritesDiffImage) {
   ASSERT_NE(d.find("rgba"), nullptr);
   EXPECT_FLOAT_EQ(d.find("rgba")->image.pixel(5, 5)[2], 0.25f);
 }
+
+// --where counts only the pixels the mask channel covers: one bad pixel in a
+// 4-pixel shadow is 25% of it, not 1% of the frame.
+TEST(ImageCompare, WhereCountsOnlyMaskedPixels) {
+  LayerSet a = frame(0.0f), b = frame(0.0f);
+  for (LayerSet* s : {&a, &b})
+    for (int x = 2; x < 6; ++x) s->layers[0].image.pixel(x, 4)[3] = 1.0f;  // the "shadow": 4 pixels
+  a.layers[0].image.pixel(3, 4)[0] = 0.5f;  // inside it
+  a.layers[0].image.pixel(8, 8)[1] = 0.5f;  // outside it: not compared
+  CompareThresholds t;
+  t.fail = 0.1;
+  t.fail_percent = 1.0;
+  CompareResult r;
+  ASSERT_TRUE(compare_layer_sets(r, a, b, t).is_ok());
+  EXPECT_TRUE(r.pass) << r.report();  // 1 of 100 pixels in R and in G: within 1%
+  t.where = "rgba.A";
+  ASSERT_TRUE(compare_layer_sets(r, a, b, t).is_ok());
+  EXPECT_FALSE(r.pass) << r.report();
+  EXPECT_EQ(r.channels[0].npixels, 4);
+  EXPECT_EQ(r.channels[0].nfail, 1);
+  EXPECT_TRUE(r.channels[1].pass);  // G's bad pixel lies outside the mask
+  t.fail_percent = 30.0;
+  ASSERT_TRUE(compare_layer_sets(r, a, b, t).is_ok());
+  EXPECT_TRUE(r.pass) << r.report();
+  t.where = "nosuch.A";
+  ASSERT_TRUE(compare_layer_sets(r, a, b, t).is_ok());
+  EXPECT_FALSE(r.pass);
+}
