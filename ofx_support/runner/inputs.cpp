@@ -83,7 +83,12 @@ Status FrameReader::read(std::shared_ptr<const LayerSet>& dst, int frame) {
   }
   if (is_sequence() && !std::binary_search(frames_.begin(), frames_.end(), frame)) return Status::ok();
   auto set = std::make_shared<LayerSet>();
-  if (Status s = load_linear_frame(*set, path(frame), colorspace_); !s) return s;
+  if (Status s = load_linear_frame(*set, path(frame), colorspace_); !s) {
+    // A sequence's error names its frame too (the file name holds it, but
+    // render managers and users look for the frame number).
+    if (is_sequence()) return Status::error("frame " + std::to_string(frame) + ": " + s.message(), s.code());
+    return s;
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   if (cache_.size() >= kCachedFrames) {
     // Drop the frame farthest from the one asked for.

@@ -168,9 +168,11 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
         if (c.clip == clip.name) attached = &c;
       if (attached) {
         std::unique_ptr<FrameReader> reader;
-        if (Status s = FrameReader::open(reader, attached->path, ""); !s) return s;
+        // Errors name the clip as well as the file: a chain reads many.
+        auto named = [&clip](const Status& s) { return Status::error("clip " + clip.name + ": " + s.message(), s.code()); };
+        if (Status s = FrameReader::open(reader, attached->path, ""); !s) return named(s);
         std::shared_ptr<const LayerSet> probe;
-        if (Status s = reader->read(probe, range.first); !s) return s;
+        if (Status s = reader->read(probe, range.first); !s) return named(s);
         if (probe) {
           if (probe->display_window != self->display_window_)
             return Status::bad_input("clip " + clip.name + " (" + reader->path(range.first) + "): frame size " +
@@ -188,10 +190,10 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
         const std::string layer = attached->layer.empty() ? std::string(kMainLayer) : attached->layer;
         Node* n = node.get();
         const Roi dw = self->display_window_;
-        src.fetch = [r, layer, n, dw](double t) -> std::optional<host::Frame> {
+        src.fetch = [r, layer, n, dw, clip_name = clip.name](double t) -> std::optional<host::Frame> {
           std::shared_ptr<const LayerSet> set;
           if (Status s = r->read(set, int(std::lround(t))); !s) {
-            n->note_fetch_error(s.message());
+            n->note_fetch_error("clip " + clip_name + ": " + s.message());
             return std::nullopt;
           }
           if (!set) return std::nullopt;

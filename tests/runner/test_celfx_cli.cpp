@@ -4,12 +4,15 @@
 // non-zero exit and no output file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
 #include <sys/wait.h>
+
+#include <OpenImageIO/imagebuf.h>
 
 #include "core/io/exr_io.h"
 #include "tests/harness/image_compare.h"
@@ -23,8 +26,9 @@ const std::string kData = CELFX_TEST_DATA;
 const std::string kOut = std::string(CELFX_TEST_OUT) + "/runner";
 
 struct CliRun {
-  int code = -1;
-  std::string output;  // stdout and stderr together
+  int code = -1;        // the exit status; -1 when celfx did not exit (a signal)
+  int signal = 0;       // the signal that ended it, if one did
+  std::string output;   // stdout and stderr together
 };
 
 CliRun run_celfx(const std::string& args) {
@@ -39,6 +43,7 @@ CliRun run_celfx(const std::string& args) {
   while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
   return r;
 }
 
@@ -57,8 +62,8 @@ LayerSet read(const std::string& path) {
   return s;
 }
 
-// A small RGBA EXR whose pixel (x, y) can be poisoned.
-std::string write_rgba(const std::string& name, int w, int h, float poison = 0.0f) {
+// A small RGBA EXR whose centre pixel can be poisoned in one channel.
+std::string write_rgba(const std::string& name, int w, int h, float poison = 0.0f, int poison_channel = 1) {
   LayerSet s;
   s.display_window = Roi(0, 0, w, h);
   Layer l;
@@ -69,7 +74,7 @@ std::string write_rgba(const std::string& name, int w, int h, float poison = 0.0
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       for (int c = 0; c < 4; ++c) l.image.pixel(x, y)[c] = 0.5f;
-  if (poison != 0.0f) l.image.pixel(w / 2, h / 2)[1] = poison;
+  if (poison != 0.0f) l.image.pixel(w / 2, h / 2)[poison_channel] = poison;
   s.layers.push_back(std::move(l));
   const std::string path = kOut + "/" + name;
   EXPECT_TRUE(write_layers(path, s).is_ok());
@@ -137,21 +142,74 @@ TEST(CelfxCli, ChainsAThirdPartyPlugin) {
   ASSERT_EQ(r.code, 0) << r.output;
   LayerSet s = read(o);
   EXPECT_NE(s.find("blur"), nullptr);
+  // The third-party node really ran: its output (the frame's main layer, which
+  // Blur then read) is the inverse of the input wherever the input is opaque.
+  const std::string in = out("chain_in.exr");
+  ASSERT_EQ(run_celfx("'" + kData + "/silhouettes/horse.png' -o '" + in + "'").code, 0);
+  LayerSet src = read(in);
+  const Layer *a = src.find("rgba"), *b = s.find("rgba");
+  ASSERT_TRUE(a && b);
+  const Roi& box = a->image.bounds();
+  int64_t opaque = 0;
+  double worst = 0;
+  for (int y = box.y1; y < box.y2; ++y)
+    for (int x = box.x1; x < box.x2; ++x) {
+      if (a->image.view().sample(x, y, 3) < 1.0f) continue;
+      ++opaque;
+      for (int c = 0; c < 3; ++c)
+        worst = std::max(worst, double(std::fabs(b->image.view().sample(x, y, c) -
+                                                   (1.0f - a->image.view().sample(x, y, c)))));
+    }
+  EXPECT_GT(opaque, 1000);
+  EXPECT_LT(worst, 1e-3) << "CInvert's output is not 1 - input";  // the layer is stored as half
 }
 
 TEST(CelfxCli, PreviewGoesThroughTheDisplayTransform) {
+  // An 8-bit sRGB image of four flat grey quadrants (64, 128, 192, 230).
+  const int levels[4] = {64, 128, 192, 230};
+  const std::string src = out("prev_src.png");
+  {
+    OIIO::ImageBuf img(OIIO::ImageSpec(64, 64, 4, OIIO::TypeDesc::UINT8));
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 64; ++x) {
+        const float v = float(levels[(y / 32) * 2 + x / 32]) / 255.0f, px[4] = {v, v, v, 1.0f};
+        img.setpixel(x, y, px, 4);
+      }
+    ASSERT_TRUE(img.write(src));
+  }
   const std::string o = out("prev.exr"), png = out("prev.png");
-  CliRun r = run_celfx("'" + kData + "/characters/tux_walk/walk-0.png' --fx org.celfx.Blur size=1,1 -o '" + o +
-                "' --preview '" + png + "'");
+  CliRun r = run_celfx("'" + src + "' --fx org.celfx.Blur size=1,1 -o '" + o + "' --preview '" + png + "'");
   ASSERT_EQ(r.code, 0) << r.output;
   ASSERT_TRUE(fs::exists(png));
   EXPECT_TRUE(contains(r.output, png)) << "celfx says where it wrote";
+  // The EXR holds scene-linear values (sRGB 128 is linear 0.2158) and the
+  // preview shows the display transform of them: the source's own 8-bit
+  // values again at each quadrant's centre, where a 1 px blur changes nothing.
+  OIIO::ImageBuf prev(png);
+  ASSERT_TRUE(prev.read(0, 0, true, OIIO::TypeDesc::UINT8));
+  LayerSet lin = read(o);
+  const Layer* blur = lin.find("blur");
+  ASSERT_NE(blur, nullptr);
+  for (int q = 0; q < 4; ++q) {
+    const int x = (q % 2) * 32 + 16, y = (q / 2) * 32 + 16;  // image rows top-down
+    float p[4];
+    prev.getpixel(x, y, p, 4);
+    EXPECT_NEAR(p[0] * 255.0f, float(levels[q]), 1.5f) << "quadrant " << q;
+    const double s = levels[q] / 255.0;
+    const double linear = s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
+    EXPECT_NEAR(blur->image.view().sample(x, 63 - y, 0), linear, 2e-3) << "quadrant " << q;  // canonical y up
+  }
 }
 
 // --- bad input: message, non-zero exit, no output
 
+// Exit status 2: the command line (a parameter, a value, an option);
+// 1: the inputs or the render. Every case's message must name each of
+// `expect` (the file, frame, clip, layer or parameter at fault).
 struct BadCase {
-  std::string name, args, expect;
+  std::string name, args;
+  int code;
+  std::vector<std::string> expect;
 };
 void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
 
@@ -164,9 +222,13 @@ TEST_P(CelfxBadInput, FailsClearlyAndWritesNothing) {
   std::string args = c.args;
   for (auto [key, value] : {std::pair<std::string, std::string>{"{data}", kData}, {"{out}", kOut}})
     for (size_t p; (p = args.find(key)) != std::string::npos;) args.replace(p, key.size(), value);
+  for (const auto& e : fs::directory_iterator(kOut))  // a previous run's leftovers
+    if (e.path().filename().string().rfind(stem + ".", 0) == 0) fs::remove(e.path());
   CliRun r = run_celfx(args + " -o '" + o + "'");
-  EXPECT_NE(r.code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, c.expect)) << "expected '" << c.expect << "' in:\n" << r.output;
+  EXPECT_EQ(r.signal, 0) << "celfx died of a signal:\n" << r.output;
+  EXPECT_EQ(r.code, c.code) << r.output;
+  for (const std::string& e : c.expect)
+    EXPECT_TRUE(contains(r.output, e)) << "expected '" << e << "' in:\n" << r.output;
   EXPECT_TRUE(contains(r.output, "celfx: error:")) << r.output;
   for (const auto& e : fs::directory_iterator(kOut)) {
     const std::string f = e.path().filename().string();
@@ -181,24 +243,27 @@ TEST_P(CelfxBadInput, FailsClearlyAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, CelfxBadInput,
     ::testing::Values(
-        BadCase{"missing_file", "'{data}/nope.exr'", "nope.exr"},
-        BadCase{"missing_sequence", "'{data}/nope.####.exr'", "nope.####.exr"},
-        BadCase{"truncated", "'{out}/truncated.exr' --fx org.celfx.Blur", "truncated.exr"},
-        BadCase{"nan_pixel", "'{out}/nan.exr' --fx org.celfx.Blur", "nan.exr"},
-        BadCase{"inf_pixel", "'{out}/inf.exr'", "inf.exr"},
-        BadCase{"unknown_param", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur sigma=3", "unknown parameter 'sigma'"},
-        BadCase{"out_of_range", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur size=5000,1", "outside its range"},
-        BadCase{"wrong_dimension", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur size=3", "takes 2 numbers"},
-        BadCase{"bad_choice", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur channels=Blue", "not one of its options"},
-        BadCase{"nan_value", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur size=nan,1", "not a finite number"},
-        BadCase{"unknown_plugin", "'{data}/silhouettes/horse.png' --fx org.celfx.Nope", "unknown plugin 'org.celfx.Nope'"},
-        BadCase{"missing_layer", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur --clip 'Source={data}/silhouettes/horse_binary_fg255.png:shadow'", "no layer 'shadow'"},
-        BadCase{"mismatched_sizes", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur --clip 'Source={data}/exr/DisplayWindow_t01.exr'", "differs from the input's"},
-        BadCase{"mismatched_sequence", "'{out}/mixed.#.exr' --frames 2 --fx org.celfx.Blur", "differs from the first frame's"},
-        BadCase{"shadow_background_size", "'{data}/characters/tux_small/walk-0.png' --fx org.celfx.ShadowCaster --clip 'Background={data}/backgrounds/bg_meadow.jpg'", "differs from the input's"},
-        BadCase{"shadow_nan_alpha", "'{out}/nan.exr' --fx org.celfx.ShadowCaster", "nan.exr"},
-        BadCase{"shadow_bad_elevation", "'{data}/characters/tux_small/walk-0.png' --fx org.celfx.ShadowCaster lightElevation=120", "outside its range"},
-        BadCase{"deep_file", "'{data}/exr/v2_LowResLeftView_Trunks.exr'", "v2_LowResLeftView_Trunks.exr"}),
+        BadCase{"missing_file", "'{data}/nope.exr'", 1, {"nope.exr", "no such file"}},
+        BadCase{"missing_sequence", "'{data}/nope.####.exr'", 1, {"nope.####.exr"}},
+        BadCase{"truncated", "'{out}/truncated.exr' --fx org.celfx.Blur", 1, {"truncated.exr"}},
+        BadCase{"nan_pixel", "'{out}/nan.exr' --fx org.celfx.Blur", 1, {"nan.exr", "NaN", "channel \"G\""}},
+        BadCase{"inf_pixel", "'{out}/inf.exr'", 1, {"inf.exr", "Inf"}},
+        BadCase{"nan_at_a_frame", "'{out}/nanseq.#.exr' --frames 2-3 --fx org.celfx.Blur", 1, {"frame 2", "nanseq.2.exr", "NaN"}},
+        BadCase{"unknown_param", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur sigma=3", 2, {"unknown parameter 'sigma'"}},
+        BadCase{"out_of_range", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur size=5000,1", 2, {"'size'", "outside its range"}},
+        BadCase{"wrong_dimension", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur size=3", 2, {"'size'", "takes 2 numbers"}},
+        BadCase{"bad_choice", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur channels=Blue", 2, {"'channels'", "not one of its options"}},
+        BadCase{"nan_value", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur size=nan,1", 2, {"'size'", "not a finite number"}},
+        BadCase{"unknown_plugin", "'{data}/silhouettes/horse.png' --fx org.celfx.Nope", 2, {"unknown plugin 'org.celfx.Nope'"}},
+        BadCase{"missing_layer", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur --clip 'Source={data}/silhouettes/horse_binary_fg255.png:shadow'", 1, {"clip Source", "no layer 'shadow'"}},
+        BadCase{"mismatched_sizes", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur --clip 'Source={data}/exr/DisplayWindow_t01.exr'", 1, {"clip Source", "DisplayWindow_t01.exr", "differs from the input's"}},
+        BadCase{"mismatched_sequence", "'{out}/mixed.#.exr' --frames 2 --fx org.celfx.Blur", 1, {"mixed.2.exr", "differs from the first frame's"}},
+        BadCase{"shadow_background_size", "'{data}/characters/tux_small/walk-0.png' --fx org.celfx.ShadowCaster --clip 'Background={data}/backgrounds/bg_meadow.jpg'", 1, {"clip Background", "bg_meadow.jpg", "differs from the input's"}},
+        BadCase{"shadow_clip_missing_file", "'{data}/characters/tux_small/walk-0.png' --fx org.celfx.ShadowCaster --clip 'Background={out}/nope_plate.exr'", 1, {"clip Background", "nope_plate.exr", "no such file"}},
+        BadCase{"shadow_clip_corrupt_file", "'{data}/characters/tux_small/walk-0.png' --fx org.celfx.ShadowCaster --clip 'Objects={out}/truncated.exr'", 1, {"clip Objects", "truncated.exr"}},
+        BadCase{"shadow_nan_alpha", "'{out}/nan_alpha.exr' --fx org.celfx.ShadowCaster", 1, {"nan_alpha.exr", "NaN", "channel \"A\""}},
+        BadCase{"shadow_bad_elevation", "'{data}/characters/tux_small/walk-0.png' --fx org.celfx.ShadowCaster lightElevation=120", 2, {"'lightElevation'", "outside its range"}},
+        BadCase{"deep_file", "'{data}/exr/v2_LowResLeftView_Trunks.exr'", 1, {"v2_LowResLeftView_Trunks.exr"}}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return i.param.name; });
 
 TEST(CelfxCli, MissingFrameOfASequenceIsAbsentAndNamed) {
@@ -228,6 +293,10 @@ class CelfxBadInputFiles : public ::testing::Environment {
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::ofstream(kOut + "/truncated.exr", std::ios::binary).write(bytes.data(), std::streamsize(bytes.size() / 2));
     write_rgba("nan.exr", 16, 16, NAN);
+    write_rgba("nan_alpha.exr", 16, 16, NAN, 3);
+    write_rgba("nanseq.1.exr", 16, 16);
+    write_rgba("nanseq.2.exr", 16, 16, NAN);
+    write_rgba("nanseq.3.exr", 16, 16);
     write_rgba("inf.exr", 16, 16, INFINITY);
     write_rgba("mixed.1.exr", 16, 16);
     write_rgba("mixed.2.exr", 20, 16);
