@@ -9,7 +9,9 @@ checks them on every run, --update included:
 
   "variants": {"nolag": ["lagRepetitions=0"]},   # optional: the case's command
                                                  # again with these values set
-                                                 # (written under {out}/nolag/)
+                                                 # (written under {out}/nolag/);
+                                                 # "--scale" drops an option,
+                                                 # "--no-clip=Objects" a clip
   "checks": [
     {"what": "eq. 4.3: the peak opacity is Iv (1 - d)",
      "expect": "abs(img('hop.1.exr', 'shadow.A').max() - (1 - d1)) < 0.02",
@@ -178,6 +180,13 @@ def variant_args(case_args, values):
     removed = [v for v in values if v.startswith("-")]  # "--scale" etc.: options to drop
     head = args[:fx + 2]
     tail = args[end:]
+    for v in [v for v in removed if v.startswith("--no-clip=")]:  # drops "--clip NAME=..."
+        name = v.split("=", 1)[1]
+        for lst in (head, tail):
+            for i in range(len(lst) - 1, 0, -1):
+                if lst[i - 1] == "--clip" and lst[i].startswith(name + "="):
+                    del lst[i - 1:i + 1]
+    removed = [v for v in removed if not v.startswith("--no-clip=")]
     for opt in removed:
         for lst in (head, tail):
             if opt in lst:
