@@ -6,10 +6,6 @@
 
 namespace celfx::shadow {
 
-namespace {
-constexpr double kDefaultDirectionalHeight = 1000.0;
-}  // namespace
-
 bool is_overhead(const Light& light, const Vec3& anchor, double threshold_deg) {
   const Vec3 up = light.kind == LightKind::Point ? light.position - anchor : (-1.0) * light.position;
   const double len = norm(up);
@@ -35,8 +31,11 @@ bool may_be_overhead(const Light& light, double rise, const Roi& anchor_box, dou
 }
 
 std::vector<Light> overhead_virtual_lights(const Light& light, const Vec3& anchor, int count, double spread,
-                                           double threshold_deg) {
+                                           double threshold_deg, double ground_level, double caster_top) {
   if (count <= 0 || !std::isfinite(spread) || !is_overhead(light, anchor, threshold_deg)) return {light};
+  const double height = std::isfinite(caster_top - ground_level) ? std::max(0.0, caster_top - ground_level) : 0.0;
+  const double top = ground_level + height;
+  const double above_top = spread / std::tan(radians(kVirtualLightTiltDeg));
   const double a0 = count % 2 == 0 ? kPi / count : -0.5 * kPi;
   std::vector<Light> out;
   out.reserve(size_t(count));
@@ -44,12 +43,10 @@ std::vector<Light> overhead_virtual_lights(const Light& light, const Vec3& ancho
     const double a = a0 + 2.0 * kPi * k / count;
     const double dx = spread * std::cos(a), dz = spread * std::sin(a);
     Light v = light;
-    if (light.kind == LightKind::Point) {
-      v.position = {anchor[0] + dx, light.position[1], anchor[2] + dz};
-    } else {
-      const double h = light.distance > 0 ? light.distance : kDefaultDirectionalHeight;
-      v.position = {-dx, -h, -dz};
-    }
+    if (light.kind == LightKind::Point)
+      v.position = {anchor[0] + dx, top + above_top, anchor[2] + dz};
+    else
+      v.position = {-dx, -above_top, -dz};
     out.push_back(v);
   }
   return out;

@@ -32,20 +32,41 @@ bool is_overhead(const Light& light, const Vec3& anchor, double threshold_deg);
 /// where it can); for region bounds.
 bool may_be_overhead(const Light& light, double rise, const Roi& anchor_box, double threshold_deg);
 
+/// How far from the vertical the character's top sees each virtual light
+/// (see overhead_virtual_lights).
+constexpr double kVirtualLightTiltDeg = 20.0;
+
 /// The lights that stand for `light` (§4.2.32): {light} when it is not
 /// overhead (is_overhead) or count <= 0; else `count` virtual lights on a
 /// horizontal circle of radius `spread` (pixels) centred straight above
-/// `anchor` at the light's height: point lights at
-/// (anchor.x + spread cos a_k, light.y, anchor.z + spread sin a_k),
-/// a_k = a_0 + 2 pi k / count, with a_0 = pi / count for an even count and
-/// -pi / 2 for an odd one, so that none lies in the billboard plane
-/// (where it would cast nothing) and the set is mirror-symmetric left to
-/// right. A directional light gives directional lights travelling from
-/// those points, taken at height light.distance (1000 pixels when 0), to
-/// the anchor; they keep its distance. Their shadows are averaged
-/// (shadow_on_plane), so where all overlap, under the feet, the shadow is
-/// full.
+/// `anchor` (the median point), at angles a_k = a_0 + 2 pi k / count, with
+/// a_0 = pi / count for an even count and -pi / 2 for an odd one, so that
+/// none lies in the billboard plane (where it would cast nothing) and the
+/// set is mirror-symmetric left to right. Their shadows are averaged
+/// (shadow_on_plane), so where all overlap, under the feet, it is full.
+///
+/// The circle's height is the choice that makes the shadow a pool a user
+/// sees, whatever the character's size: the thesis sets the lights "above
+/// the input" without a height, and at the light's own height (thousands of
+/// pixels) a circle of a few hundred pixels casts a sliver 1-2 pixels deep.
+/// So the circle is put where the character's top, H = caster_top -
+/// ground_level above the ground line, sees it kVirtualLightTiltDeg (20)
+/// degrees from the vertical: at ground_level + H + spread / tan(20 deg).
+/// The top's shadow then lands H tan(20 deg) = 0.36 H from the feet along
+/// the ground, the lights behind the character (half of them) throw it in
+/// front of the foot line and the side ones widen it beyond the feet; lower
+/// body points land nearer the feet, so the pool is darkest under them.
+/// At the node's defaults it reaches over 10% of H in front of the foot
+/// line (tests/core/shadow/test_overhead.cpp); 30 degrees spreads the
+/// lights' shadows into four separate figures.
+/// `spread` sets how close over the head the lights are: small, a tight
+/// pool under the feet with a fainter reach; large, nearly parallel lights.
+/// Point lights sit at those points, (anchor.x + spread cos a_k, height,
+/// anchor.z + spread sin a_k); directional lights travel from them to the
+/// point (anchor.x, ground_level + H, anchor.z) (the same 20 degrees) and
+/// keep the light's distance. spread 0 puts every light straight above,
+/// which casts nothing.
 std::vector<Light> overhead_virtual_lights(const Light& light, const Vec3& anchor, int count, double spread,
-                                           double threshold_deg);
+                                           double threshold_deg, double ground_level, double caster_top);
 
 }  // namespace celfx::shadow

@@ -134,7 +134,8 @@ Scene shadow_caster_scene(const ShadowCasterParams& p, const ShadowCasterInputs&
   }
   if (in.analysis.median) {
     const Vec3 anchor{in.analysis.median->x, in.analysis.median->y, 0};
-    s.lights = overhead_virtual_lights(light, anchor, p.overhead.count, p.overhead.spread, p.overhead.threshold_deg);
+    s.lights = overhead_virtual_lights(light, anchor, p.overhead.count, p.overhead.spread, p.overhead.threshold_deg,
+                                       s.ground.level, double(in.analysis.bounds.y2));
   } else {
     s.lights = {light};
   }
@@ -232,11 +233,15 @@ Roi shadow_caster_region_bound(const ShadowCasterParams& p, const ShadowCasterIn
     const Light& light = scene.lights.front();
     if (p.overhead.count > 0 && may_be_overhead(light, motion.level_range, character, p.overhead.threshold_deg)) {
       // Virtual lights around the leftmost median point, moved right across
-      // the character (threshold 180: whatever the anchor's height).
+      // the character (threshold 180: whatever the anchor's height), at
+      // their lowest (the character's top on the lowest ground), raised up
+      // to the highest top above the highest ground.
       const Vec3 anchor{double(character.x1), double(character.y1), 0};
-      scene.lights = overhead_virtual_lights(light, anchor, p.overhead.count, p.overhead.spread, 180.0);
+      scene.lights =
+          overhead_virtual_lights(light, anchor, p.overhead.count, p.overhead.spread, 180.0, lowest, lowest);
       motion.anchor_range = double(character.width());
       motion.follows_anchor.assign(scene.lights.size(), true);
+      motion.anchor_lift_range = std::max(highest, double(character.y2)) - lowest;
       shadow = roi_union(shadow, shadow_region_bound(scene, motion, caster, in.display_window));
     }
   }

@@ -100,6 +100,7 @@ Roi shadow_region_bound(const Scene& lowest, const SceneMotion& motion, const Ro
   const Roi limit = scaled_about_centre(display_window, scale);
   const double rise = std::isfinite(motion.level_range) ? std::max(0.0, motion.level_range) : 0.0;
   const double slide = std::isfinite(motion.anchor_range) ? std::max(0.0, motion.anchor_range) : 0.0;
+  const double lift = std::isfinite(motion.anchor_lift_range) ? std::max(0.0, motion.anchor_lift_range) : 0.0;
   const auto maps = scene_crossing_maps(lowest, double(caster_bounds.height()));
   const bool ground_slides = std::abs(plane_of_ground(lowest.ground).n[0]) < 1e-12;
   Roi out;
@@ -114,19 +115,22 @@ Roi shadow_region_bound(const Scene& lowest, const SceneMotion& motion, const Ro
     }
     for (size_t l = 0; l < maps[k].size(); ++l) {
       const CrossingMap& m = maps[k][l];
-      if (!m.active) continue;
       const bool point = m.light.kind == LightKind::Point;
-      const double follow = point && l < motion.follows_anchor.size() && motion.follows_anchor[l] ? slide : 0.0;
+      const bool follows = point && l < motion.follows_anchor.size() && motion.follows_anchor[l];
+      const double follow = follows ? slide : 0.0;
+      const double light_rise = follows && lift > 0 ? lift : rise;
+      // A light rising apart from the ground may cross to its lit side.
+      if (k == 0 && ((follow > 0 && !ground_slides) || (follows && lift > 0)) && casts_from_billboard(m.light)) {
+        out = roi_union(out, limit);
+        continue;
+      }
+      if (!m.active) continue;
       if (k == 0) {
-        if (follow > 0 && !ground_slides) {
-          out = roi_union(out, limit);
-          continue;
-        }
         out = roi_union(out, ground_bound(m, caster_bounds, follow, rise, limit));
       } else {
         const double lz = m.light.position[2];
         const double ratio = point && lz != 0 ? depth / lz : 0.0;
-        out = roi_union(out, object_bound(m, caster_bounds, ratio * follow, point ? ratio * rise : 0.0, area));
+        out = roi_union(out, object_bound(m, caster_bounds, ratio * follow, point ? ratio * light_rise : 0.0, area));
       }
     }
   }

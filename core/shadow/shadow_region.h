@@ -39,6 +39,10 @@ struct SceneMotion {
   /// (overhead virtual lights following the median point).
   double anchor_range = 0;
   std::vector<bool> follows_anchor;
+  /// The lights in `follows_anchor` also rise by any amount in
+  /// [0, anchor_lift_range] pixels, instead of with the ground (overhead
+  /// virtual lights stand above the character's top).
+  double anchor_lift_range = 0;
 };
 
 /// A region holding shadow_region(s, c, display_window, limit_scale) for
@@ -58,7 +62,8 @@ struct SceneMotion {
 ///    its extremes are at the polygon's vertices and the ends of v's range.
 ///    The polygon is taken over every p that can land in the limit.
 ///    A light that follows the anchor over a ground not invariant under x
-///    moves (rotated): the whole limit (always holds the shadow).
+///    moves (rotated), or rises apart from the ground (anchor_lift_range):
+///    the whole limit (always holds the shadow).
 ///  - Object plane (z = depth). A point light moved by v parallel to the
 ///    plane moves the shadow of each caster point by (depth / L.z) v
 ///    (central projection from the fixed caster point onto a parallel

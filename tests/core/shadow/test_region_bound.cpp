@@ -239,6 +239,7 @@ TEST(ShadowRegionBound, HoldsEveryMovedScene) {
     SceneMotion motion;
     motion.level_range = i % 3 ? 40 * u(rng) : 0;
     motion.anchor_range = i % 2 ? 40 * u(rng) : 0;
+    motion.anchor_lift_range = i % 4 == 2 ? 60 * u(rng) : 0;
     for (int l = 0; l < nlights; ++l) {
       if ((i + l) % 3)
         s.lights.push_back(point_light(160 * u(rng) - 40, s.ground.level + 10 + 200 * u(rng), 300 * u(rng) - 150));
@@ -258,18 +259,20 @@ TEST(ShadowRegionBound, HoldsEveryMovedScene) {
     const int cx = int(60 * u(rng)), cy = int(40 * u(rng));
     const Roi caster(cx, cy, cx + 3 + int(30 * u(rng)), cy + 3 + int(30 * u(rng)));
     const Roi bound = shadow_region_bound(s, motion, caster, display);
-    if (motion.level_range == 0 && motion.anchor_range == 0) {
+    if (motion.level_range == 0 && motion.anchor_range == 0 && motion.anchor_lift_range == 0) {
       EXPECT_EQ(bound, shadow_region(s, caster, display)) << "scene " << i;
     }
     for (int t = 0; t < 12; ++t) {
       // The ends of both ranges, then random amounts.
       const double rise = t < 4 ? (t & 1) * motion.level_range : u(rng) * motion.level_range;
       const double slide = t < 4 ? (t >> 1) * motion.anchor_range : u(rng) * motion.anchor_range;
+      const double lift = u(rng) * motion.anchor_lift_range;
       Scene m = s;
       m.ground.level += rise;
       for (size_t l = 0; l < m.lights.size(); ++l)
         if (m.lights[l].kind == LightKind::Point) {
-          m.lights[l].position[1] += rise;
+          const bool free = motion.follows_anchor[l] && motion.anchor_lift_range > 0;
+          m.lights[l].position[1] += free ? lift : rise;
           if (motion.follows_anchor[l]) m.lights[l].position[0] += slide;
         }
       const int sx = caster.x1 + int(u(rng) * caster.width()), sy = caster.y1 + int(u(rng) * caster.height());
