@@ -62,6 +62,84 @@ bool pixel_range(const std::vector<Affine>& conds, double y, int x1, int x2, int
   return i0 <= i1;
 }
 
+// Pixel index range [i0, i1] of the pixels of row y (the strip y .. y + 1)
+// whose squares may meet the region where `conds` hold, within [x1, x2),
+// widened by one pixel against rounding: a shadow thinner than a pixel can
+// lie between two rows of pixel centres.
+bool strip_range(const std::vector<Affine>& conds, int y, int x1, int x2, int& i0, int& i1) {
+  std::vector<Point2> poly = polygon_of(Roi(x1, y, x2, y + 1));
+  for (const Affine& f : conds) {
+    poly = clip_polygon(poly, f);
+    if (poly.empty()) return false;
+  }
+  double lo = double(x2), hi = double(x1);
+  for (const Point2& p : poly) {
+    lo = std::min(lo, p.x);
+    hi = std::max(hi, p.x);
+  }
+  if (!(lo <= hi)) return false;
+  i0 = std::max(x1, int(std::floor(lo)) - 1);
+  i1 = std::min(x2 - 1, int(std::floor(hi)) + 1);
+  return i0 <= i1;
+}
+
+// Coverage sampling. One sample at the pixel centre reads the caster at one
+// point; where the map to the caster shrinks it (a light near the vertical
+// squeezes a tall caster into a shadow a pixel or less deep), that point
+// misses most of what the pixel covers, so a thin shadow vanishes or
+// aliases. Where a display pixel spans more than kSupersampleAbove caster
+// pixels along a display axis, the pixel takes the mean of a grid of
+// samples one caster pixel apart along it (the bilinear taps fill between:
+// the mean of the alpha over the pixel's footprint, i.e. the matte's
+// coverage of the pixel), at most kMaxSamplesPerAxis per axis and
+// kMaxSamplesPerPixel in all. Elsewhere one centre sample as before, with
+// the same bits. Such pixels are few (a footprint of n caster pixels means
+// n times fewer display pixels reach the caster), so the cost stays that of
+// about one sample per caster pixel.
+constexpr double kSupersampleAbove = 4.0;
+constexpr int kMaxSamplesPerAxis = 256;
+constexpr int kMaxSamplesPerPixel = 4096;
+
+int samples_for(double caster_pixels_per_pixel) {
+  if (!(caster_pixels_per_pixel > kSupersampleAbove)) return 1;
+  return int(std::min<double>(kMaxSamplesPerAxis, std::ceil(caster_pixels_per_pixel)));
+}
+
+// The sample grid of the pixel at (x, y): how many samples along x and y,
+// from how fast Q moves per display pixel at its centre (the map's Jacobian).
+void sample_grid(const CrossingMap& m, double cx, double cy, int& nx, int& ny) {
+  nx = ny = 1;
+  const double qw = m.qw(cx, cy);
+  if (!(qw > 0)) return;
+  const double qx = m.qx(cx, cy) / qw, qy = m.qy(cx, cy) / qw;
+  // d(q / qw) = (dq - (q / qw) dqw) / qw for each display axis.
+  const double dxx = (m.qx.a - qx * m.qw.a) / qw, dyx = (m.qy.a - qy * m.qw.a) / qw;
+  const double dxy = (m.qx.b - qx * m.qw.b) / qw, dyy = (m.qy.b - qy * m.qw.b) / qw;
+  nx = samples_for(std::max(std::abs(dxx), std::abs(dyx)));
+  ny = samples_for(std::max(std::abs(dxy), std::abs(dyy)));
+  while (nx * ny > kMaxSamplesPerPixel) {
+    nx = (nx + 1) / 2;
+    ny = (ny + 1) / 2;
+  }
+}
+
+// The light's contribution to the pixel at (x, y): the alpha at Q of its
+// centre, or the mean over its sample grid.
+float coverage(const CrossingMap& m, const RowMap& centre_row, const BilinearSampler& alpha, int x, int y) {
+  const double cx = x + 0.5, cy = y + 0.5;
+  int nx = 1, ny = 1;
+  sample_grid(m, cx, cy, nx, ny);
+  double qx = 0, qy = 0;
+  if (nx == 1 && ny == 1) return centre_row.crossing(cx, qx, qy) ? alpha.at(qx, qy) : 0.0f;
+  float sum = 0;
+  for (int j = 0; j < ny; ++j) {
+    const RowMap row(m, y + (j + 0.5) / ny);
+    for (int i = 0; i < nx; ++i)
+      if (row.crossing(x + (i + 0.5) / nx, qx, qy)) sum += alpha.at(qx, qy);
+  }
+  return sum / float(nx * ny);
+}
+
 Status run(ImageView dst, ImageView distances, ConstImageView caster_alpha, const Scene& scene, Roi roi,
            int nthreads) {
   const char* fn = "shadow_on_plane";
@@ -122,12 +200,10 @@ Status run(ImageView dst, ImageView distances, ConstImageView caster_alpha, cons
           if (!m.active) continue;
           const RowMap rm(m, cy);
           int i0 = 0, i1 = -1;
-          if (!box.empty() && pixel_range(sample_conds[k][l], cy, roi.x1, roi.x2, i0, i1))
+          if (!box.empty() && strip_range(sample_conds[k][l], y, roi.x1, roi.x2, i0, i1))
             for (int x = i0; x <= i1; ++x) {
               const size_t i = size_t(x - roi.x1);
-              if (recv[i] != k) continue;
-              double qx = 0, qy = 0;
-              if (rm.crossing(x + 0.5, qx, qy)) acc[i] += alpha.at(qx, qy);
+              if (recv[i] == k) acc[i] += coverage(m, rm, alpha, x, y);
             }
           if (want_dist && pixel_range(valid_conds[k][l], cy, roi.x1, roi.x2, i0, i1))
             for (int x = i0; x <= i1; ++x) {

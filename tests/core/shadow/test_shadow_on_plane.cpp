@@ -3,6 +3,9 @@
 // input, object planes, distances, and tile / thread invariance.
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "core/shadow/crossing_map.h"
 #include "core/shadow/geometry.h"
 #include "core/shadow/shadow_on_plane.h"
 #include "shadow_test_util.h"
@@ -261,4 +264,97 @@ TEST(ShadowOnPlane, RejectsBadArguments) {
   EXPECT_EQ(shadow_on_plane(one.view(), d3.view(), alpha.cview(), s).code(), StatusCode::BadInput);
   s.camera.elevation_deg = NAN;
   EXPECT_EQ(shadow_on_plane(one.view(), alpha.cview(), s).code(), StatusCode::BadParam);
+}
+
+namespace {
+
+// Area of a polygon (shoelace).
+double polygon_area(const std::vector<Point2>& p) {
+  double a = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Point2& u = p[i];
+    const Point2& v = p[(i + 1) % p.size()];
+    a += u.x * v.y - v.x * u.y;
+  }
+  return 0.5 * std::abs(a);
+}
+
+// The display area of the shadow of an opaque box: per light, the region
+// where Q lies in the box (crossing_map.h: a convex polygon), within `roi`;
+// the mean over the lights (the matte is their mean).
+double shadow_area(const Scene& s, const Roi& box, const Roi& roi) {
+  double area = 0;
+  for (const Light& l : s.lights) {
+    const CrossingMap m = crossing_map(s.camera, double(box.height()), plane_of_ground(s.ground), 0, l);
+    if (!m.active) continue;
+    std::vector<Point2> poly = polygon_of(roi);
+    for (const Affine& f : crossing_conditions(m, box)) poly = clip_polygon(poly, f);
+    if (poly.size() >= 3) area += polygon_area(poly);
+  }
+  return area / double(s.lights.size());
+}
+
+// A random box caster on level ground under a light near the vertical (a
+// shadow a pixel deep or less) or near the horizon (a long one).
+Scene mass_scene(std::mt19937& rng, int i, Roi& box) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const int w = 6 + int(40 * u(rng)), h = 10 + int(70 * u(rng)), x1 = 60 + int(40 * u(rng));
+  box = Roi(x1, 10, x1 + w, 10 + h);
+  Scene s;
+  s.camera = camera_for_display(i % 2 ? 0 : 20 + 30 * u(rng), 10 + 40 * u(rng), Roi(0, 0, 200, 150));
+  s.ground.level = 10;
+  const bool vertical = i % 4 < 2;
+  const double el = radians(vertical ? 88 + 1.9 * u(rng) : 6 + 10 * u(rng));
+  const double az = radians(i % 3 == 0 ? 180 * u(rng) : 90 + 180 * u(rng));  // in front or behind
+  const Vec3 dir{std::cos(el) * std::sin(az), std::sin(el), -std::cos(el) * std::cos(az)};
+  if (i % 2)
+    s.lights = {directional_light(-dir[0], -dir[1], -dir[2])};
+  else
+    s.lights = {point_light(box.x1 + 2000 * dir[0], 10 + 2000 * dir[1], 2000 * dir[2])};
+  return s;
+}
+
+}  // namespace
+
+// The matte is each pixel's coverage by the shadow, so its mass is the
+// shadow's area: within 5% for slivers (lights 88-90 degrees up, a shadow
+// a pixel deep or less, which centre sampling drops or aliases) and for
+// long shadows (lights 6-16 degrees up), over random boxes, cameras and
+// light kinds.
+TEST(ShadowOnPlane, MatteMassIsTheShadowArea) {
+  std::mt19937 rng(5);
+  int slivers = 0;
+  for (int i = 0; i < 40; ++i) {
+    Roi box;
+    const Scene s = mass_scene(rng, i, box);
+    const Image alpha = box_alpha(Roi(0, 0, 200, 150), box);
+    const Roi r(-200, -200, 400, 300);
+    const double area = shadow_area(s, box, r);
+    if (area < 1) continue;  // the box edge-on to the light
+    const Image m = render(s, alpha, r, 2);
+    const Roi sup = support_of(m);
+    slivers += i % 4 < 2 && sup.height() <= 3;
+    EXPECT_NEAR(mass_of(m), area, 0.05 * area) << "scene " << i << " shadow " << sup;
+  }
+  EXPECT_GT(slivers, 5) << "some shadows are slivers (the test tests them)";
+}
+
+// Coverage sampling keeps tiles and threads bitwise identical.
+TEST(ShadowOnPlane, SliversSamePixelsForAnyTileAndThreadCount) {
+  std::mt19937 rng(11);
+  for (int i = 0; i < 4; ++i) {
+    Roi box;
+    const Scene s = mass_scene(rng, 4 * i, box);
+    const Image alpha = figure_alpha(Roi(0, 0, 200, 150), 0.5 * (box.x1 + box.x2), box.y1, 0.5 * box.width(),
+                                     0.5 * box.height());
+    const Roi r(-100, -100, 300, 150);
+    const Image whole = render(s, alpha, r, 1);
+    ASSERT_GT(mass_of(whole), 0.05);
+    EXPECT_TRUE(same_pixels(whole, render(s, alpha, r, 3)));
+    for (const Roi& tile : {Roi(-100, -100, 101, 9), Roi(101, 9, 300, 150), Roi(37, -100, 38, 150)}) {
+      Image part(tile, 1);
+      ASSERT_TRUE(shadow_on_plane(part.view(), alpha.cview(), s, {}, 2).is_ok());
+      EXPECT_TRUE(same_pixels_over(whole, part, tile)) << tile;
+    }
+  }
 }
