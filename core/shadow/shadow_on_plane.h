@@ -21,6 +21,12 @@ namespace celfx::shadow {
 /// crossing, the surface not seen). dst is the mean over scene.lights. This
 /// is the shadow-map test of §4.2.22 done analytically per pixel, so the
 /// edges carry the alpha's own antialiasing and no shadow-map aliasing.
+/// Where a pixel's footprint on the caster spans more than 4 caster pixels
+/// along a display axis (a light near the vertical squeezing the shadow to
+/// a pixel or less), the contribution is the mean over a grid of samples in
+/// the pixel one caster pixel apart: the pixel's coverage, so a thin
+/// shadow keeps its mass (its area) instead of vanishing between centres.
+/// Elsewhere it is the one sample at the pixel centre.
 ///
 /// Exceptions to the rules: dst has 1 channel; caster_alpha may have any
 /// channel count (its last is the alpha) and may be invalid (an empty caster:
