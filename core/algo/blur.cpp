@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/algo/blur_scratch.h"
 #include "core/algo/parallel.h"
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -39,54 +40,21 @@ constexpr int kRowLanes = 16;
 constexpr int kColumnLanes = 64;
 constexpr int kMaxStackLanes = 64;
 
-// A buffer of n floats (uninitialised, or zeros) from blocks kept for reuse
-// between calls: a first touch of fresh memory costs a page fault per 4 KB
-// (about 10 ms for a 4K single-channel intermediate here), more than the
-// filtering itself. At most kPoolBytes are kept; the rest is freed.
-constexpr size_t kPoolBytes = size_t(256) << 20;
-
+// A buffer of n floats (uninitialised, or zeros) from the process' scratch
+// pool (blur_scratch.h: kept between calls within its cap).
 class Scratch {
  public:
-  explicit Scratch(size_t n, bool zero = false) : size_(n) {
-    {
-      std::lock_guard<std::mutex> lock(pool().mutex);
-      auto& kept = pool().blocks;
-      auto best = kept.end();  // the smallest that fits without wasting half
-      for (auto it = kept.begin(); it != kept.end(); ++it)
-        if (it->second >= n && it->second <= 2 * n + 1024 && (best == kept.end() || it->second < best->second))
-          best = it;
-      if (best != kept.end()) {
-        data_ = std::move(best->first);
-        size_ = best->second;
-        pool().floats -= size_;
-        kept.erase(best);
-      }
-    }
-    if (!data_) data_.reset(new float[n]);
+  explicit Scratch(size_t n, bool zero = false) : data_(take_scratch_block(n, size_)) {
     if (zero) std::fill(data_.get(), data_.get() + n, 0.0f);
   }
-  ~Scratch() {
-    std::lock_guard<std::mutex> lock(pool().mutex);
-    if ((pool().floats + size_) * sizeof(float) > kPoolBytes) return;  // freed with data_
-    pool().floats += size_;
-    pool().blocks.emplace_back(std::move(data_), size_);
-  }
+  ~Scratch() { give_scratch_block(std::move(data_), size_); }
   Scratch(const Scratch&) = delete;
   Scratch& operator=(const Scratch&) = delete;
   float* data() { return data_.get(); }
 
  private:
-  struct Pool {
-    std::mutex mutex;
-    std::vector<std::pair<std::unique_ptr<float[]>, size_t>> blocks;
-    size_t floats = 0;
-  };
-  static Pool& pool() {
-    static Pool p;
-    return p;
-  }
+  size_t size_ = 0;
   std::unique_ptr<float[]> data_;
-  size_t size_;
 };
 
 // The extended box filter of Gwosdek, Grewenig, Bruhn & Weickert,

@@ -16,7 +16,6 @@ add_library(celfx_shadow STATIC
   shadow_caster_scene.cpp
   shadow_caster.cpp
   layers.cpp
-  scratch.cpp
 )
 celfx_warnings(celfx_shadow)
 target_link_libraries(celfx_shadow PUBLIC celfx_algo celfx_image)

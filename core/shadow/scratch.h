@@ -2,23 +2,21 @@
 #pragma once
 // Internal to core/shadow: image buffers for intermediate results that a
 // stage writes whole, left uninitialised (zero-filling would cost a pass
-// over memory about to be overwritten) and taken from a pool of blocks kept
-// between renders (a first touch of fresh memory costs a page fault per
-// 4 KB, about 10 ms per 4K single-channel frame here). At most
-// kScratchPoolBytes are kept; the rest is freed.
+// over memory about to be overwritten) and taken from the process' scratch
+// pool, shared with the blur (core/algo/blur_scratch.h: at most
+// kScratchCapBytes, 64 MB, kept between renders; scratch_bytes_held()).
 
 #include <cstddef>
 #include <memory>
+#include <utility>
 
+#include "core/algo/blur_scratch.h"
 #include "core/image/image.h"
 
 namespace celfx::shadow::detail {
 
-constexpr size_t kScratchPoolBytes = size_t(256) << 20;
-
-/// At least n floats from the pool (uninitialised), and back to it.
-std::unique_ptr<float[]> take_scratch(size_t n, size_t& size);
-void give_scratch(std::unique_ptr<float[]> block, size_t size);
+inline std::unique_ptr<float[]> take_scratch(size_t n, size_t& size) { return take_scratch_block(n, size); }
+inline void give_scratch(std::unique_ptr<float[]> block, size_t size) { give_scratch_block(std::move(block), size); }
 
 class ScratchImage {
  public:
@@ -27,6 +25,11 @@ class ScratchImage {
     if (!bounds.empty()) data_ = take_scratch(size_t(bounds.npixels()) * size_t(nchannels), size_);
   }
   ~ScratchImage() { give_scratch(std::move(data_), size_); }
+  /// Gives the memory back now (the image is then empty).
+  void reset() {
+    give_scratch(std::move(data_), size_);
+    size_ = 0;
+  }
   ScratchImage(ScratchImage&& o) noexcept
       : bounds_(o.bounds_), nch_(o.nch_), data_(std::move(o.data_)), size_(o.size_) {
     o.size_ = 0;

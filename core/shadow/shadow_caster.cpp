@@ -99,6 +99,13 @@ Status render_shadow_caster(ShadowCasterOutputs& dst, const ShadowCasterInputs& 
 
   const detail::FramePlan f = detail::plan_frame(p, in);
   const detail::WindowPlan w = detail::plan_window(f, p, window);
+  // Intermediate mattes, one channel each (distances two), each given back
+  // as soon as the next stage has read it, so at most these are held at
+  // once: the caster and the projected matte (and distances); the matte
+  // (and distances), the softened matte and the blur's own buffer (about
+  // the blur's region); the softened and the lagged matte. Over a window
+  // the shadow covers, that is at most five single-channel windows (1.25
+  // RGBA frames), beside the outputs.
   detail::ScratchImage matte, distances, softened, lagged;
   ConstImageView final_matte;
   if (!w.projected.empty() && !w.caster.empty()) {
@@ -136,6 +143,7 @@ Status render_shadow_caster(ShadowCasterOutputs& dst, const ShadowCasterInputs& 
       });
     }
     if (!s) return s;
+    simplified.reset();  // the caster is read by the projection only
     // 3. Fade along the shadow.
     if (fade) {
       s = distance_fade(matte.view(), matte.cview(), distances.cview(), 0, p.range.start, p.range.end,
@@ -153,6 +161,8 @@ Status render_shadow_caster(ShadowCasterOutputs& dst, const ShadowCasterInputs& 
                   : matte_blur(softened.view(), matte.cview(), p.blur_sigma, w.blur, nthreads);
       if (!s) return s;
       final_matte = softened.cview();
+      matte.reset();
+      distances.reset();
     }
     // 5. Image lag (eq. 4.6).
     if (p.lag.step != 0 && p.lag.repetitions > 0) {
@@ -164,6 +174,8 @@ Status render_shadow_caster(ShadowCasterOutputs& dst, const ShadowCasterInputs& 
       });
       if (!s) return s;
       final_matte = lagged.cview();
+      matte.reset();
+      softened.reset();
     }
   }
   // 6. The layers, with the opacity of eq. 4.3.

@@ -10,4 +10,5 @@ celfx_add_gtest(test_core_shadow
     test_softness.cpp
     test_shadow_caster.cpp
     test_region_bound.cpp
+    test_memory.cpp
   LIBRARIES celfx_shadow)
