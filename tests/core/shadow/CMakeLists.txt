@@ -11,4 +11,4 @@ celfx_add_gtest(test_core_shadow
     test_shadow_caster.cpp
     test_region_bound.cpp
     test_memory.cpp
-  LIBRARIES celfx_shadow)
+  LIBRARIES celfx_shadow celfx_io)

@@ -3,6 +3,11 @@
 // above; the shadow stays under the character and follows its median point.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
+#include "core/io/exr_io.h"
+#include "core/io/layers.h"
 #include "core/shadow/alpha_analysis.h"
 #include "core/shadow/overhead.h"
 #include "core/shadow/shadow_caster.h"
@@ -221,4 +226,32 @@ TEST(Overhead, DefaultPoolFollowsTheMedianFrameByFrame) {
     EXPECT_NEAR(moved.centre_x - first.centre_x, step, 1.5) << step;
     EXPECT_NEAR(moved.visible.y1, first.visible.y1, 1) << step;
   }
+}
+
+// The same on the golden case's walking tux (overhead_follows_median:
+// frames 0 and 4, light 88 degrees up, spread 60, else the defaults).
+TEST(Overhead, TuxWalkGetsAVisiblePoolThatFollowsTheMedian) {
+  ShadowCasterParams p = node_defaults(88);
+  p.overhead.spread = 60;
+  std::vector<Pool> pools;
+  for (int frame : {0, 4}) {
+    LayerSet layers;
+    const std::string path = std::string(CELFX_TEST_DATA) + "/characters/tux_small/walk-" + std::to_string(frame) + ".png";
+    const Status s = read_layers(layers, path);
+    ASSERT_TRUE(s.is_ok()) << s.message();
+    ASSERT_NE(layers.main(), nullptr);
+    const Image& rgba = layers.main()->image;
+    ASSERT_EQ(rgba.nchannels(), 4);
+    const Pool pool = pool_of(rgba, layers.display_window, p);
+    const Roi body = alpha_bounds(rgba.cview(), 3);
+    const double height = body.y2 - pool.feet_row;
+    SCOPED_TRACE("frame " + std::to_string(frame));
+    ASSERT_FALSE(pool.visible.empty());
+    EXPECT_GT(pool.visible.width(), pool.feet_width) << "wider than the feet";
+    EXPECT_LE(double(pool.visible.y1), pool.feet_row - 0.05 * height) << "in front of the foot line";
+    EXPECT_NEAR(pool.centre_x, pool.median_x, 0.1 * height) << "under the character";
+    pools.push_back(pool);
+  }
+  EXPECT_NEAR(pools[1].centre_x - pools[0].centre_x, pools[1].median_x - pools[0].median_x, 2.0)
+      << "moves with the median point";
 }
