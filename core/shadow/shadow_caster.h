@@ -170,14 +170,20 @@ Roi shadow_caster_region_of_definition(const ShadowCasterParams& p, const Shadow
 ///
 /// How: the shadow is bounded (shadow_region_bound) over the scene at the
 /// lowest level the frame can have, moved up through the level range (the
-/// light rises with its ground line) and, where overhead lights can take
-/// over (may_be_overhead), with their circle moved across the character's
-/// width (the median point's range), caster = the character bounds grown by
-/// the simplification. An auto level with no opaque row is the display
-/// window's bottom (as in the render), bounded as one more level. The bound
-/// lies within the character's and background's bounds and the display
-/// window scaled by 2 about its centre (shadow_region's limit), grown by the
-/// blurs' support and swept by the lag.
+/// light rises with its ground line, so the scene but the camera and caster
+/// is translated: see shadow_region.h for the argument), caster = the
+/// character bounds grown by the simplification. Where overhead lights can
+/// take over (may_be_overhead), their circle moves across the character's
+/// width (the median point's range) and their height follows the alpha's
+/// top, which is no translation of the ground: their shadow on the ground
+/// is bounded by the whole limit (below), on object planes exactly as a
+/// move parallel to the plane. An auto level with no opaque row is the
+/// display window's bottom (as in the render), bounded as one more level.
+/// The bound lies within the character's and background's bounds and the
+/// display window scaled by 2 about its centre (shadow_region's limit),
+/// grown by the blurs' support and swept by the lag; it equals the exact
+/// region when nothing can move (manual or one-row reference level, alpha
+/// filling its bounds, no overhead possible).
 Roi shadow_caster_region_bound(const ShadowCasterParams& p, const ShadowCasterInputs& in,
                                const std::optional<Roi>& reference_bounds);
 

@@ -87,7 +87,8 @@ Roi ground_bound(const CrossingMap& m, const Roi& caster_bounds, double ex, doub
 Roi object_bound(const CrossingMap& m, const Roi& caster_bounds, double vx, double vy, const Roi& area) {
   const double a = std::abs(m.shift(0.5 * (area.x1 + area.x2), 0.5 * (area.y1 + area.y2)));
   const int reach = int(std::ceil(a * std::max(std::abs(vx), std::abs(vy)))) + 1;
-  const std::vector<Point2> poly = clipped(polygon_of(area.expanded(reach)), crossing_conditions(m, caster_bounds.expanded(1)));
+  const std::vector<Point2> poly =
+      clipped(polygon_of(area.expanded(reach)), crossing_conditions(m, caster_bounds.expanded(1)));
   return pixels_of(swept_vertices(poly, m.shift, vx, vy), area);
 }
 

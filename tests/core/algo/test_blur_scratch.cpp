@@ -58,7 +58,8 @@ TEST(BlurScratch, BlurReturnsItsScratch) {
   const size_t use = scratch_bytes_in_use();
   for (int w : {64, 700, 1920, 333}) {
     Image src(Roi(0, 0, w, w / 5), 4), dst(Roi(0, 0, w, w / 5), 4);
-    for (float sigma : {1.0f, 6.0f, 40.0f}) ASSERT_TRUE(gaussian_blur(dst.view(), src.cview(), sigma, sigma, {}, 2).is_ok());
+    for (float sigma : {1.0f, 6.0f, 40.0f})
+      ASSERT_TRUE(gaussian_blur(dst.view(), src.cview(), sigma, sigma, {}, 2).is_ok());
     EXPECT_EQ(scratch_bytes_in_use(), use);
     EXPECT_LE(scratch_bytes_held(), kScratchCapBytes);
   }

@@ -173,7 +173,7 @@ Pool pool_of(const Image& rgba, const Roi& display, const ShadowCasterParams& p)
 // A standing figure: narrow legs (the feet) under a wider body and a head.
 Image walker(const Roi& display, double x, double feet, double height) {
   Image a(display, 4);
-  const double leg = 0.45 * height, body_w = 0.18 * height, leg_w = 0.05 * height;
+  const double body_w = 0.18 * height, leg_w = 0.05 * height;
   for (int y = display.y1; y < display.y2; ++y)
     for (int px = display.x1; px < display.x2; ++px) {
       const double u = (y + 0.5 - feet) / height, dx = px + 0.5 - x;
@@ -181,7 +181,6 @@ Image walker(const Roi& display, double x, double feet, double height) {
       if (u >= 0 && u < 0.45) in = std::abs(std::abs(dx) - 0.6 * leg_w) < 0.5 * leg_w;  // two legs
       else if (u >= 0.45 && u < 0.8) in = std::abs(dx) < 0.5 * body_w;
       else if (u >= 0.8 && u < 1.0) in = std::hypot(dx, (u - 0.9) * height) < 0.1 * height;
-      (void)leg;
       if (in) {
         float* q = a.pixel(px, y);
         q[3] = 1.0f;
@@ -236,7 +235,8 @@ TEST(Overhead, TuxWalkGetsAVisiblePoolThatFollowsTheMedian) {
   std::vector<Pool> pools;
   for (int frame : {0, 4}) {
     LayerSet layers;
-    const std::string path = std::string(CELFX_TEST_DATA) + "/characters/tux_small/walk-" + std::to_string(frame) + ".png";
+    const std::string path =
+        std::string(CELFX_TEST_DATA) + "/characters/tux_small/walk-" + std::to_string(frame) + ".png";
     const Status s = read_layers(layers, path);
     ASSERT_TRUE(s.is_ok()) << s.message();
     ASSERT_NE(layers.main(), nullptr);

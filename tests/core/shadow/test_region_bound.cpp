@@ -202,12 +202,14 @@ TEST(ShadowCasterRegionsOfInterest, CroppedInputsRenderTheSamePixels) {
     ShadowCasterInputs bounds_only = f.in;  // what a region action knows
     const ShadowCasterRegionsOfInterest r = shadow_caster_regions_of_interest(f.p, bounds_only, window);
     ShadowCasterInputs cropped = full;
-    const Image character = image_copy(f.character.cview().cropped(roi_intersection(r.character, f.character.bounds())));
+    const Image character =
+        image_copy(f.character.cview().cropped(roi_intersection(r.character, f.character.bounds())));
     cropped.character = character.cview();
     const Image background = image_copy(f.background.cview().cropped(roi_intersection(r.background, d)));
     cropped.background = background.cview();
     std::vector<Image> mattes;
-    for (const Image& m : f.mattes) mattes.push_back(image_copy(m.cview().cropped(roi_intersection(r.objects, m.bounds()))));
+    for (const Image& m : f.mattes)
+      mattes.push_back(image_copy(m.cview().cropped(roi_intersection(r.objects, m.bounds()))));
     for (size_t k = 0; k < mattes.size(); ++k) cropped.objects[k].matte = mattes[k].cview();
 
     Image a(window, 4), b(window, 4), ca(window, 4), cb(window, 4);
