@@ -190,15 +190,20 @@ Roi shadow_caster_region_bound(const ShadowCasterParams& p, const ShadowCasterIn
 /// What render_shadow_caster reads of each input to render `window`, from
 /// bounds alone (for region actions, where hosts give no images): which
 /// caster and object pixels the projection reads depends on this frame's
-/// ground level and overhead lights (its analysis), so they are their whole
-/// bounds, as the character's is anyway (its analysis reads the whole
-/// frame); the background is read over `window` only. Rendering with each
-/// input holding only these regions gives the pixels of full inputs.
+/// ground level and overhead lights (its analysis), so the caster is the
+/// character's whole bounds (as its analysis reads anyway) and the objects
+/// all of theirs where a shadow can be (the display window scaled by 2 about
+/// its centre, shadow_region's limit); the background is read over `window`
+/// only. Rendering with each input holding only these regions gives the
+/// pixels of full inputs.
 struct ShadowCasterRegionsOfInterest {
   Roi character;   ///< in.character's bounds
   Roi caster;      ///< the same (kept for callers that read it)
   Roi background;  ///< `window`
-  Roi objects;     ///< the union of the object mattes' bounds
+  /// shadow_region_limit(in.display_window), within the union of the
+  /// object mattes' bounds when in.objects is not empty (bounds-only views
+  /// will do); with no objects given, the limit alone.
+  Roi objects;
 };
 ShadowCasterRegionsOfInterest shadow_caster_regions_of_interest(const ShadowCasterParams& p,
                                                                 const ShadowCasterInputs& in, const Roi& window);

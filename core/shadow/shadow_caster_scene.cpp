@@ -259,8 +259,14 @@ ShadowCasterRegionsOfInterest shadow_caster_regions_of_interest(const ShadowCast
   r.caster = in.character.bounds();
   r.background = window;
   // Which object pixels the projection reads depends on the frame's ground
-  // level and overhead lights, so on an analysis region actions cannot make.
-  for (const ObjectMatte& o : in.objects) r.objects = roi_union(r.objects, o.matte.bounds());
+  // level and overhead lights, so on an analysis region actions cannot make;
+  // it reads them only where the shadow can be, within shadow_region's limit.
+  r.objects = shadow_region_limit(in.display_window);
+  if (!in.objects.empty()) {
+    Roi mattes;
+    for (const ObjectMatte& o : in.objects) mattes = roi_union(mattes, o.matte.bounds());
+    r.objects = roi_intersection(r.objects, mattes);
+  }
   return r;
 }
 

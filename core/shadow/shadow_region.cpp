@@ -94,11 +94,15 @@ Roi object_bound(const CrossingMap& m, const Roi& caster_bounds, double vx, doub
 
 }  // namespace
 
+Roi shadow_region_limit(const Roi& display_window, double limit_scale) {
+  const double scale = std::isfinite(limit_scale) && limit_scale > 0 ? limit_scale : 1.0;
+  return scaled_about_centre(display_window, scale);
+}
+
 Roi shadow_region_bound(const Scene& lowest, const SceneMotion& motion, const Roi& caster_bounds,
                         const Roi& display_window, double limit_scale) {
   if (caster_bounds.empty() || display_window.empty()) return Roi();
-  const double scale = std::isfinite(limit_scale) && limit_scale > 0 ? limit_scale : 1.0;
-  const Roi limit = scaled_about_centre(display_window, scale);
+  const Roi limit = shadow_region_limit(display_window, limit_scale);
   const double rise = std::isfinite(motion.level_range) ? std::max(0.0, motion.level_range) : 0.0;
   const double slide = std::isfinite(motion.anchor_range) ? std::max(0.0, motion.anchor_range) : 0.0;
   const double lift = std::isfinite(motion.anchor_lift_range) ? std::max(0.0, motion.anchor_lift_range) : 0.0;
@@ -140,8 +144,7 @@ Roi shadow_region_bound(const Scene& lowest, const SceneMotion& motion, const Ro
 
 Roi shadow_region(const Scene& scene, const Roi& caster_bounds, const Roi& display_window, double limit_scale) {
   if (caster_bounds.empty() || display_window.empty()) return Roi();
-  const double scale = std::isfinite(limit_scale) && limit_scale > 0 ? limit_scale : 1.0;
-  const Roi limit = scaled_about_centre(display_window, scale);
+  const Roi limit = shadow_region_limit(display_window, limit_scale);
   const auto maps = scene_crossing_maps(scene, double(caster_bounds.height()));
   const Roi box = caster_bounds.expanded(1);
   Roi out;

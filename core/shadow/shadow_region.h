@@ -27,6 +27,10 @@ namespace celfx::shadow {
 Roi shadow_region(const Scene& scene, const Roi& caster_bounds, const Roi& display_window,
                   double limit_scale = 2.0);
 
+/// The limit of shadow_region: `display_window` scaled by `limit_scale`
+/// about its centre (a non-finite or non-positive scale: 1).
+Roi shadow_region_limit(const Roi& display_window, double limit_scale = 2.0);
+
 /// How the scene of shadow_region_bound may differ from its `lowest` scene
 /// in the frames a bound covers (ShadowCaster's region actions, where the
 /// alpha, so the ground level and the median point, is not known).

@@ -112,6 +112,7 @@ Roi largest_extent(const RandomFrame& f) {
   const double cx = 0.5 * (d.x1 + d.x2), cy = 0.5 * (d.y1 + d.y2);
   const Roi limit(int(std::floor(cx - d.width())), int(std::floor(cy - d.height())), int(std::ceil(cx + d.width())),
                   int(std::ceil(cy + d.height())));
+  EXPECT_EQ(limit, shadow_region_limit(d));
   const double s = std::hypot(f.p.blur_sigma, f.p.softness.light_size > 0 ? f.p.softness.max_sigma : 0.0);
   return image_lag_extent(limit.expanded(matte_blur_support(s)), f.p.lag.dir_x, f.p.lag.dir_y, f.p.lag.step,
                           f.p.lag.repetitions);
@@ -287,4 +288,31 @@ TEST(ShadowRegionBound, HoldsEveryMovedScene) {
     }
   }
   EXPECT_GT(grew, 100) << "the motions move the shadow out of the lowest scene's region (the test tests something)";
+}
+
+// With no objects given (a region action that does not list them), the
+// objects' region still holds every pixel the render reads of them.
+TEST(ShadowCasterRegionsOfInterest, ObjectsWithoutBoundsStillHoldWhatTheRenderReads) {
+  std::mt19937 rng(3);
+  for (int i = 0; i < 40; ++i) {
+    RandomFrame f = random_frame(rng, 4 * i);  // with objects
+    ASSERT_FALSE(f.mattes.empty());
+    ShadowCasterInputs full = f.in;
+    full.analysis = analyse_alpha(f.character.cview(), 3);
+    full.reference_ground_level = f.reference_level;
+    ShadowCasterInputs no_objects = f.in;
+    no_objects.objects.clear();
+    const Roi window = f.display;
+    const Roi objects = shadow_caster_regions_of_interest(f.p, no_objects, window).objects;
+    ShadowCasterInputs cropped = full;
+    std::vector<Image> mattes;
+    for (const Image& m : f.mattes)
+      mattes.push_back(image_copy(m.cview().cropped(roi_intersection(objects, m.bounds()))));
+    for (size_t k = 0; k < mattes.size(); ++k) cropped.objects[k].matte = mattes[k].cview();
+    Image a(window, 4), b(window, 4);
+    ShadowCasterOutputs oa{a.view(), ImageView(), ImageView()}, ob{b.view(), ImageView(), ImageView()};
+    ASSERT_TRUE(render_shadow_caster(oa, full, f.p, window, 1).is_ok());
+    ASSERT_TRUE(render_shadow_caster(ob, cropped, f.p, window, 1).is_ok());
+    ASSERT_TRUE(same_pixels(a, b)) << "scene " << i;
+  }
 }
