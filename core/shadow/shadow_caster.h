@@ -170,29 +170,40 @@ Roi shadow_caster_region_of_definition(const ShadowCasterParams& p, const Shadow
 ///
 /// How: the shadow is bounded (shadow_region_bound) over the scene at the
 /// lowest level the frame can have, moved up through the level range (the
-/// light rises with its ground line) and, where overhead lights can take
-/// over (may_be_overhead), with their circle moved across the character's
-/// width (the median point's range), caster = the character bounds grown by
-/// the simplification. An auto level with no opaque row is the display
-/// window's bottom (as in the render), bounded as one more level. The bound
-/// lies within the character's and background's bounds and the display
-/// window scaled by 2 about its centre (shadow_region's limit), grown by the
-/// blurs' support and swept by the lag.
+/// light rises with its ground line, so the scene but the camera and caster
+/// is translated: see shadow_region.h for the argument), caster = the
+/// character bounds grown by the simplification. Where overhead lights can
+/// take over (may_be_overhead), their circle moves across the character's
+/// width (the median point's range) and their height follows the alpha's
+/// top, which is no translation of the ground: their shadow on the ground
+/// is bounded by the whole limit (below), on object planes exactly as a
+/// move parallel to the plane. An auto level with no opaque row is the
+/// display window's bottom (as in the render), bounded as one more level.
+/// The bound lies within the character's and background's bounds and the
+/// display window scaled by 2 about its centre (shadow_region's limit),
+/// grown by the blurs' support and swept by the lag; it equals the exact
+/// region when nothing can move (manual or one-row reference level, alpha
+/// filling its bounds, no overhead possible).
 Roi shadow_caster_region_bound(const ShadowCasterParams& p, const ShadowCasterInputs& in,
                                const std::optional<Roi>& reference_bounds);
 
 /// What render_shadow_caster reads of each input to render `window`, from
 /// bounds alone (for region actions, where hosts give no images): which
 /// caster and object pixels the projection reads depends on this frame's
-/// ground level and overhead lights (its analysis), so they are their whole
-/// bounds, as the character's is anyway (its analysis reads the whole
-/// frame); the background is read over `window` only. Rendering with each
-/// input holding only these regions gives the pixels of full inputs.
+/// ground level and overhead lights (its analysis), so the caster is the
+/// character's whole bounds (as its analysis reads anyway) and the objects
+/// all of theirs where a shadow can be (the display window scaled by 2 about
+/// its centre, shadow_region's limit); the background is read over `window`
+/// only. Rendering with each input holding only these regions gives the
+/// pixels of full inputs.
 struct ShadowCasterRegionsOfInterest {
   Roi character;   ///< in.character's bounds
   Roi caster;      ///< the same (kept for callers that read it)
   Roi background;  ///< `window`
-  Roi objects;     ///< the union of the object mattes' bounds
+  /// shadow_region_limit(in.display_window), within the union of the
+  /// object mattes' bounds when in.objects is not empty (bounds-only views
+  /// will do); with no objects given, the limit alone.
+  Roi objects;
 };
 ShadowCasterRegionsOfInterest shadow_caster_regions_of_interest(const ShadowCasterParams& p,
                                                                 const ShadowCasterInputs& in, const Roi& window);

@@ -87,19 +87,25 @@ Roi ground_bound(const CrossingMap& m, const Roi& caster_bounds, double ex, doub
 Roi object_bound(const CrossingMap& m, const Roi& caster_bounds, double vx, double vy, const Roi& area) {
   const double a = std::abs(m.shift(0.5 * (area.x1 + area.x2), 0.5 * (area.y1 + area.y2)));
   const int reach = int(std::ceil(a * std::max(std::abs(vx), std::abs(vy)))) + 1;
-  const std::vector<Point2> poly = clipped(polygon_of(area.expanded(reach)), crossing_conditions(m, caster_bounds.expanded(1)));
+  const std::vector<Point2> poly =
+      clipped(polygon_of(area.expanded(reach)), crossing_conditions(m, caster_bounds.expanded(1)));
   return pixels_of(swept_vertices(poly, m.shift, vx, vy), area);
 }
 
 }  // namespace
 
+Roi shadow_region_limit(const Roi& display_window, double limit_scale) {
+  const double scale = std::isfinite(limit_scale) && limit_scale > 0 ? limit_scale : 1.0;
+  return scaled_about_centre(display_window, scale);
+}
+
 Roi shadow_region_bound(const Scene& lowest, const SceneMotion& motion, const Roi& caster_bounds,
                         const Roi& display_window, double limit_scale) {
   if (caster_bounds.empty() || display_window.empty()) return Roi();
-  const double scale = std::isfinite(limit_scale) && limit_scale > 0 ? limit_scale : 1.0;
-  const Roi limit = scaled_about_centre(display_window, scale);
+  const Roi limit = shadow_region_limit(display_window, limit_scale);
   const double rise = std::isfinite(motion.level_range) ? std::max(0.0, motion.level_range) : 0.0;
   const double slide = std::isfinite(motion.anchor_range) ? std::max(0.0, motion.anchor_range) : 0.0;
+  const double lift = std::isfinite(motion.anchor_lift_range) ? std::max(0.0, motion.anchor_lift_range) : 0.0;
   const auto maps = scene_crossing_maps(lowest, double(caster_bounds.height()));
   const bool ground_slides = std::abs(plane_of_ground(lowest.ground).n[0]) < 1e-12;
   Roi out;
@@ -114,19 +120,22 @@ Roi shadow_region_bound(const Scene& lowest, const SceneMotion& motion, const Ro
     }
     for (size_t l = 0; l < maps[k].size(); ++l) {
       const CrossingMap& m = maps[k][l];
-      if (!m.active) continue;
       const bool point = m.light.kind == LightKind::Point;
-      const double follow = point && l < motion.follows_anchor.size() && motion.follows_anchor[l] ? slide : 0.0;
+      const bool follows = point && l < motion.follows_anchor.size() && motion.follows_anchor[l];
+      const double follow = follows ? slide : 0.0;
+      const double light_rise = follows && lift > 0 ? lift : rise;
+      // A light rising apart from the ground may cross to its lit side.
+      if (k == 0 && ((follow > 0 && !ground_slides) || (follows && lift > 0)) && casts_from_billboard(m.light)) {
+        out = roi_union(out, limit);
+        continue;
+      }
+      if (!m.active) continue;
       if (k == 0) {
-        if (follow > 0 && !ground_slides) {
-          out = roi_union(out, limit);
-          continue;
-        }
         out = roi_union(out, ground_bound(m, caster_bounds, follow, rise, limit));
       } else {
         const double lz = m.light.position[2];
         const double ratio = point && lz != 0 ? depth / lz : 0.0;
-        out = roi_union(out, object_bound(m, caster_bounds, ratio * follow, point ? ratio * rise : 0.0, area));
+        out = roi_union(out, object_bound(m, caster_bounds, ratio * follow, point ? ratio * light_rise : 0.0, area));
       }
     }
   }
@@ -135,8 +144,7 @@ Roi shadow_region_bound(const Scene& lowest, const SceneMotion& motion, const Ro
 
 Roi shadow_region(const Scene& scene, const Roi& caster_bounds, const Roi& display_window, double limit_scale) {
   if (caster_bounds.empty() || display_window.empty()) return Roi();
-  const double scale = std::isfinite(limit_scale) && limit_scale > 0 ? limit_scale : 1.0;
-  const Roi limit = scaled_about_centre(display_window, scale);
+  const Roi limit = shadow_region_limit(display_window, limit_scale);
   const auto maps = scene_crossing_maps(scene, double(caster_bounds.height()));
   const Roi box = caster_bounds.expanded(1);
   Roi out;

@@ -27,6 +27,10 @@ namespace celfx::shadow {
 Roi shadow_region(const Scene& scene, const Roi& caster_bounds, const Roi& display_window,
                   double limit_scale = 2.0);
 
+/// The limit of shadow_region: `display_window` scaled by `limit_scale`
+/// about its centre (a non-finite or non-positive scale: 1).
+Roi shadow_region_limit(const Roi& display_window, double limit_scale = 2.0);
+
 /// How the scene of shadow_region_bound may differ from its `lowest` scene
 /// in the frames a bound covers (ShadowCaster's region actions, where the
 /// alpha, so the ground level and the median point, is not known).
@@ -39,6 +43,10 @@ struct SceneMotion {
   /// (overhead virtual lights following the median point).
   double anchor_range = 0;
   std::vector<bool> follows_anchor;
+  /// The lights in `follows_anchor` also rise by any amount in
+  /// [0, anchor_lift_range] pixels, instead of with the ground (overhead
+  /// virtual lights stand above the character's top).
+  double anchor_lift_range = 0;
 };
 
 /// A region holding shadow_region(s, c, display_window, limit_scale) for
@@ -58,7 +66,8 @@ struct SceneMotion {
 ///    its extremes are at the polygon's vertices and the ends of v's range.
 ///    The polygon is taken over every p that can land in the limit.
 ///    A light that follows the anchor over a ground not invariant under x
-///    moves (rotated): the whole limit (always holds the shadow).
+///    moves (rotated), or rises apart from the ground (anchor_lift_range):
+///    the whole limit (always holds the shadow).
 ///  - Object plane (z = depth). A point light moved by v parallel to the
 ///    plane moves the shadow of each caster point by (depth / L.z) v
 ///    (central projection from the fixed caster point onto a parallel

@@ -112,6 +112,7 @@ Roi largest_extent(const RandomFrame& f) {
   const double cx = 0.5 * (d.x1 + d.x2), cy = 0.5 * (d.y1 + d.y2);
   const Roi limit(int(std::floor(cx - d.width())), int(std::floor(cy - d.height())), int(std::ceil(cx + d.width())),
                   int(std::ceil(cy + d.height())));
+  EXPECT_EQ(limit, shadow_region_limit(d));
   const double s = std::hypot(f.p.blur_sigma, f.p.softness.light_size > 0 ? f.p.softness.max_sigma : 0.0);
   return image_lag_extent(limit.expanded(matte_blur_support(s)), f.p.lag.dir_x, f.p.lag.dir_y, f.p.lag.step,
                           f.p.lag.repetitions);
@@ -202,12 +203,14 @@ TEST(ShadowCasterRegionsOfInterest, CroppedInputsRenderTheSamePixels) {
     ShadowCasterInputs bounds_only = f.in;  // what a region action knows
     const ShadowCasterRegionsOfInterest r = shadow_caster_regions_of_interest(f.p, bounds_only, window);
     ShadowCasterInputs cropped = full;
-    const Image character = image_copy(f.character.cview().cropped(roi_intersection(r.character, f.character.bounds())));
+    const Image character =
+        image_copy(f.character.cview().cropped(roi_intersection(r.character, f.character.bounds())));
     cropped.character = character.cview();
     const Image background = image_copy(f.background.cview().cropped(roi_intersection(r.background, d)));
     cropped.background = background.cview();
     std::vector<Image> mattes;
-    for (const Image& m : f.mattes) mattes.push_back(image_copy(m.cview().cropped(roi_intersection(r.objects, m.bounds()))));
+    for (const Image& m : f.mattes)
+      mattes.push_back(image_copy(m.cview().cropped(roi_intersection(r.objects, m.bounds()))));
     for (size_t k = 0; k < mattes.size(); ++k) cropped.objects[k].matte = mattes[k].cview();
 
     Image a(window, 4), b(window, 4), ca(window, 4), cb(window, 4);
@@ -239,6 +242,7 @@ TEST(ShadowRegionBound, HoldsEveryMovedScene) {
     SceneMotion motion;
     motion.level_range = i % 3 ? 40 * u(rng) : 0;
     motion.anchor_range = i % 2 ? 40 * u(rng) : 0;
+    motion.anchor_lift_range = i % 4 == 2 ? 60 * u(rng) : 0;
     for (int l = 0; l < nlights; ++l) {
       if ((i + l) % 3)
         s.lights.push_back(point_light(160 * u(rng) - 40, s.ground.level + 10 + 200 * u(rng), 300 * u(rng) - 150));
@@ -258,18 +262,20 @@ TEST(ShadowRegionBound, HoldsEveryMovedScene) {
     const int cx = int(60 * u(rng)), cy = int(40 * u(rng));
     const Roi caster(cx, cy, cx + 3 + int(30 * u(rng)), cy + 3 + int(30 * u(rng)));
     const Roi bound = shadow_region_bound(s, motion, caster, display);
-    if (motion.level_range == 0 && motion.anchor_range == 0) {
+    if (motion.level_range == 0 && motion.anchor_range == 0 && motion.anchor_lift_range == 0) {
       EXPECT_EQ(bound, shadow_region(s, caster, display)) << "scene " << i;
     }
     for (int t = 0; t < 12; ++t) {
       // The ends of both ranges, then random amounts.
       const double rise = t < 4 ? (t & 1) * motion.level_range : u(rng) * motion.level_range;
       const double slide = t < 4 ? (t >> 1) * motion.anchor_range : u(rng) * motion.anchor_range;
+      const double lift = u(rng) * motion.anchor_lift_range;
       Scene m = s;
       m.ground.level += rise;
       for (size_t l = 0; l < m.lights.size(); ++l)
         if (m.lights[l].kind == LightKind::Point) {
-          m.lights[l].position[1] += rise;
+          const bool free = motion.follows_anchor[l] && motion.anchor_lift_range > 0;
+          m.lights[l].position[1] += free ? lift : rise;
           if (motion.follows_anchor[l]) m.lights[l].position[0] += slide;
         }
       const int sx = caster.x1 + int(u(rng) * caster.width()), sy = caster.y1 + int(u(rng) * caster.height());
@@ -282,4 +288,31 @@ TEST(ShadowRegionBound, HoldsEveryMovedScene) {
     }
   }
   EXPECT_GT(grew, 100) << "the motions move the shadow out of the lowest scene's region (the test tests something)";
+}
+
+// With no objects given (a region action that does not list them), the
+// objects' region still holds every pixel the render reads of them.
+TEST(ShadowCasterRegionsOfInterest, ObjectsWithoutBoundsStillHoldWhatTheRenderReads) {
+  std::mt19937 rng(3);
+  for (int i = 0; i < 40; ++i) {
+    RandomFrame f = random_frame(rng, 4 * i);  // with objects
+    ASSERT_FALSE(f.mattes.empty());
+    ShadowCasterInputs full = f.in;
+    full.analysis = analyse_alpha(f.character.cview(), 3);
+    full.reference_ground_level = f.reference_level;
+    ShadowCasterInputs no_objects = f.in;
+    no_objects.objects.clear();
+    const Roi window = f.display;
+    const Roi objects = shadow_caster_regions_of_interest(f.p, no_objects, window).objects;
+    ShadowCasterInputs cropped = full;
+    std::vector<Image> mattes;
+    for (const Image& m : f.mattes)
+      mattes.push_back(image_copy(m.cview().cropped(roi_intersection(objects, m.bounds()))));
+    for (size_t k = 0; k < mattes.size(); ++k) cropped.objects[k].matte = mattes[k].cview();
+    Image a(window, 4), b(window, 4);
+    ShadowCasterOutputs oa{a.view(), ImageView(), ImageView()}, ob{b.view(), ImageView(), ImageView()};
+    ASSERT_TRUE(render_shadow_caster(oa, full, f.p, window, 1).is_ok());
+    ASSERT_TRUE(render_shadow_caster(ob, cropped, f.p, window, 1).is_ok());
+    ASSERT_TRUE(same_pixels(a, b)) << "scene " << i;
+  }
 }
