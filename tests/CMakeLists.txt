@@ -30,3 +30,15 @@ foreach(dir IN LISTS celfx_core_test_dirs ITEMS ofx harness golden runner)
     add_subdirectory("${dir}")
   endif()
 endforeach()
+
+# A node's own tests live beside it, in plugins/<Name>/tests/ (found, not
+# listed: adding a node touches only its folder).
+file(GLOB celfx_plugin_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/plugins/*/tests")
+list(SORT celfx_plugin_test_dirs)
+foreach(dir IN LISTS celfx_plugin_test_dirs)
+  if(IS_DIRECTORY "${dir}" AND EXISTS "${dir}/CMakeLists.txt")
+    get_filename_component(node_dir "${dir}" DIRECTORY)
+    get_filename_component(node "${node_dir}" NAME)
+    add_subdirectory("${dir}" "${CMAKE_CURRENT_BINARY_DIR}/plugins/${node}")
+  endif()
+endforeach()
