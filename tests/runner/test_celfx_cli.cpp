@@ -31,9 +31,9 @@ struct CliRun {
   std::string output;   // stdout and stderr together
 };
 
-CliRun run_celfx(const std::string& args) {
+CliRun run_celfx(const std::string& args, const std::string& env = "") {
   fs::create_directories(kOut);
-  const std::string cmd = "OFX_PLUGIN_PATH='" + std::string(CELFX_BUNDLE_DIR) + "' OCIO= '" +
+  const std::string cmd = env + " OFX_PLUGIN_PATH='" + std::string(CELFX_BUNDLE_DIR) + "' OCIO= '" +
                           std::string(CELFX_BIN_DIR) + "/celfx' --no-progress " + args + " 2>&1";
   CliRun r;
   FILE* p = popen(cmd.c_str(), "r");
@@ -198,6 +198,27 @@ TEST(CelfxCli, PreviewGoesThroughTheDisplayTransform) {
     const double s = levels[q] / 255.0;
     const double linear = s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
     EXPECT_NEAR(blur->image.view().sample(x, 63 - y, 0), linear, 2e-3) << "quadrant " << q;  // canonical y up
+  }
+}
+
+// Without an EGL device (here: glvnd finds no vendor library) a node asked
+// for its GPU path renders on the CPU and says so once per instance, not
+// once per frame and layer, and gives the CPU path's pixels.
+TEST(CelfxCli, GpuFallbackIsWarnedOncePerInstance) {
+  const std::string walk = "'" + kData + "/characters/tux_small/walk-@.png' --frames 0-2 ";
+  const std::string gpu = kOut + "/fallback_gpu.#.exr", cpu = kOut + "/fallback_cpu.#.exr";
+  CliRun r = run_celfx(walk + "--gpu --fx org.celfx.ShadowCaster -o '" + gpu + "'",
+                       "__EGL_VENDOR_LIBRARY_FILENAMES=/dev/null");
+  ASSERT_EQ(r.code, 0) << r.output;
+  size_t warnings = 0;
+  for (size_t p = 0; (p = r.output.find("rendering the shadow on the CPU", p)) != std::string::npos; ++p) ++warnings;
+  EXPECT_EQ(warnings, 1u) << r.output;
+  ASSERT_EQ(run_celfx(walk + "--fx org.celfx.ShadowCaster -o '" + cpu + "'").code, 0);
+  for (int f = 0; f <= 2; ++f) {
+    celfx::test::CompareResult c;
+    const std::string n = std::to_string(f) + ".exr";
+    ASSERT_TRUE(celfx::test::compare_layer_sets(c, read(kOut + "/fallback_gpu." + n), read(kOut + "/fallback_cpu." + n), {}).is_ok());
+    EXPECT_TRUE(c.pass) << c.report();
   }
 }
 
