@@ -36,7 +36,9 @@ foreach(dir IN LISTS plugin_dirs)
     set_tests_properties(golden_strict.${node}.${case} PROPERTIES SKIP_RETURN_CODE 77)
     add_test(NAME natron.${node}.${case} COMMAND ${cmd} --host natron --natron "${CELFX_NATRON_DIR}"
              --out "${CELFX_TEST_OUT}/natron/${node}/${case}")
-    set_tests_properties(natron.${node}.${case} PROPERTIES SKIP_RETURN_CODE 77)
+    # One Natron at a time: NatronRenderer instances started together on a
+    # fresh machine race on first-run caches (seen as a Read that reads nothing).
+    set_tests_properties(natron.${node}.${case} PROPERTIES SKIP_RETURN_CODE 77 RESOURCE_LOCK natron)
     list(APPEND update_commands COMMAND ${cmd} --update)
   endforeach()
 endforeach()

@@ -287,7 +287,9 @@ def run_in_natron(args, case):
         the same values."""
         out = path.replace(".exr", ".natron_read.exr")
         cmd = [render] + ([] if frame_pattern(path) is None else fr) + [path, out]
-        if subprocess.run(cmd, env=natron_env, capture_output=True).returncode != 0:
+        run = subprocess.run(cmd, env=natron_env, capture_output=True, text=True)
+        if run.returncode != 0:
+            print(run.stdout + run.stderr)
             raise RuntimeError("Natron could not read " + path)
         return out
 
