@@ -123,6 +123,25 @@ void sample_grid(const CrossingMap& m, double cx, double cy, int& nx, int& ny) {
   }
 }
 
+// Whether some pixel centre of row cy in [x0, x1] may need more than one
+// sample (sample_grid), from a bound over the whole run: along a row the
+// Jacobian's entries are N / qw^2 with N constant or affine in x and qw
+// affine and positive, so |N| is largest and qw smallest at an end. False
+// only where every pixel takes the one centre sample (with a margin for
+// rounding), so the cheap loop then gives the same bits.
+bool row_may_shrink(const CrossingMap& m, double cy, double x0, double x1) {
+  const RowFn qx(m.qx, cy), qy(m.qy, cy), qw(m.qw, cy);
+  const double w0 = qw(x0), w1 = qw(x1);
+  if (!(w0 > 0) || !(w1 > 0)) return true;
+  // Numerators of d(q / qw) / dx (constant on the row) and / dy (affine).
+  const double nxx = m.qx.a * qw.c - qx.c * m.qw.a, nyx = m.qy.a * qw.c - qy.c * m.qw.a;
+  auto ny = [&](const RowFn& q, const Affine& f, double x) { return f.b * qw(x) - q(x) * m.qw.b; };
+  const double n = std::max({std::abs(nxx), std::abs(nyx), std::abs(ny(qx, m.qx, x0)), std::abs(ny(qx, m.qx, x1)),
+                             std::abs(ny(qy, m.qy, x0)), std::abs(ny(qy, m.qy, x1))});
+  constexpr double kMargin = 1 - 1e-9;
+  return !(n <= kSupersampleAbove * kMargin * std::min(w0, w1) * std::min(w0, w1));
+}
+
 // The light's contribution to the pixel at (x, y): the alpha at Q of its
 // centre, or the mean over its sample grid.
 float coverage(const CrossingMap& m, const RowMap& centre_row, const BilinearSampler& alpha, int x, int y) {
@@ -200,11 +219,20 @@ Status run(ImageView dst, ImageView distances, ConstImageView caster_alpha, cons
           if (!m.active) continue;
           const RowMap rm(m, cy);
           int i0 = 0, i1 = -1;
-          if (!box.empty() && strip_range(sample_conds[k][l], y, roi.x1, roi.x2, i0, i1))
-            for (int x = i0; x <= i1; ++x) {
-              const size_t i = size_t(x - roi.x1);
-              if (recv[i] == k) acc[i] += coverage(m, rm, alpha, x, y);
+          if (!box.empty() && strip_range(sample_conds[k][l], y, roi.x1, roi.x2, i0, i1)) {
+            if (row_may_shrink(m, cy, i0 + 0.5, i1 + 0.5)) {
+              for (int x = i0; x <= i1; ++x) {
+                const size_t i = size_t(x - roi.x1);
+                if (recv[i] == k) acc[i] += coverage(m, rm, alpha, x, y);
+              }
+            } else {
+              for (int x = i0; x <= i1; ++x) {
+                const size_t i = size_t(x - roi.x1);
+                double qx = 0, qy = 0;
+                if (recv[i] == k && rm.crossing(x + 0.5, qx, qy)) acc[i] += alpha.at(qx, qy);
+              }
             }
+          }
           if (want_dist && pixel_range(valid_conds[k][l], cy, roi.x1, roi.x2, i0, i1))
             for (int x = i0; x <= i1; ++x) {
               const size_t i = size_t(x - roi.x1);
