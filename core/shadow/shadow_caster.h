@@ -166,7 +166,9 @@ Roi shadow_caster_region_of_definition(const ShadowCasterParams& p, const Shadow
 /// opaque row, any median point) and whose reference ground level, when
 /// `reference_bounds` is set, is any row of it (when unset: the level is any
 /// row of the character bounds, or p's manual level). Reads bounds only;
-/// for region actions, where hosts give no images.
+/// for region actions, where hosts give no images. (A reference frame with
+/// no opaque row gives no reference level: pass it unset then, as the
+/// render falls back to this frame's own.)
 ///
 /// How: the shadow is bounded (shadow_region_bound) over the scene at the
 /// lowest level the frame can have, moved up through the level range (the

@@ -316,3 +316,25 @@ TEST(ShadowCasterRegionsOfInterest, ObjectsWithoutBoundsStillHoldWhatTheRenderRe
     ASSERT_TRUE(same_pixels(a, b)) << "scene " << i;
   }
 }
+
+// Not absurdly larger for a typical frame: the node's defaults, a character
+// standing on the lower third, the reference level within 4 rows of its
+// feet and its median anywhere: the bound's area is within 1.2 times that
+// of the exact region of the frame itself (1.03 measured).
+TEST(ShadowCasterRegionBound, CloseToExactForATypicalFrame) {
+  const Roi display(0, 0, 480, 270);
+  const Image rgba = figure_alpha(display, 200, 60, 30, 70, 4);
+  ShadowCasterInputs in;
+  in.character = rgba.cview().cropped(alpha_bounds(rgba.cview(), 3));
+  in.display_window = display;
+  in.analysis = analyse_alpha(rgba.cview(), 3);
+  in.reference_ground_level = double(*in.analysis.lowest_row);
+  ShadowCasterParams p;  // defaults: light 30 / 45 degrees, pinhole camera
+  p.simplification_sigma = 2;
+  p.blur_sigma = 2;
+  const int feet = *in.analysis.lowest_row;
+  const Roi bound = shadow_caster_region_bound(p, in, Roi(0, feet - 2, 480, feet + 2));
+  const Roi exact = shadow_caster_region_of_definition(p, in);
+  EXPECT_TRUE(bound.contains(exact));
+  EXPECT_LE(double(bound.npixels()), 1.2 * double(exact.npixels())) << bound << " vs " << exact;
+}
