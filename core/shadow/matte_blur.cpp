@@ -32,6 +32,15 @@ int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
 }  // namespace
 
+// gaussian_blur's box cascade, whose running sums start at the region's
+// start, takes over from its sampled kernel here (core/algo/blur.h).
+constexpr double kBoxCascadeSigma = 3.0;
+
+bool matte_blur_runs_from_start(double sigma) {
+  // The resampled path blurs at low resolution with sigma_l near 4: a cascade.
+  return sigma >= kBoxCascadeSigma;
+}
+
 int matte_blur_support(double sigma) {
   if (!(sigma >= kResampleSigma)) return gaussian_blur_support(float(sigma));
   const Resample r = resample_for(sigma);

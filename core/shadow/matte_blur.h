@@ -28,6 +28,12 @@ constexpr double kResampleSigma = 8.0;
 /// non-zero column and row of src (else to float rounding).
 Status matte_blur(ImageView dst, ConstImageView src, double sigma, Roi roi = {}, int nthreads = 0);
 
+/// Whether matte_blur's pixels over a region depend, to float rounding, on
+/// where the region starts: from sigma 3, where gaussian_blur's box
+/// cascade (running sums) takes over from its sampled kernel, the resampled
+/// path included. False: any region gives the whole frame's pixels bitwise.
+bool matte_blur_runs_from_start(double sigma);
+
 /// How far from a pixel matte_blur reads src (and so how far a matte
 /// spreads): grow regions by this.
 int matte_blur_support(double sigma);

@@ -27,10 +27,15 @@ FramePlan plan_frame(const ShadowCasterParams& p, const ShadowCasterInputs& in);
 struct WindowPlan {
   Roi matte;      ///< the final matte needed (window within the extent)
   Roi softened;   ///< the softened matte the lag reads
-  Roi blur;       ///< the blur's roi: `softened` started at or before `projected`'s start (bitwise tiles)
+  /// The blur's roi: `softened`, started at or before `projected`'s start
+  /// where the blur runs from its start (matte_blur_runs_from_start, contact
+  /// hardening), so that tiles get the whole frame's bits.
+  Roi blur;
   Roi projected;  ///< the projection's roi
   Roi caster;     ///< the simplified alpha it reads
-  Roi simplify;   ///< the simplification's roi: `caster` started at or before the alpha's start
+  /// The simplification's roi: `caster`, started at or before the alpha's
+  /// start where that blur runs from its start.
+  Roi simplify;
 };
 WindowPlan plan_window(const FramePlan& f, const ShadowCasterParams& p, const Roi& window);
 

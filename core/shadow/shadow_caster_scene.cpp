@@ -181,11 +181,17 @@ WindowPlan plan_window(const FramePlan& f, const ShadowCasterParams& p, const Ro
   w.softened = roi_intersection(
       image_lag_source_region(w.matte, p.lag.dir_x, p.lag.dir_y, p.lag.step, p.lag.repetitions), f.softened);
   if (w.softened.empty()) return w;
-  w.blur = f.soften_support > 0 ? started_by(w.softened, f.projected) : w.softened;
+  // A blur whose sums run from the region's start gives a tile the whole
+  // frame's bits only when it starts where the whole frame's does.
+  const bool soften_from_start =
+      (p.softness.light_size > 0 && p.softness.max_sigma > 0) || matte_blur_runs_from_start(p.blur_sigma);
+  w.blur = f.soften_support > 0 && soften_from_start ? started_by(w.softened, f.projected) : w.softened;
   w.projected = roi_intersection(w.blur.expanded(f.soften_support), f.projected);
   if (w.projected.empty()) return w;
   w.caster = caster_region_needed(f.scene, w.projected, f.simplified);
-  w.simplify = f.simplify_support > 0 ? started_by(w.caster, f.alpha) : w.caster;
+  w.simplify = f.simplify_support > 0 && matte_blur_runs_from_start(p.simplification_sigma)
+                   ? started_by(w.caster, f.alpha)
+                   : w.caster;
   return w;
 }
 

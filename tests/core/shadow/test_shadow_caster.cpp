@@ -351,3 +351,21 @@ TEST(ShadowCaster, ParamsAtRenderScale) {
   EXPECT_DOUBLE_EQ(h.light.azimuth_deg, p.light.azimuth_deg);
   EXPECT_DOUBLE_EQ(h.camera.fov_deg, p.camera.fov_deg);
 }
+
+// Blurs below sigma 3 (a sampled kernel, no running sums) render a tile
+// from the tile's own region, not from the shadow's start, with the same
+// bits; from 3 on, from the shadow's start.
+TEST(ShadowCaster, SamePixelsForAnyTileAtEverySigma) {
+  const Frame f = frame(110, 25);
+  ShadowCasterParams p = params();
+  p.light.azimuth_deg = -35;
+  for (double sigma : {0.7, 2.0, 2.9, 3.0, 5.0, 9.0}) {
+    p.simplification_sigma = sigma;
+    p.blur_sigma = sigma;
+    const Layers whole = render(f, p, kDisplay, 1);
+    for (const Roi& tile : {Roi(0, 0, 120, 90), Roi(120, 90, 240, 180), Roi(97, 13, 211, 61), Roi(0, 150, 240, 151)}) {
+      const Layers t = render(f, p, tile, 2);
+      EXPECT_TRUE(same_pixels_over(whole.shadow, t.shadow, tile)) << sigma << " " << tile;
+    }
+  }
+}
