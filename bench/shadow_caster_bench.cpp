@@ -10,7 +10,8 @@
 //   (c) the peer: cv::GaussianBlur (automatic kernel size, the call a user
 //       would script) at the same sigma over the same one-channel regions
 //       ShadowCaster blurs: the alpha it simplifies and the projected matte
-//       it blurs (the render's own plan, shadow_caster_plan.h).
+//       it blurs (the render's own plan, shadow_caster_plan.h); beside it
+//       ShadowCaster's own matte_blur of the same data.
 // Prints the median of several runs and the ratios the issue targets:
 // frame / memcpy (<= 6 at 4K on 2 threads), cv / frame (>= 10), and
 // frame(sigma 40) / frame(sigma 2) (<= 1.2: cost flat in sigma).
@@ -26,6 +27,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/shadow/alpha_analysis.h"
+#include "core/shadow/matte_blur.h"
 #include "core/shadow/shadow_caster.h"
 #include "core/shadow/shadow_caster_plan.h"
 
@@ -70,14 +72,29 @@ Image make_background(int w, int h) {
   return img;
 }
 
+// The character's alpha over `r`, one channel (0 outside the character).
+Image alpha_over(const Image& character, const Roi& r) {
+  Image one(r, 1);
+  for (int y = r.y1; y < r.y2; ++y)
+    for (int x = r.x1; x < r.x2; ++x)
+      one.pixel(x, y)[0] = character.bounds().contains(x, y) ? character.pixel(x, y)[3] : 0.0f;
+  return one;
+}
+
 // cv::GaussianBlur over one channel of `r` (the character's alpha there).
 double cv_blur_ms(int runs, const Image& character, const Roi& r, double sigma) {
   if (r.empty() || sigma <= 0) return 0;
-  cv::Mat one(r.height(), r.width(), CV_32FC1), out;
-  for (int y = r.y1; y < r.y2; ++y)
-    for (int x = r.x1; x < r.x2; ++x)
-      one.at<float>(y - r.y1, x - r.x1) = character.bounds().contains(x, y) ? character.pixel(x, y)[3] : 0.0f;
-  return median_ms(runs, [&] { cv::GaussianBlur(one, out, cv::Size(0, 0), sigma); });
+  Image one = alpha_over(character, r);
+  cv::Mat src(r.height(), r.width(), CV_32FC1, one.data()), out;
+  return median_ms(runs, [&] { cv::GaussianBlur(src, out, cv::Size(0, 0), sigma); });
+}
+
+// ShadowCaster's own blur (matte_blur) of the same data, for the blur-to-blur ratio.
+double our_blur_ms(int runs, const Image& character, const Roi& r, double sigma, int nthreads) {
+  if (r.empty() || sigma <= 0) return 0;
+  const Image one = alpha_over(character, r);
+  Image out(r, 1);
+  return median_ms(runs, [&] { (void)shadow::matte_blur(out.view(), one.cview(), sigma, r, nthreads); });
 }
 
 }  // namespace
@@ -110,8 +127,11 @@ int main(int argc, char** argv) {
           const shadow::detail::WindowPlan pw = shadow::detail::plan_window(f, p, character.bounds());
           const int ss = f.simplify_support;
           const Roi simplify_in = pw.simplify.empty() ? Roi() : roi_intersection(pw.simplify.expanded(ss), f.alpha);
-          const double t_cv = cv_blur_ms(std::max(1, runs / 2), character, simplify_in, sigma) +
-                              cv_blur_ms(std::max(1, runs / 2), character, pw.projected, sigma);
+          const int cv_runs = std::max(1, runs / 2);
+          const double t_cv = cv_blur_ms(cv_runs, character, simplify_in, sigma) +
+                              cv_blur_ms(cv_runs, character, pw.projected, sigma);
+          const double t_ours = our_blur_ms(runs, character, simplify_in, sigma, nt) +
+                                our_blur_ms(runs, character, pw.projected, sigma, nt);
           Image s(character.bounds(), 4), c(character.bounds(), 4), k(character.bounds(), 4);
           const double t = median_ms(runs, [&] {
             shadow::ShadowCasterInputs frame = in;
@@ -121,9 +141,9 @@ int main(int argc, char** argv) {
             if (!st) std::printf("  error: %s\n", st.message().c_str());
           });
           if (sigma == 2.0) t2 = t;
-          std::printf("  frame, sigma %4.0f: %7.1f   x memcpy %5.2f   cv::GaussianBlur same 1-ch regions %7.1f"
-                      "   cv/frame %5.2f   vs sigma 2 %4.2f\n",
-                      sigma, t, t / t_copy, t_cv, t_cv / t, t / t2);
+          std::printf("  frame, sigma %4.0f: %7.1f   x memcpy %5.2f   vs sigma 2 %4.2f   cv::GaussianBlur same 1-ch"
+                      " regions %7.1f   cv/frame %5.2f   matte_blur same regions %6.1f   cv/matte_blur %5.2f\n",
+                      sigma, t, t / t_copy, t / t2, t_cv, t_cv / t, t_ours, t_ours > 0 ? t_cv / t_ours : 0.0);
         }
       }
     }

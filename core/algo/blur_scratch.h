@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// Scratch memory for intermediate buffers, one pool per process shared by
+// Scratch memory for intermediate buffers, one pool per binary (a program,
+// or each plugin bundle, which links its own copy of core/algo) shared by
 // gaussian_blur (blur.cpp) and the ShadowCaster pipeline (core/shadow's
 // ScratchImage): buffers a stage writes whole are left uninitialised and
 // taken from blocks kept between calls, because a first touch of fresh
@@ -10,7 +11,7 @@
 // Cap: at most kScratchCapBytes (64 MB: two 4K single-channel frames, or
 // eight 1080p ones) are kept while not in use; a block given back beyond it
 // evicts the oldest kept blocks, and one larger than the cap is freed. So
-// a process holds at most 64 MB of scratch between renders, and during one
+// a binary holds at most 64 MB of scratch between renders, and during one
 // what the render uses (the buffers in use are not capped: a render needs
 // what it needs) plus at most 64 MB of kept blocks it does not reuse.
 // release_scratch() frees what is kept.
