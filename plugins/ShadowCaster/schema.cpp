@@ -59,7 +59,8 @@ EffectDesc describe() {
   p.push_back(ParamDesc::integer(kOverheadCount, "Virtual Lights", 4).range(0, 16).on_page(kPageLight)
                   .with_hint("Number of virtual lights for overhead lighting (0: never replace the light)."));
   p.push_back(ParamDesc::real(kOverheadSpread, "Virtual Light Spread", 150).range(0, 1e6).display(0, 1000)
-                  .spatial().on_page(kPageLight).with_hint("Radius of the circle of virtual lights, in pixels."));
+                  .spatial().on_page(kPageLight).with_hint("Radius of the circle of virtual lights around the median point, in pixels; they are "
+                             "raised so that the character's top sees them 20 degrees from the vertical."));
 
   // Ground and camera (4.2.23, 4.2.32).
   p.push_back(ParamDesc::choice(kGroundMode, "Ground Level", {"Auto (lowest opaque row)", "Manual"}, kGroundAuto)
