@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "core/skeleton/skeleton.h"
+
+#include <algorithm>
+#include <cstddef>
+#include <limits>
+#include <string>
+
+#include "core/skeleton/distance_transform.h"
+#include "core/skeleton/skeleton_graph.h"
+#include "core/skeleton/skeleton_growing.h"
+
+namespace celfx::skeleton {
+
+namespace {
+
+// The root is the end whose first tenth of the trunk is thicker.
+constexpr double kRootProbeFraction = 0.1;
+
+Status check_params(const SkeletonParams& p) {
+  if (p.partition_vertices < 3)
+    return Status::bad_param("extract_skeleton: partition_vertices must be >= 3, not " +
+                             std::to_string(p.partition_vertices));
+  if (!(p.prune_area_loss >= 0 && p.prune_area_loss <= 1))
+    return Status::bad_param("extract_skeleton: prune_area_loss must lie in [0, 1]");
+  if (p.joint_count < 2)
+    return Status::bad_param("extract_skeleton: joint_count must be >= 2, not " + std::to_string(p.joint_count));
+  return Status::ok();
+}
+
+// DCE keeps sharp turns however close together they are; a link shorter
+// than this fraction of the mean link (a thinning hook at a blunt end, say)
+// is merged, and the count made up by splitting the longest links.
+constexpr double kMinLinkFraction = 0.5;
+
+// Indices into `trunk` (increasing, first and last kept) respaced so that no
+// link is shorter than kMinLinkFraction of the mean, keeping their number.
+std::vector<int> respace_joints(std::vector<int> idx, const Polyline& trunk) {
+  if (idx.size() < 3) return idx;
+  const size_t count = idx.size();
+  const double min_link = kMinLinkFraction * polyline_length(trunk) / double(count - 1);
+  auto dist = [&](int a, int b) { return (trunk[size_t(a)] - trunk[size_t(b)]).norm(); };
+  // Each pass removes one joint, or splits one link; at most 2 * count passes
+  // are needed, the bound guards against cycling.
+  for (size_t pass = 0; pass < 4 * count; ++pass) {
+    size_t shortest = 0;
+    double dmin = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k + 1 < idx.size(); ++k)
+      if (dist(idx[k], idx[k + 1]) < dmin) {
+        dmin = dist(idx[k], idx[k + 1]);
+        shortest = k;
+      }
+    if (idx.size() == count && dmin >= min_link) break;
+    if (idx.size() == count) {
+      // Drop the interior end of the short link (the later one on a tie).
+      const size_t drop = shortest + 1 == idx.size() - 1 ? shortest : shortest + 1;
+      if (drop == 0) break;
+      idx.erase(idx.begin() + std::ptrdiff_t(drop));
+    } else {
+      // Split the longest link at its middle trunk cell.
+      size_t longest = 0;
+      double dmax = -1;
+      for (size_t k = 0; k + 1 < idx.size(); ++k)
+        if (idx[k + 1] - idx[k] >= 2 && dist(idx[k], idx[k + 1]) > dmax) {
+          dmax = dist(idx[k], idx[k + 1]);
+          longest = k;
+        }
+      if (dmax < 0) break;
+      idx.insert(idx.begin() + std::ptrdiff_t(longest + 1), (idx[longest] + idx[longest + 1]) / 2);
+      if (dist(idx[longest], idx[longest + 1]) < min_link) break;  // the trunk is too short to do better
+    }
+  }
+  return idx;
+}
+
+double mean_radius(const std::vector<double>& r, size_t from, size_t to) {
+  double s = 0;
+  for (size_t k = from; k < to; ++k) s += r[k];
+  return to > from ? s / double(to - from) : 0.0;
+}
+
+}  // namespace
+
+Status extract_skeleton(Skeleton& out, ConstImageView mask, int channel, const SkeletonParams& params) {
+  MaskGrid grid;
+  if (Status s = mask_grid_from_image(grid, mask, channel); !s) return s;
+  return extract_skeleton(out, grid, params);
+}
+
+Status extract_skeleton(Skeleton& out, const Polyline& contour, const SkeletonParams& params) {
+  MaskGrid grid;
+  if (Status s = mask_grid_from_polygon(grid, contour); !s) return s;
+  return extract_skeleton(out, grid, params);
+}
+
+Status extract_skeleton(Skeleton& out, const MaskGrid& grid, const SkeletonParams& params) {
+  out = Skeleton{};
+  if (Status s = check_params(params); !s) return s;
+  // 1. The lock: its largest component, filled, and its boundary cells.
+  MaskGrid shape;
+  std::vector<std::array<int, 2>> cells;
+  if (Status s = outer_contour(out.contour, cells, shape, grid); !s) return s;
+  const int w = shape.width, h = shape.height;
+  const size_t n = size_t(w) * size_t(h);
+
+  // 2. Contour partition by DCE (eq. 3-10).
+  DceParams dp;
+  dp.min_vertices = params.partition_vertices;
+  dp.stop_when_convex = true;
+  out.contour_partition = discrete_curve_evolution(out.contour, true, dp).kept;
+
+  // 3. EDT to the contour cells, with each cell's nearest contour cell.
+  std::vector<unsigned char> seed(n, 0);
+  std::vector<int> segment(n, -1);
+  const std::vector<int>& part = out.contour_partition;
+  for (size_t k = 0; k < cells.size(); ++k) {
+    const size_t c = size_t(cells[k][1]) * size_t(w) + size_t(cells[k][0]);
+    if (seed[c]) continue;  // a cell the contour passes twice keeps its first segment
+    seed[c] = 1;
+    // Segment s runs from partition vertex s up to vertex s + 1; the part
+    // before the first vertex closes the last segment.
+    const auto it = std::upper_bound(part.begin(), part.end(), int(k));
+    segment[c] = it == part.begin() ? int(part.size()) - 1 : int(it - part.begin()) - 1;
+  }
+  const FeatureTransform ft = euclidean_feature_transform(seed, w, h);
+
+  // 4. Growing from the EDT maximum.
+  GrowingInput gi;
+  gi.shape = &shape;
+  gi.transform = &ft;
+  gi.segment_of_cell = &segment;
+  CellSet skel = grow_skeleton(gi);
+
+  // 5. DSE pruning. A disk reaches the edge of the cells that bound it.
+  std::vector<double> radius(n, 0.0);
+  for (size_t c = 0; c < n; ++c) radius[c] = shape.inside[c] ? ft.distance[c] + 0.5 : 0.0;
+  DseParams sp;
+  sp.max_area_loss = params.prune_area_loss;
+  discrete_skeleton_evolution(skel, shape, radius, sp, &out.pruning);
+  out.branches = trace_branches(skel, shape);
+
+  // 6. The trunk, root first.
+  std::vector<int> path = longest_path(skel, w, h);
+  if (path.empty()) {
+    // A shape too thin to have a ridge: its EDT maximum alone.
+    size_t best = 0;
+    for (size_t c = 0; c < n; ++c)
+      if (shape.inside[c] && ft.distance[c] > ft.distance[best]) best = c;
+    path.push_back(int(best));
+  }
+  auto centre = [&](int c) { return shape.centre(c % w, c / w); };
+  bool flip = false;
+  if (params.root_hint) {
+    flip = (centre(path.back()) - *params.root_hint).norm() < (centre(path.front()) - *params.root_hint).norm();
+  } else {
+    std::vector<double> r;
+    for (int c : path) r.push_back(radius[size_t(c)]);
+    const size_t probe = std::max<size_t>(1, size_t(double(r.size()) * kRootProbeFraction));
+    flip = mean_radius(r, r.size() - probe, r.size()) > mean_radius(r, 0, probe);
+  }
+  if (flip) std::reverse(path.begin(), path.end());
+  for (int c : path) {
+    out.trunk.push_back(centre(c));
+    out.trunk_radius.push_back(radius[size_t(c)]);
+  }
+
+  // 7. The joints: DCE of the open trunk.
+  DceParams jp;
+  jp.min_vertices = params.joint_count;
+  out.joint_trunk_index = respace_joints(discrete_curve_evolution(out.trunk, false, jp).kept, out.trunk);
+  for (int k : out.joint_trunk_index) out.joints.push_back(out.trunk[size_t(k)]);
+  return Status::ok();
+}
+
+}  // namespace celfx::skeleton

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// core/skeleton: the skeleton of a hair lock (thesis §3.2.21), after Bai,
+// Latecki & Liu 2007 — the trunk and joints of the serial linkage that
+// HairInbetween simulates, and the lock strokes AutoShade shades (§4.1.5).
+//
+// Rules every function of the module follows (as core/algo/algo.h's):
+//  - The destination comes first, the inputs after it; the result is a
+//    Status whose message names the bad argument.
+//  - Coordinates are the canonical pixel frame (core/image/roi.h): x right,
+//    y UP. A pixel (x, y) stands for its centre (x + 0.5, y + 0.5); every
+//    point returned lies on such a centre (the joints, picked from the
+//    trunk's cells, too).
+//  - Results are deterministic: ties are broken by index or scan order,
+//    never by addresses or thread timing. Nothing here uses threads; call
+//    it from as many as you like (no shared state).
+//
+// Pipeline of extract_skeleton:
+//  1. the mask (channel > 0.5) or the rasterised polygon; its largest
+//     8-connected component, holes filled (mask_grid.h);
+//  2. DCE of the boundary polygon, the contour partition (dce.h, eq. 3-10);
+//  3. EDT to the contour with the nearest contour cell of every cell
+//     (distance_transform.h);
+//  4. skeleton growing from the EDT maximum, keeping cells whose generating
+//     points lie on two different partition segments (skeleton_growing.h);
+//  5. DSE pruning by reconstruction area (dse.h, eqs. 3-11, 3-12);
+//  6. the trunk: the longest path of what is left, root first
+//     (skeleton_graph.h);
+//  7. DCE again on the trunk: the joints of the serial linkage; a link
+//     shorter than half the mean link (DCE keeps any sharp turn, even a
+//     two-pixel thinning hook) is merged and the longest link split
+//     instead, so the joint count stays as asked.
+
+#include <optional>
+#include <vector>
+
+#include "core/image/image.h"
+#include "core/skeleton/dce.h"
+#include "core/skeleton/dse.h"
+#include "core/skeleton/mask_grid.h"
+#include "core/skeleton/polyline.h"
+#include "core/status.h"
+
+namespace celfx::skeleton {
+
+struct SkeletonParams {
+  /// Vertices DCE keeps of the contour (step 2); more vertices, more
+  /// branches before pruning. DCE also stops once the polygon is convex
+  /// and no zero-relevance (collinear) vertex is left.
+  int partition_vertices = 12;
+  /// DSE's largest area loss per removed branch (step 5), 1 - w_i.
+  double prune_area_loss = 0.02;
+  /// Joints of the linkage (step 7), root and tip included; >= 2.
+  int joint_count = 8;
+  /// Where the lock is rooted (the head): the trunk end nearer to it comes
+  /// first. Without one, the thicker end (larger mean EDT radius over its
+  /// first tenth) is the root: locks taper to their tips.
+  std::optional<Vec2> root_hint;
+};
+
+struct Skeleton {
+  Polyline contour;                   ///< boundary cell centres, closed polygon
+  std::vector<int> contour_partition; ///< indices into contour kept by DCE
+  std::vector<Polyline> branches;     ///< the pruned skeleton, node to node
+  Polyline trunk;                     ///< longest path, root first, one point per cell
+  std::vector<double> trunk_radius;   ///< EDT radius at each trunk point (pixels)
+  Polyline joints;                    ///< DCE of the trunk, root first
+  std::vector<int> joint_trunk_index; ///< index into trunk of each joint
+  DseReport pruning;                  ///< what DSE removed
+};
+
+/// The skeleton of the pixels of `mask` whose channel `channel` is > 0.5.
+/// Fails on an empty mask, a bad channel or bad parameters.
+Status extract_skeleton(Skeleton& out, ConstImageView mask, int channel, const SkeletonParams& params = {});
+
+/// The skeleton of the closed polygon `contour` (canonical frame), which
+/// is rasterised at pixel centres first (§3.2.21 rasterises the lock's
+/// vector contour the same way).
+Status extract_skeleton(Skeleton& out, const Polyline& contour, const SkeletonParams& params = {});
+
+/// Steps 2-7 on a prepared grid (what both overloads call).
+Status extract_skeleton(Skeleton& out, const MaskGrid& grid, const SkeletonParams& params = {});
+
+}  // namespace celfx::skeleton

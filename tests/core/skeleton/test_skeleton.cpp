@@ -1,0 +1,165 @@
+// SPDX-License-Identifier: Apache-2.0
+// extract_skeleton on shapes whose skeleton is known: a rectangle (its mid
+// line), a bent strand (its centre arc), a rectangle with a spur (pruned),
+// a tapered lock (rooted at its thick end); the polygon and mask inputs
+// agree; results are deterministic.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/skeleton/skeleton.h"
+#include "skeleton_test_util.h"
+
+using namespace celfx;
+using namespace celfx::skeleton;
+using namespace celfx::skeleton::testing;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+bool in_rect(double x, double y, double x1, double y1, double x2, double y2) {
+  return x >= x1 && x < x2 && y >= y1 && y < y2;
+}
+}  // namespace
+
+// A 100 x 20 rectangle: away from its ends (by more than its half width)
+// the trunk is the mid line y = 20, and it spans the rectangle's length.
+TEST(Skeleton, RectangleIsItsMidLine) {
+  const Image m = mask_of(Roi(0, 0, 120, 40), [](double x, double y) { return in_rect(x, y, 10, 10, 110, 30); });
+  Skeleton s;
+  ASSERT_TRUE(extract_skeleton(s, m.cview(), 0));
+  ASSERT_GE(s.trunk.size(), 80u);
+  double xmin = 1e9, xmax = -1e9;
+  for (const Vec2& p : s.trunk) {
+    xmin = std::min(xmin, p.x());
+    xmax = std::max(xmax, p.x());
+    if (p.x() > 22 && p.x() < 98) { EXPECT_NEAR(p.y(), 20.0, 1.0) << p.transpose(); }
+  }
+  EXPECT_LE(xmin, 21);
+  EXPECT_GE(xmax, 99);
+  ASSERT_EQ(s.joints.size(), 8u);
+  EXPECT_EQ(s.joints.front(), s.trunk.front());
+  EXPECT_EQ(s.joints.back(), s.trunk.back());
+  for (const Vec2& j : s.joints)
+    if (j.x() > 22 && j.x() < 98) { EXPECT_NEAR(j.y(), 20.0, 1.0); }
+  // No link shorter than half the mean link.
+  const double mean_link = polyline_length(s.trunk) / double(s.joints.size() - 1);
+  for (size_t k = 1; k < s.joints.size(); ++k) EXPECT_GE((s.joints[k] - s.joints[k - 1]).norm(), 0.5 * mean_link);
+  // Radius along the mid line: half the width.
+  for (size_t k = 0; k < s.trunk.size(); ++k)
+    if (s.trunk[k].x() > 30 && s.trunk[k].x() < 90) { EXPECT_NEAR(s.trunk_radius[k], 10.0, 1.0); }
+}
+
+// A strand bent through 120 degrees (annulus sector, radii 40 and 56): the
+// trunk follows the centre arc r = 48.
+TEST(Skeleton, BentStrandFollowsCentreCurve) {
+  const double cx = 70, cy = 10;
+  auto inside = [&](double x, double y) {
+    const double r = std::hypot(x - cx, y - cy), a = std::atan2(y - cy, x - cx);
+    return r >= 40 && r < 56 && a >= 0 && a <= 2 * kPi / 3;
+  };
+  const Image m = mask_of(Roi(0, 0, 140, 80), inside);
+  Skeleton s;
+  ASSERT_TRUE(extract_skeleton(s, m.cview(), 0));
+  double amin = 10, amax = -10;
+  for (const Vec2& p : s.trunk) {
+    const double r = std::hypot(p.x() - cx, p.y() - cy), a = std::atan2(p.y() - cy, p.x() - cx);
+    amin = std::min(amin, a);
+    amax = std::max(amax, a);
+    if (a > 0.25 && a < 2 * kPi / 3 - 0.25) { EXPECT_NEAR(r, 48.0, 1.5) << p.transpose(); }
+  }
+  EXPECT_LT(amin, 0.25);
+  EXPECT_GT(amax, 2 * kPi / 3 - 0.25);
+  // The joints bend with it: every joint lies in the strand.
+  for (const Vec2& j : s.joints) EXPECT_TRUE(inside(j.x(), j.y())) << j.transpose();
+}
+
+// A 4 x 4 bump on the rectangle's top grows a branch into it; DSE removes
+// it (its disks add under 2 % of the reconstruction), pruning off keeps it.
+TEST(Skeleton, PruningRemovesSpur) {
+  auto inside = [](double x, double y) { return in_rect(x, y, 10, 10, 110, 30) || in_rect(x, y, 58, 30, 62, 34); };
+  const Image m = mask_of(Roi(0, 0, 120, 44), inside);
+  auto reaches_bump = [](const Skeleton& s) {
+    for (const Polyline& b : s.branches)
+      for (const Vec2& p : b)
+        if (p.y() > 25 && p.x() > 50 && p.x() < 70) return true;
+    return false;
+  };
+  SkeletonParams keep;
+  keep.prune_area_loss = 0;
+  Skeleton unpruned, pruned;
+  ASSERT_TRUE(extract_skeleton(unpruned, m.cview(), 0, keep));
+  ASSERT_TRUE(extract_skeleton(pruned, m.cview(), 0));
+  EXPECT_TRUE(reaches_bump(unpruned));
+  EXPECT_FALSE(reaches_bump(pruned));
+  ASSERT_FALSE(pruned.pruning.removed_relevance.empty());
+  for (double w : pruned.pruning.removed_relevance) {
+    EXPECT_GE(w, 0.98);
+    EXPECT_LE(w, 1.0);
+  }
+  EXPECT_LE(pruned.pruning.area_after, pruned.pruning.area_before);
+  // The trunk does not enter the bump either way.
+  for (const Vec2& p : pruned.trunk)
+    if (p.x() > 22 && p.x() < 98) { EXPECT_NEAR(p.y(), 20.0, 1.0); }
+}
+
+// A lock tapering from 24 pixels at x = 10 to a point at x = 130: rooted at
+// the thick end; a root hint at the tip reverses it.
+TEST(Skeleton, TaperedLockIsRootedAtItsThickEnd) {
+  auto inside = [](double x, double y) {
+    if (x < 10 || x > 130) return false;
+    const double half = 12.0 * (130 - x) / 120.0;
+    return std::abs(y - 30) <= half;
+  };
+  const Image m = mask_of(Roi(0, 0, 140, 60), inside);
+  Skeleton s;
+  ASSERT_TRUE(extract_skeleton(s, m.cview(), 0));
+  ASSERT_GE(s.trunk.size(), 2u);
+  EXPECT_LT(s.trunk.front().x(), s.trunk.back().x());
+  SkeletonParams hint;
+  hint.root_hint = Vec2(135, 30);
+  Skeleton r;
+  ASSERT_TRUE(extract_skeleton(r, m.cview(), 0, hint));
+  EXPECT_GT(r.trunk.front().x(), r.trunk.back().x());
+  EXPECT_EQ(r.trunk.size(), s.trunk.size());
+}
+
+// The same rectangle as a polygon (edges between pixel centres' rows) and
+// as a mask: the same trunk.
+TEST(Skeleton, PolygonAndMaskAgree) {
+  const Image m = mask_of(Roi(0, 0, 120, 40), [](double x, double y) { return in_rect(x, y, 10, 10, 110, 30); });
+  const Polyline poly{Vec2(10, 10), Vec2(110, 10), Vec2(110, 30), Vec2(10, 30)};
+  Skeleton a, b;
+  ASSERT_TRUE(extract_skeleton(a, m.cview(), 0));
+  ASSERT_TRUE(extract_skeleton(b, poly));
+  ASSERT_EQ(a.trunk.size(), b.trunk.size());
+  for (size_t k = 0; k < a.trunk.size(); ++k) EXPECT_EQ(a.trunk[k], b.trunk[k]);
+}
+
+TEST(Skeleton, DeterministicAndOnPixelCentres) {
+  auto inside = [](double x, double y) {
+    return std::hypot((x - 60) / 50, (y - 30) / 12) < 1 && !(std::hypot(x - 80, y - 40) < 6);
+  };
+  const Image m = mask_of(Roi(0, 0, 120, 60), inside);
+  Skeleton a, b;
+  ASSERT_TRUE(extract_skeleton(a, m.cview(), 0));
+  ASSERT_TRUE(extract_skeleton(b, m.cview(), 0));
+  ASSERT_EQ(a.joints.size(), b.joints.size());
+  for (size_t k = 0; k < a.joints.size(); ++k) EXPECT_EQ(a.joints[k], b.joints[k]);
+  for (const Vec2& p : a.trunk) {
+    EXPECT_EQ(p.x() - std::floor(p.x()), 0.5);
+    EXPECT_EQ(p.y() - std::floor(p.y()), 0.5);
+  }
+}
+
+TEST(Skeleton, RejectsBadInput) {
+  Skeleton s;
+  const Image empty(Roi(0, 0, 8, 8), 1);
+  EXPECT_EQ(extract_skeleton(s, empty.cview(), 0).code(), StatusCode::BadInput);
+  const Image one = mask_of(Roi(0, 0, 8, 8), [](double, double) { return true; });
+  EXPECT_EQ(extract_skeleton(s, one.cview(), 1).code(), StatusCode::BadParam);
+  SkeletonParams p;
+  p.joint_count = 1;
+  EXPECT_EQ(extract_skeleton(s, one.cview(), 0, p).code(), StatusCode::BadParam);
+  EXPECT_EQ(extract_skeleton(s, Polyline{Vec2(0, 0), Vec2(1, 1)}).code(), StatusCode::BadInput);
+}
