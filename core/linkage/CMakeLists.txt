@@ -1,0 +1,15 @@
+# SPDX-License-Identifier: Apache-2.0
+# core/linkage: the planar serial linkage of a hair lock (thesis §3.2.31-32):
+# cylinder links, joint springs, wind, soft limits, a moving base,
+# Featherstone's articulated-body forward dynamics and the time stepping.
+add_library(celfx_linkage STATIC
+  chain.cpp
+  kinematics.cpp
+  forward_dynamics.cpp
+  dense_dynamics.cpp
+  joint_torques.cpp
+  wind.cpp
+  simulator.cpp
+)
+celfx_warnings(celfx_linkage)
+target_link_libraries(celfx_linkage PUBLIC celfx_image Eigen3::Eigen)

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// Forward dynamics of the serial chain by Featherstone's articulated-body
+// algorithm (§3.2.32; the thesis' Appendix A is missing, this is the
+// standard ABA of Featherstone 2008, Table 7.1, in a world-fixed frame):
+// three O(n) passes give the joint accelerations
+//
+//   qdd = (M(q) + diag(armature))^-1 (tau - C(q, qd) + J^T f_ext)
+//
+// without forming the joint-space inertia M. The armature term is what the
+// simulator's implicit joint springs and dampers add (simulator.h).
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/linkage/base_motion.h"
+#include "core/linkage/kinematics.h"
+
+namespace celfx::linkage {
+
+/// Scratch space, sized on first use; reuse one per thread.
+struct AbaWorkspace {
+  std::vector<SpatialInertia> IA;
+  std::vector<Force> pA;
+  std::vector<Motion> c, U;
+  std::vector<double> D, u;
+};
+
+/// qdd for the chain in state `k` (chain_kinematics) with joint torques tau
+/// and external forces f_ext on the links (spatial forces in the frame of
+/// spatial2d.h; empty for none), armature added to each joint's inertia
+/// (empty for none), on a base moving with `base` (gravity folded in).
+/// Sizes: tau, qdd n; f_ext, armature n or 0.
+void articulated_body_forward_dynamics(Eigen::VectorXd& qdd, const ChainKinematics& k, const BaseMotion& base,
+                                       const Eigen::VectorXd& qd, const Eigen::VectorXd& tau,
+                                       const std::vector<Force>& f_ext, const Eigen::VectorXd& armature,
+                                       AbaWorkspace& ws);
+
+}  // namespace celfx::linkage

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// core/linkage: the planar serial linkage HairInbetween simulates for each
+// hair lock (thesis §3.2.3: §3.2.31 physical properties, §3.2.32 forward
+// dynamics with a moving base).
+//
+// Rules every function of the module follows; each states its exceptions:
+//  - Units: lengths in pixels of the canonical frame (x right, y UP), time
+//    in seconds, angles in radians counter-clockwise. Masses follow eq.
+//    3-13 with a density per cubic pixel, so forces and torques are in
+//    those units too (gravity defaults to 980 px/s^2: a pixel is a
+//    centimetre).
+//  - Joint i (0-based) sits at the inboard end of link i; q(i) is link i's
+//    angle relative to link i - 1 (link -1 is the base), so the absolute
+//    angle of link i is base angle + q(0) + ... + q(i).
+//  - Spatial quantities are planar spatial vectors (spatial2d.h) in a
+//    world-fixed frame whose origin is the base point at that instant.
+//  - The destination comes first. Hot-loop functions (the dynamics) do not
+//    check their inputs and return nothing; their preconditions (sizes) are
+//    documented. Functions that build models from user input return Status.
+//  - Deterministic: no threads, no randomness but the seeded gusts, which
+//    use their own portable generator.
+
+#include "core/linkage/base_motion.h"
+#include "core/linkage/chain.h"
+#include "core/linkage/dense_dynamics.h"
+#include "core/linkage/forward_dynamics.h"
+#include "core/linkage/joint_torques.h"
+#include "core/linkage/kinematics.h"
+#include "core/linkage/simulator.h"
+#include "core/linkage/spatial2d.h"
+#include "core/linkage/wind.h"

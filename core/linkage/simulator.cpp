@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "core/linkage/simulator.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace celfx::linkage {
+
+Status LinkageSimulator::reset(const std::vector<double>& lengths, const Eigen::VectorXd& q_rest,
+                               const Eigen::VectorXd& q0, const SimulationParams& params, BaseTrajectory base) {
+  if (!(params.step > 0) || !std::isfinite(params.step))
+    return Status::bad_param("LinkageSimulator: the step must be positive");
+  if (Status s = make_cylinder_chain(chain_, lengths, params.radius, params.density); !s) return s;
+  const Eigen::Index n = Eigen::Index(lengths.size());
+  if (q_rest.size() != n || q0.size() != n)
+    return Status::bad_input("LinkageSimulator: " + std::to_string(lengths.size()) + " links but " +
+                             std::to_string(q_rest.size()) + " rest and " + std::to_string(q0.size()) +
+                             " initial angles");
+  params_ = params;
+  base_ = std::move(base);
+  impulses_.clear();
+  q_rest_ = q_rest;
+  q_ = q0;
+  qd_.setZero(n);
+  qdd_.setZero(n);
+  steps_ = 0;
+  return Status::ok();
+}
+
+Status LinkageSimulator::set_link_lengths(const std::vector<double>& lengths) {
+  if (int(lengths.size()) != chain_.size())
+    return Status::bad_input("LinkageSimulator::set_link_lengths: " + std::to_string(lengths.size()) +
+                             " lengths for " + std::to_string(chain_.size()) + " links");
+  return make_cylinder_chain(chain_, lengths, params_.radius, params_.density);
+}
+
+Status LinkageSimulator::add_impulse(const Impulse& impulse) {
+  if (impulse.link < 0 || impulse.link >= chain_.size())
+    return Status::bad_param("LinkageSimulator::add_impulse: no link " + std::to_string(impulse.link));
+  impulses_.push_back(impulse);
+  return Status::ok();
+}
+
+void LinkageSimulator::step() {
+  const double h = params_.step;
+  const double t = time();
+  const int n = chain_.size();
+  const BaseState base = base_at(t);
+  const BaseMotion bm = base_motion(base, params_.gravity);
+
+  springs_.reset(n);
+  add_joint_springs(springs_, chain_, params_.joints, q_rest_);
+  add_soft_limits(springs_, chain_, params_.joints, q_rest_, q_);
+  held_.assign(size_t(n), 0);
+  if (controller_) controller_(t, q_, qd_, springs_, held_);
+
+  chain_kinematics(kin_, chain_, base.angle, bm.velocity, q_, qd_);
+  f_ext_.assign(size_t(n), Force::Zero());
+  add_wind_forces(f_ext_, chain_, kin_, params_.wind, t);
+  for (const Impulse& im : impulses_) {
+    // The step [t, t + h) that holds the impulse's time takes it whole.
+    if (im.time >= t && im.time < t + h) {
+      const size_t i = size_t(im.link);
+      const Vec2 at = kin_.joint[i] + im.position * chain_.length[i] * kin_.direction[i];
+      f_ext_[i] += force_at(im.impulse / h, at);
+    }
+  }
+  // Implicit springs: explicit torque minus k h qd, armature h d + h^2 k;
+  // a held joint has infinite armature (ABA then passes its outboard
+  // inertia through rigidly and gives it no acceleration).
+  tau_ = springs_.torque(q_, qd_) - h * springs_.k.cwiseProduct(qd_);
+  armature_ = h * springs_.d + (h * h) * springs_.k;
+  for (int i = 0; i < n; ++i)
+    if (held_[size_t(i)]) armature_(i) = std::numeric_limits<double>::infinity();
+  articulated_body_forward_dynamics(qdd_, kin_, bm, qd_, tau_, f_ext_, armature_, ws_);
+  for (int i = 0; i < n; ++i) {
+    if (held_[size_t(i)]) {
+      qdd_(i) = 0;
+      qd_(i) = 0;
+    }
+  }
+  qd_ += h * qdd_;
+  q_ += h * qd_;
+  ++steps_;
+}
+
+void LinkageSimulator::advance_to(double t) {
+  const long target = long(std::llround(t / params_.step));
+  while (steps_ < target) step();
+}
+
+double LinkageSimulator::energy() const {
+  const BaseState base = base_at(time());
+  const BaseMotion bm = base_motion(base, params_.gravity);
+  ChainKinematics k;
+  chain_kinematics(k, chain_, base.angle, bm.velocity, q_, qd_);
+  double e = kinetic_energy(k);
+  for (int i = 0; i < chain_.size(); ++i) e -= chain_.mass[size_t(i)] * params_.gravity.dot(base.position + k.com[size_t(i)]);
+  return e;
+}
+
+}  // namespace celfx::linkage

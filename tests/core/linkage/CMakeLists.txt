@@ -1,0 +1,6 @@
+# SPDX-License-Identifier: Apache-2.0
+celfx_add_gtest(test_core_linkage
+  SOURCES
+    test_dynamics.cpp
+    test_simulator.cpp
+  LIBRARIES celfx_linkage)
