@@ -32,7 +32,24 @@ Status LinkageSimulator::set_link_lengths(const std::vector<double>& lengths) {
   if (int(lengths.size()) != chain_.size())
     return Status::bad_input("LinkageSimulator::set_link_lengths: " + std::to_string(lengths.size()) +
                              " lengths for " + std::to_string(chain_.size()) + " links");
-  return make_cylinder_chain(chain_, lengths, params_.radius, params_.density);
+  for (size_t i = 0; i < lengths.size(); ++i) {
+    if (!(lengths[i] > 0) || !std::isfinite(lengths[i]))
+      return Status::bad_input("LinkageSimulator::set_link_lengths: link " + std::to_string(i) + " has length " +
+                               std::to_string(lengths[i]));
+    const LinkInertia li = cylinder_link_inertia(lengths[i], params_.radius, params_.density);
+    chain_.length[i] = lengths[i];
+    chain_.mass[i] = li.mass;
+    chain_.inertia[i] = li.inertia;
+  }
+  return Status::ok();
+}
+
+Status LinkageSimulator::set_rest_angles(const Eigen::VectorXd& q_rest) {
+  if (q_rest.size() != Eigen::Index(chain_.size()))
+    return Status::bad_input("LinkageSimulator::set_rest_angles: " + std::to_string(q_rest.size()) + " angles for " +
+                             std::to_string(chain_.size()) + " links");
+  q_rest_ = q_rest;
+  return Status::ok();
 }
 
 Status LinkageSimulator::add_impulse(const Impulse& impulse) {

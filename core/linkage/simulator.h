@@ -73,6 +73,8 @@ class LinkageSimulator {
   void set_controller(JointController controller) { controller_ = std::move(controller); }
   /// Changes the links' lengths (and so masses and inertias), keeping q.
   Status set_link_lengths(const std::vector<double>& lengths);
+  /// Changes the rest angles of eq. 3-16's springs (and of the limits).
+  Status set_rest_angles(const Eigen::VectorXd& q_rest);
   Status add_impulse(const Impulse& impulse);
   /// Overrides the state (q, qd of chain size).
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// The in-betweens of one hair lock over one key interval (§3.2.33): the
+// chain starts at rest in key A's pose, is simulated (core/linkage) under
+// gravity, wind, impulses and a base moving from A's root to B's, with the
+// convergence torque towards B's angles (convergence.h); link lengths and
+// the springs' rest angles go linearly from A's to B's (the thesis
+// interpolates the lengths; moving the rest angles with them keeps eq.
+// 3-16's springs from pulling the lock back to A at the end). The root
+// follows a quintic ease from A's root to B's (still at both keys).
+//
+// Frame f of `frames` lies at time f / fps; the simulation's fixed step h
+// is the linkage's (1/1200 s by default), and frame f is the state at step
+// round(f * N / frames), N = round(frames / (fps h)) the interval's steps.
+// Frame 0 is key A and frame `frames` is key B (see IntervalResult for the
+// tolerance).
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/hair/convergence.h"
+#include "core/linkage/simulator.h"
+#include "core/status.h"
+
+namespace celfx::hair {
+
+using Vec2 = Eigen::Vector2d;
+
+/// A lock's joints at the two keys: root first, the same count (>= 2) in
+/// both (core/skeleton's resample_at_fractions gives B the joints of A),
+/// canonical frame.
+struct LockKeys {
+  std::vector<Vec2> key_a, key_b;
+};
+
+struct IntervalParams {
+  int frames = 12;    ///< frames from key A (0) to key B (frames), >= 1
+  double fps = 24.0;  ///< > 0
+  linkage::SimulationParams sim;
+  ConvergenceParams convergence;
+  std::vector<linkage::Impulse> impulses;  ///< times in seconds from key A
+};
+
+struct IntervalResult {
+  /// frames + 1 poses: the joint positions of every frame, root first.
+  std::vector<std::vector<Vec2>> joints;
+  /// Absolute link angles of every frame (the features of §3.2.34).
+  std::vector<Eigen::VectorXd> angles;
+  /// Per joint, the interval fraction s at which it arrived and was held;
+  /// 1 for a joint snapped at the end.
+  std::vector<double> arrival;
+  /// Largest |q - target| (rad) of the joints not arrived when s reached 1,
+  /// before they were snapped (0 when all had arrived).
+  double final_angle_error = 0;
+  /// Largest distance (px) between the last frame's joints and key B's: the
+  /// snap makes it round-off (the tests hold it to 1e-6 px).
+  double final_position_error = 0;
+};
+
+/// Simulates the interval. Fails on mismatched or degenerate keys (joint
+/// counts, coincident joints) or bad parameters.
+Status simulate_interval(IntervalResult& out, const LockKeys& keys, const IntervalParams& params);
+
+}  // namespace celfx::hair

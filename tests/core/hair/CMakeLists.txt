@@ -1,0 +1,7 @@
+# SPDX-License-Identifier: Apache-2.0
+celfx_add_gtest(test_core_hair
+  SOURCES
+    test_convergence.cpp
+    test_interval_cache.cpp
+    test_feature_frames.cpp
+  LIBRARIES celfx_hair)
