@@ -4,6 +4,12 @@ if(TARGET celfx_shadow)
   celfx_warnings(shadow_caster_bench)
   target_link_libraries(shadow_caster_bench PRIVATE celfx_shadow ${OpenCV_LIBS})
 endif()
+if(TARGET celfx_hair AND TARGET celfx_deform)
+  # HairInbetween core: ABA vs dense dynamics, ARAP, a whole interval.
+  add_executable(hair_bench EXCLUDE_FROM_ALL hair_bench.cpp)
+  celfx_warnings(hair_bench)
+  target_link_libraries(hair_bench PRIVATE celfx_hair celfx_deform)
+endif()
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_custom_target(bench

@@ -2,6 +2,8 @@
 #include "core/linkage/chain.h"
 
 #include <cmath>
+
+#include "core/linkage/sincos.h"
 #include <string>
 
 namespace celfx::linkage {
@@ -47,7 +49,8 @@ std::vector<Vec2> joint_positions(const SerialChain& chain, const BaseState& bas
   double theta = base.angle;
   for (int i = 0; i < chain.size(); ++i) {
     theta += q(i);
-    p.push_back(p.back() + chain.length[size_t(i)] * Vec2(std::cos(theta), std::sin(theta)));
+    const SinCos sc = sincos_of(theta);
+    p.push_back(p.back() + chain.length[size_t(i)] * Vec2(sc.c, sc.s));
   }
   return p;
 }

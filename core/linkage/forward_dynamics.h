@@ -10,6 +10,7 @@
 // without forming the joint-space inertia M. The armature term is what the
 // simulator's implicit joint springs and dampers add (simulator.h).
 
+#include <array>
 #include <vector>
 
 #include <Eigen/Core>
@@ -19,11 +20,12 @@
 
 namespace celfx::linkage {
 
-/// Scratch space, sized on first use; reuse one per thread.
+/// Scratch space, sized on first use; reuse one per thread. Articulated
+/// inertias are symmetric: six numbers each (a b c / d e / f of
+/// [a b c; b d e; c e f]).
 struct AbaWorkspace {
-  std::vector<SpatialInertia> IA;
-  std::vector<Force> pA;
-  std::vector<Motion> c, U;
+  std::vector<std::array<double, 6>> IA;
+  std::vector<std::array<double, 3>> pA, c, U;
   std::vector<double> D, u;
 };
 

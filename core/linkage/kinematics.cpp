@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "core/linkage/sincos.h"
+
 namespace celfx::linkage {
 
 void chain_kinematics(ChainKinematics& k, const SerialChain& chain, double base_angle, const Motion& base_velocity,
@@ -19,7 +21,8 @@ void chain_kinematics(ChainKinematics& k, const SerialChain& chain, double base_
   Motion v = base_velocity;
   for (size_t i = 0; i < n; ++i) {
     theta += q(Eigen::Index(i));
-    const Vec2 d(std::cos(theta), std::sin(theta));
+    const SinCos sc = sincos_of(theta);
+    const Vec2 d(sc.c, sc.s);
     k.joint[i] = p;
     k.direction[i] = d;
     k.com[i] = p + 0.5 * chain.length[i] * d;

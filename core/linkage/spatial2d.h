@@ -42,10 +42,14 @@ inline Motion revolute_axis(const Vec2& p) { return Motion(1.0, p.y(), -p.x()); 
 /// The spatial inertia, about the origin, of a body of mass `m` whose
 /// centre of mass is at `c` and whose rotational inertia about it is `ic`.
 inline SpatialInertia rigid_body_inertia(double m, const Vec2& c, double ic) {
+  // Element by element: Eigen's comma initializer costs more than the
+  // whole of a link's forward-dynamics step.
   SpatialInertia I;
-  I << ic + m * c.squaredNorm(), -m * c.y(), m * c.x(),  //
-      -m * c.y(), m, 0.0,                                 //
-      m * c.x(), 0.0, m;
+  I(0, 0) = ic + m * c.squaredNorm();
+  I(0, 1) = I(1, 0) = -m * c.y();
+  I(0, 2) = I(2, 0) = m * c.x();
+  I(1, 1) = I(2, 2) = m;
+  I(1, 2) = I(2, 1) = 0.0;
   return I;
 }
 

@@ -11,6 +11,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/linkage/linkage.h"
+#include "core/linkage/sincos.h"
 
 using namespace celfx;
 using namespace celfx::linkage;
@@ -181,4 +182,16 @@ TEST(Chain, FromJointsRoundTrips) {
   ASSERT_EQ(p.size(), joints.size());
   for (size_t i = 0; i < p.size(); ++i) EXPECT_LT((p[i] - joints[i]).norm(), 1e-9);
   EXPECT_FALSE(chain_from_joints(chain, q, {Vec2(1, 1), Vec2(1, 1)}, 0, 2, 1));
+}
+
+// Our sincos against libm over a wide range of angles.
+TEST(SinCos, MatchesLibm) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-200.0, 200.0);
+  for (int i = 0; i < 100000; ++i) {
+    const double x = i < 1000 ? (i - 500) * 3.14159265358979323846 / 8 : u(rng);
+    const SinCos sc = sincos_of(x);
+    ASSERT_NEAR(sc.s, std::sin(x), 1e-15) << x;
+    ASSERT_NEAR(sc.c, std::cos(x), 1e-15) << x;
+  }
 }
