@@ -73,6 +73,92 @@ std::vector<int> respace_joints(std::vector<int> idx, const Polyline& trunk) {
   return idx;
 }
 
+// The medial axis stops short of a lock's ends, and at a blunt end (the cut
+// root) it forks to the two corners, of which DSE keeps one, differently
+// in two keys. So each end is re-aimed: the trunk within kEndSkip times
+// the largest radius near that end is dropped, and replaced by the
+// straight continuation of the next stretch (kEndFit radii long, fitted by
+// its principal direction) out to the shape's boundary. Both keys of a lock
+// then end on the same edge, a pixel inside it. (Near-end radii: those
+// within the trunk's first kEndProbe of its length.)
+constexpr double kEndSkip = 1.5;
+constexpr double kEndFit = 3.0;
+constexpr double kEndProbe = 0.15;
+// The re-aimed end is walked in steps of this many pixels, while its cell
+// is at least kEndInset from the contour's cell centres (so the end lies
+// strictly inside the contour polygon, as a mesh handle must).
+constexpr double kEndStep = 0.5;
+constexpr double kEndInset = 1.0;
+// Trunk smoothing: passes of a (2 h + 1)-point moving average, ends fixed,
+// so that DCE sees the lock's bends rather than the pixel staircase.
+constexpr int kSmoothPasses = 2;
+constexpr int kSmoothHalfWidth = 2;
+
+void reaim_front(Polyline& trunk, std::vector<double>& radius, const MaskGrid& shape,
+                 const std::vector<double>& cell_radius) {
+  const size_t n = trunk.size();
+  if (n < 4) return;
+  std::vector<double> arc(n, 0.0);
+  for (size_t k = 1; k < n; ++k) arc[k] = arc[k - 1] + (trunk[k] - trunk[k - 1]).norm();
+  const double total = arc.back();
+  double rmax = 0;
+  for (size_t k = 0; k < n && arc[k] <= kEndProbe * total; ++k) rmax = std::max(rmax, radius[k]);
+  const double a = std::min(kEndSkip * rmax, total / 3), b = std::min(a + kEndFit * std::max(rmax, 1.0), total / 2);
+  const size_t ia = size_t(std::lower_bound(arc.begin(), arc.end(), a) - arc.begin());
+  const size_t ib = size_t(std::lower_bound(arc.begin(), arc.end(), b) - arc.begin());
+  if (ib >= n || ib < ia + 2) return;
+  // Principal direction of trunk[ia..ib], pointing to the front.
+  Vec2 mean = Vec2::Zero();
+  for (size_t k = ia; k <= ib; ++k) mean += trunk[k];
+  mean /= double(ib - ia + 1);
+  double sxx = 0, sxy = 0, syy = 0;
+  for (size_t k = ia; k <= ib; ++k) {
+    const Vec2 d = trunk[k] - mean;
+    sxx += d.x() * d.x();
+    sxy += d.x() * d.y();
+    syy += d.y() * d.y();
+  }
+  const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  Vec2 dir(std::cos(angle), std::sin(angle));
+  if (dir.dot(trunk[ia] - trunk[ib]) < 0) dir = -dir;
+  auto cell_of = [&](const Vec2& p, int& i, int& j) {
+    i = int(std::floor(p.x() - shape.x0));
+    j = int(std::floor(p.y() - shape.y0));
+    return shape.at(i, j);
+  };
+  Polyline ext;
+  std::vector<double> ext_r;
+  for (int step = 1;; ++step) {
+    const Vec2 q = trunk[ia] + (step * kEndStep) * dir;
+    int i = 0, j = 0;
+    if (!cell_of(q, i, j) || cell_radius[size_t(j) * size_t(shape.width) + size_t(i)] < kEndInset + 0.5) break;
+    if (step % 2 == 0) {  // one point per pixel of length
+      ext.push_back(q);
+      ext_r.push_back(cell_radius[size_t(j) * size_t(shape.width) + size_t(i)]);
+    }
+  }
+  Polyline t(ext.rbegin(), ext.rend());
+  std::vector<double> r(ext_r.rbegin(), ext_r.rend());
+  t.insert(t.end(), trunk.begin() + std::ptrdiff_t(ia), trunk.end());
+  r.insert(r.end(), radius.begin() + std::ptrdiff_t(ia), radius.end());
+  trunk = std::move(t);
+  radius = std::move(r);
+}
+
+void smooth_polyline(Polyline& p) {
+  const int n = int(p.size());
+  for (int pass = 0; pass < kSmoothPasses; ++pass) {
+    const Polyline src = p;
+    for (int k = 1; k + 1 < n; ++k) {
+      // The window shrinks near the ends so that it stays centred.
+      const int h = std::min({kSmoothHalfWidth, k, n - 1 - k});
+      Vec2 sum = Vec2::Zero();
+      for (int d = -h; d <= h; ++d) sum += src[size_t(k + d)];
+      p[size_t(k)] = sum / double(2 * h + 1);
+    }
+  }
+}
+
 double mean_radius(const std::vector<double>& r, size_t from, size_t to) {
   double s = 0;
   for (size_t k = from; k < to; ++k) s += r[k];
@@ -163,6 +249,13 @@ Status extract_skeleton(Skeleton& out, const MaskGrid& grid, const SkeletonParam
     out.trunk.push_back(centre(c));
     out.trunk_radius.push_back(radius[size_t(c)]);
   }
+  // Both ends re-aimed out to the boundary, then the staircase smoothed.
+  for (int end = 0; end < 2; ++end) {
+    reaim_front(out.trunk, out.trunk_radius, shape, radius);
+    std::reverse(out.trunk.begin(), out.trunk.end());
+    std::reverse(out.trunk_radius.begin(), out.trunk_radius.end());
+  }
+  smooth_polyline(out.trunk);
 
   // 7. The joints: DCE of the open trunk.
   DceParams jp;

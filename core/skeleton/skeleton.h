@@ -8,9 +8,9 @@
 //  - The destination comes first, the inputs after it; the result is a
 //    Status whose message names the bad argument.
 //  - Coordinates are the canonical pixel frame (core/image/roi.h): x right,
-//    y UP. A pixel (x, y) stands for its centre (x + 0.5, y + 0.5); every
-//    point returned lies on such a centre (the joints, picked from the
-//    trunk's cells, too).
+//    y UP. A pixel (x, y) stands for its centre (x + 0.5, y + 0.5): the
+//    contour and the branches are such centres; the trunk (and the joints
+//    on it) is smoothed, off the grid.
 //  - Results are deterministic: ties are broken by index or scan order,
 //    never by addresses or thread timing. Nothing here uses threads; call
 //    it from as many as you like (no shared state).
@@ -25,7 +25,12 @@
 //     points lie on two different partition segments (skeleton_growing.h);
 //  5. DSE pruning by reconstruction area (dse.h, eqs. 3-11, 3-12);
 //  6. the trunk: the longest path of what is left, root first
-//     (skeleton_graph.h);
+//     (skeleton_graph.h). The medial axis stops short of the ends and, at
+//     a blunt end (a cut root), forks to the corners; so each end is
+//     re-aimed along the trunk's direction out to the boundary, and the
+//     pixel staircase smoothed: the two keys of a lock then agree. An end
+//     stays a pixel inside the contour, so a pointed tip's trunk stops
+//     where the lock is 3 px wide;
 //  7. DCE again on the trunk: the joints of the serial linkage; a link
 //     shorter than half the mean link (DCE keeps any sharp turn, even a
 //     two-pixel thinning hook) is merged and the longest link split
@@ -62,8 +67,8 @@ struct Skeleton {
   Polyline contour;                   ///< boundary cell centres, closed polygon
   std::vector<int> contour_partition; ///< indices into contour kept by DCE
   std::vector<Polyline> branches;     ///< the pruned skeleton, node to node
-  Polyline trunk;                     ///< longest path, root first, one point per cell
-  std::vector<double> trunk_radius;   ///< EDT radius at each trunk point (pixels)
+  Polyline trunk;                     ///< root to tip, about one point per pixel, smoothed
+  std::vector<double> trunk_radius;   ///< EDT radius at each trunk point's cell (pixels)
   Polyline joints;                    ///< DCE of the trunk, root first
   std::vector<int> joint_trunk_index; ///< index into trunk of each joint
   DseReport pruning;                  ///< what DSE removed

@@ -4,4 +4,5 @@ celfx_add_gtest(test_core_hair
     test_convergence.cpp
     test_interval_cache.cpp
     test_feature_frames.cpp
-  LIBRARIES celfx_hair)
+    test_pipeline.cpp
+  LIBRARIES celfx_hair celfx_skeleton celfx_deform)

@@ -121,7 +121,12 @@ TEST(Skeleton, TaperedLockIsRootedAtItsThickEnd) {
   Skeleton r;
   ASSERT_TRUE(extract_skeleton(r, m.cview(), 0, hint));
   EXPECT_GT(r.trunk.front().x(), r.trunk.back().x());
-  EXPECT_EQ(r.trunk.size(), s.trunk.size());
+  EXPECT_NEAR(double(r.trunk.size()), double(s.trunk.size()), 2.0);
+  // The re-aimed ends reach the lock's ends: the root edge at x = 10, and
+  // towards the tip at x = 130 where the lock is still 3 px wide (x = 115:
+  // an end keeps a pixel between itself and the contour).
+  EXPECT_LT(s.trunk.front().x(), 13.0);
+  EXPECT_GT(s.trunk.back().x(), 112.0);
 }
 
 // The same rectangle as a polygon (edges between pixel centres' rows) and
@@ -136,7 +141,7 @@ TEST(Skeleton, PolygonAndMaskAgree) {
   for (size_t k = 0; k < a.trunk.size(); ++k) EXPECT_EQ(a.trunk[k], b.trunk[k]);
 }
 
-TEST(Skeleton, DeterministicAndOnPixelCentres) {
+TEST(Skeleton, DeterministicAndInside) {
   auto inside = [](double x, double y) {
     return std::hypot((x - 60) / 50, (y - 30) / 12) < 1 && !(std::hypot(x - 80, y - 40) < 6);
   };
@@ -146,10 +151,13 @@ TEST(Skeleton, DeterministicAndOnPixelCentres) {
   ASSERT_TRUE(extract_skeleton(b, m.cview(), 0));
   ASSERT_EQ(a.joints.size(), b.joints.size());
   for (size_t k = 0; k < a.joints.size(); ++k) EXPECT_EQ(a.joints[k], b.joints[k]);
-  for (const Vec2& p : a.trunk) {
-    EXPECT_EQ(p.x() - std::floor(p.x()), 0.5);
-    EXPECT_EQ(p.y() - std::floor(p.y()), 0.5);
-  }
+  for (const Polyline& br : a.branches)
+    for (const Vec2& p : br) {
+      EXPECT_EQ(p.x() - std::floor(p.x()), 0.5);
+      EXPECT_EQ(p.y() - std::floor(p.y()), 0.5);
+    }
+  // Trunk and joints lie inside the lock.
+  for (const Vec2& p : a.trunk) EXPECT_TRUE(inside(p.x(), p.y())) << p.transpose();
 }
 
 TEST(Skeleton, RejectsBadInput) {
