@@ -20,20 +20,32 @@ Status mask_grid_from_image(MaskGrid& grid, ConstImageView mask, int channel, fl
   if (channel < 0 || channel >= mask.nchannels())
     return Status::bad_param("mask_grid_from_image: channel " + std::to_string(channel) + " of a " +
                              std::to_string(mask.nchannels()) + "-channel mask");
-  const Roi b = mask.bounds();
+  // The grid covers the inside pixels' bounding box only: a lock is small
+  // beside the frame it is drawn in.
+  const Roi full = mask.bounds();
+  auto is_inside = [&](int x, int y) {
+    const float v = mask.pixel(x, y)[channel];
+    return std::isfinite(v) && v > threshold;
+  };
+  int x1 = full.x2, y1 = full.y2, x2 = full.x1, y2 = full.y1;
+  for (int y = full.y1; y < full.y2; ++y)
+    for (int x = full.x1; x < full.x2; ++x)
+      if (is_inside(x, y)) {
+        x1 = std::min(x1, x);
+        y1 = std::min(y1, y);
+        x2 = std::max(x2, x + 1);
+        y2 = std::max(y2, y + 1);
+      }
+  if (x2 <= x1) x2 = x1 = full.x1, y2 = y1 = full.y1;  // nothing inside: an empty grid
+  const Roi b(x1, y1, x2, y2);
   grid.x0 = b.x1 - kMargin;
   grid.y0 = b.y1 - kMargin;
   grid.width = b.width() + 2 * kMargin;
   grid.height = b.height() + 2 * kMargin;
   grid.inside.assign(size_t(grid.width) * size_t(grid.height), 0);
-  for (int y = b.y1; y < b.y2; ++y) {
-    const float* row = mask.pixel(b.x1, y);
-    for (int x = b.x1; x < b.x2; ++x) {
-      const float v = row[size_t(x - b.x1) * size_t(mask.nchannels()) + size_t(channel)];
-      if (std::isfinite(v) && v > threshold)
-        grid.inside[size_t(y - grid.y0) * size_t(grid.width) + size_t(x - grid.x0)] = 1;
-    }
-  }
+  for (int y = b.y1; y < b.y2; ++y)
+    for (int x = b.x1; x < b.x2; ++x)
+      if (is_inside(x, y)) grid.inside[size_t(y - grid.y0) * size_t(grid.width) + size_t(x - grid.x0)] = 1;
   return Status::ok();
 }
 

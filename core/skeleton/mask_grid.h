@@ -28,9 +28,10 @@ struct MaskGrid {
   Vec2 centre(int i, int j) const { return Vec2(x0 + i + 0.5, y0 + j + 0.5); }
 };
 
-/// The pixels of `mask` whose channel `channel` is > threshold (the brief's
-/// 0.5), with one empty cell of margin around the image so that the shape
-/// never touches the grid's edge. Non-finite values read as outside.
+/// The pixels of `mask` whose channel `channel` is > threshold (0.5 by
+/// default), on a grid over their bounding box with one empty cell of
+/// margin, so that the shape never touches the grid's edge. Non-finite
+/// values read as outside.
 Status mask_grid_from_image(MaskGrid& grid, ConstImageView mask, int channel, float threshold = 0.5f);
 
 /// The pixels whose centres lie inside the closed polygon `polygon`

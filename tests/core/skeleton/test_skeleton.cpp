@@ -171,3 +171,17 @@ TEST(Skeleton, RejectsBadInput) {
   EXPECT_EQ(extract_skeleton(s, one.cview(), 0, p).code(), StatusCode::BadParam);
   EXPECT_EQ(extract_skeleton(s, Polyline{Vec2(0, 0), Vec2(1, 1)}).code(), StatusCode::BadInput);
 }
+
+// A lock in a whole HD frame, away from the origin and with negative
+// bounds, gives the tight image's skeleton moved with it (the grid covers
+// the lock's bounding box only).
+TEST(Skeleton, PlacementInLargeFrame) {
+  const Image tight = mask_of(Roi(0, 0, 120, 40), [](double x, double y) { return in_rect(x, y, 10, 10, 110, 30); });
+  const Image big = mask_of(Roi(-100, -50, 1820, 1030),
+                            [](double x, double y) { return in_rect(x, y, 10 + 700, 10 + 400, 110 + 700, 30 + 400); });
+  Skeleton a, b;
+  ASSERT_TRUE(extract_skeleton(a, tight.cview(), 0));
+  ASSERT_TRUE(extract_skeleton(b, big.cview(), 0));
+  ASSERT_EQ(a.joints.size(), b.joints.size());
+  for (size_t k = 0; k < a.joints.size(); ++k) EXPECT_LT((b.joints[k] - a.joints[k] - Vec2(700, 400)).norm(), 1e-9);
+}
