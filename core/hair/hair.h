@@ -15,6 +15,21 @@
 // argument; results are deterministic, bitwise, whatever the thread or the
 // order of requests.
 
+// Putting it together (what plugins/HairInbetween does per lock and key
+// interval; tests/core/hair/test_pipeline.cpp does it end to end):
+//  1. skeleton::extract_skeleton of the lock's mask (or contour) at key A
+//     and key B, with a root_hint at the head for both;
+//  2. key A's joints; key B's by skeleton::resample_at_fractions(B.trunk,
+//     skeleton::arclength_fractions(A.joints)), so joint k is the same
+//     point of the lock in both keys;
+//  3. IntervalCache::get (or simulate_interval) with LockKeys{A, B} and the
+//     frame count: frames + 1 joint poses, frame 0 = A, last = B;
+//     for feature frames, simulate k times the frames and keep
+//     select_feature_frames(motion_features(result.angles), frames + 1);
+//  4. deform::build_lock_mesh(A.contour, A joints) and ArapDeformer::init
+//     once per lock; ArapDeformer::deform with each frame's joints gives
+//     the frame's contour (mesh.contour's vertices), to fill or stroke.
+//
 #include "core/hair/convergence.h"
 #include "core/hair/feature_frames.h"
 #include "core/hair/interval.h"

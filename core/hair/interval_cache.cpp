@@ -2,6 +2,8 @@
 #include "core/hair/interval_cache.h"
 
 #include <cstring>
+#include <exception>
+#include <new>
 #include <type_traits>
 
 namespace celfx::hair {
@@ -102,6 +104,9 @@ Status IntervalCache::get(std::shared_ptr<const IntervalResult>& out, const Lock
       s = simulate_interval(*result, keys, params);
     } catch (const std::bad_alloc&) {
       s = Status::error("simulate_interval: out of memory", StatusCode::OutOfMemory);
+    } catch (const std::exception& e) {
+      // Waiters must get an answer, never a broken promise.
+      s = Status::error(std::string("simulate_interval: ") + e.what());
     }
     promise.set_value(Outcome(s, s ? std::shared_ptr<const IntervalResult>(std::move(result)) : nullptr));
     if (!s) {
