@@ -141,4 +141,18 @@ Status select_feature_frames(std::vector<int>& selected, const std::vector<Eigen
   return Status::ok();
 }
 
+Status select_interval_frames(IntervalResult& out, std::vector<int>& picked, const IntervalResult& simulated, int count,
+                              const FeatureFrameParams& params) {
+  if (Status s = select_feature_frames(picked, motion_features(simulated.angles), count, params); !s) return s;
+  out = IntervalResult{};
+  out.arrival = simulated.arrival;
+  out.final_angle_error = simulated.final_angle_error;
+  out.final_position_error = simulated.final_position_error;
+  for (int f : picked) {
+    out.joints.push_back(simulated.joints[size_t(f)]);
+    out.angles.push_back(simulated.angles[size_t(f)]);
+  }
+  return Status::ok();
+}
+
 }  // namespace celfx::hair

@@ -22,6 +22,7 @@
 
 #include <Eigen/Core>
 
+#include "core/hair/interval.h"
 #include "core/status.h"
 
 namespace celfx::hair {
@@ -49,5 +50,12 @@ double fit_gaussian_width(const std::vector<double>& x, const std::vector<double
 /// last frame among them). Fails when count < 2 or count > frames.
 Status select_feature_frames(std::vector<int>& selected, const std::vector<Eigen::VectorXd>& features, int count,
                              const FeatureFrameParams& params = {});
+
+/// §3.2.34 on an interval: `out` holds the `count` feature frames of
+/// `simulated` (its frames, angles and arrival, in order; frame 0 and the
+/// last among them), `picked` their indices into `simulated`. Simulate
+/// more frames than the storyboard's count (say 4x) and keep count of them.
+Status select_interval_frames(IntervalResult& out, std::vector<int>& picked, const IntervalResult& simulated, int count,
+                              const FeatureFrameParams& params = {});
 
 }  // namespace celfx::hair

@@ -24,8 +24,8 @@
 //     point of the lock in both keys;
 //  3. IntervalCache::get (or simulate_interval) with LockKeys{A, B} and the
 //     frame count: frames + 1 joint poses, frame 0 = A, last = B;
-//     for feature frames, simulate k times the frames and keep
-//     select_feature_frames(motion_features(result.angles), frames + 1);
+//     for feature frames, simulate k times the frames and keep frames + 1
+//     of them by select_interval_frames;
 //  4. deform::build_lock_mesh(A.contour, A joints) and ArapDeformer::init
 //     once per lock; ArapDeformer::deform with each frame's joints gives
 //     the frame's contour (mesh.contour's vertices), to fill or stroke.

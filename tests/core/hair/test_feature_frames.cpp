@@ -87,4 +87,12 @@ TEST(FeatureFrames, OnSimulatedMotion) {
   ASSERT_EQ(sel.size(), 14u);
   EXPECT_EQ(sel.front(), 0);
   EXPECT_EQ(sel.back(), 48);
+  // The interval form: the same frames, and the poses of those frames.
+  IntervalResult kept;
+  std::vector<int> picked;
+  ASSERT_TRUE(select_interval_frames(kept, picked, r, 14));
+  EXPECT_EQ(picked, sel);
+  ASSERT_EQ(kept.joints.size(), 14u);
+  for (size_t k = 0; k < picked.size(); ++k) EXPECT_EQ(kept.joints[k], r.joints[size_t(picked[k])]);
+  EXPECT_EQ(kept.joints.back(), r.joints.back());
 }
