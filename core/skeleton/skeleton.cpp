@@ -2,6 +2,7 @@
 #include "core/skeleton/skeleton.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <string>

@@ -69,7 +69,8 @@ struct Skeleton {
   std::vector<Polyline> branches;     ///< the pruned skeleton, node to node
   Polyline trunk;                     ///< root to tip, about one point per pixel, smoothed
   std::vector<double> trunk_radius;   ///< EDT radius at each trunk point's cell (pixels)
-  Polyline joints;                    ///< DCE of the trunk, root first
+  Polyline joints;                    ///< DCE of the trunk, root first; joint_count
+                                      ///< of them (fewer only when the trunk has fewer points)
   std::vector<int> joint_trunk_index; ///< index into trunk of each joint
   DseReport pruning;                  ///< what DSE removed
 };

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "core/skeleton/skeleton.h"
 #include "skeleton_test_util.h"
@@ -184,4 +185,55 @@ TEST(Skeleton, PlacementInLargeFrame) {
   ASSERT_TRUE(extract_skeleton(b, big.cview(), 0));
   ASSERT_EQ(a.joints.size(), b.joints.size());
   for (size_t k = 0; k < a.joints.size(); ++k) EXPECT_LT((b.joints[k] - a.joints[k] - Vec2(700, 400)).norm(), 1e-9);
+}
+
+// Forty random locks (a tapering band along a random arc, any direction):
+// the trunk runs inside the lock from the root end to the tip end, the
+// joints are as many as asked, no link is shorter than half the mean.
+TEST(Skeleton, RandomLocksProperties) {
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    const double heading = 2 * kPi * u(rng), bend = (u(rng) - 0.5) * 2.0, len = 60 + 80 * u(rng);
+    const double half_root = 5 + 7 * u(rng);
+    const Vec2 root(100, 100);
+    // The lock's centre line c(s), s in [0, len], turning by `bend` in all.
+    auto centre_at = [&](double s) {
+      const double a = heading + bend * s / len;
+      if (std::abs(bend) < 1e-9) return Vec2(root + s * Vec2(std::cos(heading), std::sin(heading)));
+      const double k = bend / len;
+      return Vec2(root + Vec2(std::sin(a) - std::sin(heading), std::cos(heading) - std::cos(a)) / k);
+    };
+    std::vector<Vec2> samples;
+    for (int i = 0; i <= 400; ++i) samples.push_back(centre_at(len * i / 400.0));
+    auto inside = [&](double x, double y) {
+      for (int i = 0; i <= 400; ++i) {
+        const double half = half_root * (1 - i / 400.0) + 1.0;
+        if ((Vec2(x, y) - samples[size_t(i)]).squaredNorm() <= half * half) return true;
+      }
+      return false;
+    };
+    // The mask, disk by disk (the same disks as `inside`).
+    Image m(Roi(-60, -60, 260, 260), 1);
+    for (int i = 0; i <= 400; ++i) {
+      const double half = half_root * (1 - i / 400.0) + 1.0;
+      const Vec2& c = samples[size_t(i)];
+      for (int y = int(std::floor(c.y() - half)) - 1; y <= int(std::ceil(c.y() + half)); ++y)
+        for (int x = int(std::floor(c.x() - half)) - 1; x <= int(std::ceil(c.x() + half)); ++x)
+          if (m.bounds().contains(x, y) && (Vec2(x + 0.5, y + 0.5) - c).squaredNorm() <= half * half)
+            m.pixel(x, y)[0] = 1.0f;
+    }
+    SkeletonParams p;
+    p.joint_count = 5 + trial % 6;
+    p.root_hint = root;
+    Skeleton s;
+    ASSERT_TRUE(extract_skeleton(s, m.cview(), 0, p)) << "trial " << trial;
+    ASSERT_EQ(int(s.joints.size()), p.joint_count) << "trial " << trial;
+    for (const Vec2& q : s.trunk) EXPECT_TRUE(inside(q.x(), q.y())) << "trial " << trial << " " << q.transpose();
+    EXPECT_LT((s.trunk.front() - root).norm(), half_root + 4) << "trial " << trial;
+    EXPECT_LT((s.trunk.back() - samples.back()).norm(), 0.25 * len) << "trial " << trial;
+    const double mean_link = polyline_length(s.trunk) / double(s.joints.size() - 1);
+    for (size_t k = 1; k < s.joints.size(); ++k)
+      EXPECT_GE((s.joints[k] - s.joints[k - 1]).norm(), 0.5 * mean_link - 1e-9) << "trial " << trial;
+  }
 }
