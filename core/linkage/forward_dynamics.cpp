@@ -54,12 +54,14 @@ void articulated_body_forward_dynamics(Eigen::VectorXd& qdd, const ChainKinemati
     const double U2 = A[2] + A[4] * s1 + A[5] * s2;
     const double D = U0 + s1 * U1 + s2 * U2 + (has_arm ? armature(Eigen::Index(i)) : 0.0);
     const double u = tau(Eigen::Index(i)) - (p[0] + s1 * p[1] + s2 * p[2]);
+    // 1 / D is kept (one division per link; an infinite armature, a held
+    // joint, gives 0: no acceleration, its outboard inertia passed whole).
+    const double invD = 1.0 / D;
     ws.U[i] = {U0, U1, U2};
-    ws.D[i] = D;
+    ws.D[i] = invD;
     ws.u[i] = u;
     if (i == 0) break;
     // Ia = IA - U U^T / D, passed to the parent with pa = p + Ia c + U u / D.
-    const double invD = 1.0 / D;
     const double W0 = U0 * invD, W1 = U1 * invD, W2 = U2 * invD;
     const double a = A[0] - U0 * W0, b = A[1] - U0 * W1, c = A[2] - U0 * W2;
     const double d = A[3] - U1 * W1, e = A[4] - U1 * W2, f = A[5] - U2 * W2;
@@ -83,7 +85,7 @@ void articulated_body_forward_dynamics(Eigen::VectorXd& qdd, const ChainKinemati
     a1 += ws.c[i][1];
     a2 += ws.c[i][2];
     const auto& U = ws.U[i];
-    const double qi = (ws.u[i] - (U[0] * a0 + U[1] * a1 + U[2] * a2)) / ws.D[i];
+    const double qi = (ws.u[i] - (U[0] * a0 + U[1] * a1 + U[2] * a2)) * ws.D[i];
     qdd(Eigen::Index(i)) = qi;
     a0 += qi;
     a1 += k.axis[i](1) * qi;

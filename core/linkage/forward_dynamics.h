@@ -26,7 +26,7 @@ namespace celfx::linkage {
 struct AbaWorkspace {
   std::vector<std::array<double, 6>> IA;
   std::vector<std::array<double, 3>> pA, c, U;
-  std::vector<double> D, u;
+  std::vector<double> D, u;  ///< D holds 1 / D_i
 };
 
 /// qdd for the chain in state `k` (chain_kinematics) with joint torques tau
