@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include <Eigen/Geometry>
 
@@ -102,4 +103,21 @@ TEST(Arap, RejectsWrongHandleCount) {
   make_strip(s);
   std::vector<Vec2> out;
   EXPECT_EQ(s.arap.deform(out, {Vec2(0, 0)}).code(), StatusCode::BadInput);
+}
+
+// Frames deformed from several threads at once, in any order, equal the
+// same frames deformed one by one (deform depends on its handles only).
+TEST(Arap, ConcurrentFramesMatchSequential) {
+  Strip s;
+  make_strip(s);
+  std::vector<std::vector<Vec2>> handles, seq(8), par(8);
+  for (int f = 0; f < 8; ++f) handles.push_back(bent(s.joints, f * 0.2));
+  for (int f = 0; f < 8; ++f) ASSERT_TRUE(s.arap.deform(seq[size_t(f)], handles[size_t(f)]));
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (int f = 7 - t; f >= 0; f -= 4) EXPECT_TRUE(s.arap.deform(par[size_t(f)], handles[size_t(f)]));
+    });
+  for (auto& t : threads) t.join();
+  for (int f = 0; f < 8; ++f) EXPECT_EQ(seq[size_t(f)], par[size_t(f)]) << "frame " << f;
 }
