@@ -236,6 +236,27 @@ def clip_labels(args, plugin):
     return {m.group(1): m.group(2) for m in re.finditer(r"^  (\S+)\s+(.+?)(?: \(.*\))?$", block, re.M)}
 
 
+def run_natron(cmd, env):
+    """Runs natron-render; True when Natron rendered. NatronRenderer 2.5 now and
+    then aborts while quitting, after "Rendering finished", with "QThread:
+    Destroyed while thread is still running" (exit 134): its own teardown
+    race, seen in Read -> Write graphs without any plugin. The frames were
+    written whole by then, so that exit counts as rendered, and says so; any
+    other failure (a crash in a render: 139) fails."""
+    run = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    said = run.stdout + run.stderr
+    if run.returncode == 0:
+        return True, said
+    teardown = ("Rendering finished" in said and "QThread: Destroyed while thread is still running" in said
+                and "exited 134" in said)
+    if teardown:
+        print("note: Natron aborted while quitting after it had rendered (its QThread teardown race); "
+              "the frames are complete")
+        return True, said
+    print(said)
+    return False, said
+
+
 def run_in_natron(args, case):
     render = os.path.join(args.natron, "natron-render") if args.natron else ""
     if not render or not os.access(render, os.X_OK):
@@ -287,9 +308,7 @@ def run_in_natron(args, case):
         the same values."""
         out = path.replace(".exr", ".natron_read.exr")
         cmd = [render] + ([] if frame_pattern(path) is None else fr) + [path, out]
-        run = subprocess.run(cmd, env=natron_env, capture_output=True, text=True)
-        if run.returncode != 0:
-            print(run.stdout + run.stderr)
+        if not run_natron(cmd, natron_env)[0]:
             raise RuntimeError("Natron could not read " + path)
         return out
 
@@ -320,9 +339,9 @@ def run_in_natron(args, case):
             cmd += ["--clip", f"{labels.get(name, name)}={path}"]
         cmd += [source, nat_out]
         print("$", " ".join(cmd), flush=True)
-        run = subprocess.run(cmd, env=natron_env)
-        if run.returncode != 0:
-            print(f"FAIL: Natron did not render layer {layer} (exit {run.returncode})")
+        rendered, said = run_natron(cmd, natron_env)
+        if not rendered:
+            print(f"FAIL: Natron did not render layer {layer}")
             ok = False
             continue
         for frame in range(first, last + 1):
