@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// Step 3: dense vectors from the initial ones (§4.1.32), per region.
+//
+// Discrete energy on the pixels of each region (links between 4-neighbours
+// of one region, w = eta / 2 on Gamma, 0 elsewhere):
+//     E(n) = sum over links |n_i - n_j|^2 + sum_i w_i |n_i - n*_i|^2
+// (the H1 term of eqs. 4.1/4.2 and their fidelity term). Region edges are
+// free (natural boundary conditions); regions never interact.
+//
+// inpaint_h1 — eq. 4.1: min E. Each component solves (L + w) n = w n*, one
+// MG-PCG solve each (multigrid.h).
+//
+// inpaint_divergence_free — eq. 4.2: min E subject to div t = 0,
+// t = (n2, -n1), i.e. curl n = 0. On a region that is simply connected
+// this is n = grad phi (surface.h). Augmented Lagrangian (the method the
+// thesis names, [88]) for min E(n) s.t. n = grad phi, in scaled form with
+// penalty rho and multiplier u:
+//     n   <- argmin E(n) + rho |n - grad phi + u|^2
+//            : (L + w + rho) n = w n* + rho (grad phi - u), per component
+//     phi <- argmin |n + u - grad phi|^2           : one Poisson solve
+//     u   <- u + n - grad phi
+// The returned field is grad phi, so it is curl-free to rounding (discrete
+// curl of a centred gradient is 0 in the interior), and phi is the height's
+// potential. Plain ALM needs O(region size) iterations to carry the
+// constraint across a region, so it runs coarse to fine (nested
+// iteration): the problem is restricted to a pyramid of 2x2 cells (region =
+// majority of the children, w summed, n* w-weighted), solved on the
+// coarsest level, and each solution (n, phi, u) is prolonged to the next
+// level as the initial guess, where only the detail is left to converge.
+// Stopping rule per level: primal residual |n - grad phi| / |grad phi| and
+// relative change of grad phi both below `constraint_tolerance`, or
+// `max_outer` iterations. Inner solves are warm-started and inexact
+// (`tolerance`).
+
+#include <functional>
+#include <vector>
+
+#include "core/autoshade/grid.h"
+#include "core/status.h"
+
+namespace celfx::autoshade {
+
+struct InpaintProblem {
+  GridShape shape;
+  std::vector<int32_t> labels;  ///< regions, kNoRegion outside
+  std::vector<float> weight;    ///< w = eta / 2 on Gamma, 0 elsewhere
+  std::vector<float> n1, n2;    ///< n* where weight > 0
+};
+
+struct InpaintOptions {
+  double tolerance = 1e-4;             ///< inner linear solves (relative residual)
+  int max_iterations = 200;            ///< per inner solve
+  double constraint_tolerance = 1e-3;  ///< eq. 4.2: outer stopping rule
+  int max_outer = 60;                  ///< eq. 4.2: outer iterations per level
+  double penalty = 1.0;                ///< eq. 4.2: rho
+  int coarsest_size = 48;              ///< eq. 4.2: pyramid stops when both sides are at most this
+};
+
+struct InpaintResult {
+  std::vector<double> n1, n2;  ///< dense vectors
+  std::vector<double> phi;     ///< eq. 4.2: the potential, n = grad phi; eq. 4.1: empty
+  int iterations = 0;          ///< eq. 4.2: outer iterations on the finest level; eq. 4.1: CG iterations
+  int linear_iterations = 0;   ///< CG iterations of all solves
+  double residual = 0.0;       ///< eq. 4.2: final primal residual; eq. 4.1: worst relative residual
+  bool converged = false;
+};
+
+/// E(n) of the problem (for tests and reports).
+double inpaint_energy(const InpaintProblem& p, const std::vector<double>& n1, const std::vector<double>& n2);
+
+Status inpaint_h1(InpaintResult& out, const InpaintProblem& p, const InpaintOptions& opt, int nthreads,
+                  const std::function<bool()>& aborted = {});
+
+Status inpaint_divergence_free(InpaintResult& out, const InpaintProblem& p, const InpaintOptions& opt, int nthreads,
+                               const std::function<bool()>& aborted = {});
+
+}  // namespace celfx::autoshade

@@ -1,0 +1,316 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "core/autoshade/multigrid.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/algo/parallel.h"
+
+namespace celfx::autoshade {
+namespace {
+
+// Rows [y0, y1) of the grid in chunks on up to `nthreads` threads.
+void for_rows(const GridShape& s, int nthreads, const std::function<void(int, int)>& body) {
+  parallel_for(0, s.height, threads_for(s.size(), nthreads), body);
+}
+
+// Sum over the grid of term(i), in double, per fixed block of rows.
+double grid_sum(const GridShape& s, int nthreads, const std::function<double(size_t, size_t)>& span_sum) {
+  const int nblocks = (s.height + kReductionRows - 1) / kReductionRows;
+  std::vector<double> partial(size_t(nblocks), 0.0);
+  parallel_for(0, nblocks, threads_for(s.size(), nthreads), [&](int b0, int b1) {
+    for (int b = b0; b < b1; ++b) {
+      const int y0 = b * kReductionRows, y1 = std::min(s.height, y0 + kReductionRows);
+      partial[size_t(b)] = span_sum(s.index(0, y0), s.index(0, y1));
+    }
+  });
+  double total = 0;
+  for (double p : partial) total += p;
+  return total;
+}
+
+double dot(const GridShape& s, const std::vector<double>& a, const std::vector<double>& b, int nthreads) {
+  return grid_sum(s, nthreads, [&](size_t i0, size_t i1) {
+    double acc = 0;
+    for (size_t i = i0; i < i1; ++i) acc += double(a[i]) * double(b[i]);
+    return acc;
+  });
+}
+
+// out = f - A u over rows [y0, y1).
+void residual_rows(const LinkOperator& a, const std::vector<double>& u, const std::vector<double>& f,
+                   std::vector<double>& out, int y0, int y1) {
+  const int w = a.shape.width, h = a.shape.height;
+  for (int y = y0; y < y1; ++y) {
+    const size_t row = a.shape.index(0, y);
+    for (int x = 0; x < w; ++x) {
+      const size_t i = row + size_t(x);
+      const double ui = u[i];
+      double acc = a.shift[i] * ui;
+      if (x + 1 < w) acc += a.east[i] * (ui - u[i + 1]);
+      if (x > 0) acc += a.east[i - 1] * (ui - u[i - 1]);
+      if (y + 1 < h) acc += a.north[i] * (ui - u[i + size_t(w)]);
+      if (y > 0) acc += a.north[i - size_t(w)] * (ui - u[i - size_t(w)]);
+      out[i] = f[i] - acc;
+    }
+  }
+}
+
+}  // namespace
+
+LinkOperator region_laplacian(GridShape shape, const std::vector<int32_t>& labels) {
+  LinkOperator op(shape);
+  for (int y = 0; y < shape.height; ++y)
+    for (int x = 0; x < shape.width; ++x) {
+      const size_t i = shape.index(x, y);
+      const int32_t l = labels[i];
+      if (l == kNoRegion) continue;
+      if (x + 1 < shape.width && labels[i + 1] == l) op.east[i] = 1.0f;
+      if (y + 1 < shape.height && labels[i + size_t(shape.width)] == l) op.north[i] = 1.0f;
+    }
+  return op;
+}
+
+void apply_operator(const LinkOperator& a, const std::vector<double>& u, std::vector<double>& out, int nthreads) {
+  out.resize(a.shape.size());
+  const int w = a.shape.width, h = a.shape.height;
+  for_rows(a.shape, nthreads, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const size_t row = a.shape.index(0, y);
+      for (int x = 0; x < w; ++x) {
+        const size_t i = row + size_t(x);
+        const double ui = u[i];
+        double acc = a.shift[i] * ui;
+        if (x + 1 < w) acc += a.east[i] * (ui - u[i + 1]);
+        if (x > 0) acc += a.east[i - 1] * (ui - u[i - 1]);
+        if (y + 1 < h) acc += a.north[i] * (ui - u[i + size_t(w)]);
+        if (y > 0) acc += a.north[i - size_t(w)] * (ui - u[i - size_t(w)]);
+        out[i] = acc;
+      }
+    }
+  });
+}
+
+Multigrid::Multigrid(LinkOperator fine, Options options) : options_(options) {
+  levels_.push_back(Level{std::move(fine), {}, {}, {}, {}});
+  // Coarsen until both sides are small; each coarse cell aggregates the 2x2
+  // (or 2x1, 1x2 at an odd edge or a side of 1) fine cells under it.
+  while (true) {
+    const GridShape fs = levels_.back().op.shape;
+    if (fs.width <= options_.coarsest_size && fs.height <= options_.coarsest_size) break;
+    if (fs.width <= 1 && fs.height <= 1) break;
+    const GridShape cs{fs.width > 1 ? (fs.width + 1) / 2 : 1, fs.height > 1 ? (fs.height + 1) / 2 : 1};
+    const int fx = fs.width > 1 ? 2 : 1, fy = fs.height > 1 ? 2 : 1;
+    LinkOperator c(cs);
+    const LinkOperator& f = levels_.back().op;
+    for (int Y = 0; Y < cs.height; ++Y)
+      for (int X = 0; X < cs.width; ++X) {
+        const size_t ci = cs.index(X, Y);
+        float shift = 0, east = 0, north = 0;
+        for (int dy = 0; dy < fy; ++dy)
+          for (int dx = 0; dx < fx; ++dx) {
+            const int x = X * fx + dx, y = Y * fy + dy;
+            if (!fs.contains(x, y)) continue;
+            const size_t i = fs.index(x, y);
+            shift += f.shift[i];
+            // Fine links leaving the aggregate to the east / north.
+            if (dx == fx - 1 && X + 1 < cs.width) east += f.east[i];
+            if (dy == fy - 1 && Y + 1 < cs.height) north += f.north[i];
+          }
+        c.shift[ci] = shift;
+        c.east[ci] = 0.5f * east;
+        c.north[ci] = 0.5f * north;
+      }
+    levels_.push_back(Level{std::move(c), {}, {}, {}, {}});
+  }
+  for (Level& lv : levels_) {
+    const GridShape s = lv.op.shape;
+    lv.inv_diag.assign(s.size(), 0.0f);
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width; ++x) {
+        const size_t i = s.index(x, y);
+        float d = lv.op.shift[i] + lv.op.east[i] + lv.op.north[i];
+        if (x > 0) d += lv.op.east[i - 1];
+        if (y > 0) d += lv.op.north[i - size_t(s.width)];
+        lv.inv_diag[i] = d > 0 ? 1.0f / d : 0.0f;
+      }
+    lv.u.assign(s.size(), 0.0);
+    lv.f.assign(s.size(), 0.0f);
+    lv.r.assign(s.size(), 0.0f);
+  }
+}
+
+// One red-black half sweep: pixels with (x + y) % 2 == colour, each set from
+// its neighbours, which are all of the other colour.
+void Multigrid::smooth(const Level& lv, std::vector<double>& u, const std::vector<double>& f, int colour,
+                       int nthreads) const {
+  const LinkOperator& a = lv.op;
+  const int w = a.shape.width, h = a.shape.height;
+  for_rows(a.shape, nthreads, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const size_t row = a.shape.index(0, y);
+      for (int x = (y + colour) & 1; x < w; x += 2) {
+        const size_t i = row + size_t(x);
+        const float inv = lv.inv_diag[i];
+        if (inv == 0.0f) continue;
+        double acc = f[i];
+        if (x + 1 < w) acc += a.east[i] * u[i + 1];
+        if (x > 0) acc += a.east[i - 1] * u[i - 1];
+        if (y + 1 < h) acc += a.north[i] * u[i + size_t(w)];
+        if (y > 0) acc += a.north[i - size_t(w)] * u[i - size_t(w)];
+        u[i] = acc * inv;
+      }
+    }
+  });
+}
+
+// V-cycle on level `l` for levels_[l].f, from the guess in levels_[l].u.
+void Multigrid::cycle(size_t l, int nthreads) const {
+  const Level& lv = levels_[l];
+  if (l + 1 == levels_.size()) {
+    for (int s = 0; s < options_.coarsest_sweeps; ++s) {
+      smooth(lv, lv.u, lv.f, 0, 1);
+      smooth(lv, lv.u, lv.f, 1, 1);
+      smooth(lv, lv.u, lv.f, 1, 1);
+      smooth(lv, lv.u, lv.f, 0, 1);
+    }
+    return;
+  }
+  for (int s = 0; s < options_.smoothing_sweeps; ++s) {
+    smooth(lv, lv.u, lv.f, 0, nthreads);
+    smooth(lv, lv.u, lv.f, 1, nthreads);
+  }
+  const GridShape fs = lv.op.shape;
+  for_rows(fs, nthreads, [&](int y0, int y1) { residual_rows(lv.op, lv.u, lv.f, lv.r, y0, y1); });
+  // Restriction R = P^T: a coarse residual is the sum of its children's.
+  const Level& cv = levels_[l + 1];
+  const GridShape cs = cv.op.shape;
+  const int fx = fs.width > 1 ? 2 : 1, fy = fs.height > 1 ? 2 : 1;
+  for_rows(cs, nthreads, [&](int Y0, int Y1) {
+    for (int Y = Y0; Y < Y1; ++Y)
+      for (int X = 0; X < cs.width; ++X) {
+        double sum = 0;
+        for (int dy = 0; dy < fy; ++dy)
+          for (int dx = 0; dx < fx; ++dx) {
+            const int x = X * fx + dx, y = Y * fy + dy;
+            if (fs.contains(x, y)) sum += lv.r[fs.index(x, y)];
+          }
+        const size_t ci = cs.index(X, Y);
+        cv.f[ci] = cv.inv_diag[ci] == 0.0f ? 0.0f : sum;
+        cv.u[ci] = 0.0f;
+      }
+  });
+  cycle(l + 1, nthreads);
+  // Piecewise-constant prolongation of the correction.
+  for_rows(fs, nthreads, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < fs.width; ++x) {
+        const size_t i = fs.index(x, y);
+        if (lv.inv_diag[i] != 0.0f) lv.u[i] += cv.u[cs.index(x / fx, y / fy)];
+      }
+  });
+  for (int s = 0; s < options_.smoothing_sweeps; ++s) {
+    smooth(lv, lv.u, lv.f, 1, nthreads);
+    smooth(lv, lv.u, lv.f, 0, nthreads);
+  }
+}
+
+void Multigrid::vcycle(std::vector<double>& z, const std::vector<double>& r, int nthreads) const {
+  const Level& top = levels_.front();
+  const GridShape s = top.op.shape;
+  for (size_t i = 0; i < s.size(); ++i) {
+    top.f[i] = top.inv_diag[i] == 0.0f ? 0.0f : r[i];
+    top.u[i] = 0.0f;
+  }
+  cycle(0, nthreads);
+  z = top.u;
+}
+
+SolveReport Multigrid::solve(std::vector<double>& u, const std::vector<double>& f, double tolerance,
+                             int max_iterations, int nthreads, const std::function<bool()>& aborted) const {
+  SolveReport rep;
+  if (levels_.empty()) return rep;
+  const LinkOperator& a = fine();
+  const GridShape s = a.shape;
+  if (u.size() != s.size()) u.assign(s.size(), 0.0);
+  const double fnorm = std::sqrt(dot(s, f, f, nthreads));
+  if (fnorm == 0.0) {
+    std::fill(u.begin(), u.end(), 0.0);
+    rep.converged = true;
+    return rep;
+  }
+  std::vector<double> r(s.size()), z, p, q(s.size());
+  for_rows(s, nthreads, [&](int y0, int y1) { residual_rows(a, u, f, r, y0, y1); });
+  double rnorm = std::sqrt(dot(s, r, r, nthreads));
+  rep.relative_residual = rnorm / fnorm;
+  if (rep.relative_residual <= tolerance) {
+    rep.converged = true;
+    return rep;
+  }
+  vcycle(z, r, nthreads);
+  p = z;
+  double rz = dot(s, r, z, nthreads);
+  for (int it = 1; it <= max_iterations; ++it) {
+    if (aborted && aborted()) return rep;
+    apply_operator(a, p, q, nthreads);
+    const double pq = dot(s, p, q, nthreads);
+    if (!(pq > 0)) break;  // p in the null space: nothing left to reduce
+    const double alpha = rz / pq;
+    for_rows(s, nthreads, [&](int y0, int y1) {
+      for (size_t i = s.index(0, y0), e = s.index(0, y1); i < e; ++i) {
+        u[i] += alpha * p[i];
+        r[i] -= alpha * q[i];
+      }
+    });
+    rep.iterations = it;
+    rnorm = std::sqrt(dot(s, r, r, nthreads));
+    rep.relative_residual = rnorm / fnorm;
+    if (rep.relative_residual <= tolerance) {
+      rep.converged = true;
+      break;
+    }
+    vcycle(z, r, nthreads);
+    const double rz_next = dot(s, r, z, nthreads);
+    const double beta = rz_next / rz;
+    rz = rz_next;
+    for_rows(s, nthreads, [&](int y0, int y1) {
+      for (size_t i = s.index(0, y0), e = s.index(0, y1); i < e; ++i) p[i] = z[i] + beta * p[i];
+    });
+  }
+  // The recursive residual drifts from the true one: report the true one.
+  for_rows(s, nthreads, [&](int y0, int y1) { residual_rows(a, u, f, r, y0, y1); });
+  rep.relative_residual = std::sqrt(dot(s, r, r, nthreads)) / fnorm;
+  rep.converged = rep.relative_residual <= tolerance * 1.5;
+  return rep;
+}
+
+SolveReport Multigrid::solve_vcycles(std::vector<double>& u, const std::vector<double>& f, double tolerance,
+                                     int max_iterations, int nthreads) const {
+  SolveReport rep;
+  const Level& top = levels_.front();
+  const GridShape s = top.op.shape;
+  if (u.size() != s.size()) u.assign(s.size(), 0.0);
+  const double fnorm = std::sqrt(dot(s, f, f, nthreads));
+  if (fnorm == 0.0) {
+    std::fill(u.begin(), u.end(), 0.0);
+    rep.converged = true;
+    return rep;
+  }
+  top.f = f;
+  top.u = u;
+  for (int it = 0; it <= max_iterations; ++it) {
+    for_rows(s, nthreads, [&](int y0, int y1) { residual_rows(top.op, top.u, top.f, top.r, y0, y1); });
+    rep.relative_residual = std::sqrt(dot(s, top.r, top.r, nthreads)) / fnorm;
+    rep.iterations = it;
+    if (rep.relative_residual <= tolerance) {
+      rep.converged = true;
+      break;
+    }
+    if (it == max_iterations) break;
+    cycle(0, nthreads);
+  }
+  u = top.u;
+  return rep;
+}
+
+}  // namespace celfx::autoshade

@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "core/autoshade/regions.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace celfx::autoshade {
+
+std::vector<float> line_strength(ConstImageView lines, LinesFrom from) {
+  const Roi b = lines.bounds();
+  const GridShape s{b.width(), b.height()};
+  std::vector<float> out(s.size(), 0.0f);
+  const int nch = lines.nchannels();
+  if (from == LinesFrom::Auto) {
+    // Transparency anywhere means the line art is drawn on alpha.
+    from = LinesFrom::Luminance;
+    if (nch == 2 || nch >= 4)
+      for (int y = b.y1; y < b.y2 && from == LinesFrom::Luminance; ++y)
+        for (int x = b.x1; x < b.x2; ++x)
+          if (lines.pixel(x, y)[nch - 1] < 1.0f) {
+            from = LinesFrom::Alpha;
+            break;
+          }
+  }
+  for (int y = b.y1; y < b.y2; ++y)
+    for (int x = b.x1; x < b.x2; ++x) {
+      const float* p = lines.pixel(x, y);
+      float v;
+      if (from == LinesFrom::Alpha) {
+        v = p[nch - 1];
+      } else {
+        const float lum = nch >= 3 ? 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2] : p[0];
+        // Dark on light; a transparent pixel of an RGBA image is no line.
+        v = 1.0f - lum;
+        if (nch == 2 || nch >= 4) v *= p[nch - 1];
+      }
+      out[s.index(x - b.x1, y - b.y1)] = std::clamp(v, 0.0f, 1.0f);
+    }
+  return out;
+}
+
+Regions find_regions(ConstImageView flats, const std::vector<uint8_t>& line, float tolerance, int min_pixels,
+                     float alpha_threshold) {
+  const Roi b = flats.bounds();
+  Regions r;
+  r.shape = GridShape{b.width(), b.height()};
+  const GridShape s = r.shape;
+  const int nch = flats.nchannels();
+  auto colour = [&](size_t i) { return flats.pixel(b.x1 + int(i % size_t(s.width)), b.y1 + int(i / size_t(s.width))); };
+  std::vector<uint8_t> drawn(s.size(), 0), paint(s.size(), 0);
+  for (size_t i = 0; i < s.size(); ++i) {
+    const bool opaque = nch < 4 || colour(i)[3] >= alpha_threshold;
+    paint[i] = opaque && !line[i];
+    drawn[i] = opaque || line[i];
+  }
+
+  // Flood fill from each unlabelled paint pixel in scan order: the seed's
+  // colour is the reference of its component.
+  std::vector<int32_t> comp(s.size(), kNoRegion);
+  std::vector<int> comp_size;
+  std::vector<size_t> queue;
+  queue.reserve(s.size());
+  const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
+  for (size_t seed = 0; seed < s.size(); ++seed) {
+    if (!paint[seed] || comp[seed] != kNoRegion) continue;
+    const int32_t id = int32_t(comp_size.size());
+    const float* c0 = colour(seed);
+    const float ref[3] = {c0[0], c0[1], c0[2]};
+    queue.clear();
+    queue.push_back(seed);
+    comp[seed] = id;
+    for (size_t head = 0; head < queue.size(); ++head) {
+      const size_t i = queue[head];
+      const int x = int(i % size_t(s.width)), y = int(i / size_t(s.width));
+      for (int k = 0; k < 4; ++k) {
+        const int nx = x + dx[k], ny = y + dy[k];
+        if (!s.contains(nx, ny)) continue;
+        const size_t j = s.index(nx, ny);
+        if (!paint[j] || comp[j] != kNoRegion) continue;
+        const float* c = colour(j);
+        if (std::abs(c[0] - ref[0]) > tolerance || std::abs(c[1] - ref[1]) > tolerance ||
+            std::abs(c[2] - ref[2]) > tolerance)
+          continue;
+        comp[j] = id;
+        queue.push_back(j);
+      }
+    }
+    comp_size.push_back(int(queue.size()));
+  }
+
+  // A component is a region when it has min_pixels and a core: a pixel
+  // whose 3x3 neighbourhood is all its own. The antialiased rim between two
+  // flats can be long, but is never 3 pixels thick.
+  std::vector<uint8_t> has_core(comp_size.size(), 0);
+  for (int y = 1; y + 1 < s.height; ++y)
+    for (int x = 1; x + 1 < s.width; ++x) {
+      const int32_t c = comp[s.index(x, y)];
+      if (c == kNoRegion || has_core[size_t(c)]) continue;
+      bool core = true;
+      for (int ny = y - 1; ny <= y + 1 && core; ++ny)
+        for (int nx = x - 1; nx <= x + 1; ++nx)
+          if (comp[s.index(nx, ny)] != c) {
+            core = false;
+            break;
+          }
+      has_core[size_t(c)] = core;
+    }
+  // Kept components renumbered in scan order of their seeds.
+  std::vector<int32_t> renumber(comp_size.size(), kNoRegion);
+  for (size_t c = 0; c < comp_size.size(); ++c)
+    if (comp_size[c] >= std::max(1, min_pixels) && has_core[c]) renumber[c] = r.count++;
+  r.labels.assign(s.size(), kNoRegion);
+  queue.clear();
+  for (size_t i = 0; i < s.size(); ++i)
+    if (comp[i] != kNoRegion && renumber[size_t(comp[i])] != kNoRegion) {
+      r.labels[i] = renumber[size_t(comp[i])];
+      queue.push_back(i);
+    }
+
+  // Line pixels and small components join the nearest region: one
+  // breadth-first pass from every region pixel at once.
+  for (size_t head = 0; head < queue.size(); ++head) {
+    const size_t i = queue[head];
+    const int x = int(i % size_t(s.width)), y = int(i / size_t(s.width));
+    for (int k = 0; k < 4; ++k) {
+      const int nx = x + dx[k], ny = y + dy[k];
+      if (!s.contains(nx, ny)) continue;
+      const size_t j = s.index(nx, ny);
+      if (!drawn[j] || r.labels[j] != kNoRegion) continue;
+      r.labels[j] = r.labels[i];
+      queue.push_back(j);
+    }
+  }
+  return r;
+}
+
+}  // namespace celfx::autoshade

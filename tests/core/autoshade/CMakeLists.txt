@@ -1,0 +1,6 @@
+# SPDX-License-Identifier: Apache-2.0
+celfx_add_gtest(test_core_autoshade
+  SOURCES
+    test_multigrid.cpp
+    test_surface.cpp
+  LIBRARIES celfx_autoshade)
