@@ -3,6 +3,7 @@
 // its inputs.
 #include "core/autoshade/autoshade.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -48,6 +49,51 @@ std::vector<uint8_t> matte_mask(ConstImageView m, float threshold) {
   return out;
 }
 
+// The smallest block of the grid holding every region pixel.
+struct Crop {
+  int x0 = 0, y0 = 0;
+  GridShape shape;
+};
+
+Crop regions_bounding_box(GridShape s, const std::vector<int32_t>& labels) {
+  int x0 = s.width, y0 = s.height, x1 = -1, y1 = -1;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x)
+      if (labels[s.index(x, y)] != kNoRegion) {
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+  if (x1 < 0) return Crop{0, 0, GridShape{1, 1}};
+  return Crop{x0, y0, GridShape{x1 - x0 + 1, y1 - y0 + 1}};
+}
+
+template <typename T>
+std::vector<T> crop_array(const std::vector<T>& a, GridShape s, const Crop& c) {
+  std::vector<T> out(c.shape.size());
+  for (int y = 0; y < c.shape.height; ++y)
+    for (int x = 0; x < c.shape.width; ++x) {
+      const size_t i = s.index(c.x0 + x, c.y0 + y);
+      out[c.shape.index(x, y)] = i < a.size() ? a[i] : T{};
+    }
+  return out;
+}
+
+InpaintProblem crop_problem(const InpaintProblem& p, const Crop& c) {
+  InpaintProblem out{c.shape, crop_array(p.labels, p.shape, c), crop_array(p.weight, p.shape, c),
+                     crop_array(p.n1, p.shape, c), crop_array(p.n2, p.shape, c)};
+  if (p.shape.size() == 0 || (c.shape.size() == 1 && p.labels[p.shape.index(c.x0, c.y0)] == kNoRegion))
+    out.labels.assign(1, kNoRegion);
+  return out;
+}
+
+// A cropped array back on the whole grid, 0 outside the crop.
+void uncrop(std::vector<double>& a, const Crop& c, GridShape s) {
+  std::vector<double> out(s.size(), 0.0);
+  if (a.size() == c.shape.size())
+    for (int y = 0; y < c.shape.height; ++y)
+      for (int x = 0; x < c.shape.width; ++x) out[s.index(c.x0 + x, c.y0 + y)] = a[c.shape.index(x, y)];
+  a.swap(out);
+}
+
 void write_channels(Image& img, const Roi& frame, int nch, const std::function<void(size_t, float*)>& fill) {
   img = Image(frame, nch);
   const GridShape s{frame.width(), frame.height()};
@@ -74,6 +120,7 @@ Status validate(const AutoShadeGeometryParams& p) {
   if (!(p.tolerance > 0 && p.tolerance < 1)) return bad("tolerance", "must be in (0, 1)");
   if (!(p.constraint_tolerance > 0 && p.constraint_tolerance < 1)) return bad("constraint_tolerance", "must be in (0, 1)");
   if (p.max_iterations < 1) return bad("max_iterations", "must be at least 1");
+  if (p.max_outer_iterations < 1) return bad("max_outer_iterations", "must be at least 1");
   if (!std::isfinite(p.height_scale) || !(p.height_scale >= 0)) return bad("height_scale", "must be finite and >= 0");
   return Status::ok();
 }
@@ -120,30 +167,38 @@ Status estimate_surface(AutoShadeGeometry& out, ConstImageView flats, ConstImage
   InitialVectors iv = assign_initial_vectors(regions, strokes, hair_lines, optional.guides, params);
   stats.constrained_pixels = iv.count;
 
-  // 3. Dense vectors.
+  // 3. Dense vectors, on the bounding box of the regions only (a character
+  // often covers a small part of the frame).
   InpaintProblem problem{s, regions.labels, std::move(iv.weight), std::move(iv.n1), std::move(iv.n2)};
+  const Crop crop = regions_bounding_box(s, regions.labels);
+  const InpaintProblem cropped = crop_problem(problem, crop);
   InpaintOptions opt;
   opt.tolerance = params.tolerance;
   opt.max_iterations = params.max_iterations;
   opt.constraint_tolerance = params.constraint_tolerance;
+  opt.max_outer = params.max_outer_iterations;
   InpaintResult field;
-  Status st = params.model == InpaintModel::H1 ? inpaint_h1(field, problem, opt, nthreads, aborted)
-                                               : inpaint_divergence_free(field, problem, opt, nthreads, aborted);
+  Status st = params.model == InpaintModel::H1 ? inpaint_h1(field, cropped, opt, nthreads, aborted)
+                                               : inpaint_divergence_free(field, cropped, opt, nthreads, aborted);
   if (!st) return st;
   stats.iterations = field.iterations;
   stats.linear_iterations = field.linear_iterations;
   stats.residual = field.residual;
   stats.converged = field.converged;
+  stats.energy = field.energy;
 
   // 4. Surface: eq. 4.2 has its potential already; eq. 4.1's field is fitted.
   if (field.phi.empty()) {
-    const Multigrid laplacian(region_laplacian(s, regions.labels));
-    const SolveReport r = fit_potential(field.phi, laplacian, regions.labels, field.n1, field.n2, params.tolerance,
+    const Multigrid laplacian(region_laplacian(cropped.shape, cropped.labels));
+    const SolveReport r = fit_potential(field.phi, laplacian, cropped.labels, field.n1, field.n2, params.tolerance,
                                         params.max_iterations, nthreads, aborted);
     if (stop()) return Status::aborted();
     stats.surface_residual = r.relative_residual;
     stats.linear_iterations += r.iterations;
   }
+  uncrop(field.n1, crop, s);
+  uncrop(field.n2, crop, s);
+  uncrop(field.phi, crop, s);
   std::vector<float> height, normals;
   surface_from_potential(height, normals, s, regions.labels, regions.count, field.phi, params.height_scale, nthreads);
 

@@ -97,10 +97,11 @@ struct AutoShadeGeometryParams {
 
   // 3. Dense vectors.
   InpaintModel model = InpaintModel::DivergenceFree;
-  float fidelity = 20.0f;           ///< eta of eqs. 4.1/4.2: weight of the initial vectors against smoothness
+  float fidelity = 4.0f;            ///< eta of eqs. 4.1/4.2: weight of the initial vectors against smoothness
   double tolerance = 1e-4;          ///< relative residual at which each linear (CG) solve stops
   int max_iterations = 200;         ///< per linear solve
-  double constraint_tolerance = 1e-3;  ///< eq. 4.2: |n - grad phi| / |n| (and its change) at which the iteration stops
+  double constraint_tolerance = 2e-3;  ///< eq. 4.2: |n - grad phi| / |n| (and its change) at which the iteration stops
+  int max_outer_iterations = 30;    ///< eq. 4.2: augmented Lagrangian iterations on the finest grid
 
   // 4. Surface.
   float height_scale = 1.0f;        ///< multiplies heights; normals tilt with it
@@ -126,7 +127,8 @@ struct AutoShadeStats {
   int iterations = 0;          ///< eq. 4.2: outer (augmented Lagrangian) iterations on the finest grid; eq. 4.1: CG iterations
   int linear_iterations = 0;   ///< CG iterations of every linear solve, all levels
   double residual = 0.0;       ///< eq. 4.2: relative constraint residual |n - grad phi| / |n|; eq. 4.1: relative residual
-  double surface_residual = 0.0;  ///< relative residual of the height's Poisson solve
+  double surface_residual = 0.0;  ///< relative residual of the height's Poisson solve (eq. 4.1)
+  double energy = 0.0;         ///< the discrete energy of eqs. 4.1/4.2 (inpaint.h) of the dense vectors
   bool converged = false;
 };
 

@@ -115,7 +115,7 @@ struct LevelState {
 };
 
 // Runs the augmented Lagrangian iteration on one level from `st`.
-Status alm_level(LevelState& st, const InpaintProblem& p, const InpaintOptions& opt, int nthreads,
+Status alm_level(LevelState& st, const InpaintProblem& p, const InpaintOptions& opt, int max_outer, int nthreads,
                  const std::function<bool()>& aborted, InpaintResult& out) {
   const GridShape s = p.shape;
   const Multigrid laplacian(region_laplacian(s, p.labels));
@@ -123,13 +123,13 @@ Status alm_level(LevelState& st, const InpaintProblem& p, const InpaintOptions& 
   const double rho = opt.penalty;
   for (size_t i = 0; i < s.size(); ++i)
     if (p.labels[i] != kNoRegion) op_n.shift[i] = float(p.weight[i] + rho);
-  const Multigrid smoother(std::move(op_n));
+  const Multigrid smoother(std::move(op_n), Multigrid::Options{1, 1 << 30, 0});
 
   std::vector<double> g1, g2, prev1, prev2, m1(s.size()), m2(s.size()), b1(s.size()), b2(s.size());
   potential_gradient(g1, g2, s, p.labels, st.phi, nthreads);
   out.iterations = 0;
   out.converged = false;
-  for (int it = 1; it <= opt.max_outer; ++it) {
+  for (int it = 1; it <= max_outer; ++it) {
     if (aborted && aborted()) return Status::aborted();
     // n-step: (L + w + rho) n = w n* + rho (grad phi - u).
     parallel_for(0, s.height, threads_for(s.size(), nthreads), [&](int y0, int y1) {
@@ -142,16 +142,20 @@ Status alm_level(LevelState& st, const InpaintProblem& p, const InpaintOptions& 
         b2[i] = double(p.weight[i]) * p.n2[i] + rho * (g2[i] - st.u2[i]);
       }
     });
-    const SolveReport r1 = smoother.solve(st.n1, b1, opt.tolerance, opt.max_iterations, nthreads, aborted);
-    const SolveReport r2 = smoother.solve(st.n2, b2, opt.tolerance, opt.max_iterations, nthreads, aborted);
+    // The n-step's operator has a shift of at least rho against link
+    // weights of 1 (condition number below (8 + w + rho) / rho): a few
+    // Gauss-Seidel sweeps from the previous n solve it as far as the outer
+    // iteration needs.
+    smoother.relax(st.n1, b1, opt.n_sweeps, nthreads);
+    smoother.relax(st.n2, b2, opt.n_sweeps, nthreads);
     // phi-step: project n + u onto gradients.
     for (size_t i = 0; i < s.size(); ++i) {
       m1[i] = st.n1[i] + st.u1[i];
       m2[i] = st.n2[i] + st.u2[i];
     }
-    const SolveReport rp = fit_potential(st.phi, laplacian, p.labels, m1, m2, opt.tolerance, opt.max_iterations,
-                                         nthreads, aborted);
-    out.linear_iterations += r1.iterations + r2.iterations + rp.iterations;
+    const SolveReport rp = fit_potential(st.phi, laplacian, p.labels, m1, m2, opt.tolerance,
+                                         opt.projection_iterations, nthreads, aborted);
+    out.linear_iterations += rp.iterations;
     prev1.swap(g1);
     prev2.swap(g2);
     potential_gradient(g1, g2, s, p.labels, st.phi, nthreads);
@@ -216,12 +220,14 @@ Status inpaint_h1(InpaintResult& out, const InpaintProblem& p, const InpaintOpti
     out.residual = std::max(out.residual, r.relative_residual);
     out.converged = out.converged && r.converged;
   }
+  out.energy = inpaint_energy(p, out.n1, out.n2);
   return Status::ok();
 }
 
-Status inpaint_divergence_free(InpaintResult& out, const InpaintProblem& p, const InpaintOptions& opt,
+Status inpaint_divergence_free(InpaintResult& out, const InpaintProblem& p, const InpaintOptions& opt_in,
                                int nthreads, const std::function<bool()>& aborted) {
   out = InpaintResult{};
+  const InpaintOptions& opt = opt_in;
   // The pyramid, finest first.
   std::vector<InpaintProblem> levels;
   levels.push_back(p);
@@ -249,7 +255,10 @@ Status inpaint_divergence_free(InpaintResult& out, const InpaintProblem& p, cons
       st = std::move(fine);
     }
     InpaintResult level_out;
-    const Status status = alm_level(st, lv, opt, nthreads, aborted, level_out);
+    // Coarse levels only start the next one: a few iterations carry their
+    // smooth part; the finest level iterates to the stopping rule.
+    const int max_outer = k == 0 ? opt.max_outer : std::min(opt.max_outer, opt.max_outer_coarse);
+    const Status status = alm_level(st, lv, opt, max_outer, nthreads, aborted, level_out);
     if (!status) return status;
     out.linear_iterations += level_out.linear_iterations;
     if (k == 0) {
@@ -260,6 +269,7 @@ Status inpaint_divergence_free(InpaintResult& out, const InpaintProblem& p, cons
   }
   potential_gradient(out.n1, out.n2, p.shape, p.labels, st.phi, nthreads);
   out.phi = std::move(st.phi);
+  out.energy = inpaint_energy(p, out.n1, out.n2);
   return Status::ok();
 }
 

@@ -30,7 +30,8 @@
 // level as the initial guess, where only the detail is left to converge.
 // Stopping rule per level: primal residual |n - grad phi| / |grad phi| and
 // relative change of grad phi both below `constraint_tolerance`, or
-// `max_outer` iterations. Inner solves are warm-started and inexact
+// `max_outer` iterations (`max_outer_coarse` on coarse levels, which only
+// provide the next level's start). Inner solves are warm-started and inexact
 // (`tolerance`).
 
 #include <functional>
@@ -51,9 +52,12 @@ struct InpaintProblem {
 struct InpaintOptions {
   double tolerance = 1e-4;             ///< inner linear solves (relative residual)
   int max_iterations = 200;            ///< per inner solve
-  double constraint_tolerance = 1e-3;  ///< eq. 4.2: outer stopping rule
-  int max_outer = 60;                  ///< eq. 4.2: outer iterations per level
-  double penalty = 1.0;                ///< eq. 4.2: rho
+  double constraint_tolerance = 2e-3;  ///< eq. 4.2: outer stopping rule
+  int max_outer = 30;                  ///< eq. 4.2: outer iterations on the finest level
+  int max_outer_coarse = 8;            ///< eq. 4.2: outer iterations on each coarser level
+  double penalty = 2.0;                ///< eq. 4.2: rho
+  int n_sweeps = 1;                    ///< eq. 4.2: symmetric Gauss-Seidel sweeps of each n-step
+  int projection_iterations = 2;       ///< eq. 4.2: MG-PCG iterations (at most) of each warm-started phi-step
   int coarsest_size = 48;              ///< eq. 4.2: pyramid stops when both sides are at most this
 };
 
@@ -63,6 +67,7 @@ struct InpaintResult {
   int iterations = 0;          ///< eq. 4.2: outer iterations on the finest level; eq. 4.1: CG iterations
   int linear_iterations = 0;   ///< CG iterations of all solves
   double residual = 0.0;       ///< eq. 4.2: final primal residual; eq. 4.1: worst relative residual
+  double energy = 0.0;         ///< E(n) of the result
   bool converged = false;
 };
 

@@ -215,6 +215,17 @@ void Multigrid::cycle(size_t l, int nthreads) const {
   }
 }
 
+void Multigrid::relax(std::vector<double>& u, const std::vector<double>& f, int sweeps, int nthreads) const {
+  const Level& top = levels_.front();
+  if (u.size() != top.op.shape.size()) u.assign(top.op.shape.size(), 0.0);
+  for (int k = 0; k < sweeps; ++k) {
+    smooth(top, u, f, 0, nthreads);
+    smooth(top, u, f, 1, nthreads);
+    smooth(top, u, f, 1, nthreads);
+    smooth(top, u, f, 0, nthreads);
+  }
+}
+
 void Multigrid::vcycle(std::vector<double>& z, const std::vector<double>& r, int nthreads) const {
   const Level& top = levels_.front();
   const GridShape s = top.op.shape;

@@ -103,6 +103,11 @@ class Multigrid {
   SolveReport solve_vcycles(std::vector<double>& u, const std::vector<double>& f, double tolerance,
                             int max_iterations, int nthreads) const;
 
+  /// `sweeps` symmetric red-black Gauss-Seidel sweeps on A u = f (fine level)
+  /// from the guess in u: enough for a well-conditioned operator (a shift
+  /// comparable to the link weights), no coarse grids needed.
+  void relax(std::vector<double>& u, const std::vector<double>& f, int sweeps, int nthreads) const;
+
   /// z = one V-cycle applied to r from a zero guess (the preconditioner).
   void vcycle(std::vector<double>& z, const std::vector<double>& r, int nthreads) const;
 

@@ -1,0 +1,223 @@
+// SPDX-License-Identifier: Apache-2.0
+// AutoShade core benchmark, run on demand:
+//   cmake --build build --target autoshade_bench && build/bin/autoshade_bench [--quick] [flats.png lines.png]
+//
+// For a square region of 512^2, 1024^2 and 2048^2 pixels (initial vectors on
+// its boundary ring, pointing out, and on a diagonal interior stroke), on 1
+// and 2 threads, in one run:
+//   (a) eq. 4.2 (core/autoshade/inpaint.h, nested augmented Lagrangian) to a
+//       constraint residual of 1e-3, inner solves to 1e-4;
+//   (b) eq. 4.1 by our MG-PCG, to a relative residual of 1e-5 (both components);
+//   (c) peer: Eigen ConjugateGradient, diagonal preconditioner, on the same
+//       eq. 4.1 system (both components), to 1e-5; at 2048^2 its iterations
+//       are capped (the time is then a lower bound, flagged "capped");
+//   (d) peer: one multigrid Poisson solve (the height's, on the same grid),
+//       to 1e-5 from zero.
+// Prints times (median of runs), iterations and the ratios the issue
+// targets: Eigen CG / eq. 4.2 (>= 20 at 1024^2), eq. 4.2 / Poisson (<= 15),
+// eq. 4.2 at 2048^2 / 1024^2 (<= 4.5). Then the whole geometry of a
+// 1920x1080 frame (flats + lines PNGs; the Morevna head by default) on 1 and
+// 2 threads.
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/Sparse>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/autoshade/autoshade.h"
+#include "core/autoshade/inpaint.h"
+#include "core/autoshade/multigrid.h"
+#include "core/autoshade/surface.h"
+
+using namespace celfx;
+using namespace celfx::autoshade;
+
+namespace {
+
+double seconds(const std::function<void()>& f, int runs = 1) {
+  std::vector<double> t;
+  for (int i = 0; i < runs; ++i) {
+    const auto a = std::chrono::steady_clock::now();
+    f();
+    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+InpaintProblem square_problem(int n, float fidelity) {
+  InpaintProblem p;
+  p.shape = GridShape{n, n};
+  p.labels.assign(p.shape.size(), 0);
+  p.weight.assign(p.shape.size(), 0.0f);
+  p.n1.assign(p.shape.size(), 0.0f);
+  p.n2.assign(p.shape.size(), 0.0f);
+  const float c = 0.5f * float(n - 1);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const size_t i = p.shape.index(x, y);
+      const bool ring = x == 0 || y == 0 || x == n - 1 || y == n - 1;
+      const bool stroke = std::abs(x - y) <= 0 && x > n / 4 && x < n / 2;
+      if (!ring && !stroke) continue;
+      float vx = ring ? float(x) - c : -0.5f, vy = ring ? float(y) - c : 0.5f;
+      const float len = std::hypot(vx, vy);
+      p.n1[i] = vx / len;
+      p.n2[i] = vy / len;
+      p.weight[i] = 0.5f * fidelity;
+    }
+  return p;
+}
+
+struct EigenRun {
+  double seconds = 0;
+  int iterations = 0;
+  double error = 0;
+  bool capped = false;
+};
+
+EigenRun eigen_cg_h1(const InpaintProblem& p, double tol, int max_it) {
+  const GridShape s = p.shape;
+  using SpMat = Eigen::SparseMatrix<double>;
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(s.size() * 5);
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) {
+      const int i = int(s.index(x, y));
+      double d = p.weight[size_t(i)];
+      auto link = [&](int nx, int ny) {
+        if (!s.contains(nx, ny)) return;
+        t.emplace_back(i, int(s.index(nx, ny)), -1.0);
+        d += 1.0;
+      };
+      link(x + 1, y), link(x - 1, y), link(x, y + 1), link(x, y - 1);
+      t.emplace_back(i, i, d);
+    }
+  SpMat a(int(s.size()), int(s.size()));
+  a.setFromTriplets(t.begin(), t.end());
+  EigenRun run;
+  run.seconds = seconds([&] {
+    Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> cg;
+    cg.setTolerance(tol);
+    cg.setMaxIterations(max_it);
+    cg.compute(a);
+    run.iterations = 0;
+    for (int c = 0; c < 2; ++c) {
+      Eigen::VectorXd b(int(s.size()));
+      for (size_t i = 0; i < s.size(); ++i) b[int(i)] = double(p.weight[i]) * (c == 0 ? p.n1[i] : p.n2[i]);
+      Eigen::VectorXd xs = cg.solve(b);
+      run.iterations += int(cg.iterations());
+      run.error = std::max(run.error, cg.error());
+      run.capped = run.capped || cg.iterations() >= max_it;
+    }
+  });
+  return run;
+}
+
+bool read_rgba(Image& out, const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) return false;
+  const OIIO::ImageSpec& spec = in->spec();
+  std::vector<float> px(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data())) return false;
+  out = Image(Roi(0, 0, spec.width, spec.height), 4);
+  for (int y = 0; y < spec.height; ++y)
+    for (int x = 0; x < spec.width; ++x) {
+      // Files are top-down; the canonical frame is bottom-up.
+      const float* s = &px[(size_t(spec.height - 1 - y) * size_t(spec.width) + size_t(x)) * size_t(spec.nchannels)];
+      float* d = out.pixel(x, y);
+      for (int c = 0; c < 3; ++c) d[c] = s[std::min(c, spec.nchannels - 1)];
+      d[3] = spec.nchannels >= 4 ? s[3] : 1.0f;
+    }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false, frame_only = false;
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0)
+      quick = true;
+    else if (std::strcmp(argv[i], "--frame") == 0)
+      frame_only = true;
+    else
+      files.push_back(argv[i]);
+  }
+  if (files.size() != 2)
+    files = {"/work/shared/data/lineart/morevna_saha_head45/head45_flats.png",
+             "/work/shared/data/lineart/morevna_saha_head45/head45_lines_only.png"};
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  const double tol = 1e-5;
+  std::vector<int> sizes = quick ? std::vector<int>{512} : std::vector<int>{512, 1024, 2048};
+  if (frame_only) sizes.clear();
+  std::printf("AutoShade core bench: square regions, linear solves to relative residual %.0e\n", tol);
+  std::printf("%6s %3s | %-24s | %-20s | %-28s | %-18s | %8s %8s\n", "n", "thr", "eq4.2 s (outer/lin it)",
+              "eq4.1 MG s (it)", "Eigen CG eq4.1 s (it)", "Poisson MG s (it)", "CG/4.2", "4.2/Pois");
+  double t42_1024[3] = {0, 0, 0};
+  for (int n : sizes) {
+    const InpaintProblem p = square_problem(n, AutoShadeGeometryParams{}.fidelity);
+    // The Poisson peer: the height's solve for the boundary field.
+    std::vector<double> m1(p.shape.size()), m2(p.shape.size());
+    for (size_t i = 0; i < p.shape.size(); ++i) {
+      const int x = int(i % size_t(n)), y = int(i / size_t(n));
+      m1[i] = double(x - n / 2) / n;
+      m2[i] = double(y - n / 2) / n * std::cos(0.01 * x);
+    }
+    EigenRun eig;
+    if (!quick || n <= 512) eig = eigen_cg_h1(p, tol, n >= 2048 ? 1500 : 100000);
+    for (int threads : {1, 2}) {
+      InpaintOptions opt;
+      InpaintResult r42, r41;
+      const double t42 = seconds([&] { (void)inpaint_divergence_free(r42, p, opt, threads); });
+      InpaintOptions opt41 = opt;
+      opt41.tolerance = tol;
+      const double t41 = seconds([&] { (void)inpaint_h1(r41, p, opt41, threads); });
+      const Multigrid lap(region_laplacian(p.shape, p.labels));
+      std::vector<double> phi;
+      SolveReport rp;
+      const double tp = seconds(
+          [&] {
+            phi.clear();
+            rp = fit_potential(phi, lap, p.labels, m1, m2, tol, 200, threads);
+          },
+          3);
+      if (n == 1024) t42_1024[threads] = t42;
+      char e42[64], e41[64], eg[64], ep[64];
+      std::snprintf(e42, sizeof e42, "%.3f (%d/%d) r=%.1e", t42, r42.iterations, r42.linear_iterations, r42.residual);
+      std::snprintf(e41, sizeof e41, "%.3f (%d)", t41, r41.iterations);
+      std::snprintf(eg, sizeof eg, "%.2f (%d)%s", eig.seconds, eig.iterations, eig.capped ? " capped" : "");
+      std::snprintf(ep, sizeof ep, "%.4f (%d)", tp, rp.iterations);
+      std::printf("%6d %3d | %-24s | %-20s | %-28s | %-18s | %8.1f %8.1f\n", n, threads, e42, e41, eg, ep,
+                  eig.seconds / t42, t42 / tp);
+      if (n == 2048 && t42_1024[threads] > 0)
+        std::printf("           eq4.2 2048^2 / 1024^2 on %d thread(s): %.2f\n", threads, t42 / t42_1024[threads]);
+    }
+  }
+  std::printf("(Eigen CG runs on 1 thread: Eigen parallelises CG only with OpenMP, which this build does not use.)\n");
+
+  Image flats, lines;
+  if (read_rgba(flats, files[0]) && read_rgba(lines, files[1])) {
+    for (int threads : {1, 2}) {
+      AutoShadeGeometry g;
+      AutoShadeGeometryParams params;
+      Status st;
+      const double t = seconds([&] { st = estimate_surface(g, flats.cview(), lines.cview(), {}, params, threads); }, 3);
+      std::printf("frame %dx%d, %d thread(s): %.3f s  (%s; %d regions, %d strokes, %d T-junctions, %lld constrained px, "
+                  "eq4.2 %d outer / %d linear it, residual %.1e, energy %.2f)\n",
+                  flats.width(), flats.height(), threads, t, st ? "ok" : st.message().c_str(), g.stats.regions,
+                  g.stats.strokes, g.stats.t_junctions, (long long)g.stats.constrained_pixels, g.stats.iterations,
+                  g.stats.linear_iterations, g.stats.residual, g.stats.energy);
+    }
+  } else {
+    std::printf("frame: cannot read %s / %s\n", files[0].c_str(), files[1].c_str());
+  }
+  return 0;
+}
