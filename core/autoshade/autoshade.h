@@ -82,7 +82,7 @@ struct AutoShadeGeometryParams {
   float flats_alpha_threshold = 0.5f;  ///< flats pixels with alpha below this are background (no region)
   LinesFrom lines_from = LinesFrom::Auto;
   float line_threshold = 0.5f;   ///< line strength from which a pixel is line art
-  int tangent_window = 3;        ///< half-window, in centreline pixels, of tangent estimation
+  int tangent_window = 4;        ///< half-window, in centreline pixels, of tangent estimation
 
   // 2. Initial vectors.
   float magnitude = 1.0f;        ///< slope of the initial vectors on region boundaries
@@ -101,7 +101,7 @@ struct AutoShadeGeometryParams {
   double tolerance = 1e-4;          ///< relative residual at which each linear (CG) solve stops
   int max_iterations = 200;         ///< per linear solve
   double constraint_tolerance = 2e-3;  ///< eq. 4.2: |n - grad phi| / |n| (and its change) at which the iteration stops
-  int max_outer_iterations = 30;    ///< eq. 4.2: augmented Lagrangian iterations on the finest grid
+  int max_outer_iterations = 12;    ///< eq. 4.2: augmented Lagrangian iterations on the finest grid
 
   // 4. Surface.
   float height_scale = 1.0f;        ///< multiplies heights; normals tilt with it

@@ -257,7 +257,9 @@ Status inpaint_divergence_free(InpaintResult& out, const InpaintProblem& p, cons
     InpaintResult level_out;
     // Coarse levels only start the next one: a few iterations carry their
     // smooth part; the finest level iterates to the stopping rule.
-    const int max_outer = k == 0 ? opt.max_outer : std::min(opt.max_outer, opt.max_outer_coarse);
+    // The coarsest level, a few cells across, converges fully for little.
+    const bool coarsest = k + 1 == levels.size();
+    const int max_outer = k == 0 ? opt.max_outer : coarsest ? 10 * opt.max_outer_coarse : opt.max_outer_coarse;
     const Status status = alm_level(st, lv, opt, max_outer, nthreads, aborted, level_out);
     if (!status) return status;
     out.linear_iterations += level_out.linear_iterations;

@@ -30,8 +30,9 @@
 // level as the initial guess, where only the detail is left to converge.
 // Stopping rule per level: primal residual |n - grad phi| / |grad phi| and
 // relative change of grad phi both below `constraint_tolerance`, or
-// `max_outer` iterations (`max_outer_coarse` on coarse levels, which only
-// provide the next level's start). Inner solves are warm-started and inexact
+// `max_outer` iterations (`max_outer_coarse` on intermediate levels, which
+// only provide the next level's start; ten times that on the coarsest, a
+// few cells across, where the modes no finer level can reach converge). Inner solves are warm-started and inexact
 // (`tolerance`).
 
 #include <functional>
@@ -53,12 +54,12 @@ struct InpaintOptions {
   double tolerance = 1e-4;             ///< inner linear solves (relative residual)
   int max_iterations = 200;            ///< per inner solve
   double constraint_tolerance = 2e-3;  ///< eq. 4.2: outer stopping rule
-  int max_outer = 30;                  ///< eq. 4.2: outer iterations on the finest level
+  int max_outer = 12;                  ///< eq. 4.2: outer iterations on the finest level
   int max_outer_coarse = 8;            ///< eq. 4.2: outer iterations on each coarser level
   double penalty = 2.0;                ///< eq. 4.2: rho
   int n_sweeps = 1;                    ///< eq. 4.2: symmetric Gauss-Seidel sweeps of each n-step
   int projection_iterations = 2;       ///< eq. 4.2: MG-PCG iterations (at most) of each warm-started phi-step
-  int coarsest_size = 48;              ///< eq. 4.2: pyramid stops when both sides are at most this
+  int coarsest_size = 12;              ///< eq. 4.2: pyramid stops when both sides are at most this
 };
 
 struct InpaintResult {

@@ -152,17 +152,20 @@ StrokeSet trace_stroke_centrelines(GridShape s, const std::vector<uint8_t>& skel
                                                                    st.points[size_t(k)][1] - st.points[size_t(k - 1)][1]));
     st.tangents.resize(size_t(n));
     const int w = std::max(1, window);
+    auto at = [&](int k) -> const std::array<int, 2>& {
+      return st.points[size_t(closed ? ((k % n) + n) % n : std::clamp(k, 0, n - 1))];
+    };
     for (int k = 0; k < n; ++k) {
-      int a = k - w, b = k + w;
-      if (closed) {
-        a = ((a % n) + n) % n;
-        b = b % n;
-      } else {
-        a = std::max(a, 0);
-        b = std::min(b, n - 1);
+      // Centroid of the w points ahead minus that of the w points behind
+      // (the point itself counts on both sides at an open end): averaging
+      // the pixel positions cancels most of the staircase.
+      double fx = 0, fy = 0, bx = 0, by = 0;
+      for (int j = 1; j <= w; ++j) {
+        const auto& f = at(closed ? k + j : std::min(k + j, n - 1));
+        const auto& b = at(closed ? k - j : std::max(k - j, 0));
+        fx += f[0], fy += f[1], bx += b[0], by += b[1];
       }
-      float tx = float(st.points[size_t(b)][0] - st.points[size_t(a)][0]);
-      float ty = float(st.points[size_t(b)][1] - st.points[size_t(a)][1]);
+      float tx = float(fx - bx), ty = float(fy - by);
       const float len = std::hypot(tx, ty);
       if (len > 0) {
         tx /= len;
