@@ -9,6 +9,12 @@ if(TARGET celfx_autoshade)
   celfx_warnings(autoshade_bench)
   target_link_libraries(autoshade_bench PRIVATE celfx_autoshade Eigen3::Eigen OpenImageIO::OpenImageIO)
 endif()
+if(TARGET celfx_hair AND TARGET celfx_deform)
+  # HairInbetween core: ABA vs dense dynamics, ARAP, a whole interval.
+  add_executable(hair_bench EXCLUDE_FROM_ALL hair_bench.cpp)
+  celfx_warnings(hair_bench)
+  target_link_libraries(hair_bench PRIVATE celfx_hair celfx_deform)
+endif()
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_custom_target(bench
