@@ -7,6 +7,7 @@ add_library(celfx_autoshade STATIC
   colour_wheel.cpp
   regions.cpp
   strokes.cpp
+  hair_strokes.cpp
   initial_vectors.cpp
   multigrid.cpp
   surface.cpp
@@ -14,4 +15,4 @@ add_library(celfx_autoshade STATIC
   autoshade.cpp
 )
 celfx_warnings(celfx_autoshade)
-target_link_libraries(celfx_autoshade PUBLIC celfx_algo celfx_image)
+target_link_libraries(celfx_autoshade PUBLIC celfx_algo celfx_image PRIVATE celfx_skeleton)

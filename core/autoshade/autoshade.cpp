@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/autoshade/colour_wheel.h"
+#include "core/autoshade/hair_strokes.h"
 #include "core/autoshade/initial_vectors.h"
 #include "core/autoshade/inpaint.h"
 #include "core/autoshade/regions.h"
@@ -36,17 +37,6 @@ Status check_input(ConstImageView v, const Roi& frame, const char* name, int min
   if (v.nchannels() < min_channels)
     return Status::bad_input(std::string(name) + ": needs at least " + std::to_string(min_channels) + " channels");
   return check_finite(v, name);
-}
-
-// A 0/1 mask of a matte: alpha (last channel), channel 0 when it has one.
-std::vector<uint8_t> matte_mask(ConstImageView m, float threshold) {
-  const Roi b = m.bounds();
-  const GridShape s{b.width(), b.height()};
-  std::vector<uint8_t> out(s.size(), 0);
-  const int c = m.nchannels() - 1;
-  for (int y = 0; y < s.height; ++y)
-    for (int x = 0; x < s.width; ++x) out[s.index(x, y)] = m.pixel(b.x1 + x, b.y1 + y)[c] >= threshold;
-  return out;
 }
 
 // The smallest block of the grid holding every region pixel.
@@ -151,7 +141,7 @@ Status estimate_surface(AutoShadeGeometry& out, ConstImageView flats, ConstImage
   find_t_junctions(strokes);
   StrokeSet hair_lines;
   if (optional.hair.valid())
-    hair_lines = trace_stroke_centrelines(s, thin_centrelines(s, matte_mask(optional.hair, 0.5f)), params.tangent_window);
+    hair_lines = trace_hair_locks(optional.hair, params.tangent_window);
   if (stop()) return Status::aborted();
   AutoShadeStats& stats = out.stats;
   stats.regions = regions.count;
@@ -162,6 +152,7 @@ Status estimate_surface(AutoShadeGeometry& out, ConstImageView flats, ConstImage
     stats.connected_strokes += st.kind == StrokeKind::Connected;
   }
   stats.t_junctions = int(strokes.t_junctions.size());
+  stats.hair_locks = int(hair_lines.strokes.size());
 
   // 2. Initial vectors.
   InitialVectors iv = assign_initial_vectors(regions, strokes, hair_lines, optional.guides, params);

@@ -14,7 +14,8 @@
 //                    contours), interior strokes a perpendicular or parallel
 //                    vector, scaled by magnitude patterns, rotated, damped
 //                    near T-junctions, overridden by Guides, plus tangents
-//                    along the skeletons of hair locks (§4.1.5).
+//                    along the skeletons of hair locks (§4.1.5,
+//                    hair_strokes.h, with core/skeleton's extract_skeleton).
 //  3. inpaint.h      dense vectors n by eq. 4.1 (H1) or eq. 4.2 (H1 with the
 //                    divergence-free constraint on t = (n2, -n1)), per
 //                    region, with multigrid.h.
@@ -123,6 +124,7 @@ struct AutoShadeStats {
   int strokes = 0;             ///< traced centreline strokes
   int open_strokes = 0, closed_strokes = 0, connected_strokes = 0;
   int t_junctions = 0;
+  int hair_locks = 0;          ///< hair locks whose skeleton set vectors
   int64_t constrained_pixels = 0;  ///< pixels holding an initial vector
   int iterations = 0;          ///< eq. 4.2: outer (augmented Lagrangian) iterations on the finest grid; eq. 4.1: CG iterations
   int linear_iterations = 0;   ///< CG iterations of every linear solve, all levels

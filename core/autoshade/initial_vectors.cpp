@@ -177,7 +177,7 @@ InitialVectors assign_initial_vectors(const Regions& regions, const StrokeSet& s
       }
     }
   for (const Stroke& st : hair_lines.strokes) {
-    const float along = downward(st);
+    const float along = 1.0f;  // root to tip, as traced (hair_strokes.h)
     for (size_t p = 0; p < st.points.size(); ++p) {
       const int x = st.points[p][0], y = st.points[p][1];
       const size_t i = s.index(x, y);

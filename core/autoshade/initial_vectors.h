@@ -19,8 +19,9 @@
 //    every vector is rotated by `rotation_deg`; on the stem of a T-junction
 //    the magnitude is multiplied by 1 - damping * (1 - d / radius) within
 //    arc length d < radius of the junction (Fig. 4-7).
-//  - Hair (§4.1.5): tangents along the centrelines of the hair matte's
-//    locks, pointing down the image, slope hair_magnitude; they replace
+//  - Hair (§4.1.5): tangents along the skeletons of the hair matte's locks
+//    (hair_strokes.h), pointing from root to tip, slope hair_magnitude, on
+//    skeleton pixels inside a region away from its boundary; they replace
 //    interior-stroke vectors.
 //  - Guides: a pixel with alpha > 0 sets n* = alpha * guide_magnitude in its
 //    colour's direction (colour_wheel.h), replacing anything else there.
@@ -50,7 +51,7 @@ float magnitude_pattern(MagnitudePattern pattern, float s);
 /// (1 away from every stem), per stroke and point.
 std::vector<std::vector<float>> tjunction_damping(const StrokeSet& set, float damping, float radius);
 
-/// `hair_lines`: centrelines of the hair matte traced (may be empty);
+/// `hair_lines`: the hair locks' skeletons (hair_strokes.h; may be empty);
 /// `guides`: optional view on the grid's bounds (invalid = none).
 InitialVectors assign_initial_vectors(const Regions& regions, const StrokeSet& strokes, const StrokeSet& hair_lines,
                                       ConstImageView guides, const AutoShadeGeometryParams& params);

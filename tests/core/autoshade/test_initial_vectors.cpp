@@ -137,17 +137,15 @@ TEST(InitialVectors, GuidesReplaceAndHairAddsTangents) {
   g[3] = 0.5f;
   AutoShadeGeometryParams p;
   p.guide_magnitude = 2;
-  // A vertical hair lock centreline.
+  // A vertical hair lock skeleton, root at the top.
   StrokeSet hair;
   Stroke st;
-  for (int y = 50; y >= 10; --y) st.points.push_back({40, y});
-  hair = trace_stroke_centrelines(d.regions.shape,
-                                  [&] {
-                                    std::vector<uint8_t> m(64 * 64, 0);
-                                    for (int y = 10; y <= 50; ++y) m[size_t(y) * 64 + 40] = 1;
-                                    return m;
-                                  }(),
-                                  3);
+  for (int y = 50; y >= 10; --y) {
+    st.points.push_back({40, y});
+    st.tangents.push_back({0.0f, -1.0f});
+    st.arc.push_back(float(50 - y));
+  }
+  hair.strokes.push_back(st);
   const InitialVectors iv = assign_initial_vectors(d.regions, d.strokes, hair, guides.cview(), p);
   const size_t gi = d.regions.shape.index(20, 20);
   ASSERT_GT(iv.weight[gi], 0);
@@ -156,7 +154,7 @@ TEST(InitialVectors, GuidesReplaceAndHairAddsTangents) {
   const size_t hi = d.regions.shape.index(40, 30);
   ASSERT_GT(iv.weight[hi], 0);
   EXPECT_NEAR(iv.n1[hi], 0.0f, 1e-5f);
-  EXPECT_NEAR(iv.n2[hi], -p.hair_magnitude, 1e-5f) << "tangent, pointing down the image";
+  EXPECT_NEAR(iv.n2[hi], -p.hair_magnitude, 1e-5f) << "tangent, root to tip";
 }
 
 TEST(ColourWheel, RoundTripsDirections) {

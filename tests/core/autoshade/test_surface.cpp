@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "autoshade_test_util.h"
 #include "core/autoshade/autoshade.h"
@@ -81,4 +82,120 @@ TEST(Surface, DiscIsADomeWithOutwardVectors) {
   const float* n = g.normals.pixel(int(Disc::kCx + 25), int(Disc::kCy));
   EXPECT_GT(n[0], 0.3f);
   EXPECT_NEAR(std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]), 1.0f, 1e-5f);
+}
+
+TEST(Surface, BadInputsAreErrorsThatNameTheInput) {
+  Disc d;
+  AutoShadeGeometry g;
+  const AutoShadeGeometryParams p;
+  // Different sizes.
+  const Image small(Roi(0, 0, 10, 10), 4);
+  Status st = estimate_surface(g, d.flats.cview(), small.cview(), {}, p, 1);
+  EXPECT_EQ(st.code(), StatusCode::BadInput);
+  EXPECT_NE(st.message().find("lines"), std::string::npos) << st.message();
+  // NaN in an input.
+  Image lines = image_copy(d.lines.cview());
+  lines.pixel(3, 4)[3] = NAN;
+  st = estimate_surface(g, d.flats.cview(), lines.cview(), {}, p, 1);
+  EXPECT_EQ(st.code(), StatusCode::BadInput);
+  EXPECT_NE(st.message().find("lines"), std::string::npos) << st.message();
+  Image guides(d.flats.bounds(), 4);
+  guides.pixel(1, 1)[0] = INFINITY;
+  AutoShadeOptionalInputs opt;
+  opt.guides = guides.cview();
+  st = estimate_surface(g, d.flats.cview(), d.lines.cview(), opt, p, 1);
+  EXPECT_NE(st.message().find("guides"), std::string::npos) << st.message();
+  // Too few channels, bad parameters.
+  const Image grey(d.flats.bounds(), 1);
+  EXPECT_EQ(estimate_surface(g, grey.cview(), d.lines.cview(), {}, p, 1).code(), StatusCode::BadInput);
+  AutoShadeGeometryParams bad = p;
+  bad.tjunction_damping = 2;
+  st = estimate_surface(g, d.flats.cview(), d.lines.cview(), {}, bad, 1);
+  EXPECT_EQ(st.code(), StatusCode::BadParam);
+  EXPECT_NE(st.message().find("tjunction_damping"), std::string::npos);
+}
+
+TEST(Surface, DegenerateInputsHaveDefinedResults) {
+  const AutoShadeGeometryParams p;
+  AutoShadeGeometry g;
+  // No region at all: flat normals, zero height.
+  const Image empty(Roi(0, 0, 32, 24), 4);
+  ASSERT_TRUE(estimate_surface(g, empty.cview(), empty.cview(), {}, p, 1));
+  EXPECT_EQ(g.stats.regions, 0);
+  EXPECT_EQ(g.normals.pixel(5, 5)[2], 1.0f);
+  EXPECT_EQ(g.height.pixel(5, 5)[0], 0.0f);
+  // Empty line art: the disc's silhouette still sets the boundary vectors.
+  Disc d;
+  ASSERT_TRUE(estimate_surface(g, d.flats.cview(), empty.cview().cropped(Roi()), {}, p, 1).code() ==
+              StatusCode::BadInput);
+  const Image no_lines(d.flats.bounds(), 4);
+  ASSERT_TRUE(estimate_surface(g, d.flats.cview(), no_lines.cview(), {}, p, 1));
+  EXPECT_EQ(g.stats.strokes, 0);
+  EXPECT_GT(g.height.pixel(int(Disc::kCx), int(Disc::kCy))[0], g.height.pixel(int(Disc::kCx + 25), int(Disc::kCy))[0]);
+  // A region touching the frame border (all opaque: one region, no boundary
+  // vectors on the border), and a stripe one pixel wide across it.
+  const Image full = paint(40, 30, [](float x, float, float* px) {
+    const bool stripe = int(x) == 20;
+    px[0] = stripe ? 0.1f : 0.8f, px[1] = 0.5f, px[2] = 0.5f, px[3] = 1;
+  });
+  const Image lines40(full.bounds(), 4);
+  ASSERT_TRUE(estimate_surface(g, full.cview(), lines40.cview(), {}, p, 1));
+  EXPECT_EQ(g.stats.regions, 2) << "the stripe is no region; its pixels join a side";
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) {
+      const float* n = g.normals.pixel(x, y);
+      ASSERT_TRUE(std::isfinite(n[0]) && std::isfinite(n[1]) && std::isfinite(n[2]));
+      ASSERT_NEAR(n[0] * n[0] + n[1] * n[1] + n[2] * n[2], 1.0f, 1e-5f);
+    }
+}
+
+TEST(Surface, Eq41AndEq42AndThreadCounts) {
+  Disc d;
+  AutoShadeGeometryParams p;
+  AutoShadeGeometry a, b, c;
+  ASSERT_TRUE(estimate_surface(a, d.flats.cview(), d.lines.cview(), {}, p, 1));
+  ASSERT_TRUE(estimate_surface(b, d.flats.cview(), d.lines.cview(), {}, p, 2));
+  EXPECT_EQ(0, std::memcmp(a.normals.data(), b.normals.data(), a.normals.npixels_bytes())) << "identical bits";
+  EXPECT_EQ(0, std::memcmp(a.height.data(), b.height.data(), a.height.npixels_bytes()));
+  p.model = InpaintModel::H1;
+  ASSERT_TRUE(estimate_surface(c, d.flats.cview(), d.lines.cview(), {}, p, 2));
+  EXPECT_LE(c.stats.energy, a.stats.energy * (1 + 1e-6)) << "eq. 4.1 is the unconstrained minimum";
+  // On a disc both models give nearly the same dome.
+  const int x = int(Disc::kCx + 20), y = int(Disc::kCy);
+  EXPECT_NEAR(c.normals.pixel(x, y)[0], a.normals.pixel(x, y)[0], 0.1f);
+  // Height scale tilts the normals.
+  p.model = InpaintModel::DivergenceFree;
+  p.height_scale = 3;
+  ASSERT_TRUE(estimate_surface(b, d.flats.cview(), d.lines.cview(), {}, p, 2));
+  EXPECT_GT(b.normals.pixel(x, y)[0], a.normals.pixel(x, y)[0]);
+  EXPECT_NEAR(b.height.pixel(int(Disc::kCx), int(Disc::kCy))[0], 3 * a.height.pixel(int(Disc::kCx), int(Disc::kCy))[0],
+              1e-3f);
+}
+
+TEST(Surface, HairLockSkeletonAddsTangentVectors) {
+  // One hair region (a tall ellipse of flats), its matte a lock: the
+  // skeleton runs down the lock and adds vectors along it (§4.1.5).
+  const Image flats = paint(64, 96, [](float x, float y, float* p) {
+    const bool in = std::hypot((x - 32) / 20, (y - 48) / 40) <= 1;
+    p[0] = in ? 0.9f : 0, p[1] = in ? 0.8f : 0, p[2] = in ? 0.3f : 0, p[3] = in ? 1.0f : 0.0f;
+  });
+  const Image lines(flats.bounds(), 4);
+  const Image hair = paint(64, 96, [](float x, float y, float* p) {
+    // A lock thicker at the top (root) than at the bottom (tip).
+    const float half = 2 + 6 * (y - 14) / 70;
+    p[0] = p[1] = p[2] = 0;
+    p[3] = (y > 14 && y < 84 && std::abs(x - 32) < half) ? 1.0f : 0.0f;
+  });
+  AutoShadeGeometryParams p;
+  AutoShadeGeometry with, without;
+  AutoShadeOptionalInputs opt;
+  opt.hair = hair.cview();
+  ASSERT_TRUE(estimate_surface(without, flats.cview(), lines.cview(), {}, p, 1));
+  ASSERT_TRUE(estimate_surface(with, flats.cview(), lines.cview(), opt, p, 1));
+  EXPECT_EQ(with.stats.hair_locks, 1);
+  EXPECT_GT(with.stats.constrained_pixels, without.stats.constrained_pixels + 30);
+  // Along the skeleton the field follows the lock (vertical), root to tip.
+  const float* f = with.field.pixel(32, 50);
+  EXPECT_GT(std::abs(f[1]), 2 * std::abs(f[0]));
+  EXPECT_GT(std::abs(f[1]), std::abs(without.field.pixel(32, 50)[1]) + 0.2f);
 }
