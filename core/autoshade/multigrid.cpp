@@ -37,22 +37,91 @@ double dot(const GridShape& s, const std::vector<double>& a, const std::vector<d
   });
 }
 
-// out = f - A u over rows [y0, y1).
-void residual_rows(const LinkOperator& a, const std::vector<double>& u, const std::vector<double>& f,
-                   std::vector<double>& out, int y0, int y1) {
+// out = f - A u over rows [y0, y1), or out = A u when `fv` is null; the
+// interior of a row (both neighbours in the grid) without bounds tests.
+template <typename T, typename R>
+void residual_rows(const LinkOperator& a, const std::vector<T>& uv, const std::vector<T>* fv, std::vector<R>& outv,
+                   int y0, int y1) {
   const int w = a.shape.width, h = a.shape.height;
+  const T* u = uv.data();
   for (int y = y0; y < y1; ++y) {
     const size_t row = a.shape.index(0, y);
-    for (int x = 0; x < w; ++x) {
-      const size_t i = row + size_t(x);
-      const double ui = u[i];
-      double acc = a.shift[i] * ui;
-      if (x + 1 < w) acc += a.east[i] * (ui - u[i + 1]);
-      if (x > 0) acc += a.east[i - 1] * (ui - u[i - 1]);
-      if (y + 1 < h) acc += a.north[i] * (ui - u[i + size_t(w)]);
-      if (y > 0) acc += a.north[i - size_t(w)] * (ui - u[i - size_t(w)]);
-      out[i] = f[i] - acc;
+    const bool up = y + 1 < h, down = y > 0;
+    const float* east = a.east.data() + row;
+    const float* north = a.north.data() + row;
+    const float* south = down ? a.north.data() + row - size_t(w) : nullptr;
+    const float* shift = a.shift.data() + row;
+    const T* ur = u + row;
+    const T* un = up ? ur + w : nullptr;
+    const T* us = down ? ur - w : nullptr;
+    const T* f = fv ? fv->data() + row : nullptr;
+    R* out = outv.data() + row;
+    auto pixel = [&](int x) {
+      const T ui = ur[x];
+      T acc = shift[x] * ui;
+      if (x + 1 < w) acc += east[x] * (ui - ur[x + 1]);
+      if (x > 0) acc += east[x - 1] * (ui - ur[x - 1]);
+      if (up) acc += north[x] * (ui - un[x]);
+      if (down) acc += south[x] * (ui - us[x]);
+      out[x] = f ? R(f[x] - acc) : R(acc);
+    };
+    if (!up || !down || w < 3) {
+      for (int x = 0; x < w; ++x) pixel(x);
+      continue;
     }
+    pixel(0);
+    for (int x = 1; x < w - 1; ++x) {
+      const T ui = ur[x];
+      const T acc = shift[x] * ui + east[x] * (ui - ur[x + 1]) + east[x - 1] * (ui - ur[x - 1]) +
+                    north[x] * (ui - un[x]) + south[x] * (ui - us[x]);
+      out[x] = f ? R(f[x] - acc) : R(acc);
+    }
+    pixel(w - 1);
+  }
+}
+
+// One red-black half sweep over rows [y0, y1): pixels with (x + y) % 2 ==
+// colour, each set from its neighbours, which are all of the other colour.
+template <typename T>
+void smooth_rows(const LinkOperator& a, const std::vector<float>& inv_diag, std::vector<T>& uv,
+                 const std::vector<T>& fv, int colour, int y0, int y1) {
+  const int w = a.shape.width, h = a.shape.height;
+  T* u = uv.data();
+  for (int y = y0; y < y1; ++y) {
+    const size_t row = a.shape.index(0, y);
+    const bool up = y + 1 < h, down = y > 0;
+    const float* east = a.east.data() + row;
+    const float* north = a.north.data() + row;
+    const float* south = down ? a.north.data() + row - size_t(w) : nullptr;
+    const float* inv = inv_diag.data() + row;
+    T* ur = u + row;
+    const T* un = up ? ur + w : nullptr;
+    const T* us = down ? ur - w : nullptr;
+    const T* f = fv.data() + row;
+    auto pixel = [&](int x) {
+      if (inv[x] == 0.0f) return;
+      T acc = f[x];
+      if (x + 1 < w) acc += east[x] * ur[x + 1];
+      if (x > 0) acc += east[x - 1] * ur[x - 1];
+      if (up) acc += north[x] * un[x];
+      if (down) acc += south[x] * us[x];
+      ur[x] = acc * inv[x];
+    };
+    const int first = (y + colour) & 1;
+    if (!up || !down || w < 3) {
+      for (int x = first; x < w; x += 2) pixel(x);
+      continue;
+    }
+    int x = first;
+    if (x == 0) {
+      pixel(0);
+      x = 2;
+    }
+    // Inactive pixels have inv = 0 and all their links 0: the product
+    // leaves them at 0 with no test.
+    for (; x < w - 1; x += 2)
+      ur[x] = (f[x] + east[x] * ur[x + 1] + east[x - 1] * ur[x - 1] + north[x] * un[x] + south[x] * us[x]) * inv[x];
+    if (x == w - 1) pixel(x);
   }
 }
 
@@ -73,22 +142,7 @@ LinkOperator region_laplacian(GridShape shape, const std::vector<int32_t>& label
 
 void apply_operator(const LinkOperator& a, const std::vector<double>& u, std::vector<double>& out, int nthreads) {
   out.resize(a.shape.size());
-  const int w = a.shape.width, h = a.shape.height;
-  for_rows(a.shape, nthreads, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const size_t row = a.shape.index(0, y);
-      for (int x = 0; x < w; ++x) {
-        const size_t i = row + size_t(x);
-        const double ui = u[i];
-        double acc = a.shift[i] * ui;
-        if (x + 1 < w) acc += a.east[i] * (ui - u[i + 1]);
-        if (x > 0) acc += a.east[i - 1] * (ui - u[i - 1]);
-        if (y + 1 < h) acc += a.north[i] * (ui - u[i + size_t(w)]);
-        if (y > 0) acc += a.north[i - size_t(w)] * (ui - u[i - size_t(w)]);
-        out[i] = acc;
-      }
-    }
-  });
+  for_rows(a.shape, nthreads, [&](int y0, int y1) { residual_rows<double, double>(a, u, nullptr, out, y0, y1); });
 }
 
 Multigrid::Multigrid(LinkOperator fine, Options options) : options_(options) {
@@ -134,34 +188,15 @@ Multigrid::Multigrid(LinkOperator fine, Options options) : options_(options) {
         if (y > 0) d += lv.op.north[i - size_t(s.width)];
         lv.inv_diag[i] = d > 0 ? 1.0f / d : 0.0f;
       }
-    lv.u.assign(s.size(), 0.0);
+    lv.u.assign(s.size(), 0.0f);
     lv.f.assign(s.size(), 0.0f);
     lv.r.assign(s.size(), 0.0f);
   }
 }
 
-// One red-black half sweep: pixels with (x + y) % 2 == colour, each set from
-// its neighbours, which are all of the other colour.
-void Multigrid::smooth(const Level& lv, std::vector<double>& u, const std::vector<double>& f, int colour,
+void Multigrid::smooth(const Level& lv, std::vector<float>& u, const std::vector<float>& f, int colour,
                        int nthreads) const {
-  const LinkOperator& a = lv.op;
-  const int w = a.shape.width, h = a.shape.height;
-  for_rows(a.shape, nthreads, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const size_t row = a.shape.index(0, y);
-      for (int x = (y + colour) & 1; x < w; x += 2) {
-        const size_t i = row + size_t(x);
-        const float inv = lv.inv_diag[i];
-        if (inv == 0.0f) continue;
-        double acc = f[i];
-        if (x + 1 < w) acc += a.east[i] * u[i + 1];
-        if (x > 0) acc += a.east[i - 1] * u[i - 1];
-        if (y + 1 < h) acc += a.north[i] * u[i + size_t(w)];
-        if (y > 0) acc += a.north[i - size_t(w)] * u[i - size_t(w)];
-        u[i] = acc * inv;
-      }
-    }
-  });
+  for_rows(lv.op.shape, nthreads, [&](int y0, int y1) { smooth_rows(lv.op, lv.inv_diag, u, f, colour, y0, y1); });
 }
 
 // V-cycle on level `l` for levels_[l].f, from the guess in levels_[l].u.
@@ -181,7 +216,7 @@ void Multigrid::cycle(size_t l, int nthreads) const {
     smooth(lv, lv.u, lv.f, 1, nthreads);
   }
   const GridShape fs = lv.op.shape;
-  for_rows(fs, nthreads, [&](int y0, int y1) { residual_rows(lv.op, lv.u, lv.f, lv.r, y0, y1); });
+  for_rows(fs, nthreads, [&](int y0, int y1) { residual_rows(lv.op, lv.u, &lv.f, lv.r, y0, y1); });
   // Restriction R = P^T: a coarse residual is the sum of its children's.
   const Level& cv = levels_[l + 1];
   const GridShape cs = cv.op.shape;
@@ -189,7 +224,7 @@ void Multigrid::cycle(size_t l, int nthreads) const {
   for_rows(cs, nthreads, [&](int Y0, int Y1) {
     for (int Y = Y0; Y < Y1; ++Y)
       for (int X = 0; X < cs.width; ++X) {
-        double sum = 0;
+        float sum = 0;
         for (int dy = 0; dy < fy; ++dy)
           for (int dx = 0; dx < fx; ++dx) {
             const int x = X * fx + dx, y = Y * fy + dy;
@@ -218,23 +253,31 @@ void Multigrid::cycle(size_t l, int nthreads) const {
 void Multigrid::relax(std::vector<double>& u, const std::vector<double>& f, int sweeps, int nthreads) const {
   const Level& top = levels_.front();
   if (u.size() != top.op.shape.size()) u.assign(top.op.shape.size(), 0.0);
+  auto half = [&](int colour) {
+    for_rows(top.op.shape, nthreads, [&](int y0, int y1) { smooth_rows(top.op, top.inv_diag, u, f, colour, y0, y1); });
+  };
   for (int k = 0; k < sweeps; ++k) {
-    smooth(top, u, f, 0, nthreads);
-    smooth(top, u, f, 1, nthreads);
-    smooth(top, u, f, 1, nthreads);
-    smooth(top, u, f, 0, nthreads);
+    half(0);
+    half(1);
+    half(1);
+    half(0);
   }
 }
 
 void Multigrid::vcycle(std::vector<double>& z, const std::vector<double>& r, int nthreads) const {
   const Level& top = levels_.front();
   const GridShape s = top.op.shape;
-  for (size_t i = 0; i < s.size(); ++i) {
-    top.f[i] = top.inv_diag[i] == 0.0f ? 0.0f : r[i];
-    top.u[i] = 0.0f;
-  }
+  for_rows(s, nthreads, [&](int y0, int y1) {
+    for (size_t i = s.index(0, y0), e = s.index(0, y1); i < e; ++i) {
+      top.f[i] = top.inv_diag[i] == 0.0f ? 0.0f : float(r[i]);
+      top.u[i] = 0.0f;
+    }
+  });
   cycle(0, nthreads);
-  z = top.u;
+  z.resize(s.size());
+  for_rows(s, nthreads, [&](int y0, int y1) {
+    for (size_t i = s.index(0, y0), e = s.index(0, y1); i < e; ++i) z[i] = double(top.u[i]);
+  });
 }
 
 SolveReport Multigrid::solve(std::vector<double>& u, const std::vector<double>& f, double tolerance,
@@ -251,7 +294,7 @@ SolveReport Multigrid::solve(std::vector<double>& u, const std::vector<double>& 
     return rep;
   }
   std::vector<double> r(s.size()), z, p, q(s.size());
-  for_rows(s, nthreads, [&](int y0, int y1) { residual_rows(a, u, f, r, y0, y1); });
+  for_rows(s, nthreads, [&](int y0, int y1) { residual_rows(a, u, &f, r, y0, y1); });
   double rnorm = std::sqrt(dot(s, r, r, nthreads));
   rep.relative_residual = rnorm / fnorm;
   if (rep.relative_residual <= tolerance) {
@@ -289,7 +332,7 @@ SolveReport Multigrid::solve(std::vector<double>& u, const std::vector<double>& 
     });
   }
   // The recursive residual drifts from the true one: report the true one.
-  for_rows(s, nthreads, [&](int y0, int y1) { residual_rows(a, u, f, r, y0, y1); });
+  for_rows(s, nthreads, [&](int y0, int y1) { residual_rows(a, u, &f, r, y0, y1); });
   rep.relative_residual = std::sqrt(dot(s, r, r, nthreads)) / fnorm;
   rep.converged = rep.relative_residual <= tolerance * 1.5;
   return rep;
@@ -298,8 +341,7 @@ SolveReport Multigrid::solve(std::vector<double>& u, const std::vector<double>& 
 SolveReport Multigrid::solve_vcycles(std::vector<double>& u, const std::vector<double>& f, double tolerance,
                                      int max_iterations, int nthreads) const {
   SolveReport rep;
-  const Level& top = levels_.front();
-  const GridShape s = top.op.shape;
+  const GridShape s = fine().shape;
   if (u.size() != s.size()) u.assign(s.size(), 0.0);
   const double fnorm = std::sqrt(dot(s, f, f, nthreads));
   if (fnorm == 0.0) {
@@ -307,20 +349,20 @@ SolveReport Multigrid::solve_vcycles(std::vector<double>& u, const std::vector<d
     rep.converged = true;
     return rep;
   }
-  top.f = f;
-  top.u = u;
+  // Correction form: u += V(f - A u), the residual in double.
+  std::vector<double> r(s.size()), z;
   for (int it = 0; it <= max_iterations; ++it) {
-    for_rows(s, nthreads, [&](int y0, int y1) { residual_rows(top.op, top.u, top.f, top.r, y0, y1); });
-    rep.relative_residual = std::sqrt(dot(s, top.r, top.r, nthreads)) / fnorm;
+    for_rows(s, nthreads, [&](int y0, int y1) { residual_rows(fine(), u, &f, r, y0, y1); });
+    rep.relative_residual = std::sqrt(dot(s, r, r, nthreads)) / fnorm;
     rep.iterations = it;
     if (rep.relative_residual <= tolerance) {
       rep.converged = true;
       break;
     }
     if (it == max_iterations) break;
-    cycle(0, nthreads);
+    vcycle(z, r, nthreads);
+    for (size_t i = 0; i < s.size(); ++i) u[i] += z[i];
   }
-  u = top.u;
   return rep;
 }
 

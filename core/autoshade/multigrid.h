@@ -35,9 +35,11 @@
 //    regions, pixels that merge across regions on coarse levels); CG removes
 //    that dependence and makes the iteration count nearly independent of the
 //    grid size (tested on an analytic Poisson problem).
-//  - Operator coefficients in float, unknowns and residuals in double: a
-//    float unknown limits the relative residual of a Poisson problem to
-//    ~1e-7 n^2 (1e-2 at n = 1024), so no useful tolerance could be met.
+//  - Operator coefficients in float; CG's unknowns and residuals in double
+//    (a float unknown limits the relative residual of a Poisson problem to
+//    ~1e-7 n^2, 1e-2 at n = 1024, so no useful tolerance could be met); the
+//    V-cycle's own arrays in float: it only preconditions, and half the
+//    bytes is half the time of a bandwidth-bound sweep.
 //    Inner products are summed per fixed block of rows (deterministic).
 //  - Stopping rule: relative residual ||f - A u||_2 / ||f||_2 <= tolerance,
 //    or the iteration limit.
@@ -98,8 +100,8 @@ class Multigrid {
   SolveReport solve(std::vector<double>& u, const std::vector<double>& f, double tolerance, int max_iterations,
                     int nthreads, const std::function<bool()>& aborted = {}) const;
 
-  /// Plain V-cycles (no CG) from the guess in `u`, with the same stopping
-  /// rule; for tests of the cycle's own convergence rate.
+  /// Plain V-cycles in correction form (u += V(f - A u), no CG) from the
+  /// guess in `u`, same stopping rule; for tests of the cycle's own rate.
   SolveReport solve_vcycles(std::vector<double>& u, const std::vector<double>& f, double tolerance,
                             int max_iterations, int nthreads) const;
 
@@ -115,10 +117,10 @@ class Multigrid {
   struct Level {
     LinkOperator op;
     std::vector<float> inv_diag;  ///< 1 / (shift + sum of links), 0 when inactive
-    mutable std::vector<double> u, f, r;
+    mutable std::vector<float> u, f, r;  ///< the V-cycle's work (float: it is a preconditioner)
   };
   void cycle(size_t level, int nthreads) const;
-  void smooth(const Level& lv, std::vector<double>& u, const std::vector<double>& f, int colour, int nthreads) const;
+  void smooth(const Level& lv, std::vector<float>& u, const std::vector<float>& f, int colour, int nthreads) const;
 
   std::vector<Level> levels_;
   Options options_;
