@@ -33,7 +33,7 @@ Drawing analyse(const Image& flats, const Image& lines) {
 
 }  // namespace
 
-TEST(InitialVectors, OutwardOnADisc) {
+TEST(AutoShadeInitialVectors, OutwardOnADisc) {
   const float c[3] = {0.8f, 0.5f, 0.5f}, cx = 32, cy = 33, r = 22;
   const Image flats = disc_flats(64, cx, cy, r, c);
   const Image lines = line_art(64, 64, 1.5f, [&](float x, float y) { return circle_distance(x, y, cx, cy, r); });
@@ -58,7 +58,7 @@ TEST(InitialVectors, OutwardOnADisc) {
   EXPECT_EQ(iv.count, n);
 }
 
-TEST(InitialVectors, RotationAndPatterns) {
+TEST(AutoShadeInitialVectors, RotationAndPatterns) {
   EXPECT_FLOAT_EQ(magnitude_pattern(MagnitudePattern::Constant, 0.3f), 1.0f);
   EXPECT_FLOAT_EQ(magnitude_pattern(MagnitudePattern::RampUp, 0.25f), 0.25f);
   EXPECT_FLOAT_EQ(magnitude_pattern(MagnitudePattern::RampDown, 0.25f), 0.75f);
@@ -80,7 +80,7 @@ TEST(InitialVectors, RotationAndPatterns) {
   }
 }
 
-TEST(InitialVectors, TJunctionDampsTheStemNearTheJunction) {
+TEST(AutoShadeInitialVectors, TJunctionDampsTheStemNearTheJunction) {
   // A region with an interior T: a horizontal bar and a vertical stem ending
   // on it. The stem's vectors are reduced near the junction by the damping
   // and reach full magnitude beyond the radius; the bar's are untouched.
@@ -124,7 +124,7 @@ TEST(InitialVectors, TJunctionDampsTheStemNearTheJunction) {
   }
 }
 
-TEST(InitialVectors, GuidesReplaceAndHairAddsTangents) {
+TEST(AutoShadeInitialVectors, GuidesReplaceAndHairAddsTangents) {
   const Image flats = paint(64, 64, [](float, float, float* p) {
     p[0] = 0.7f, p[1] = 0.6f, p[2] = 0.5f, p[3] = 1;
   });
@@ -157,7 +157,7 @@ TEST(InitialVectors, GuidesReplaceAndHairAddsTangents) {
   EXPECT_NEAR(iv.n2[hi], -p.hair_magnitude, 1e-5f) << "tangent, root to tip";
 }
 
-TEST(ColourWheel, RoundTripsDirections) {
+TEST(AutoShadeColourWheel, RoundTripsDirections) {
   for (int k = 0; k < 36; ++k) {
     const float a = float(k) * 10 * 3.14159265f / 180;
     float rgb[3], dx, dy;

@@ -61,7 +61,7 @@ double max_abs(const std::vector<double>& v) {
 
 }  // namespace
 
-TEST(Inpaint, Eq41IsNotCurlFreeWhereEq42Is) {
+TEST(AutoShadeInpaint, Eq41IsNotCurlFreeWhereEq42Is) {
   const InpaintProblem p = fig_4_4(64);
   InpaintOptions opt;
   InpaintResult h1, df;
@@ -79,7 +79,7 @@ TEST(Inpaint, Eq41IsNotCurlFreeWhereEq42Is) {
   EXPECT_LE(h1.energy, df.energy * (1 + 1e-6));
 }
 
-TEST(Inpaint, Eq42BeatsTheIntegratedEq41Field) {
+TEST(AutoShadeInpaint, Eq42BeatsTheIntegratedEq41Field) {
   // Property over random problems: the eq. 4.2 field has no curl, an energy
   // at most 2% above that of the best gradient fit of eq. 4.1's field (a
   // curl-free competitor; in practice well below it), and never below
@@ -128,7 +128,7 @@ TEST(Inpaint, Eq42BeatsTheIntegratedEq41Field) {
   }
 }
 
-TEST(Inpaint, DeterministicForAnyThreadCount) {
+TEST(AutoShadeInpaint, DeterministicForAnyThreadCount) {
   const InpaintProblem p = fig_4_4(96);
   InpaintResult a, b;
   ASSERT_TRUE(inpaint_divergence_free(a, p, {}, 1));

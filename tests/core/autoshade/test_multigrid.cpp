@@ -44,7 +44,7 @@ double poisson_error(int n, int* iterations) {
 
 }  // namespace
 
-TEST(Multigrid, PoissonConvergesAtSecondOrderInFewIterations) {
+TEST(AutoShadeMultigrid, PoissonConvergesAtSecondOrderInFewIterations) {
   int it32 = 0, it64 = 0, it128 = 0;
   const double e32 = poisson_error(32, &it32), e64 = poisson_error(64, &it64), e128 = poisson_error(128, &it128);
   // Second-order discretisation: the error falls ~4x per halving of h.
@@ -56,7 +56,7 @@ TEST(Multigrid, PoissonConvergesAtSecondOrderInFewIterations) {
   EXPECT_LE(it128, it32 + 4);
 }
 
-TEST(Multigrid, VCycleContractsByAStatedFactor) {
+TEST(AutoShadeMultigrid, VCycleContractsByAStatedFactor) {
   const GridShape s{96, 80};
   std::vector<int32_t> labels(s.size(), 0);
   LinkOperator op = region_laplacian(s, labels);
@@ -73,7 +73,7 @@ TEST(Multigrid, VCycleContractsByAStatedFactor) {
   EXPECT_LT(rate, 0.7) << "mean residual reduction per V-cycle";
 }
 
-TEST(Multigrid, MaskedRegionsAreIndependentAndThreadCountInvariant) {
+TEST(AutoShadeMultigrid, MaskedRegionsAreIndependentAndThreadCountInvariant) {
   // Two regions side by side, with and without a cut between them: each
   // region's solution depends only on its own data.
   const GridShape s{64, 48};

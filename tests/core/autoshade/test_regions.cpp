@@ -12,7 +12,7 @@ using namespace celfx;
 using namespace celfx::autoshade;
 using namespace celfx::autoshade::testing;
 
-TEST(Regions, ToleranceAbsorbsAntialiasing) {
+TEST(AutoShadeRegions, ToleranceAbsorbsAntialiasing) {
   // Two flats split by a slanted edge, antialiased over ~2 pixels, with
   // noise below the tolerance: exactly two regions, every pixel in one.
   std::mt19937 rng(11);
@@ -31,7 +31,7 @@ TEST(Regions, ToleranceAbsorbsAntialiasing) {
   EXPECT_NE(find_regions(flats.cview(), no_lines, 0.0f, 1, 0.5f).count, 2);
 }
 
-TEST(Regions, LinePixelsJoinTheNearestRegionAndBackgroundIsNone) {
+TEST(AutoShadeRegions, LinePixelsJoinTheNearestRegionAndBackgroundIsNone) {
   const float c[3] = {0.8f, 0.8f, 0.2f};
   const Image flats = disc_flats(48, 24, 24, 15, c);
   const Image lines = line_art(48, 48, 1.5f, [](float x, float y) { return circle_distance(x, y, 24, 24, 15); });
@@ -53,7 +53,7 @@ TEST(Regions, LinePixelsJoinTheNearestRegionAndBackgroundIsNone) {
     }
 }
 
-TEST(Regions, LineStrengthAutoReadsAlphaOrDarkOnLight) {
+TEST(AutoShadeRegions, LineStrengthAutoReadsAlphaOrDarkOnLight) {
   Image on_alpha = paint(4, 1, [](float x, float, float* p) {
     p[0] = p[1] = p[2] = 0;
     p[3] = x < 2 ? 1.0f : 0.0f;

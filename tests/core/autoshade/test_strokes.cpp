@@ -23,7 +23,7 @@ std::vector<uint8_t> mask_of(const Image& lines) {
 
 }  // namespace
 
-TEST(Strokes, TangentsOfADrawnCircle) {
+TEST(AutoShadeStrokes, TangentsOfADrawnCircle) {
   // Radius 30, 3 pixels wide: one closed stroke whose tangents are
   // perpendicular to the radius within 9 degrees everywhere, RMS 3.
   const float cx = 40.3f, cy = 39.6f, r = 30;
@@ -48,7 +48,7 @@ TEST(Strokes, TangentsOfADrawnCircle) {
   EXPECT_LT(std::sqrt(sum2 / double(st.points.size())), 3.0);
 }
 
-TEST(Strokes, ClassifiesOpenClosedConnected) {
+TEST(AutoShadeStrokes, ClassifiesOpenClosedConnected) {
   // A free segment (open), a ring (closed), and a T made of a bar and a stem.
   const Image lines = line_art(100, 100, 1.0f, [](float x, float y) {
     const float seg = (x > 10 && x < 40) ? std::abs(y - 15) : 1e9f;
@@ -79,7 +79,7 @@ TEST(Strokes, ClassifiesOpenClosedConnected) {
   EXPECT_NEAR(far_end[1], 41, 2) << "the stem is the vertical stroke";
 }
 
-TEST(Strokes, CentrelinesAreOnePixelWideAndKeepEveryStroke) {
+TEST(AutoShadeStrokes, CentrelinesAreOnePixelWideAndKeepEveryStroke) {
   // Property: random thick polylines thin to 8-connected curves of the same
   // number of components, with no pixel of 4 or more centreline neighbours
   // along a plain (non-crossing) stroke.

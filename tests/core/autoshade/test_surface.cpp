@@ -46,7 +46,7 @@ double max_curl(const AutoShadeGeometry& g) {
 
 }  // namespace
 
-TEST(Surface, DiscIsADomeWithOutwardVectors) {
+TEST(AutoShadeSurface, DiscIsADomeWithOutwardVectors) {
   Disc d;
   AutoShadeGeometry g;
   AutoShadeGeometryParams p;
@@ -84,7 +84,7 @@ TEST(Surface, DiscIsADomeWithOutwardVectors) {
   EXPECT_NEAR(std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]), 1.0f, 1e-5f);
 }
 
-TEST(Surface, BadInputsAreErrorsThatNameTheInput) {
+TEST(AutoShadeSurface, BadInputsAreErrorsThatNameTheInput) {
   Disc d;
   AutoShadeGeometry g;
   const AutoShadeGeometryParams p;
@@ -115,7 +115,7 @@ TEST(Surface, BadInputsAreErrorsThatNameTheInput) {
   EXPECT_NE(st.message().find("tjunction_damping"), std::string::npos);
 }
 
-TEST(Surface, DegenerateInputsHaveDefinedResults) {
+TEST(AutoShadeSurface, DegenerateInputsHaveDefinedResults) {
   const AutoShadeGeometryParams p;
   AutoShadeGeometry g;
   // No region at all: flat normals, zero height.
@@ -149,7 +149,7 @@ TEST(Surface, DegenerateInputsHaveDefinedResults) {
     }
 }
 
-TEST(Surface, Eq41AndEq42AndThreadCounts) {
+TEST(AutoShadeSurface, Eq41AndEq42AndThreadCounts) {
   Disc d;
   AutoShadeGeometryParams p;
   AutoShadeGeometry a, b, c;
@@ -172,7 +172,7 @@ TEST(Surface, Eq41AndEq42AndThreadCounts) {
               1e-3f);
 }
 
-TEST(Surface, HairLockSkeletonAddsTangentVectors) {
+TEST(AutoShadeSurface, HairLockSkeletonAddsTangentVectors) {
   // One hair region (a tall ellipse of flats), its matte a lock: the
   // skeleton runs down the lock and adds vectors along it (§4.1.5).
   const Image flats = paint(64, 96, [](float x, float y, float* p) {
