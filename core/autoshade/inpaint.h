@@ -12,28 +12,36 @@
 // MG-PCG solve each (multigrid.h).
 //
 // inpaint_divergence_free — eq. 4.2: min E subject to div t = 0,
-// t = (n2, -n1), i.e. curl n = 0. On a region that is simply connected
-// this is n = grad phi (surface.h). Augmented Lagrangian (the method the
-// thesis names, [88]) for min E(n) s.t. n = grad phi, in scaled form with
-// penalty rho and multiplier u:
+// t = (n2, -n1), i.e. curl n = 0. On a simply connected region this is
+// n = grad phi (surface.h); we impose n = grad phi on every region, which on
+// a region with holes also excludes a circulation around them — a field no
+// height could have, and a height is what the surface step needs.
+// Augmented Lagrangian (the method the thesis names, [88]) for
+// min E(n) s.t. n = grad phi, in scaled form with penalty rho, multiplier u:
 //     n   <- argmin E(n) + rho |n - grad phi + u|^2
-//            : (L + w + rho) n = w n* + rho (grad phi - u), per component
-//     phi <- argmin |n + u - grad phi|^2           : one Poisson solve
-//     u   <- u + n - grad phi
-// The returned field is grad phi, so it is curl-free to rounding (discrete
-// curl of a centred gradient is 0 in the interior), and phi is the height's
-// potential. Plain ALM needs O(region size) iterations to carry the
-// constraint across a region, so it runs coarse to fine (nested
-// iteration): the problem is restricted to a pyramid of 2x2 cells (region =
-// majority of the children, w summed, n* w-weighted), solved on the
-// coarsest level, and each solution (n, phi, u) is prolonged to the next
-// level as the initial guess, where only the detail is left to converge.
+//            : (L + w + rho) n = w n* + rho (grad phi - u), per component,
+//              `n_sweeps` symmetric Gauss-Seidel sweeps from the last n
+//              (the shift rho keeps this operator well conditioned);
+//     phi <- argmin |n + u - grad phi|^2
+//            : one Poisson problem, at most `projection_iterations` MG-PCG
+//              iterations warm-started from the last phi;
+//     u   <- u + n - grad phi.
+// The returned field is grad phi, so it is curl-free to rounding (the
+// discrete curl of a centred gradient is 0 inside a region), and phi is the
+// height's potential. Plain ALM needs O(region size) iterations to carry
+// the constraint across a region (its smooth modes contract by 1 - lambda /
+// rho per iteration), so it runs coarse to fine (nested iteration): the
+// problem is restricted to a pyramid of 2x2 cells (region = majority of the
+// children, w summed, n* w-weighted), solved on the coarsest level, and
+// each level's (n, phi, u) is prolonged to the next as its initial guess,
+// where only the modes of that scale are left to converge.
 // Stopping rule per level: primal residual |n - grad phi| / |grad phi| and
 // relative change of grad phi both below `constraint_tolerance`, or
-// `max_outer` iterations (`max_outer_coarse` on intermediate levels, which
-// only provide the next level's start; ten times that on the coarsest, a
-// few cells across, where the modes no finer level can reach converge). Inner solves are warm-started and inexact
-// (`tolerance`).
+// `max_outer` iterations on the finest level (`max_outer_coarse` on
+// intermediate levels, which only start the next one; ten times that on
+// the coarsest, a few cells across). The result is reported with its
+// residual and energy; tests bound the energy against the best curl-free
+// competitor (the gradient fitted to eq. 4.1's field).
 
 #include <functional>
 #include <vector>
