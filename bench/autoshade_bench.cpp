@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
       m2[i] = double(y - n / 2) / n * std::cos(0.01 * x);
     }
     EigenRun eig;
-    if (!quick || n <= 512) eig = eigen_cg_h1(p, tol, n >= 2048 ? 600 : 100000);
+    if (!quick || n <= 512) eig = eigen_cg_h1(p, tol, n >= 2048 ? 300 : 100000);
     for (int threads : {1, 2}) {
       InpaintOptions opt;
       InpaintResult r42, r41;
