@@ -323,6 +323,7 @@ SolveReport Multigrid::solve(std::vector<double>& u, const std::vector<double>& 
       rep.converged = true;
       break;
     }
+    if (it == max_iterations) break;  // no use preconditioning a direction never taken
     vcycle(z, r, nthreads);
     const double rz_next = dot(s, r, z, nthreads);
     const double beta = rz_next / rz;
