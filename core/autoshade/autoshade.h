@@ -79,7 +79,7 @@ enum class MagnitudePattern {
 struct AutoShadeGeometryParams {
   // 1. Regions and strokes.
   float flat_tolerance = 0.04f;  ///< max |channel difference| from a region's seed colour (RGB, 0-1 units)
-  int min_region_pixels = 16;    ///< smaller components (antialiasing, specks) join their nearest region
+  int min_region_pixels = 16;    ///< smaller components, or ones under 3 px wide (antialiasing, specks), join their nearest region
   float flats_alpha_threshold = 0.5f;  ///< flats pixels with alpha below this are background (no region)
   LinesFrom lines_from = LinesFrom::Auto;
   float line_threshold = 0.5f;   ///< line strength from which a pixel is line art
