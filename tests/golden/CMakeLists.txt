@@ -14,6 +14,12 @@ endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(CELFX_NATRON_DIR "${PROJECT_SOURCE_DIR}/../shared/hosts/natron" CACHE PATH
     "Folder of natron-render (a headless Natron 2.5) for the natron.* tests")
+# Sanitized bundles cannot load into an uninstrumented Natron (the ASan
+# runtime must come first in the process): there the natron.* tests skip.
+set(natron_dir "${CELFX_NATRON_DIR}")
+if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  set(natron_dir "sanitized-build")
+endif()
 get_property(plugin_dirs GLOBAL PROPERTY CELFX_PLUGIN_DIRS)
 get_property(plugin_targets GLOBAL PROPERTY CELFX_PLUGIN_TARGETS)
 set(update_commands "")
@@ -34,7 +40,7 @@ foreach(dir IN LISTS plugin_dirs)
     add_test(NAME golden_strict.${node}.${case} COMMAND ${cmd} --host strict
              --out "${CELFX_TEST_OUT}/golden_strict/${node}/${case}")
     set_tests_properties(golden_strict.${node}.${case} PROPERTIES SKIP_RETURN_CODE 77)
-    add_test(NAME natron.${node}.${case} COMMAND ${cmd} --host natron --natron "${CELFX_NATRON_DIR}"
+    add_test(NAME natron.${node}.${case} COMMAND ${cmd} --host natron --natron "${natron_dir}"
              --out "${CELFX_TEST_OUT}/natron/${node}/${case}")
     # One Natron at a time: NatronRenderer instances started together on a
     # fresh machine race on first-run caches (seen as a Read that reads nothing).

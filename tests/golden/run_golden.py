@@ -258,6 +258,10 @@ def run_natron(cmd, env):
 
 
 def run_in_natron(args, case):
+    if args.natron == "sanitized-build":
+        print("SKIP: a sanitized build's bundles cannot load into an uninstrumented Natron "
+              "(the natron.* tests run in the Release build)")
+        return SKIP
     render = os.path.join(args.natron, "natron-render") if args.natron else ""
     if not render or not os.access(render, os.X_OK):
         print(f"SKIP: no Natron (natron-render not found in '{args.natron}'); the case runs in Natron where "
