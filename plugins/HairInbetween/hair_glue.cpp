@@ -1,0 +1,392 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "plugins/HairInbetween/hair_glue.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "core/skeleton/skeleton.h"
+
+namespace celfx::hair_inbetween {
+namespace {
+
+constexpr int kMargin = 2;  // empty pixels around a lock's box: room for the dilated mesh outline
+constexpr int kMinLockPixels = 4;  // smaller regions are specks of dust, not locks
+
+std::string frame_name(double f) {
+  const double r = std::round(f);
+  return r == f ? std::to_string(long(r)) : std::to_string(f);
+}
+
+std::string lock_name(size_t i, double frame) {
+  return "lock " + std::to_string(i + 1) + " of key frame " + frame_name(frame);
+}
+
+std::string at(const Vec2& p) {
+  return "(" + std::to_string(long(std::floor(p.x()))) + ", " + std::to_string(long(std::floor(p.y()))) + ")";
+}
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Premultiplied RGBA of `img` at canonical point p, bilinear, zero outside.
+void sample(const Image& img, const Vec2& p, float out[4]) {
+  const double sx = p.x() - 0.5, sy = p.y() - 0.5;
+  const double fx0 = std::floor(sx), fy0 = std::floor(sy);
+  const int x0 = int(fx0), y0 = int(fy0);
+  const double fx = sx - fx0, fy = sy - fy0;
+  const Roi& b = img.bounds();
+  double acc[4] = {0, 0, 0, 0};
+  const double w[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
+  const int xs[4] = {x0, x0 + 1, x0, x0 + 1}, ys[4] = {y0, y0, y0 + 1, y0 + 1};
+  for (int k = 0; k < 4; ++k) {
+    if (w[k] == 0 || !b.contains(xs[k], ys[k])) continue;
+    const float* s = img.pixel(xs[k], ys[k]);
+    for (int c = 0; c < 4; ++c) acc[c] += w[k] * double(s[c]);
+  }
+  for (int c = 0; c < 4; ++c) out[c] = float(acc[c]);
+}
+
+// The outline the lock's mesh is built on: the alpha > 0 pixels dilated by
+// one (3x3), so the antialiased fringe of the drawing lies inside it.
+Status mesh_outline(skeleton::Polyline& contour, const KeyLock& lock) {
+  const Roi& b = lock.pixels.bounds();
+  skeleton::MaskGrid grid;
+  grid.x0 = b.x1, grid.y0 = b.y1, grid.width = b.width(), grid.height = b.height();
+  grid.inside.assign(size_t(grid.width) * size_t(grid.height), 0);
+  for (int j = 0; j < grid.height; ++j)
+    for (int i = 0; i < grid.width; ++i) {
+      if (lock.pixels.pixel(b.x1 + i, b.y1 + j)[3] <= 0) continue;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int ii = i + di, jj = j + dj;
+          if (ii > 0 && jj > 0 && ii < grid.width - 1 && jj < grid.height - 1)
+            grid.inside[size_t(jj) * size_t(grid.width) + size_t(ii)] = 1;
+        }
+    }
+  std::vector<std::array<int, 2>> cells;
+  skeleton::MaskGrid filled;
+  return skeleton::outer_contour(contour, cells, filled, grid);
+}
+
+bool has_interior(const KeyLock& lock) {
+  const Roi& b = lock.mask.bounds();
+  for (int y = b.y1 + 1; y < b.y2 - 1; ++y)
+    for (int x = b.x1 + 1; x < b.x2 - 1; ++x) {
+      bool all = true;
+      for (int dy = -1; dy <= 1 && all; ++dy)
+        for (int dx = -1; dx <= 1 && all; ++dx) all = lock.mask.pixel(x + dx, y + dy)[0] > 0.5f;
+      if (all) return true;
+    }
+  return false;
+}
+
+// Top centre of the union of a key's locks (the default head anchor).
+Vec2 top_centre(const std::vector<KeyLock>& locks) {
+  double x1 = 1e300, x2 = -1e300, y2 = -1e300;
+  for (const KeyLock& l : locks) {
+    const Roi& b = l.pixels.bounds();
+    x1 = std::min(x1, double(b.x1 + kMargin));
+    x2 = std::max(x2, double(b.x2 - kMargin));
+    y2 = std::max(y2, double(b.y2 - kMargin));
+  }
+  return Vec2(0.5 * (x1 + x2), y2);
+}
+
+}  // namespace
+
+Status split_locks(std::vector<KeyLock>& locks, ConstImageView key, double key_frame) {
+  locks.clear();
+  if (!key.valid() || key.nchannels() != 4)
+    return Status::bad_input("key frame " + frame_name(key_frame) + ": not an RGBA image");
+  const Roi& r = key.bounds();
+  const int w = r.width(), h = r.height();
+  std::vector<int> label(size_t(w) * size_t(h), -1);
+  auto idx = [&](int x, int y) { return size_t(y - r.y1) * size_t(w) + size_t(x - r.x1); };
+  auto ink = [&](int x, int y) {
+    const float a = key.pixel(x, y)[3];
+    return std::isfinite(a) && a > 0.0f;
+  };
+  struct Region {
+    std::vector<std::array<int, 2>> pixels;
+    Roi box;
+    Vec2 first;
+  };
+  std::vector<Region> regions;
+  std::vector<std::array<int, 2>> stack;
+  // Reading order: from the top row (largest y: the frame is y up) down,
+  // left to right.
+  for (int y = r.y2 - 1; y >= r.y1; --y)
+    for (int x = r.x1; x < r.x2; ++x) {
+      if (label[idx(x, y)] >= 0 || !ink(x, y)) continue;
+      const int id = int(regions.size());
+      Region reg;
+      reg.first = Vec2(x, y);
+      reg.box = Roi(x, y, x + 1, y + 1);
+      stack.push_back({x, y});
+      label[idx(x, y)] = id;
+      while (!stack.empty()) {
+        const auto p = stack.back();
+        stack.pop_back();
+        reg.pixels.push_back(p);
+        reg.box = roi_union(reg.box, Roi(p[0], p[1], p[0] + 1, p[1] + 1));
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int nx = p[0] + dx, ny = p[1] + dy;
+            if (!r.contains(nx, ny) || label[idx(nx, ny)] >= 0 || !ink(nx, ny)) continue;
+            label[idx(nx, ny)] = id;
+            stack.push_back({nx, ny});
+          }
+      }
+      regions.push_back(std::move(reg));
+    }
+  for (const Region& reg : regions) {
+    if (int(reg.pixels.size()) < kMinLockPixels) continue;
+    KeyLock l;
+    const Roi box = reg.box.expanded(kMargin);
+    l.pixels = Image(box, 4);
+    l.mask = Image(box, 1);
+    for (const auto& p : reg.pixels) {
+      const float* s = key.pixel(p[0], p[1]);
+      float* d = l.pixels.pixel(p[0], p[1]);
+      for (int c = 0; c < 4; ++c) d[c] = std::isfinite(s[c]) ? s[c] : 0.0f;
+      l.mask.pixel(p[0], p[1])[0] = s[3] > 0.5f ? 1.0f : 0.0f;
+    }
+    l.pixel_count = int(reg.pixels.size());
+    l.top_left = reg.first;
+    locks.push_back(std::move(l));
+  }
+  return Status::ok();
+}
+
+Status match_locks(std::vector<int>& b_of_a, const std::vector<KeyLock>& a, const std::vector<KeyLock>& b,
+                   double frame_a, double frame_b) {
+  b_of_a.assign(a.size(), -1);
+  // Overlap of every pair (alpha > 0 pixels in both).
+  std::vector<std::vector<long>> overlap(a.size(), std::vector<long>(b.size(), 0));
+  for (size_t i = 0; i < a.size(); ++i)
+    for (size_t j = 0; j < b.size(); ++j) {
+      const Roi o = roi_intersection(a[i].pixels.bounds(), b[j].pixels.bounds());
+      long n = 0;
+      for (int y = o.y1; y < o.y2; ++y)
+        for (int x = o.x1; x < o.x2; ++x) n += a[i].pixels.pixel(x, y)[3] > 0 && b[j].pixels.pixel(x, y)[3] > 0;
+      overlap[i][j] = n;
+    }
+  if (a.size() != b.size()) {
+    // Name the lock that has no counterpart: the one of the larger key
+    // that overlaps least with the other key's locks.
+    const bool a_more = a.size() > b.size();
+    const auto& more = a_more ? a : b;
+    size_t worst = 0;
+    long worst_n = -1;
+    for (size_t i = 0; i < more.size(); ++i) {
+      long best = 0;
+      for (size_t j = 0; j < (a_more ? b.size() : a.size()); ++j)
+        best = std::max(best, a_more ? overlap[i][j] : overlap[j][i]);
+      if (worst_n < 0 || best < worst_n) worst = i, worst_n = best;
+    }
+    const double fm = a_more ? frame_a : frame_b, fo = a_more ? frame_b : frame_a;
+    return Status::bad_input(lock_name(worst, fm) + " (first pixel at " + at(more[worst].top_left) +
+                             ") has no counterpart in key frame " + frame_name(fo) + ": key frame " +
+                             frame_name(frame_a) + " has " + std::to_string(a.size()) + " locks, key frame " +
+                             frame_name(frame_b) + " has " + std::to_string(b.size()));
+  }
+  // Greedy by overlap, largest first (ties by order), then the rest in order.
+  struct Pair {
+    long n;
+    size_t i, j;
+  };
+  std::vector<Pair> pairs;
+  for (size_t i = 0; i < a.size(); ++i)
+    for (size_t j = 0; j < b.size(); ++j)
+      if (overlap[i][j] > 0) pairs.push_back({overlap[i][j], i, j});
+  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& p, const Pair& q) { return p.n > q.n; });
+  std::vector<char> used(b.size(), 0);
+  for (const Pair& p : pairs)
+    if (b_of_a[p.i] < 0 && !used[p.j]) b_of_a[p.i] = int(p.j), used[p.j] = 1;
+  size_t next = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (b_of_a[i] >= 0) continue;
+    while (used[next]) ++next;
+    b_of_a[i] = int(next);
+    used[next] = 1;
+  }
+  return Status::ok();
+}
+
+Status build_interval_plan(IntervalPlan& plan, ConstImageView key_a, ConstImageView key_b, double frame_a,
+                           double frame_b, const HairParams& params, hair::IntervalCache& cache) {
+  plan = IntervalPlan();
+  if (key_a.bounds().width() != key_b.bounds().width() || key_a.bounds().height() != key_b.bounds().height())
+    return Status::bad_input("keys of different sizes: key frame " + frame_name(frame_a) + " is " +
+                             std::to_string(key_a.bounds().width()) + "x" + std::to_string(key_a.bounds().height()) +
+                             ", key frame " + frame_name(frame_b) + " is " + std::to_string(key_b.bounds().width()) +
+                             "x" + std::to_string(key_b.bounds().height()));
+  const double frames_d = frame_b - frame_a;
+  if (!(frames_d >= 1) || frames_d != std::round(frames_d))
+    return Status::bad_input("key frames " + frame_name(frame_a) + " and " + frame_name(frame_b) +
+                             " are not whole frames apart");
+  plan.frame_a = frame_a, plan.frame_b = frame_b, plan.frames = int(frames_d);
+  plan.scale = params.render_scale > 0 ? params.render_scale : 1.0;
+  plan.arap.iterations = params.arap_iterations;
+
+  std::vector<KeyLock> la, lb;
+  if (Status s = split_locks(la, key_a, frame_a); !s) return s;
+  if (Status s = split_locks(lb, key_b, frame_b); !s) return s;
+  if (la.empty()) return Status::bad_input("key frame " + frame_name(frame_a) + " has no lock (its alpha is empty)");
+  if (lb.empty()) return Status::bad_input("key frame " + frame_name(frame_b) + " has no lock (its alpha is empty)");
+  std::vector<int> b_of_a;
+  if (Status s = match_locks(b_of_a, la, lb, frame_a, frame_b); !s) return s;
+
+  const Vec2 anchor_a = params.auto_anchor ? top_centre(la) : params.anchor;
+  const Vec2 anchor_b = params.auto_anchor ? top_centre(lb) : params.anchor;
+  const double scale = plan.scale;
+
+  for (size_t i = 0; i < la.size(); ++i) {
+    const size_t j = size_t(b_of_a[i]);
+    for (const auto& [lock, key, fr] : {std::tuple<const KeyLock*, size_t, double>{&la[i], i, frame_a},
+                                        std::tuple<const KeyLock*, size_t, double>{&lb[j], j, frame_b}})
+      if (!has_interior(*lock))
+        return Status::bad_input(lock_name(key, fr) + " (first pixel at " + at(lock->top_left) +
+                                 ") has no interior: a line or a dot, not a lock with a width");
+    skeleton::SkeletonParams sp;
+    sp.joint_count = params.joint_count;
+    skeleton::Skeleton sa, sb;
+    sp.root_hint = anchor_a;
+    if (Status s = skeleton::extract_skeleton(sa, la[i].mask.cview(), 0, sp); !s)
+      return Status::bad_input(lock_name(i, frame_a) + ": skeleton: " + s.message());
+    sp.root_hint = anchor_b;
+    if (Status s = skeleton::extract_skeleton(sb, lb[j].mask.cview(), 0, sp); !s)
+      return Status::bad_input(lock_name(j, frame_b) + ": skeleton: " + s.message());
+    if (sa.joints.size() < 2 || sb.trunk.size() < 2)
+      return Status::bad_input(lock_name(sa.joints.size() < 2 ? i : j, sa.joints.size() < 2 ? frame_a : frame_b) +
+                               " is too small for a linkage (its skeleton has under two points)");
+    const skeleton::Polyline jb = skeleton::resample_at_fractions(sb.trunk, skeleton::arclength_fractions(sa.joints));
+
+    auto lock = std::make_unique<IntervalPlan::Lock>();
+    lock->key_a_joints.assign(sa.joints.begin(), sa.joints.end());
+    lock->key_b_joints.assign(jb.begin(), jb.end());
+
+    skeleton::Polyline outline;
+    if (Status s = mesh_outline(outline, la[i]); !s) return Status::bad_input(lock_name(i, frame_a) + ": " + s.message());
+    deform::LockMesh mesh;
+    deform::LockMeshParams mp;
+    mp.spacing = params.mesh_spacing;
+    if (Status s = deform::build_lock_mesh(mesh, outline, lock->key_a_joints, mp); !s)
+      return Status::bad_input(lock_name(i, frame_a) + ": mesh: " + s.message());
+    if (Status s = lock->arap.init(mesh); !s) return Status::bad_input(lock_name(i, frame_a) + ": ARAP: " + s.message());
+
+    // The simulation runs in full-resolution pixels, whatever the scale.
+    hair::LockKeys keys;
+    for (const Vec2& p : lock->key_a_joints) keys.key_a.push_back(p / scale);
+    for (const Vec2& p : lock->key_b_joints) keys.key_b.push_back(p / scale);
+    hair::IntervalParams ip = params.interval;
+    const int k = std::max(1, params.feature_oversample);
+    ip.frames = plan.frames * k;
+    ip.impulses.clear();
+    const int links = int(keys.key_a.size()) - 1;
+    for (const ImpulseSpec& im : params.impulses) {
+      if (im.link >= links)
+        return Status::bad_param("impulses: link " + std::to_string(im.link) + " but " + lock_name(i, frame_a) +
+                                 " has links 0.." + std::to_string(links - 1));
+      linkage::Impulse li;
+      li.link = im.link;
+      li.time = im.frame / ip.fps;
+      li.impulse = im.impulse;
+      ip.impulses.push_back(li);
+    }
+    std::shared_ptr<const hair::IntervalResult> sim;
+    if (Status s = cache.get(sim, keys, ip); !s)
+      return Status::error(lock_name(i, frame_a) + " to key frame " + frame_name(frame_b) + ": " + s.message(), s.code());
+    if (k > 1) {
+      auto picked = std::make_shared<hair::IntervalResult>();
+      std::vector<int> idx;
+      if (Status s = hair::select_interval_frames(*picked, idx, *sim, plan.frames + 1); !s)
+        return Status::error(lock_name(i, frame_a) + ": feature frames: " + s.message(), s.code());
+      sim = picked;
+    }
+    lock->motion = sim;
+    lock->key = std::make_shared<const KeyLock>(std::move(la[i]));
+    plan.locks.push_back(std::move(lock));
+  }
+  return Status::ok();
+}
+
+namespace {
+
+Status frame_vertices(std::vector<Vec2>& out, const IntervalPlan& plan, const IntervalPlan::Lock& lock, int f) {
+  if (f < 0 || f > plan.frames || size_t(f) >= lock.motion->joints.size())
+    return Status::bad_param("frame " + std::to_string(f) + " outside the interval");
+  std::vector<Vec2> handles;
+  for (const Vec2& p : lock.motion->joints[size_t(f)]) handles.push_back(p * plan.scale);
+  return lock.arap.deform(out, handles, plan.arap);
+}
+
+}  // namespace
+
+Status deformed_contour(std::vector<Vec2>& contour, const IntervalPlan& plan, size_t lock, int f) {
+  contour.clear();
+  if (lock >= plan.locks.size()) return Status::bad_param("lock index");
+  std::vector<Vec2> v;
+  if (Status s = frame_vertices(v, plan, *plan.locks[lock], f); !s) return s;
+  for (int c : plan.locks[lock]->arap.mesh().contour) contour.push_back(v[size_t(c)]);
+  return Status::ok();
+}
+
+Status render_interval_frame(const IntervalPlan& plan, int f, ImageView dst, const std::function<bool()>& aborted) {
+  const Roi win = dst.bounds();
+  const int nc = dst.nchannels();
+  if (nc != 4 && nc != 1) return Status::bad_param("destination: 4 or 1 channels");
+  for (int y = win.y1; y < win.y2; ++y) std::fill(dst.pixel(win.x1, y), dst.pixel(win.x1, y) + win.width() * nc, 0.0f);
+  const size_t w = size_t(win.width());
+  std::vector<float> buf(size_t(win.npixels()) * 4);
+  std::vector<char> written(size_t(win.npixels()));
+  std::vector<Vec2> verts;
+  for (const auto& lp : plan.locks) {
+    if (aborted && aborted()) return Status::aborted();
+    const IntervalPlan::Lock& lock = *lp;
+    if (Status s = frame_vertices(verts, plan, lock, f); !s) return s;
+    const deform::LockMesh& mesh = lock.arap.mesh();
+    std::fill(buf.begin(), buf.end(), 0.0f);
+    std::fill(written.begin(), written.end(), 0);
+    for (const auto& t : mesh.triangles) {
+      const Vec2 &d0 = verts[size_t(t[0])], &d1 = verts[size_t(t[1])], &d2 = verts[size_t(t[2])];
+      const Vec2 &r0 = mesh.vertices[size_t(t[0])], &r1 = mesh.vertices[size_t(t[1])], &r2 = mesh.vertices[size_t(t[2])];
+      const double area = cross(d1 - d0, d2 - d0);
+      if (std::abs(area) < 1e-12) continue;
+      const double minx = std::min({d0.x(), d1.x(), d2.x()}), maxx = std::max({d0.x(), d1.x(), d2.x()});
+      const double miny = std::min({d0.y(), d1.y(), d2.y()}), maxy = std::max({d0.y(), d1.y(), d2.y()});
+      const int x1 = std::max(win.x1, int(std::floor(minx - 0.5))), x2 = std::min(win.x2 - 1, int(std::ceil(maxx - 0.5)));
+      const int y1 = std::max(win.y1, int(std::floor(miny - 0.5))), y2 = std::min(win.y2 - 1, int(std::ceil(maxy - 0.5)));
+      for (int y = y1; y <= y2; ++y)
+        for (int x = x1; x <= x2; ++x) {
+          const size_t o = size_t(y - win.y1) * w + size_t(x - win.x1);
+          if (written[o]) continue;
+          const Vec2 c(x + 0.5, y + 0.5);
+          const double w0 = cross(d2 - d1, c - d1) / area, w1 = cross(d0 - d2, c - d2) / area;
+          const double w2 = 1.0 - w0 - w1;
+          constexpr double eps = -1e-9;
+          if (w0 < eps || w1 < eps || w2 < eps) continue;
+          sample(lock.key->pixels, w0 * r0 + w1 * r1 + w2 * r2, &buf[o * 4]);
+          written[o] = 1;
+        }
+    }
+    // Over, in stacking order.
+    for (int y = win.y1; y < win.y2; ++y) {
+      float* d = dst.pixel(win.x1, y);
+      for (int x = 0; x < win.width(); ++x, d += nc) {
+        const float* s = &buf[(size_t(y - win.y1) * w + size_t(x)) * 4];
+        if (s[3] == 0 && s[0] == 0 && s[1] == 0 && s[2] == 0) continue;
+        const float k = 1.0f - s[3];
+        if (nc == 4)
+          for (int c = 0; c < 4; ++c) d[c] = s[c] + d[c] * k;
+        else
+          d[0] = s[3] + d[0] * k;
+      }
+    }
+  }
+  return Status::ok();
+}
+
+}  // namespace celfx::hair_inbetween

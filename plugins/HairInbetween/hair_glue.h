@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// HairInbetween's glue over core/: key images -> locks (one per connected
+// region of the alpha, matched across the two keys by overlap and order)
+// -> skeletons and corresponded joints (core/skeleton) -> the simulated
+// interval (core/hair, cached) -> each frame's ARAP-deformed mesh
+// (core/deform) -> the key's pixels warped by it. The steps are
+// core/hair/hair.h's; tests/core/hair/test_pipeline.cpp does the same on
+// masks. Nothing here knows the host.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/deform/deform.h"
+#include "core/hair/hair.h"
+#include "core/image/image.h"
+#include "core/status.h"
+
+namespace celfx::hair_inbetween {
+
+using Vec2 = Eigen::Vector2d;
+
+struct ImpulseSpec {
+  int link = 0;
+  double frame = 0;  ///< frames after key A
+  Vec2 impulse{0, 0};
+};
+
+struct HairParams {
+  std::vector<double> key_frames;  ///< empty: the frames the Source has
+  bool auto_anchor = true;
+  Vec2 anchor{0, 0};          ///< render-scaled pixels
+  int joint_count = 8;
+  double mesh_spacing = 4;    ///< render-scaled pixels
+  int arap_iterations = 8;
+  int feature_oversample = 1;
+  double render_scale = 1;    ///< the simulation runs at full resolution
+  hair::IntervalParams interval;  ///< frames and impulses set per interval
+  std::vector<ImpulseSpec> impulses;
+};
+
+/// One lock of one key: its pixels (premultiplied RGBA, zero outside the
+/// lock) and its outline.
+struct KeyLock {
+  Image pixels;          ///< over the lock's bounding box (+ margin)
+  Image mask;            ///< 1 channel: 1 where the lock's alpha > 0.5
+  int pixel_count = 0;   ///< pixels with alpha > 0
+  Vec2 top_left{0, 0};   ///< its first pixel in reading order (top row, leftmost)
+};
+
+/// The locks of a key: the 8-connected regions of alpha > 0, in reading
+/// order of their first pixels. `key_frame` names the key in messages.
+Status split_locks(std::vector<KeyLock>& locks, ConstImageView key, double key_frame);
+
+/// For each lock of A, the index of its lock in B: largest overlap first,
+/// the rest by order. Fails, naming the key frames and the lock, when the
+/// counts differ.
+Status match_locks(std::vector<int>& b_of_a, const std::vector<KeyLock>& a, const std::vector<KeyLock>& b,
+                   double frame_a, double frame_b);
+
+/// Everything one key interval needs to render any of its frames.
+struct IntervalPlan {
+  struct Lock {
+    std::shared_ptr<const KeyLock> key;  ///< key A's lock
+    deform::ArapDeformer arap;           ///< A's mesh, joints as handles
+    std::shared_ptr<const hair::IntervalResult> motion;  ///< full-resolution joints
+    std::vector<Vec2> key_a_joints, key_b_joints;        ///< render-scaled
+  };
+  std::vector<std::unique_ptr<Lock>> locks;  ///< in A's stacking (reading) order
+  double frame_a = 0, frame_b = 0;
+  int frames = 0;
+  double scale = 1;
+  deform::ArapParams arap;
+};
+
+/// Builds the plan of the interval from key A (at frame_a) to key B (at
+/// frame_b): the keys are render-scaled images of the same size. Uses
+/// `cache` for the simulations. Fails with a message naming the key frame
+/// and lock at fault.
+Status build_interval_plan(IntervalPlan& plan, ConstImageView key_a, ConstImageView key_b, double frame_a,
+                           double frame_b, const HairParams& params, hair::IntervalCache& cache);
+
+/// Frame `f` (0 = key A .. plan.frames = key B) of the interval into `dst`
+/// (its bounds: the window; 4 channels = hair RGBA, 1 = the matte): every
+/// lock's key-A pixels carried by its deformed mesh, composited over in
+/// order. `aborted` is polled between locks.
+Status render_interval_frame(const IntervalPlan& plan, int f, ImageView dst,
+                             const std::function<bool()>& aborted = {});
+
+/// The deformed contour (closed polygon, render-scaled) of lock `lock` at
+/// frame f: for tests and vector outputs.
+Status deformed_contour(std::vector<Vec2>& contour, const IntervalPlan& plan, size_t lock, int f);
+
+}  // namespace celfx::hair_inbetween

@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: Apache-2.0
+// HairInbetween glue: finds the key frames around the rendered time,
+// fetches the keys (render action only), and renders the interval's frame
+// from a plan built once per interval and kept (hair_glue.h). No algorithm
+// lives here.
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <list>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "ofx_support/plugin/bundle.h"
+#include "plugins/HairInbetween/hair_glue.h"
+#include "plugins/HairInbetween/schema.h"
+
+namespace celfx::hair_inbetween {
+namespace {
+
+std::string frame_name(double f) {
+  const double r = std::round(f);
+  return r == f ? std::to_string(long(r)) : std::to_string(f);
+}
+
+[[noreturn]] void fail(const Status& s) { throw Error("HairInbetween: " + s.message(), s.code()); }
+
+uint64_t hash_pixels(ConstImageView v, uint64_t h) {
+  auto mix = [&h](const void* data, size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  };
+  const Roi& r = v.bounds();
+  mix(&r, sizeof r);
+  for (int y = r.y1; y < r.y2; ++y) mix(v.pixel(r.x1, y), size_t(r.width()) * size_t(v.nchannels()) * sizeof(float));
+  return h;
+}
+
+template <typename T>
+void put(std::string& s, const T& v) {
+  s.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+class HairInbetweenEffect final : public Effect {
+ public:
+  Roi region_of_definition(const ActionContext& ctx) const override {
+    const auto range = ctx.inputs->frame_range(kSource);
+    Roi r = ctx.inputs->region_of_definition(kSource, ctx.time);
+    r = roi_union(r, ctx.inputs->region_of_definition(kSource, range.first));
+    r = roi_union(r, ctx.inputs->region_of_definition(kSource, range.second));
+    for (double k : parse_key_frames(ctx.params->string(kKeyFrames)))
+      r = roi_union(r, ctx.inputs->region_of_definition(kSource, k));
+    return r;
+  }
+
+  void regions_of_interest(const ActionContext& ctx, const Roi& /*window*/, RoiMap& rois) const override {
+    // A lock's pixels may move anywhere in the frame: the whole keys.
+    rois[kSource] = region_of_definition(ctx);
+  }
+
+  void frames_needed(const ActionContext& ctx, FramesMap& frames) const override {
+    const std::vector<double> keys = parse_key_frames(ctx.params->string(kKeyFrames));
+    auto& f = frames[kSource];
+    if (keys.empty()) {
+      // Which frames hold keys is known only by fetching: all of them.
+      const auto range = ctx.inputs->frame_range(kSource);
+      f.push_back({range.first, range.second});
+      return;
+    }
+    const auto [a, b] = interval_around(keys, ctx.time);
+    f.push_back({a, a});
+    if (b != a) f.push_back({b, b});
+  }
+
+  void render(const RenderContext& ctx, const std::string& layer, ImageView dst) override {
+    const HairParams params = hair_params(*ctx.params, ctx.render_scale_x);
+    std::map<double, InputImage> fetched;
+    std::vector<double> keys = params.key_frames;
+    auto fetch = [&](double t) -> const InputImage* {
+      if (auto it = fetched.find(t); it != fetched.end()) return &it->second;
+      const Roi rod = ctx.inputs->region_of_definition(kSource, t);
+      if (rod.empty()) return nullptr;
+      std::optional<InputImage> img = ctx.inputs->fetch(kSource, t, rod);
+      if (!img) return nullptr;
+      return &fetched.emplace(t, std::move(*img)).first->second;
+    };
+    if (keys.empty()) {
+      const auto range = ctx.inputs->frame_range(kSource);
+      for (double t = std::ceil(range.first); t <= range.second; t += 1.0) {
+        if (ctx.aborted()) return;
+        if (fetch(t)) keys.push_back(t);
+      }
+      if (keys.empty())
+        fail(Status::bad_input("no key: Keys has no image in frames " + frame_name(range.first) + "-" +
+                               frame_name(range.second)));
+    }
+    if (keys.size() < 2)
+      fail(Status::bad_input("one key only (frame " + frame_name(keys[0]) +
+                             "): in-betweens need a key on each side (a sequence with files at the key "
+                             "frames, or Key Frames)"));
+    const auto [a, b] = interval_around(keys, ctx.time);
+    const InputImage* ka = fetch(a);
+    const InputImage* kb = fetch(b);
+    if (!ka) fail(Status::bad_input("key frame " + frame_name(a) + ": Keys has no image there"));
+    if (!kb) fail(Status::bad_input("key frame " + frame_name(b) + ": Keys has no image there"));
+    if (ka->view.nchannels() != 4 || kb->view.nchannels() != 4)
+      fail(Status::bad_input("the keys must be RGBA (key frames " + frame_name(a) + ", " + frame_name(b) + ")"));
+
+    // The plan validates the interval even at its keys, so that bad keys
+    // fail every frame alike and nothing is half-written.
+    std::shared_ptr<const IntervalPlan> plan = plan_for(ka->view, kb->view, a, b, params);
+    if (ctx.aborted()) return;
+
+    const double t = ctx.time;
+    const Roi win = ctx.window;
+    const int nc = dst.nchannels();
+    const bool matte = layer == kMatteLayer;
+    if (t <= a || t >= b || std::round(t) == a || std::round(t) == b) {
+      // At (or beyond) a key: the key itself.
+      const InputImage* k = (t <= a || std::round(t) == a) ? ka : kb;
+      for (int y = win.y1; y < win.y2; ++y) {
+        float* d = dst.pixel(win.x1, y);
+        for (int x = win.x1; x < win.x2; ++x, d += nc) {
+          const float* s = k->view.pixel_checked(x, y);
+          if (matte)
+            d[0] = s ? s[3] : 0.0f;
+          else
+            for (int c = 0; c < 4; ++c) d[c] = s ? s[c] : 0.0f;
+        }
+      }
+      return;
+    }
+    const int f = int(std::lround(t - a));
+    if (Status s = render_interval_frame(*plan, f, dst, ctx.aborted); !s) {
+      if (s.code() == StatusCode::Aborted) return;
+      fail(s);
+    }
+    (void)matte;
+  }
+
+ private:
+  // The keys (a, b) of the interval holding t: the nearest ones around it,
+  // the first or last interval outside the keys, and at a key the interval
+  // that follows it (the one before for the last key).
+  static std::pair<double, double> interval_around(const std::vector<double>& keys, double t) {
+    if (keys.size() < 2) return {keys.empty() ? t : keys[0], keys.empty() ? t : keys[0]};
+    size_t i = 0;
+    while (i + 2 < keys.size() && keys[i + 1] <= t) ++i;
+    return {keys[i], keys[i + 1]};
+  }
+
+  std::shared_ptr<const IntervalPlan> plan_for(ConstImageView ka, ConstImageView kb, double a, double b,
+                                               const HairParams& p) {
+    std::string key;
+    put(key, a), put(key, b), put(key, p.render_scale), put(key, p.auto_anchor), put(key, p.anchor.x()),
+        put(key, p.anchor.y()), put(key, p.joint_count), put(key, p.mesh_spacing), put(key, p.arap_iterations),
+        put(key, p.feature_oversample);
+    for (const ImpulseSpec& im : p.impulses) put(key, im.link), put(key, im.frame), put(key, im.impulse.x()), put(key, im.impulse.y());
+    key += hair::interval_cache_key(hair::LockKeys{}, p.interval);
+    put(key, hash_pixels(ka, 1469598103934665603ull));
+    put(key, hash_pixels(kb, 1469598103934665603ull));
+
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = plans_.begin(); it != plans_.end(); ++it)
+      if (it->first == key) {
+        plans_.splice(plans_.begin(), plans_, it);
+        return plans_.front().second;
+      }
+    auto plan = std::make_shared<IntervalPlan>();
+    if (Status s = build_interval_plan(*plan, ka, kb, a, b, p, cache_); !s) fail(s);
+    plans_.emplace_front(key, plan);
+    while (plans_.size() > 8) plans_.pop_back();
+    return plan;
+  }
+
+  std::mutex mutex_;
+  std::list<std::pair<std::string, std::shared_ptr<const IntervalPlan>>> plans_;  // most recent first
+  hair::IntervalCache cache_;
+};
+
+}  // namespace
+}  // namespace celfx::hair_inbetween
+
+namespace celfx::ofx {
+std::vector<EffectFactory> bundle_effects() {
+  return {EffectFactory{hair_inbetween::describe,
+                        [] { return std::make_unique<hair_inbetween::HairInbetweenEffect>(); }}};
+}
+}  // namespace celfx::ofx

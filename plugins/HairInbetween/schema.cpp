@@ -1,0 +1,204 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "plugins/HairInbetween/schema.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace celfx::hair_inbetween {
+namespace {
+
+constexpr const char* kPageKeys = "Keys";
+constexpr const char* kPageDynamics = "Dynamics";
+constexpr const char* kPageWind = "Wind";
+constexpr const char* kPageConvergence = "Convergence";
+
+std::vector<std::string> split(const std::string& s, const std::string& seps) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (seps.find(c) != std::string::npos) {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur.push_back(c);
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+double number(const std::string& s, const std::string& what) {
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(s, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (used != s.size() || !std::isfinite(v))
+    throw Error("HairInbetween: " + what + ": '" + s + "' is not a number", StatusCode::BadParam);
+  return v;
+}
+
+// "link frame ix iy" entries separated by ';' (commas or spaces inside):
+// an impulse of (ix, iy) px * mass / s at the middle of link `link` (0 =
+// the root's) at frame `frame` of the interval (0 = key A).
+std::vector<ImpulseSpec> parse_impulses(const std::string& text) {
+  std::vector<ImpulseSpec> out;
+  for (const std::string& entry : split(text, ";")) {
+    const std::vector<std::string> f = split(entry, ", \t");
+    if (f.size() != 4)
+      throw Error("HairInbetween: impulses: entry '" + entry + "' is not 'link frame ix iy'", StatusCode::BadParam);
+    ImpulseSpec s;
+    s.link = int(number(f[0], "impulses"));
+    s.frame = number(f[1], "impulses");
+    s.impulse = Vec2(number(f[2], "impulses"), number(f[3], "impulses"));
+    if (s.link < 0) throw Error("HairInbetween: impulses: link " + f[0] + " is negative", StatusCode::BadParam);
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> parse_key_frames(const std::string& text) {
+  std::vector<double> keys;
+  for (const std::string& f : split(text, ", ;\t")) {
+    const double v = number(f, "keyFrames");
+    if (v != std::round(v))
+      throw Error("HairInbetween: keyFrames: '" + f + "' is not a whole frame", StatusCode::BadParam);
+    keys.push_back(v);
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  return keys;
+}
+
+EffectDesc describe() {
+  EffectDesc d;
+  d.id = "org.celfx.HairInbetween";
+  d.label = "HairInbetween";
+  d.group = "celfx";
+  d.help =
+      "Simulation-based in-betweens of hand-drawn hair locks (Sugisaki 2010, sections 3.2 and 5.2). "
+      "Keys is a sequence with drawings only at the key frames; each connected region of a key's alpha "
+      "is one lock, matched across keys by overlap and order. Per lock and key interval: the skeleton "
+      "(DCE, distance transform, skeleton growing, DSE pruning) gives the joints of a linkage, simulated "
+      "under gravity, wind and impulses with a convergence torque that lands it on the next key; the "
+      "key's pixels are carried along by an as-rigid-as-possible mesh with the joints as handles. "
+      "Outputs: hair (RGBA, premultiplied) and hairMatte (A). At a key frame the output is that key.";
+  d.clips.push_back({kSource, "Keys",
+                     "The key drawings: a sequence with frames only at the key frames (or every frame, "
+                     "with Key Frames set).",
+                     false, {Components::RGBA}, /*temporal=*/true});
+  d.temporal_access = true;
+  d.outputs = {{kHairLayer, {"R", "G", "B", "A"}, "Hair"}, {kMatteLayer, {"A"}, "Hair Matte"}};
+
+  auto& p = d.params;
+  p.push_back(ParamDesc::string(kKeyFrames, "Key Frames", "").on_page(kPageKeys).not_animated()
+                  .with_hint("Frames of the keys, e.g. '1,13,25'. Empty: the frames where Keys has an image "
+                             "(a sequence with files only at the keys). Set it for hosts that fill gaps."));
+  p.push_back(ParamDesc::boolean(kAutoAnchor, "Auto Anchor", true).on_page(kPageKeys)
+                  .with_hint("The head anchor is the top centre of the union of the locks of each key. Off: "
+                             "the Anchor below. A lock's root is its skeleton end nearer the anchor."));
+  p.push_back(ParamDesc::real2d(kAnchor, "Anchor", 0, 0).spatial(Spatial::Position).on_page(kPageKeys)
+                  .with_hint("The head, in pixels, when Auto Anchor is off. Read at the key frames' "
+                             "interval as the value at the rendered frame: keep it still within an interval."));
+  p.push_back(ParamDesc::integer(kJointCount, "Joints", 8).range(2, 40).display(3, 20).on_page(kPageKeys)
+                  .with_hint("Joints of each lock's linkage, root and tip included (DCE of the trunk)."));
+  p.push_back(ParamDesc::real(kMeshSpacing, "Mesh Spacing", 4).range(1, 64).display(2, 16).spatial()
+                  .on_page(kPageKeys)
+                  .with_hint("Spacing of the lock mesh's interior grid and contour points, in pixels."));
+  p.push_back(ParamDesc::integer(kArapIterations, "ARAP Iterations", 8).range(1, 100).display(1, 30)
+                  .on_page(kPageKeys).with_hint("Local/global iterations of the as-rigid-as-possible solve per frame."));
+  p.push_back(ParamDesc::integer(kFeatureOversample, "Feature Oversample", 1).range(1, 16).display(1, 8)
+                  .on_page(kPageKeys)
+                  .with_hint("1: the in-betweens are evenly timed simulation frames. k > 1: the interval is "
+                             "simulated with k times the frames and the in-betweens are the feature frames "
+                             "(Motion Belts, section 3.2.34) among them."));
+
+  p.push_back(ParamDesc::real(kFps, "Frame Rate", 24).range(1, 240).display(12, 60).on_page(kPageDynamics)
+                  .not_animated().with_hint("Frames per second of the timing sheet (sets the interval's duration)."));
+  p.push_back(ParamDesc::real(kGravity, "Gravity", 980).range(0, 1e5).display(0, 3000).on_page(kPageDynamics)
+                  .with_hint("Downward acceleration in full-resolution pixels per second squared."));
+  p.push_back(ParamDesc::real(kLinkRadius, "Link Radius", 2).range(0.1, 100).display(0.5, 10)
+                  .on_page(kPageDynamics).with_hint("Radius of each link's cylinder (eq. 3-13), pixels."));
+  p.push_back(ParamDesc::real(kDensity, "Density", 1).range(1e-3, 1e3).display(0.1, 10).on_page(kPageDynamics)
+                  .with_hint("Mass per cubic pixel of the links (eq. 3-13)."));
+  p.push_back(ParamDesc::real(kStiffness, "Stiffness", 1500).range(0, 1e6).display(0, 10000)
+                  .on_page(kPageDynamics).with_hint("K_s of eq. 3-14, per cubic pixel of link length."));
+  p.push_back(ParamDesc::real(kDamping, "Damping", 15).range(0, 1e4).display(0, 100).on_page(kPageDynamics)
+                  .with_hint("K_d of eq. 3-15, per cubic pixel of link length."));
+  p.push_back(ParamDesc::real(kRootGain, "Root Stiffness Gain", 1).range(0, 100).display(0, 4)
+                  .on_page(kPageDynamics).with_hint("Spring and damper gain of the root third of the joints (eq. 3-16)."));
+  p.push_back(ParamDesc::real(kMiddleGain, "Middle Stiffness Gain", 1).range(0, 100).display(0, 4)
+                  .on_page(kPageDynamics).with_hint("Gain of the middle third."));
+  p.push_back(ParamDesc::real(kTipGain, "Tip Stiffness Gain", 1).range(0, 100).display(0, 4)
+                  .on_page(kPageDynamics).with_hint("Gain of the tip third."));
+  p.push_back(ParamDesc::real(kLimit, "Joint Limit", 85.94366926962348).range(1, 180).display(10, 180).on_page(kPageDynamics)
+                  .with_hint("Degrees each joint may turn from its rest angle before the soft limit (eq. 3-18) acts."));
+  p.push_back(ParamDesc::string(kImpulses, "Impulses", "").on_page(kPageDynamics).not_animated()
+                  .with_hint("Impulses 'link frame ix iy' separated by ';': (ix, iy) in pixel-mass per second at "
+                             "the middle of link `link` (0 at the root) at `frame` frames after key A."));
+
+  p.push_back(ParamDesc::real(kWindDirection, "Wind Direction", 0).range(-360, 360).display(-180, 180)
+                  .on_page(kPageWind).with_hint("Degrees: the way the wind blows, 0 towards +x (right), 90 up."));
+  p.push_back(ParamDesc::real(kWindSpeed, "Wind Speed", 0).range(0, 1e5).display(0, 1000).on_page(kPageWind)
+                  .with_hint("V of eq. 3-17, full-resolution pixels per second; 0 is no wind."));
+  p.push_back(ParamDesc::real(kGustAmplitude, "Gust Amplitude", 0).range(0, 10).display(0, 2).on_page(kPageWind)
+                  .with_hint("The speed varies as speed * max(0, 1 + amplitude * noise(t))."));
+  p.push_back(ParamDesc::real(kGustPeriod, "Gust Period", 0.5).range(0.01, 100).display(0.1, 4).on_page(kPageWind)
+                  .with_hint("Seconds between the gust noise's knots."));
+  p.push_back(ParamDesc::integer(kGustSeed, "Gust Seed", 1).range(0, 1000000).on_page(kPageWind)
+                  .with_hint("Seed of the gust noise (the same gusts on every platform)."));
+
+  p.push_back(ParamDesc::real(kConvergenceCycles, "Convergence Cycles", 8).range(0.1, 100).display(1, 20)
+                  .on_page(kPageConvergence)
+                  .with_hint("f_c T of eq. 3-19's gain: cycles of the full-gain pull over the interval."));
+  p.push_back(ParamDesc::real(kConvergenceMinFrequency, "Convergence Min Frequency", 10).range(0.1, 200)
+                  .display(1, 40).on_page(kPageConvergence).with_hint("Floor of f_c, Hz."));
+  p.push_back(ParamDesc::real(kConvergenceExponent, "Convergence Exponent", 2).range(0.1, 10).display(0.5, 6)
+                  .on_page(kPageConvergence)
+                  .with_hint("p of the gain schedule g(s) = s^p: higher leaves the early motion to the dynamics."));
+  p.push_back(ParamDesc::real(kArriveAfter, "Arrive After", 0.5).range(0, 1).on_page(kPageConvergence)
+                  .with_hint("Fraction of the interval from which a joint that reaches the target is held there."));
+  return d;
+}
+
+HairParams hair_params(const ParamValues& v, double render_scale) {
+  HairParams h;
+  h.key_frames = parse_key_frames(v.string(kKeyFrames));
+  h.auto_anchor = v.boolean(kAutoAnchor);
+  h.anchor = Vec2(v.real(kAnchor, 0), v.real(kAnchor, 1));
+  h.joint_count = v.integer(kJointCount);
+  h.mesh_spacing = std::max(1.0, v.real(kMeshSpacing));
+  h.arap_iterations = v.integer(kArapIterations);
+  h.feature_oversample = v.integer(kFeatureOversample);
+  h.render_scale = render_scale;
+
+  hair::IntervalParams& ip = h.interval;
+  ip.fps = v.real(kFps);
+  ip.sim.gravity = Vec2(0, -v.real(kGravity));
+  ip.sim.radius = v.real(kLinkRadius);
+  ip.sim.density = v.real(kDensity);
+  ip.sim.joints.ks = v.real(kStiffness);
+  ip.sim.joints.kd = v.real(kDamping);
+  ip.sim.joints.part_gain = {v.real(kRootGain), v.real(kMiddleGain), v.real(kTipGain)};
+  const double limit = v.real(kLimit) * 3.14159265358979323846 / 180.0;
+  ip.sim.joints.limit_low = -limit;
+  ip.sim.joints.limit_high = limit;
+  ip.sim.wind.direction = v.real(kWindDirection) * 3.14159265358979323846 / 180.0;
+  ip.sim.wind.speed = v.real(kWindSpeed);
+  ip.sim.wind.gust_amplitude = v.real(kGustAmplitude);
+  ip.sim.wind.gust_period = v.real(kGustPeriod);
+  ip.sim.wind.gust_seed = std::uint64_t(std::max(0, v.integer(kGustSeed)));
+  ip.convergence.cycles = v.real(kConvergenceCycles);
+  ip.convergence.min_frequency = v.real(kConvergenceMinFrequency);
+  ip.convergence.gain_exponent = v.real(kConvergenceExponent);
+  ip.convergence.arrive_after = v.real(kArriveAfter);
+  h.impulses = parse_impulses(v.string(kImpulses));
+  return h;
+}
+
+}  // namespace celfx::hair_inbetween

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// HairInbetween's schema: clip, layer and parameter names, and how the
+// parameter values become the glue's HairParams (hair_glue.h). The
+// algorithms are core/skeleton, core/linkage, core/hair and core/deform.
+
+#include <string>
+#include <vector>
+
+#include "core/effect/effect.h"
+#include "plugins/HairInbetween/hair_glue.h"
+
+namespace celfx::hair_inbetween {
+
+// Clips.
+inline constexpr const char* kSource = "Source";  // labelled Keys
+
+// Output layers.
+inline constexpr const char* kHairLayer = "hair";
+inline constexpr const char* kMatteLayer = "hairMatte";
+
+// Parameters.
+inline constexpr const char* kKeyFrames = "keyFrames";
+inline constexpr const char* kAutoAnchor = "autoAnchor";
+inline constexpr const char* kAnchor = "anchor";
+inline constexpr const char* kJointCount = "jointCount";
+inline constexpr const char* kMeshSpacing = "meshSpacing";
+inline constexpr const char* kArapIterations = "arapIterations";
+inline constexpr const char* kFps = "fps";
+inline constexpr const char* kGravity = "gravity";
+inline constexpr const char* kLinkRadius = "linkRadius";
+inline constexpr const char* kDensity = "density";
+inline constexpr const char* kStiffness = "stiffness";
+inline constexpr const char* kDamping = "damping";
+inline constexpr const char* kRootGain = "rootGain";
+inline constexpr const char* kMiddleGain = "middleGain";
+inline constexpr const char* kTipGain = "tipGain";
+inline constexpr const char* kLimit = "jointLimit";
+inline constexpr const char* kWindDirection = "windDirection";
+inline constexpr const char* kWindSpeed = "windSpeed";
+inline constexpr const char* kGustAmplitude = "gustAmplitude";
+inline constexpr const char* kGustPeriod = "gustPeriod";
+inline constexpr const char* kGustSeed = "gustSeed";
+inline constexpr const char* kImpulses = "impulses";
+inline constexpr const char* kConvergenceCycles = "convergenceCycles";
+inline constexpr const char* kConvergenceMinFrequency = "convergenceMinFrequency";
+inline constexpr const char* kConvergenceExponent = "convergenceExponent";
+inline constexpr const char* kArriveAfter = "arriveAfter";
+inline constexpr const char* kFeatureOversample = "featureOversample";
+
+EffectDesc describe();
+
+/// The parameters at one time (spatial ones at the render scale). Throws
+/// Error naming a malformed keyFrames or impulses string.
+HairParams hair_params(const ParamValues& v, double render_scale);
+
+/// "1,13" or "1 7 13" -> {1, 13}; empty for "" (the keys are the frames
+/// the Source has). Throws Error naming the bad entry.
+std::vector<double> parse_key_frames(const std::string& text);
+
+}  // namespace celfx::hair_inbetween
