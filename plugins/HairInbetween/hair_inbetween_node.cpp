@@ -24,7 +24,7 @@ std::string frame_name(double f) {
   return r == f ? std::to_string(long(r)) : std::to_string(f);
 }
 
-[[noreturn]] void fail(const Status& s) { throw Error("HairInbetween: " + s.message(), s.code()); }
+[[noreturn]] void fail(const Status& s) { throw Error(s.message(), s.code()); }
 
 uint64_t hash_pixels(ConstImageView v, uint64_t h) {
   auto mix = [&h](const void* data, size_t n) {

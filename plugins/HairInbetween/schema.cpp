@@ -37,7 +37,7 @@ double number(const std::string& s, const std::string& what) {
     used = 0;
   }
   if (used != s.size() || !std::isfinite(v))
-    throw Error("HairInbetween: " + what + ": '" + s + "' is not a number", StatusCode::BadParam);
+    throw Error(what + ": '" + s + "' is not a number", StatusCode::BadParam);
   return v;
 }
 
@@ -49,12 +49,12 @@ std::vector<ImpulseSpec> parse_impulses(const std::string& text) {
   for (const std::string& entry : split(text, ";")) {
     const std::vector<std::string> f = split(entry, ", \t");
     if (f.size() != 4)
-      throw Error("HairInbetween: impulses: entry '" + entry + "' is not 'link frame ix iy'", StatusCode::BadParam);
+      throw Error("impulses: entry '" + entry + "' is not 'link frame ix iy'", StatusCode::BadParam);
     ImpulseSpec s;
     s.link = int(number(f[0], "impulses"));
     s.frame = number(f[1], "impulses");
     s.impulse = Vec2(number(f[2], "impulses"), number(f[3], "impulses"));
-    if (s.link < 0) throw Error("HairInbetween: impulses: link " + f[0] + " is negative", StatusCode::BadParam);
+    if (s.link < 0) throw Error("impulses: link " + f[0] + " is negative", StatusCode::BadParam);
     out.push_back(s);
   }
   return out;
@@ -67,7 +67,7 @@ std::vector<double> parse_key_frames(const std::string& text) {
   for (const std::string& f : split(text, ", ;\t")) {
     const double v = number(f, "keyFrames");
     if (v != std::round(v))
-      throw Error("HairInbetween: keyFrames: '" + f + "' is not a whole frame", StatusCode::BadParam);
+      throw Error("keyFrames: '" + f + "' is not a whole frame", StatusCode::BadParam);
     keys.push_back(v);
   }
   std::sort(keys.begin(), keys.end());

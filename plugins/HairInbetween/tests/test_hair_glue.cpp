@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: Apache-2.0
+// The glue on drawn keys, without a host: locks found and matched, the
+// interval's first frame is key A and its last lands on key B's joints, the
+// deformed contours never cross themselves, and bad keys fail naming the
+// key frame and the lock.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "plugins/HairInbetween/hair_glue.h"
+#include "plugins/HairInbetween/tests/keys.h"
+
+using namespace celfx;
+using namespace celfx::hair_inbetween;
+using hair_test::draw_keys;
+
+namespace {
+
+bool crosses(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  auto cr = [](const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); };
+  const double d1 = cr(b - a, c - a), d2 = cr(b - a, d - a), d3 = cr(d - c, a - c), d4 = cr(d - c, b - c);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0;
+}
+
+bool simple(const std::vector<Vec2>& p) {
+  for (size_t i = 0; i < p.size(); ++i)
+    for (size_t j = i + 2; j < p.size(); ++j)
+      if (!(i == 0 && j == p.size() - 1) && crosses(p[i], p[(i + 1) % p.size()], p[j], p[(j + 1) % p.size()]))
+        return false;
+  return true;
+}
+
+}  // namespace
+
+TEST(HairGlue, LocksAreConnectedRegionsInReadingOrder) {
+  auto key = draw_keys(hair_test::hanging());
+  std::vector<KeyLock> locks;
+  ASSERT_TRUE(split_locks(locks, key->cview(), 1));
+  ASSERT_EQ(locks.size(), 2u);
+  EXPECT_LT(locks[0].top_left.x(), locks[1].top_left.x());  // same top row: left first
+  std::vector<int> m;
+  std::vector<KeyLock> b;
+  ASSERT_TRUE(split_locks(b, draw_keys(hair_test::blown())->cview(), 13));
+  ASSERT_TRUE(match_locks(m, locks, b, 1, 13));
+  EXPECT_EQ(m, (std::vector<int>{0, 1}));
+}
+
+TEST(HairGlue, IntervalStartsAtKeyALandsOnKeyBAndNeverSelfIntersects) {
+  auto a = draw_keys(hair_test::hanging()), b = draw_keys(hair_test::blown());
+  HairParams p;
+  hair::IntervalCache cache;
+  IntervalPlan plan;
+  ASSERT_TRUE(build_interval_plan(plan, a->cview(), b->cview(), 1, 13, p, cache));
+  ASSERT_EQ(plan.locks.size(), 2u);
+  EXPECT_EQ(plan.frames, 12);
+  for (size_t l = 0; l < plan.locks.size(); ++l) {
+    const auto& lock = *plan.locks[l];
+    ASSERT_EQ(lock.motion->joints.size(), 13u);  // the requested count: 11 in-betweens and the keys
+    EXPECT_LT(lock.motion->final_position_error, 1e-6);
+    for (size_t k = 0; k < lock.key_a_joints.size(); ++k) {
+      EXPECT_LT((lock.motion->joints[0][k] - lock.key_a_joints[k]).norm(), 1e-9);
+      EXPECT_LT((lock.motion->joints[12][k] - lock.key_b_joints[k]).norm(), 1e-6);
+    }
+    std::vector<Vec2> c0, prev;
+    for (int f = 0; f <= plan.frames; ++f) {
+      std::vector<Vec2> c;
+      ASSERT_TRUE(deformed_contour(c, plan, l, f));
+      EXPECT_TRUE(simple(c)) << "lock " << l << " frame " << f;
+      if (f == 0) c0 = c;
+      if (f > 0) {
+        double moved = 0;
+        for (size_t i = 0; i < c.size(); ++i) moved = std::max(moved, (c[i] - prev[i]).norm());
+        EXPECT_GT(moved, 0.02) << "frame " << f << " equals frame " << f - 1;
+      }
+      prev = c;
+    }
+    // Frame 0's contour is the rest mesh's: the key, undeformed.
+    const auto& mesh = lock.arap.mesh();
+    for (size_t i = 0; i < c0.size(); ++i) EXPECT_LT((c0[i] - mesh.vertices[size_t(mesh.contour[i])]).norm(), 1e-6);
+  }
+  // Identical inputs share one simulation per lock.
+  IntervalPlan again;
+  ASSERT_TRUE(build_interval_plan(again, a->cview(), b->cview(), 1, 13, p, cache));
+  EXPECT_EQ(cache.computations(), 2u);
+  EXPECT_EQ(again.locks[0]->motion.get(), plan.locks[0]->motion.get());
+}
+
+TEST(HairGlue, FeatureFramesKeepTheKeysAndTheCount) {
+  auto a = draw_keys(hair_test::hanging()), b = draw_keys(hair_test::blown());
+  HairParams p;
+  p.feature_oversample = 4;
+  hair::IntervalCache cache;
+  IntervalPlan plan;
+  ASSERT_TRUE(build_interval_plan(plan, a->cview(), b->cview(), 1, 7, p, cache));
+  for (const auto& lock : plan.locks) {
+    ASSERT_EQ(lock->motion->joints.size(), 7u);
+    for (size_t k = 0; k < lock->key_a_joints.size(); ++k) {
+      EXPECT_LT((lock->motion->joints[0][k] - lock->key_a_joints[k]).norm(), 1e-9);
+      EXPECT_LT((lock->motion->joints[6][k] - lock->key_b_joints[k]).norm(), 1e-6);
+    }
+  }
+}
+
+TEST(HairGlue, BadKeysNameTheKeyFrameAndTheLock) {
+  auto a = draw_keys(hair_test::hanging());
+  HairParams p;
+  hair::IntervalCache cache;
+  IntervalPlan plan;
+  {  // a lock in one key only
+    auto s = hair_test::blown();
+    s.push_back({{15, 60}, 0, 0, 40, 8});
+    Status st = build_interval_plan(plan, a->cview(), draw_keys(s)->cview(), 1, 5, p, cache);
+    ASSERT_FALSE(st);
+    EXPECT_NE(st.message().find("lock 3 of key frame 5"), std::string::npos) << st.message();
+    EXPECT_NE(st.message().find("no counterpart in key frame 1"), std::string::npos) << st.message();
+  }
+  {  // a lock with no interior: a 1 px line
+    auto s = hair_test::blown();
+    s[1].width = 0;
+    Status st = build_interval_plan(plan, a->cview(), draw_keys(s)->cview(), 1, 5, p, cache);
+    ASSERT_FALSE(st);
+    EXPECT_NE(st.message().find("lock 2 of key frame 5"), std::string::npos) << st.message();
+    EXPECT_NE(st.message().find("no interior"), std::string::npos) << st.message();
+  }
+  {  // keys of different sizes
+    Status st = build_interval_plan(plan, a->cview(), draw_keys(hair_test::blown(), 170, 144)->cview(), 1, 5, p, cache);
+    ASSERT_FALSE(st);
+    EXPECT_NE(st.message().find("key frame 1 is 160x144, key frame 5 is 170x144"), std::string::npos) << st.message();
+  }
+  {  // an empty key
+    Status st = build_interval_plan(plan, a->cview(), draw_keys({})->cview(), 1, 5, p, cache);
+    ASSERT_FALSE(st);
+    EXPECT_NE(st.message().find("key frame 5 has no lock"), std::string::npos) << st.message();
+  }
+  {  // an impulse on a link the locks do not have
+    HairParams q;
+    q.impulses.push_back({40, 2, Vec2(10, 0)});
+    Status st = build_interval_plan(plan, a->cview(), draw_keys(hair_test::blown())->cview(), 1, 5, q, cache);
+    ASSERT_FALSE(st);
+    EXPECT_NE(st.message().find("impulses: link 40"), std::string::npos) << st.message();
+  }
+}

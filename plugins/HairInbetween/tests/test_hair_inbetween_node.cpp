@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: Apache-2.0
+// The HairInbetween bundle through our host (and celfx): the schema; any
+// frame order, tiling and thread count give the same pixels; at a key the
+// output is the key; keyFrames for hosts that fill gaps; render scale; and
+// bad input failing with the key frame and lock named, nothing written.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "ofx_support/host/host.h"
+#include "plugins/HairInbetween/schema.h"
+#include "plugins/HairInbetween/tests/keys.h"
+
+using namespace celfx;
+using namespace celfx::host;
+namespace fs = std::filesystem;
+
+namespace {
+
+using Frames = std::vector<std::shared_ptr<const Image>>;
+
+struct Node {
+  PluginCache cache;
+  std::unique_ptr<Instance> fx;
+
+  explicit Node(const Frames& frames, bool strict = false, unsigned threads = 1) {
+    cache.add_bundle(std::string(CELFX_BUNDLE_DIR) + "/HairInbetween.ofx.bundle");
+    Plugin* plugin = cache.find("org.celfx.HairInbetween");
+    if (!plugin) return;
+    auto inst = plugin->create_instance();
+    if (!inst) return;
+    fx = std::move(inst.value());
+    fx->set_threads(threads);
+    fx->set_strict(strict);
+    if (!fx->connect("Source", ClipSource::sequence(frames, 1)).is_ok()) fx.reset();
+  }
+
+  // Renders `layer` (0 hair, 1 hairMatte) at time t; empty image on failure
+  // with the message in `error`.
+  Image render(double t, int layer = 0, double scale = 1.0, std::string* error = nullptr) {
+    if (!fx->set_value("outputLayer", layer).is_ok()) return Image();
+    auto rod = fx->region_of_definition(t, scale);
+    if (!rod) {
+      if (error) *error = rod.status().message();
+      return Image();
+    }
+    Image out(rod.value(), 4);
+    const auto r = fx->render(t, scale, rod.value(), out.view());
+    if (!r.status().is_ok()) {
+      if (error) *error = r.status().message();
+      return Image();
+    }
+    return out;
+  }
+};
+
+bool same(const Image& a, const Image& b) {
+  if (!(a.bounds().x1 == b.bounds().x1 && a.bounds().x2 == b.bounds().x2 && a.bounds().y1 == b.bounds().y1 &&
+        a.bounds().y2 == b.bounds().y2))
+    return false;
+  for (int y = a.bounds().y1; y < a.bounds().y2; ++y)
+    for (int x = a.bounds().x1; x < a.bounds().x2; ++x)
+      for (int c = 0; c < 4; ++c)
+        if (a.pixel(x, y)[c] != b.pixel(x, y)[c]) return false;
+  return true;
+}
+
+double max_diff(const Image& a, ConstImageView b, int ca = 3, int cb = 3) {
+  double m = 0;
+  for (int y = a.bounds().y1; y < a.bounds().y2; ++y)
+    for (int x = a.bounds().x1; x < a.bounds().x2; ++x) m = std::max(m, double(std::abs(a.pixel(x, y)[ca] - b.pixel(x, y)[cb])));
+  return m;
+}
+
+Frames interval(int gaps = 3) {
+  Frames f{hair_test::draw_keys(hair_test::hanging())};
+  for (int i = 0; i < gaps; ++i) f.push_back(nullptr);
+  f.push_back(hair_test::draw_keys(hair_test::blown()));
+  return f;
+}
+
+}  // namespace
+
+TEST(HairInbetweenSchema, DescribesKeysLayersAndParameters) {
+  const EffectDesc d = hair_inbetween::describe();
+  ASSERT_TRUE(d.validate()) << d.validate().message();
+  EXPECT_EQ(d.id, "org.celfx.HairInbetween");
+  ASSERT_EQ(d.clips.size(), 1u);
+  EXPECT_TRUE(d.clips[0].temporal);
+  EXPECT_TRUE(d.temporal_access);
+  ASSERT_EQ(d.outputs.size(), 2u);
+  EXPECT_EQ(d.outputs[0].name, "hair");
+  EXPECT_EQ(d.outputs[1].name, "hairMatte");
+  EXPECT_EQ(d.outputs[1].channels, std::vector<std::string>{"A"});
+  ASSERT_NE(d.find_param("anchor"), nullptr);
+  EXPECT_EQ(d.find_param("anchor")->spatial_kind, Spatial::Position);
+  EXPECT_TRUE(d.find_param("anchor")->animates);
+  EXPECT_EQ(hair_inbetween::parse_key_frames("13, 1;7"), (std::vector<double>{1, 7, 13}));
+  EXPECT_THROW(hair_inbetween::parse_key_frames("1,x"), Error);
+  EXPECT_THROW(hair_inbetween::parse_key_frames("1.5"), Error);
+}
+
+TEST(HairInbetweenNode, KeysAreKeysAndInbetweensMove) {
+  const Frames f = interval();
+  Node n(f);
+  ASSERT_TRUE(n.fx);
+  const Image k1 = n.render(1), k5 = n.render(5), m3 = n.render(3);
+  ASSERT_TRUE(k1.view().valid() && k5.view().valid() && m3.view().valid());
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_EQ(max_diff(k1, f[0]->cview(), c, c), 0) << c;
+    EXPECT_EQ(max_diff(k5, f[4]->cview(), c, c), 0) << c;
+  }
+  EXPECT_GT(max_diff(m3, f[0]->cview()), 0.5);
+  EXPECT_GT(max_diff(m3, f[4]->cview()), 0.5);
+  // hairMatte carries hair's alpha (packed first into the RGBA output).
+  const Image matte = n.render(3, 1);
+  ASSERT_TRUE(matte.view().valid());
+  EXPECT_EQ(max_diff(matte, m3.cview(), 0, 3), 0);
+}
+
+TEST(HairInbetweenNode, AnyOrderTilesAndThreadsGiveTheSamePixels) {
+  const Frames f = interval();
+  Node forward(f, false, 1), backward(f, true, 2);
+  ASSERT_TRUE(forward.fx && backward.fx);
+  std::vector<Image> a, b(5);
+  for (int t = 1; t <= 5; ++t) a.push_back(forward.render(t));
+  for (int t = 5; t >= 1; --t) b[size_t(t - 1)] = backward.render(t);
+  for (int t = 1; t <= 5; ++t) {
+    ASSERT_TRUE(a[size_t(t - 1)].view().valid() && b[size_t(t - 1)].view().valid()) << t;
+    EXPECT_TRUE(same(a[size_t(t - 1)], b[size_t(t - 1)])) << "frame " << t;
+  }
+}
+
+TEST(HairInbetweenNode, KeyFramesOverrideForHostsThatFillGaps) {
+  // A host that holds key A over the gap: every frame has an image.
+  Frames f = interval();
+  for (int i = 1; i <= 3; ++i) f[size_t(i)] = f[0];
+  Node held(f);
+  ASSERT_TRUE(held.fx);
+  // Without Key Frames every frame is a key: frame 3 is the held drawing.
+  EXPECT_EQ(max_diff(held.render(3), f[0]->cview()), 0);
+  ASSERT_TRUE(held.fx->set_value("keyFrames", "1,5").is_ok());
+  Node gaps(interval());
+  ASSERT_TRUE(gaps.fx);
+  // With them, frame 3 is the in-between the gapped sequence gives.
+  EXPECT_TRUE(same(held.render(3), gaps.render(3)));
+}
+
+TEST(HairInbetweenNode, RenderScaleHalvesTheFrame) {
+  Node n(interval());
+  ASSERT_TRUE(n.fx);
+  const Image full = n.render(3), half = n.render(3, 0, 0.5);
+  ASSERT_TRUE(full.view().valid() && half.view().valid());
+  EXPECT_EQ(half.bounds().width(), 80);
+  EXPECT_EQ(half.bounds().height(), 72);
+  // The half-scale matte covers what the full one does (2x2 blocks).
+  int both = 0, either = 0;
+  for (int y = 0; y < 72; ++y)
+    for (int x = 0; x < 80; ++x) {
+      float s = 0;
+      for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i) s += full.pixel(2 * x + i, 2 * y + j)[3] / 4;
+      const bool a = s > 0.5f, b = half.pixel(x, y)[3] > 0.5f;
+      both += a && b, either += a || b;
+    }
+  ASSERT_GT(either, 100);
+  EXPECT_GT(double(both) / either, 0.7);
+}
+
+TEST(HairInbetweenNode, BadInputNamesTheKey) {
+  {  // one key only
+    Frames f{hair_test::draw_keys(hair_test::hanging()), nullptr, nullptr};
+    Node n(f);
+    ASSERT_TRUE(n.fx);
+    std::string err;
+    EXPECT_FALSE(n.render(2, 0, 1.0, &err).view().valid());
+    EXPECT_NE(err.find("one key only (frame 1)"), std::string::npos) << err;
+    // ... at the key too: a sequence fails as a whole, never half-written.
+    err.clear();
+    EXPECT_FALSE(n.render(1, 0, 1.0, &err).view().valid());
+    EXPECT_NE(err.find("one key only"), std::string::npos) << err;
+  }
+  {  // a lock in one key only
+    auto s = hair_test::blown();
+    s.push_back({{15, 60}, 0, 0, 40, 8});
+    Frames f = interval();
+    f[4] = hair_test::draw_keys(s);
+    Node n(f);
+    ASSERT_TRUE(n.fx);
+    std::string err;
+    EXPECT_FALSE(n.render(1, 0, 1.0, &err).view().valid());
+    EXPECT_NE(err.find("lock 3 of key frame 5"), std::string::npos) << err;
+  }
+}
+
+TEST(HairInbetweenCli, BadKeysExitNonZeroAndWriteNothing) {
+  const fs::path dir = fs::path(CELFX_TEST_OUT) / "hair_inbetween_cli";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "one");
+  fs::copy_file(fs::path(CELFX_TEST_DATA) / "hair/keys.0001.exr", dir / "one/k.0001.exr");
+  const std::string celfx = std::string(CELFX_BIN_DIR) + "/celfx --plugin-path " + CELFX_BUNDLE_DIR + " ";
+  const std::string one = celfx + (dir / "one/k.####.exr").string() +
+                          " --frames 1-5 --fx org.celfx.HairInbetween -o " + (dir / "one/out.####.exr").string() +
+                          " > " + (dir / "one.log").string() + " 2>&1";
+  EXPECT_NE(std::system(one.c_str()), 0);
+  const std::string extra = celfx + std::string(CELFX_TEST_DATA) + "/hair/bad/extra.####.exr" +
+                            " --frames 1-5 --fx org.celfx.HairInbetween -o " + (dir / "extra.####.exr").string() +
+                            " > " + (dir / "extra.log").string() + " 2>&1";
+  EXPECT_NE(std::system(extra.c_str()), 0);
+  for (int f = 1; f <= 5; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%04d.exr", f);
+    EXPECT_FALSE(fs::exists(dir / ("one/out." + std::string(name))));
+    EXPECT_FALSE(fs::exists(dir / ("extra." + std::string(name))));
+  }
+}
