@@ -15,6 +15,7 @@ packages=(
   libcli11-dev libfmt-dev nlohmann-json3-dev libpugixml-dev
   libclang-rt-14-dev clang-14
   python3 python3-numpy python3-openimageio
+  librsvg2-dev libcairo2-dev
 )
 
 # The Natron conformance tests (tests/golden, natron.*) run where the headless

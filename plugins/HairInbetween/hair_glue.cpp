@@ -24,6 +24,11 @@ std::string lock_name(size_t i, double frame) {
   return "lock " + std::to_string(i + 1) + " of key frame " + frame_name(frame);
 }
 
+std::string lock_name(const KeyLock& l, size_t i, double frame) {
+  if (l.name.empty()) return lock_name(i, frame);
+  return "lock '" + l.name + "' of key frame " + frame_name(frame);
+}
+
 std::string at(const Vec2& p) {
   return "(" + std::to_string(long(std::floor(p.x()))) + ", " + std::to_string(long(std::floor(p.y()))) + ")";
 }
@@ -215,6 +220,53 @@ Status match_locks(std::vector<int>& b_of_a, const std::vector<KeyLock>& a, cons
   return Status::ok();
 }
 
+bool finish_lock(KeyLock& lock) {
+  const Roi& r = lock.pixels.bounds();
+  Roi ink;
+  bool any = false;
+  Vec2 first(0, 0);
+  int count = 0;
+  for (int y = r.y2 - 1; y >= r.y1; --y)
+    for (int x = r.x1; x < r.x2; ++x) {
+      if (!(lock.pixels.pixel(x, y)[3] > 0)) continue;
+      if (!any) first = Vec2(x, y), ink = Roi(x, y, x + 1, y + 1);
+      any = true;
+      ++count;
+      ink = roi_union(ink, Roi(x, y, x + 1, y + 1));
+    }
+  if (!any) return false;
+  const Roi box = ink.expanded(kMargin);
+  Image px(box, 4), mask(box, 1);
+  for (int y = ink.y1; y < ink.y2; ++y)
+    for (int x = ink.x1; x < ink.x2; ++x) {
+      const float* s = lock.pixels.pixel(x, y);
+      std::copy(s, s + 4, px.pixel(x, y));
+      mask.pixel(x, y)[0] = s[3] > 0.5f ? 1.0f : 0.0f;
+    }
+  lock.pixels = std::move(px);
+  lock.mask = std::move(mask);
+  lock.pixel_count = count;
+  lock.top_left = first;
+  return true;
+}
+
+Status match_locks_by_name(std::vector<int>& b_of_a, const std::vector<KeyLock>& a, const std::vector<KeyLock>& b,
+                           double frame_a, double frame_b) {
+  b_of_a.assign(a.size(), -1);
+  for (size_t i = 0; i < a.size(); ++i) {
+    for (size_t j = 0; j < b.size(); ++j)
+      if (b[j].name == a[i].name) b_of_a[i] = int(j);
+    if (b_of_a[i] < 0)
+      return Status::bad_input(lock_name(a[i], i, frame_a) + " has no counterpart in key frame " +
+                               frame_name(frame_b) + " (no element with id '" + a[i].name + "')");
+  }
+  for (size_t j = 0; j < b.size(); ++j)
+    if (std::find(b_of_a.begin(), b_of_a.end(), int(j)) == b_of_a.end())
+      return Status::bad_input(lock_name(b[j], j, frame_b) + " has no counterpart in key frame " +
+                               frame_name(frame_a) + " (no element with id '" + b[j].name + "')");
+  return Status::ok();
+}
+
 Status build_interval_plan(IntervalPlan& plan, ConstImageView key_a, ConstImageView key_b, double frame_a,
                            double frame_b, const HairParams& params, hair::IntervalCache& cache) {
   plan = IntervalPlan();
@@ -238,6 +290,22 @@ Status build_interval_plan(IntervalPlan& plan, ConstImageView key_a, ConstImageV
   if (lb.empty()) return Status::bad_input("key frame " + frame_name(frame_b) + " has no lock (its alpha is empty)");
   std::vector<int> b_of_a;
   if (Status s = match_locks(b_of_a, la, lb, frame_a, frame_b); !s) return s;
+  return build_interval_plan_from_locks(plan, std::move(la), std::move(lb), b_of_a, frame_a, frame_b, params, cache);
+}
+
+Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> la, std::vector<KeyLock> lb,
+                                      const std::vector<int>& b_of_a, double frame_a, double frame_b,
+                                      const HairParams& params, hair::IntervalCache& cache) {
+  plan = IntervalPlan();
+  const double frames_d = frame_b - frame_a;
+  if (!(frames_d >= 1) || frames_d != std::round(frames_d))
+    return Status::bad_input("key frames " + frame_name(frame_a) + " and " + frame_name(frame_b) +
+                             " are not whole frames apart");
+  plan.frame_a = frame_a, plan.frame_b = frame_b, plan.frames = int(frames_d);
+  plan.scale = params.render_scale > 0 ? params.render_scale : 1.0;
+  plan.arap.iterations = params.arap_iterations;
+  if (la.empty()) return Status::bad_input("key frame " + frame_name(frame_a) + " has no lock");
+  if (b_of_a.size() != la.size()) return Status::bad_param("lock matching");
 
   const Vec2 anchor_a = params.auto_anchor ? top_centre(la) : params.anchor;
   const Vec2 anchor_b = params.auto_anchor ? top_centre(lb) : params.anchor;
@@ -248,19 +316,19 @@ Status build_interval_plan(IntervalPlan& plan, ConstImageView key_a, ConstImageV
     for (const auto& [lock, key, fr] : {std::tuple<const KeyLock*, size_t, double>{&la[i], i, frame_a},
                                         std::tuple<const KeyLock*, size_t, double>{&lb[j], j, frame_b}})
       if (!has_interior(*lock))
-        return Status::bad_input(lock_name(key, fr) + " (first pixel at " + at(lock->top_left) +
+        return Status::bad_input(lock_name(*lock, key, fr) + " (first pixel at " + at(lock->top_left) +
                                  ") has no interior: a line or a dot, not a lock with a width");
     skeleton::SkeletonParams sp;
     sp.joint_count = params.joint_count;
     skeleton::Skeleton sa, sb;
     sp.root_hint = anchor_a;
     if (Status s = skeleton::extract_skeleton(sa, la[i].mask.cview(), 0, sp); !s)
-      return Status::bad_input(lock_name(i, frame_a) + ": skeleton: " + s.message());
+      return Status::bad_input(lock_name(la[i], i, frame_a) + ": skeleton: " + s.message());
     sp.root_hint = anchor_b;
     if (Status s = skeleton::extract_skeleton(sb, lb[j].mask.cview(), 0, sp); !s)
-      return Status::bad_input(lock_name(j, frame_b) + ": skeleton: " + s.message());
+      return Status::bad_input(lock_name(lb[j], j, frame_b) + ": skeleton: " + s.message());
     if (sa.joints.size() < 2 || sb.trunk.size() < 2)
-      return Status::bad_input(lock_name(sa.joints.size() < 2 ? i : j, sa.joints.size() < 2 ? frame_a : frame_b) +
+      return Status::bad_input((sa.joints.size() < 2 ? lock_name(la[i], i, frame_a) : lock_name(lb[j], j, frame_b)) +
                                " is too small for a linkage (its skeleton has under two points)");
     const skeleton::Polyline jb = skeleton::resample_at_fractions(sb.trunk, skeleton::arclength_fractions(sa.joints));
 
@@ -269,13 +337,13 @@ Status build_interval_plan(IntervalPlan& plan, ConstImageView key_a, ConstImageV
     lock->key_b_joints.assign(jb.begin(), jb.end());
 
     skeleton::Polyline outline;
-    if (Status s = mesh_outline(outline, la[i]); !s) return Status::bad_input(lock_name(i, frame_a) + ": " + s.message());
+    if (Status s = mesh_outline(outline, la[i]); !s) return Status::bad_input(lock_name(la[i], i, frame_a) + ": " + s.message());
     deform::LockMesh mesh;
     deform::LockMeshParams mp;
     mp.spacing = params.mesh_spacing;
     if (Status s = deform::build_lock_mesh(mesh, outline, lock->key_a_joints, mp); !s)
-      return Status::bad_input(lock_name(i, frame_a) + ": mesh: " + s.message());
-    if (Status s = lock->arap.init(mesh); !s) return Status::bad_input(lock_name(i, frame_a) + ": ARAP: " + s.message());
+      return Status::bad_input(lock_name(la[i], i, frame_a) + ": mesh: " + s.message());
+    if (Status s = lock->arap.init(mesh); !s) return Status::bad_input(lock_name(la[i], i, frame_a) + ": ARAP: " + s.message());
 
     // The simulation runs in full-resolution pixels, whatever the scale.
     hair::LockKeys keys;
@@ -288,7 +356,7 @@ Status build_interval_plan(IntervalPlan& plan, ConstImageView key_a, ConstImageV
     const int links = int(keys.key_a.size()) - 1;
     for (const ImpulseSpec& im : params.impulses) {
       if (im.link >= links)
-        return Status::bad_param("impulses: link " + std::to_string(im.link) + " but " + lock_name(i, frame_a) +
+        return Status::bad_param("impulses: link " + std::to_string(im.link) + " but " + lock_name(la[i], i, frame_a) +
                                  " has links 0.." + std::to_string(links - 1));
       linkage::Impulse li;
       li.link = im.link;
@@ -298,12 +366,12 @@ Status build_interval_plan(IntervalPlan& plan, ConstImageView key_a, ConstImageV
     }
     std::shared_ptr<const hair::IntervalResult> sim;
     if (Status s = cache.get(sim, keys, ip); !s)
-      return Status::error(lock_name(i, frame_a) + " to key frame " + frame_name(frame_b) + ": " + s.message(), s.code());
+      return Status::error(lock_name(la[i], i, frame_a) + " to key frame " + frame_name(frame_b) + ": " + s.message(), s.code());
     if (k > 1) {
       auto picked = std::make_shared<hair::IntervalResult>();
       std::vector<int> idx;
       if (Status s = hair::select_interval_frames(*picked, idx, *sim, plan.frames + 1); !s)
-        return Status::error(lock_name(i, frame_a) + ": feature frames: " + s.message(), s.code());
+        return Status::error(lock_name(la[i], i, frame_a) + ": feature frames: " + s.message(), s.code());
       sim = picked;
     }
     lock->motion = sim;
@@ -324,6 +392,25 @@ Status frame_vertices(std::vector<Vec2>& out, const IntervalPlan& plan, const In
 }
 
 }  // namespace
+
+void composite_locks(const std::vector<KeyLock>& locks, ImageView dst) {
+  const Roi win = dst.bounds();
+  const int nc = dst.nchannels();
+  for (int y = win.y1; y < win.y2; ++y) std::fill(dst.pixel(win.x1, y), dst.pixel(win.x1, y) + win.width() * nc, 0.0f);
+  for (const KeyLock& l : locks) {
+    const Roi o = roi_intersection(win, l.pixels.bounds());
+    for (int y = o.y1; y < o.y2; ++y)
+      for (int x = o.x1; x < o.x2; ++x) {
+        const float* s = l.pixels.pixel(x, y);
+        float* d = dst.pixel(x, y);
+        const float k = 1.0f - s[3];
+        if (nc == 4)
+          for (int c = 0; c < 4; ++c) d[c] = s[c] + d[c] * k;
+        else
+          d[0] = s[3] + d[0] * k;
+      }
+  }
+}
 
 Status deformed_contour(std::vector<Vec2>& contour, const IntervalPlan& plan, size_t lock, int f) {
   contour.clear();

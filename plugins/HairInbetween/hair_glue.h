@@ -31,6 +31,7 @@ struct ImpulseSpec {
 
 struct HairParams {
   std::vector<double> key_frames;  ///< empty: the frames the Source has
+  std::string key_svg;             ///< "frame:file.svg;..."; empty: raster keys
   bool auto_anchor = true;
   Vec2 anchor{0, 0};          ///< render-scaled pixels
   int joint_count = 8;
@@ -49,7 +50,12 @@ struct KeyLock {
   Image mask;            ///< 1 channel: 1 where the lock's alpha > 0.5
   int pixel_count = 0;   ///< pixels with alpha > 0
   Vec2 top_left{0, 0};   ///< its first pixel in reading order (top row, leftmost)
+  std::string name;      ///< the SVG element's id; empty for a region of a raster key
 };
+
+/// Fills `mask` and `pixel_count` of a lock whose `pixels` are set, and
+/// crops it to its ink (+ margin); `top_left` too. False when it has no ink.
+bool finish_lock(KeyLock& lock);
 
 /// The locks of a key: the 8-connected regions of alpha > 0, in reading
 /// order of their first pixels. `key_frame` names the key in messages.
@@ -60,6 +66,12 @@ Status split_locks(std::vector<KeyLock>& locks, ConstImageView key, double key_f
 /// counts differ.
 Status match_locks(std::vector<int>& b_of_a, const std::vector<KeyLock>& a, const std::vector<KeyLock>& b,
                    double frame_a, double frame_b);
+
+/// For each lock of A, the index of B's lock of the same name. Fails,
+/// naming the lock and the key frame it is missing from, when the names
+/// differ.
+Status match_locks_by_name(std::vector<int>& b_of_a, const std::vector<KeyLock>& a, const std::vector<KeyLock>& b,
+                           double frame_a, double frame_b);
 
 /// Everything one key interval needs to render any of its frames.
 struct IntervalPlan {
@@ -83,12 +95,22 @@ struct IntervalPlan {
 Status build_interval_plan(IntervalPlan& plan, ConstImageView key_a, ConstImageView key_b, double frame_a,
                            double frame_b, const HairParams& params, hair::IntervalCache& cache);
 
+/// The same from locks already split and matched (SVG keys: one lock per
+/// element, matched by id). `size_a`, `size_b`: the keys' frames.
+Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> la, std::vector<KeyLock> lb,
+                                      const std::vector<int>& b_of_a, double frame_a, double frame_b,
+                                      const HairParams& params, hair::IntervalCache& cache);
+
 /// Frame `f` (0 = key A .. plan.frames = key B) of the interval into `dst`
 /// (its bounds: the window; 4 channels = hair RGBA, 1 = the matte): every
 /// lock's key-A pixels carried by its deformed mesh, composited over in
 /// order. `aborted` is polled between locks.
 Status render_interval_frame(const IntervalPlan& plan, int f, ImageView dst,
                              const std::function<bool()>& aborted = {});
+
+/// The locks composited over, in order, into `dst` over its bounds (4
+/// channels: RGBA; 1: alpha): an SVG key as one image.
+void composite_locks(const std::vector<KeyLock>& locks, ImageView dst);
 
 /// The deformed contour (closed polygon, render-scaled) of lock `lock` at
 /// frame f: for tests and vector outputs.

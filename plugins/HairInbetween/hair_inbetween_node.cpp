@@ -3,6 +3,7 @@
 // fetches the keys (render action only), and renders the interval's frame
 // from a plan built once per interval and kept (hair_glue.h). No algorithm
 // lives here.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -15,6 +16,7 @@
 #include "ofx_support/plugin/bundle.h"
 #include "plugins/HairInbetween/hair_glue.h"
 #include "plugins/HairInbetween/schema.h"
+#include "plugins/HairInbetween/svg_keys.h"
 
 namespace celfx::hair_inbetween {
 namespace {
@@ -60,6 +62,10 @@ class HairInbetweenEffect final : public Effect {
   }
 
   void frames_needed(const ActionContext& ctx, FramesMap& frames) const override {
+    if (!ctx.params->string(kKeySVG).empty()) {  // Keys only sets the format
+      frames[kSource].push_back({ctx.time, ctx.time});
+      return;
+    }
     const std::vector<double> keys = parse_key_frames(ctx.params->string(kKeyFrames));
     auto& f = frames[kSource];
     if (keys.empty()) {
@@ -75,6 +81,7 @@ class HairInbetweenEffect final : public Effect {
 
   void render(const RenderContext& ctx, const std::string& layer, ImageView dst) override {
     const HairParams params = hair_params(*ctx.params, ctx.render_scale_x);
+    if (!params.key_svg.empty()) return render_svg(ctx, layer, dst, params);
     std::map<double, InputImage> fetched;
     std::vector<double> keys = params.key_frames;
     auto fetch = [&](double t) -> const InputImage* {
@@ -140,6 +147,45 @@ class HairInbetweenEffect final : public Effect {
   }
 
  private:
+  void render_svg(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params) {
+    std::vector<std::pair<double, std::string>> svgs;
+    if (Status s = parse_key_svg(svgs, params.key_svg); !s) fail(s);
+    if (svgs.size() < 2)
+      fail(Status::bad_input("keySVG: one key only (frame " + frame_name(svgs.empty() ? ctx.time : svgs[0].first) +
+                             "): in-betweens need a key on each side"));
+    std::vector<double> keys;
+    for (const auto& k : svgs) keys.push_back(k.first);
+    const auto [a, b] = interval_around(keys, ctx.time);
+    const std::string& path_a = std::find_if(svgs.begin(), svgs.end(), [&](const auto& k) { return k.first == a; })->second;
+    const std::string& path_b = std::find_if(svgs.begin(), svgs.end(), [&](const auto& k) { return k.first == b; })->second;
+    const Roi frame = ctx.inputs->region_of_definition(kSource, ctx.time);
+    if (frame.empty()) fail(Status::bad_input("keySVG: Keys sets the frame's format: connect an image there"));
+    std::vector<KeyLock> la, lb;
+    if (Status s = rasterise_svg_locks(la, path_a, frame, a); !s) fail(s);
+    if (Status s = rasterise_svg_locks(lb, path_b, frame, b); !s) fail(s);
+    std::vector<int> b_of_a;
+    if (Status s = match_locks_by_name(b_of_a, la, lb, a, b); !s) fail(s);
+    if (ctx.aborted()) return;
+
+    std::string key = "svg";
+    put(key, frame);
+    for (const auto* locks : {&la, &lb})
+      for (const KeyLock& l : *locks) key += l.name + '\0', put(key, hash_pixels(l.pixels.cview(), 1469598103934665603ull));
+    std::shared_ptr<const IntervalPlan> plan = cached_plan(key, a, b, params, [&](IntervalPlan& p) {
+      return build_interval_plan_from_locks(p, la, lb, b_of_a, a, b, params, cache_);
+    });
+    const double t = ctx.time;
+    if (t <= a || t >= b || std::round(t) == a || std::round(t) == b) {
+      composite_locks((t <= a || std::round(t) == a) ? la : lb, dst);
+      return;
+    }
+    (void)layer;
+    if (Status s = render_interval_frame(*plan, int(std::lround(t - a)), dst, ctx.aborted); !s) {
+      if (s.code() == StatusCode::Aborted) return;
+      fail(s);
+    }
+  }
+
   // The keys (a, b) of the interval holding t: the nearest ones around it,
   // the first or last interval outside the keys, and at a key the interval
   // that follows it (the one before for the last key).
@@ -152,15 +198,25 @@ class HairInbetweenEffect final : public Effect {
 
   std::shared_ptr<const IntervalPlan> plan_for(ConstImageView ka, ConstImageView kb, double a, double b,
                                                const HairParams& p) {
-    std::string key;
+    std::string key = "raster";
+    put(key, hash_pixels(ka, 1469598103934665603ull));
+    put(key, hash_pixels(kb, 1469598103934665603ull));
+    return cached_plan(key, a, b, p, [&](IntervalPlan& plan) {
+      return build_interval_plan(plan, ka, kb, a, b, p, cache_);
+    });
+  }
+
+  // The plan for `inputs` (the keys' identity) and the parameters, built
+  // once by `build` and kept (the 8 most recent).
+  template <typename Build>
+  std::shared_ptr<const IntervalPlan> cached_plan(std::string key, double a, double b, const HairParams& p,
+                                                  Build&& build) {
     put(key, a), put(key, b), put(key, p.render_scale), put(key, p.auto_anchor), put(key, p.anchor.x()),
         put(key, p.anchor.y()), put(key, p.joint_count), put(key, p.mesh_spacing), put(key, p.arap_iterations),
         put(key, p.feature_oversample);
-    for (const ImpulseSpec& im : p.impulses) put(key, im.link), put(key, im.frame), put(key, im.impulse.x()), put(key, im.impulse.y());
+    for (const ImpulseSpec& im : p.impulses)
+      put(key, im.link), put(key, im.frame), put(key, im.impulse.x()), put(key, im.impulse.y());
     key += hair::interval_cache_key(hair::LockKeys{}, p.interval);
-    put(key, hash_pixels(ka, 1469598103934665603ull));
-    put(key, hash_pixels(kb, 1469598103934665603ull));
-
     std::lock_guard<std::mutex> lock(mutex_);
     for (auto it = plans_.begin(); it != plans_.end(); ++it)
       if (it->first == key) {
@@ -168,7 +224,7 @@ class HairInbetweenEffect final : public Effect {
         return plans_.front().second;
       }
     auto plan = std::make_shared<IntervalPlan>();
-    if (Status s = build_interval_plan(*plan, ka, kb, a, b, p, cache_); !s) fail(s);
+    if (Status s = build(*plan); !s) fail(s);
     plans_.emplace_front(key, plan);
     while (plans_.size() > 8) plans_.pop_back();
     return plan;

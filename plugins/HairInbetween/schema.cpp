@@ -99,6 +99,11 @@ EffectDesc describe() {
   p.push_back(ParamDesc::string(kKeyFrames, "Key Frames", "").on_page(kPageKeys).not_animated()
                   .with_hint("Frames of the keys, e.g. '1,13,25'. Empty: the frames where Keys has an image "
                              "(a sequence with files only at the keys). Set it for hosts that fill gaps."));
+  p.push_back(ParamDesc::string(kKeySVG, "Key SVGs", "").on_page(kPageKeys).not_animated()
+                  .with_hint("Vector keys instead of Keys' pixels: 'frame:file.svg' entries separated by ';', "
+                             "e.g. '1:keyA.svg;13:keyB.svg'. One closed path or group per lock directly under the "
+                             "root <svg>, with the same id in every key (document order is the stacking order). "
+                             "Keys then only sets the format."));
   p.push_back(ParamDesc::boolean(kAutoAnchor, "Auto Anchor", true).on_page(kPageKeys)
                   .with_hint("The head anchor is the top centre of the union of the locks of each key. Off: "
                              "the Anchor below. A lock's root is its skeleton end nearer the anchor."));
@@ -169,6 +174,7 @@ EffectDesc describe() {
 HairParams hair_params(const ParamValues& v, double render_scale) {
   HairParams h;
   h.key_frames = parse_key_frames(v.string(kKeyFrames));
+  h.key_svg = v.string(kKeySVG);
   h.auto_anchor = v.boolean(kAutoAnchor);
   h.anchor = Vec2(v.real(kAnchor, 0), v.real(kAnchor, 1));
   h.joint_count = v.integer(kJointCount);

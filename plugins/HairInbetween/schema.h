@@ -21,6 +21,7 @@ inline constexpr const char* kMatteLayer = "hairMatte";
 
 // Parameters.
 inline constexpr const char* kKeyFrames = "keyFrames";
+inline constexpr const char* kKeySVG = "keySVG";
 inline constexpr const char* kAutoAnchor = "autoAnchor";
 inline constexpr const char* kAnchor = "anchor";
 inline constexpr const char* kJointCount = "jointCount";

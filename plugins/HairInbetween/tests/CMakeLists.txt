@@ -3,6 +3,6 @@
 # on drawn keys (no host), and the bundle driven through our host (bad
 # input, any order / tiles / threads, render scale, keyFrames) and celfx.
 celfx_add_gtest(test_hair_inbetween_node
-  SOURCES test_hair_glue.cpp test_hair_inbetween_node.cpp ../hair_glue.cpp ../schema.cpp
-  LIBRARIES celfx_ofx_host celfx_effect celfx_hair celfx_deform celfx_skeleton)
+  SOURCES test_hair_glue.cpp test_hair_inbetween_node.cpp test_svg_keys.cpp
+  LIBRARIES celfx_ofx_host celfx_hair_inbetween)
 add_dependencies(test_hair_inbetween_node celfx_plugin_HairInbetween celfx)

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// Vector keys (thesis 3.2.2 assumes them): one SVG per key, one element
+// (a closed path, or a group) per lock, the same id for the same lock in
+// every key. pugixml lists the locks (the id'd elements directly under the
+// root <svg>, in document order: the stacking order); librsvg renders each
+// alone (rsvg_handle_render_layer) with cairo, at the frame's size.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/image/roi.h"
+#include "core/status.h"
+#include "plugins/HairInbetween/hair_glue.h"
+
+namespace celfx::hair_inbetween {
+
+/// "1:a.svg;13:b.svg" -> {(1, "a.svg"), (13, "b.svg")}, by frame. Fails
+/// naming the bad entry (no ':', a frame that is not whole, a repeat).
+Status parse_key_svg(std::vector<std::pair<double, std::string>>& keys, const std::string& spec);
+
+/// Whether this build can render SVG keys (librsvg and cairo were found).
+bool svg_supported();
+
+/// The locks of the SVG key `path` for frame `key_frame`, rasterised over
+/// `frame` (render-scaled pixels: the SVG's viewport is scaled to it),
+/// premultiplied. Fails naming the file and the key frame on a missing or
+/// malformed file, an element without an id, or no lock at all.
+Status rasterise_svg_locks(std::vector<KeyLock>& locks, const std::string& path, const Roi& frame,
+                           double key_frame);
+
+}  // namespace celfx::hair_inbetween
