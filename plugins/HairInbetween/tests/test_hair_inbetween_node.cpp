@@ -7,6 +7,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 
@@ -210,10 +212,22 @@ TEST(HairInbetweenCli, BadKeysExitNonZeroAndWriteNothing) {
                             " --frames 1-5 --fx org.celfx.HairInbetween -o " + (dir / "extra.####.exr").string() +
                             " > " + (dir / "extra.log").string() + " 2>&1";
   EXPECT_NE(std::system(extra.c_str()), 0);
+  const std::string data = CELFX_TEST_DATA;
+  const std::string svg = celfx + data + "/hair/plate.exr --frames 1-5 --fx org.celfx.HairInbetween 'keySVG=1:" + data +
+                          "/hair/svg/a.svg;5:" + data + "/hair/svg/malformed.svg' -o " +
+                          (dir / "svg.####.exr").string() + " > " + (dir / "svg.log").string() + " 2>&1";
+  EXPECT_NE(std::system(svg.c_str()), 0);
+  {
+    std::ifstream log(dir / "svg.log");
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("keySVG: key frame 5"), std::string::npos) << text;
+    EXPECT_NE(text.find("malformed SVG"), std::string::npos) << text;
+  }
   for (int f = 1; f <= 5; ++f) {
     char name[32];
     std::snprintf(name, sizeof name, "%04d.exr", f);
     EXPECT_FALSE(fs::exists(dir / ("one/out." + std::string(name))));
     EXPECT_FALSE(fs::exists(dir / ("extra." + std::string(name))));
+    EXPECT_FALSE(fs::exists(dir / ("svg." + std::string(name))));
   }
 }
