@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 
+#include "core/io/exr_io.h"
 #include "plugins/HairInbetween/hair_glue.h"
 #include "plugins/HairInbetween/tests/keys.h"
 
@@ -139,4 +141,43 @@ TEST(HairGlue, BadKeysNameTheKeyFrameAndTheLock) {
     ASSERT_FALSE(st);
     EXPECT_NE(st.message().find("impulses: link 40"), std::string::npos) << st.message();
   }
+}
+
+// The golden case's keys (tests/data/hair): the same facts, and the joints
+// and deformed contours of every frame written to
+// CELFX_TEST_OUT/hair_inbetween_frames.json (plugins/HairInbetween/
+// make_strip.py draws the README's strip from them).
+TEST(HairGlue, DataKeysSkeletonsAndFrames) {
+  LayerSet a, b;
+  ASSERT_TRUE(read_layers(a, std::string(CELFX_TEST_DATA) + "/hair/keys.0001.exr"));
+  ASSERT_TRUE(read_layers(b, std::string(CELFX_TEST_DATA) + "/hair/keys.0013.exr"));
+  ASSERT_TRUE(a.main() && b.main());
+  HairParams p;
+  hair::IntervalCache cache;
+  IntervalPlan plan;
+  ASSERT_TRUE(build_interval_plan(plan, a.main()->image.cview(), b.main()->image.cview(), 1, 13, p, cache));
+  ASSERT_EQ(plan.locks.size(), 2u);
+  std::ofstream out(std::string(CELFX_TEST_OUT) + "/hair_inbetween_frames.json");
+  out << "{\"height\": " << a.main()->image.bounds().height() << ", \"locks\": [";
+  for (size_t l = 0; l < plan.locks.size(); ++l) {
+    const auto& lock = *plan.locks[l];
+    EXPECT_LT(lock.motion->final_position_error, 1e-6);
+    out << (l ? "," : "") << "{\"frames\": [";
+    for (int f = 0; f <= plan.frames; ++f) {
+      std::vector<Vec2> c;
+      ASSERT_TRUE(deformed_contour(c, plan, l, f));
+      EXPECT_TRUE(simple(c)) << "lock " << l << " frame " << f;
+      out << (f ? "," : "") << "{\"joints\": [";
+      for (size_t k = 0; k < lock.motion->joints[size_t(f)].size(); ++k)
+        out << (k ? "," : "") << "[" << lock.motion->joints[size_t(f)][k].x() << "," << lock.motion->joints[size_t(f)][k].y() << "]";
+      out << "], \"contour\": [";
+      for (size_t k = 0; k < c.size(); ++k) out << (k ? "," : "") << "[" << c[k].x() << "," << c[k].y() << "]";
+      out << "]}";
+    }
+    out << "], \"key_b_joints\": [";
+    for (size_t k = 0; k < lock.key_b_joints.size(); ++k)
+      out << (k ? "," : "") << "[" << lock.key_b_joints[k].x() << "," << lock.key_b_joints[k].y() << "]";
+    out << "]}";
+  }
+  out << "]}\n";
 }
