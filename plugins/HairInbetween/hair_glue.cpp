@@ -426,17 +426,23 @@ Status render_interval_frame(const IntervalPlan& plan, int f, ImageView dst, con
   const int nc = dst.nchannels();
   if (nc != 4 && nc != 1) return Status::bad_param("destination: 4 or 1 channels");
   for (int y = win.y1; y < win.y2; ++y) std::fill(dst.pixel(win.x1, y), dst.pixel(win.x1, y) + win.width() * nc, 0.0f);
-  const size_t w = size_t(win.width());
-  std::vector<float> buf(size_t(win.npixels()) * 4);
-  std::vector<char> written(size_t(win.npixels()));
+  std::vector<float> buf;
+  std::vector<char> written;
   std::vector<Vec2> verts;
   for (const auto& lp : plan.locks) {
     if (aborted && aborted()) return Status::aborted();
     const IntervalPlan::Lock& lock = *lp;
     if (Status s = frame_vertices(verts, plan, lock, f); !s) return s;
     const deform::LockMesh& mesh = lock.arap.mesh();
-    std::fill(buf.begin(), buf.end(), 0.0f);
-    std::fill(written.begin(), written.end(), 0);
+    // The lock's pixels: its deformed mesh's box within the window.
+    double bx1 = 1e300, by1 = 1e300, bx2 = -1e300, by2 = -1e300;
+    for (const Vec2& v : verts) bx1 = std::min(bx1, v.x()), by1 = std::min(by1, v.y()), bx2 = std::max(bx2, v.x()), by2 = std::max(by2, v.y());
+    const Roi box = roi_intersection(win, Roi(int(std::floor(bx1)) - 1, int(std::floor(by1)) - 1, int(std::ceil(bx2)) + 1,
+                                              int(std::ceil(by2)) + 1));
+    if (box.empty()) continue;
+    const size_t w = size_t(box.width());
+    buf.assign(size_t(box.npixels()) * 4, 0.0f);
+    written.assign(size_t(box.npixels()), 0);
     for (const auto& t : mesh.triangles) {
       const Vec2 &d0 = verts[size_t(t[0])], &d1 = verts[size_t(t[1])], &d2 = verts[size_t(t[2])];
       const Vec2 &r0 = mesh.vertices[size_t(t[0])], &r1 = mesh.vertices[size_t(t[1])], &r2 = mesh.vertices[size_t(t[2])];
@@ -444,11 +450,11 @@ Status render_interval_frame(const IntervalPlan& plan, int f, ImageView dst, con
       if (std::abs(area) < 1e-12) continue;
       const double minx = std::min({d0.x(), d1.x(), d2.x()}), maxx = std::max({d0.x(), d1.x(), d2.x()});
       const double miny = std::min({d0.y(), d1.y(), d2.y()}), maxy = std::max({d0.y(), d1.y(), d2.y()});
-      const int x1 = std::max(win.x1, int(std::floor(minx - 0.5))), x2 = std::min(win.x2 - 1, int(std::ceil(maxx - 0.5)));
-      const int y1 = std::max(win.y1, int(std::floor(miny - 0.5))), y2 = std::min(win.y2 - 1, int(std::ceil(maxy - 0.5)));
+      const int x1 = std::max(box.x1, int(std::floor(minx - 0.5))), x2 = std::min(box.x2 - 1, int(std::ceil(maxx - 0.5)));
+      const int y1 = std::max(box.y1, int(std::floor(miny - 0.5))), y2 = std::min(box.y2 - 1, int(std::ceil(maxy - 0.5)));
       for (int y = y1; y <= y2; ++y)
         for (int x = x1; x <= x2; ++x) {
-          const size_t o = size_t(y - win.y1) * w + size_t(x - win.x1);
+          const size_t o = size_t(y - box.y1) * w + size_t(x - box.x1);
           if (written[o]) continue;
           const Vec2 c(x + 0.5, y + 0.5);
           const double w0 = cross(d2 - d1, c - d1) / area, w1 = cross(d0 - d2, c - d2) / area;
@@ -460,10 +466,10 @@ Status render_interval_frame(const IntervalPlan& plan, int f, ImageView dst, con
         }
     }
     // Over, in stacking order.
-    for (int y = win.y1; y < win.y2; ++y) {
-      float* d = dst.pixel(win.x1, y);
-      for (int x = 0; x < win.width(); ++x, d += nc) {
-        const float* s = &buf[(size_t(y - win.y1) * w + size_t(x)) * 4];
+    for (int y = box.y1; y < box.y2; ++y) {
+      float* d = dst.pixel(box.x1, y);
+      for (int x = 0; x < box.width(); ++x, d += nc) {
+        const float* s = &buf[(size_t(y - box.y1) * w + size_t(x)) * 4];
         if (s[3] == 0 && s[0] == 0 && s[1] == 0 && s[2] == 0) continue;
         const float k = 1.0f - s[3];
         if (nc == 4)

@@ -28,14 +28,28 @@ std::string frame_name(double f) {
 
 [[noreturn]] void fail(const Status& s) { throw Error(s.message(), s.code()); }
 
+// FNV-1a over 64-bit words of the pixels (and the bounds): the identity of
+// a key in the plan cache (the simulations below it are keyed exactly).
 uint64_t hash_pixels(ConstImageView v, uint64_t h) {
-  auto mix = [&h](const void* data, size_t n) {
-    const auto* b = static_cast<const unsigned char*>(data);
-    for (size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
-  };
+  auto mix = [&h](uint64_t w) { h = (h ^ w) * 1099511628211ull; };
   const Roi& r = v.bounds();
-  mix(&r, sizeof r);
-  for (int y = r.y1; y < r.y2; ++y) mix(v.pixel(r.x1, y), size_t(r.width()) * size_t(v.nchannels()) * sizeof(float));
+  mix(uint64_t(uint32_t(r.x1)) << 32 | uint32_t(r.y1));
+  mix(uint64_t(uint32_t(r.x2)) << 32 | uint32_t(r.y2));
+  const size_t n = size_t(r.width()) * size_t(v.nchannels());
+  for (int y = r.y1; y < r.y2; ++y) {
+    const float* row = v.pixel(r.x1, y);
+    size_t i = 0;
+    for (; i + 2 <= n; i += 2) {
+      uint64_t w;
+      std::memcpy(&w, row + i, sizeof w);
+      mix(w);
+    }
+    if (i < n) {
+      uint32_t w;
+      std::memcpy(&w, row + i, sizeof w);
+      mix(w);
+    }
+  }
   return h;
 }
 
