@@ -53,6 +53,20 @@ uint64_t hash_pixels(ConstImageView v, uint64_t h) {
   return h;
 }
 
+// Whether a frame holds a drawing: a host that fills the gaps between keys
+// with empty frames (a Read of a sequence with blank in-betweens) gives
+// frames whose alpha is 0 everywhere; those are not keys.
+bool has_ink(ConstImageView v) {
+  if (v.nchannels() != 4) return true;  // not RGBA: let the checks below name it
+  const Roi& r = v.bounds();
+  for (int y = r.y1; y < r.y2; ++y) {
+    const float* p = v.pixel(r.x1, y);
+    for (int x = 0; x < r.width(); ++x)
+      if (p[4 * x + 3] > 0) return true;
+  }
+  return false;
+}
+
 template <typename T>
 void put(std::string& s, const T& v) {
   s.append(reinterpret_cast<const char*>(&v), sizeof v);
@@ -110,10 +124,10 @@ class HairInbetweenEffect final : public Effect {
       const auto range = ctx.inputs->frame_range(kSource);
       for (double t = std::ceil(range.first); t <= range.second; t += 1.0) {
         if (ctx.aborted()) return;
-        if (fetch(t)) keys.push_back(t);
+        if (const InputImage* img = fetch(t); img && has_ink(img->view)) keys.push_back(t);
       }
       if (keys.empty())
-        fail(Status::bad_input("no key: Keys has no image in frames " + frame_name(range.first) + "-" +
+        fail(Status::bad_input("no key: Keys has no drawing (an image with alpha) in frames " + frame_name(range.first) + "-" +
                                frame_name(range.second)));
     }
     if (keys.size() < 2)

@@ -97,8 +97,9 @@ EffectDesc describe() {
 
   auto& p = d.params;
   p.push_back(ParamDesc::string(kKeyFrames, "Key Frames", "").on_page(kPageKeys).not_animated()
-                  .with_hint("Frames of the keys, e.g. '1,13,25'. Empty: the frames where Keys has an image "
-                             "(a sequence with files only at the keys). Set it for hosts that fill gaps."));
+                  .with_hint("Frames of the keys, e.g. '1,13,25'. Empty: the frames where Keys has a drawing (an "
+                             "image with some alpha: a sequence with files only at the keys, or blank frames "
+                             "between them). Set it for hosts that hold the previous drawing over gaps."));
   p.push_back(ParamDesc::string(kKeySVG, "Key SVGs", "").on_page(kPageKeys).not_animated()
                   .with_hint("Vector keys instead of Keys' pixels: 'frame:file.svg' entries separated by ';', "
                              "e.g. '1:keyA.svg;13:keyB.svg'. One closed path or group per lock directly under the "
