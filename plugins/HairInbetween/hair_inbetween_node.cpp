@@ -158,12 +158,10 @@ class HairInbetweenEffect final : public Effect {
         float* d = dst.pixel(win.x1, y);
         for (int x = win.x1; x < win.x2; ++x, d += nc) {
           const float* s = k->view.pixel_checked(x, y);
-          if (matte)
-            d[0] = s ? s[3] : 0.0f;
-          else
-            for (int c = 0; c < 4; ++c) d[c] = s ? s[c] : 0.0f;
+          for (int c = 0; c < 4; ++c) d[c] = s ? s[c] : 0.0f;
         }
       }
+      if (matte) to_matte(dst);
       return;
     }
     const int f = int(std::lround(t - a));
@@ -171,7 +169,7 @@ class HairInbetweenEffect final : public Effect {
       if (s.code() == StatusCode::Aborted) return;
       fail(s);
     }
-    (void)matte;
+    if (matte) to_matte(dst);
   }
 
  private:
@@ -205,12 +203,21 @@ class HairInbetweenEffect final : public Effect {
     const double t = ctx.time;
     if (t <= a || t >= b || std::round(t) == a || std::round(t) == b) {
       composite_locks((t <= a || std::round(t) == a) ? la : lb, dst);
-      return;
-    }
-    (void)layer;
-    if (Status s = render_interval_frame(*plan, int(std::lround(t - a)), dst, ctx.aborted); !s) {
+    } else if (Status s = render_interval_frame(*plan, int(std::lround(t - a)), dst, ctx.aborted); !s) {
       if (s.code() == StatusCode::Aborted) return;
       fail(s);
+    }
+    if (layer == kMatteLayer) to_matte(dst);
+  }
+
+  // hairMatte: the hair's alpha in every channel (a grey matte in RGB, as
+  // hosts show mattes; hairMatte.A is the alpha).
+  static void to_matte(ImageView dst) {
+    if (dst.nchannels() != 4) return;
+    const Roi& r = dst.bounds();
+    for (int y = r.y1; y < r.y2; ++y) {
+      float* d = dst.pixel(r.x1, y);
+      for (int x = 0; x < r.width(); ++x, d += 4) d[0] = d[1] = d[2] = d[3];
     }
   }
 

@@ -87,13 +87,14 @@ EffectDesc describe() {
       "(DCE, distance transform, skeleton growing, DSE pruning) gives the joints of a linkage, simulated "
       "under gravity, wind and impulses with a convergence torque that lands it on the next key; the "
       "key's pixels are carried along by an as-rigid-as-possible mesh with the joints as handles. "
-      "Outputs: hair (RGBA, premultiplied) and hairMatte (A). At a key frame the output is that key.";
+      "Outputs: hair (RGBA, premultiplied) and hairMatte (the hair's alpha in R, G, B and A). At a key "
+      "frame the output is that key.";
   d.clips.push_back({kSource, "Keys",
                      "The key drawings: a sequence with frames only at the key frames (or every frame, "
                      "with Key Frames set).",
                      false, {Components::RGBA}, /*temporal=*/true});
   d.temporal_access = true;
-  d.outputs = {{kHairLayer, {"R", "G", "B", "A"}, "Hair"}, {kMatteLayer, {"A"}, "Hair Matte"}};
+  d.outputs = {{kHairLayer, {"R", "G", "B", "A"}, "Hair"}, {kMatteLayer, {"R", "G", "B", "A"}, "Hair Matte"}};
 
   auto& p = d.params;
   p.push_back(ParamDesc::string(kKeyFrames, "Key Frames", "").on_page(kPageKeys).not_animated()

@@ -96,7 +96,7 @@ TEST(HairInbetweenSchema, DescribesKeysLayersAndParameters) {
   ASSERT_EQ(d.outputs.size(), 2u);
   EXPECT_EQ(d.outputs[0].name, "hair");
   EXPECT_EQ(d.outputs[1].name, "hairMatte");
-  EXPECT_EQ(d.outputs[1].channels, std::vector<std::string>{"A"});
+  EXPECT_EQ(d.outputs[1].channels, (std::vector<std::string>{"R", "G", "B", "A"}));
   ASSERT_NE(d.find_param("anchor"), nullptr);
   EXPECT_EQ(d.find_param("anchor")->spatial_kind, Spatial::Position);
   EXPECT_TRUE(d.find_param("anchor")->animates);
@@ -117,10 +117,10 @@ TEST(HairInbetweenNode, KeysAreKeysAndInbetweensMove) {
   }
   EXPECT_GT(max_diff(m3, f[0]->cview()), 0.5);
   EXPECT_GT(max_diff(m3, f[4]->cview()), 0.5);
-  // hairMatte carries hair's alpha (packed first into the RGBA output).
+  // hairMatte carries hair's alpha in every channel.
   const Image matte = n.render(3, 1);
   ASSERT_TRUE(matte.view().valid());
-  EXPECT_EQ(max_diff(matte, m3.cview(), 0, 3), 0);
+  for (int c = 0; c < 4; ++c) EXPECT_EQ(max_diff(matte, m3.cview(), c, 3), 0) << c;
 }
 
 TEST(HairInbetweenNode, AnyOrderTilesAndThreadsGiveTheSamePixels) {
