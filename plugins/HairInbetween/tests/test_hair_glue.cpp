@@ -181,3 +181,24 @@ TEST(HairGlue, DataKeysSkeletonsAndFrames) {
   }
   out << "]}\n";
 }
+
+// Roots: the trunk end nearer the head anchor, by default the top centre
+// of the locks (the roots at the top); an anchor below the locks roots
+// them at their tips instead.
+TEST(HairGlue, RootsFollowTheAnchor) {
+  auto a = draw_keys(hair_test::hanging()), b = draw_keys(hair_test::blown());
+  hair::IntervalCache cache;
+  IntervalPlan top, bottom;
+  HairParams p;
+  ASSERT_TRUE(build_interval_plan(top, a->cview(), b->cview(), 1, 5, p, cache));
+  p.auto_anchor = false;
+  p.anchor = Vec2(80, 0);
+  ASSERT_TRUE(build_interval_plan(bottom, a->cview(), b->cview(), 1, 5, p, cache));
+  for (size_t l = 0; l < 2; ++l) {
+    const auto& jt = top.locks[l]->key_a_joints;
+    const auto& jb = bottom.locks[l]->key_a_joints;
+    EXPECT_GT(jt.front().y(), 120) << l;  // the drawn roots are at y = 130
+    EXPECT_GT(jt.front().y(), jt.back().y()) << l;
+    EXPECT_LT(jb.front().y(), jb.back().y()) << l;
+  }
+}
