@@ -1,0 +1,281 @@
+// SPDX-License-Identifier: Apache-2.0
+// HairInbetween glue: finds the key frames around the rendered time,
+// fetches the keys (render action only), and renders the interval's frame
+// from a plan built once per interval and kept (hair_glue.h). No algorithm
+// lives here.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <list>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "ofx_support/plugin/bundle.h"
+#include "plugins/HairInbetween/hair_glue.h"
+#include "plugins/HairInbetween/schema.h"
+#include "plugins/HairInbetween/svg_keys.h"
+
+namespace celfx::hair_inbetween {
+namespace {
+
+std::string frame_name(double f) {
+  const double r = std::round(f);
+  return r == f ? std::to_string(long(r)) : std::to_string(f);
+}
+
+[[noreturn]] void fail(const Status& s) { throw Error(s.message(), s.code()); }
+
+// FNV-1a over 64-bit words of the pixels (and the bounds): the identity of
+// a key in the plan cache (the simulations below it are keyed exactly).
+uint64_t hash_pixels(ConstImageView v, uint64_t h) {
+  auto mix = [&h](uint64_t w) { h = (h ^ w) * 1099511628211ull; };
+  const Roi& r = v.bounds();
+  mix(uint64_t(uint32_t(r.x1)) << 32 | uint32_t(r.y1));
+  mix(uint64_t(uint32_t(r.x2)) << 32 | uint32_t(r.y2));
+  const size_t n = size_t(r.width()) * size_t(v.nchannels());
+  for (int y = r.y1; y < r.y2; ++y) {
+    const float* row = v.pixel(r.x1, y);
+    size_t i = 0;
+    for (; i + 2 <= n; i += 2) {
+      uint64_t w;
+      std::memcpy(&w, row + i, sizeof w);
+      mix(w);
+    }
+    if (i < n) {
+      uint32_t w;
+      std::memcpy(&w, row + i, sizeof w);
+      mix(w);
+    }
+  }
+  return h;
+}
+
+// Whether a frame holds a drawing: a host that fills the gaps between keys
+// with empty frames (a Read of a sequence with blank in-betweens) gives
+// frames whose alpha is 0 everywhere; those are not keys.
+bool has_ink(ConstImageView v) {
+  if (v.nchannels() != 4) return true;  // not RGBA: let the checks below name it
+  const Roi& r = v.bounds();
+  for (int y = r.y1; y < r.y2; ++y) {
+    const float* p = v.pixel(r.x1, y);
+    for (int x = 0; x < r.width(); ++x)
+      if (p[4 * x + 3] > 0) return true;
+  }
+  return false;
+}
+
+template <typename T>
+void put(std::string& s, const T& v) {
+  s.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+class HairInbetweenEffect final : public Effect {
+ public:
+  Roi region_of_definition(const ActionContext& ctx) const override {
+    const auto range = ctx.inputs->frame_range(kSource);
+    Roi r = ctx.inputs->region_of_definition(kSource, ctx.time);
+    r = roi_union(r, ctx.inputs->region_of_definition(kSource, range.first));
+    r = roi_union(r, ctx.inputs->region_of_definition(kSource, range.second));
+    for (double k : parse_key_frames(ctx.params->string(kKeyFrames)))
+      r = roi_union(r, ctx.inputs->region_of_definition(kSource, k));
+    return r;
+  }
+
+  void regions_of_interest(const ActionContext& ctx, const Roi& /*window*/, RoiMap& rois) const override {
+    // A lock's pixels may move anywhere in the frame: the whole keys.
+    rois[kSource] = region_of_definition(ctx);
+  }
+
+  void frames_needed(const ActionContext& ctx, FramesMap& frames) const override {
+    if (!ctx.params->string(kKeySVG).empty()) {  // Keys only sets the format
+      frames[kSource].push_back({ctx.time, ctx.time});
+      return;
+    }
+    const std::vector<double> keys = parse_key_frames(ctx.params->string(kKeyFrames));
+    auto& f = frames[kSource];
+    if (keys.empty()) {
+      // Which frames hold keys is known only by fetching: all of them.
+      const auto range = ctx.inputs->frame_range(kSource);
+      f.push_back({range.first, range.second});
+      return;
+    }
+    const auto [a, b] = interval_around(keys, ctx.time);
+    f.push_back({a, a});
+    if (b != a) f.push_back({b, b});
+  }
+
+  void render(const RenderContext& ctx, const std::string& layer, ImageView dst) override {
+    const HairParams params = hair_params(*ctx.params, ctx.render_scale_x);
+    if (!params.key_svg.empty()) return render_svg(ctx, layer, dst, params);
+    std::map<double, InputImage> fetched;
+    std::vector<double> keys = params.key_frames;
+    auto fetch = [&](double t) -> const InputImage* {
+      if (auto it = fetched.find(t); it != fetched.end()) return &it->second;
+      const Roi rod = ctx.inputs->region_of_definition(kSource, t);
+      if (rod.empty()) return nullptr;
+      std::optional<InputImage> img = ctx.inputs->fetch(kSource, t, rod);
+      if (!img) return nullptr;
+      return &fetched.emplace(t, std::move(*img)).first->second;
+    };
+    if (keys.empty()) {
+      const auto range = ctx.inputs->frame_range(kSource);
+      for (double t = std::ceil(range.first); t <= range.second; t += 1.0) {
+        if (ctx.aborted()) return;
+        if (const InputImage* img = fetch(t); img && has_ink(img->view)) keys.push_back(t);
+      }
+      if (keys.empty())
+        fail(Status::bad_input("no key: Keys has no drawing (an image with alpha) in frames " + frame_name(range.first) + "-" +
+                               frame_name(range.second)));
+    }
+    if (keys.size() < 2)
+      fail(Status::bad_input("one key only (frame " + frame_name(keys[0]) +
+                             "): in-betweens need a key on each side (a sequence with files at the key "
+                             "frames, or Key Frames)"));
+    const auto [a, b] = interval_around(keys, ctx.time);
+    const InputImage* ka = fetch(a);
+    const InputImage* kb = fetch(b);
+    if (!ka) fail(Status::bad_input("key frame " + frame_name(a) + ": Keys has no image there"));
+    if (!kb) fail(Status::bad_input("key frame " + frame_name(b) + ": Keys has no image there"));
+    if (ka->view.nchannels() != 4 || kb->view.nchannels() != 4)
+      fail(Status::bad_input("the keys must be RGBA (key frames " + frame_name(a) + ", " + frame_name(b) + ")"));
+
+    // The plan validates the interval even at its keys, so that bad keys
+    // fail every frame alike and nothing is half-written.
+    std::shared_ptr<const IntervalPlan> plan = plan_for(ka->view, kb->view, a, b, params);
+    if (ctx.aborted()) return;
+
+    const double t = ctx.time;
+    const Roi win = ctx.window;
+    const int nc = dst.nchannels();
+    const bool matte = layer == kMatteLayer;
+    if (t <= a || t >= b || std::round(t) == a || std::round(t) == b) {
+      // At (or beyond) a key: the key itself.
+      const InputImage* k = (t <= a || std::round(t) == a) ? ka : kb;
+      for (int y = win.y1; y < win.y2; ++y) {
+        float* d = dst.pixel(win.x1, y);
+        for (int x = win.x1; x < win.x2; ++x, d += nc) {
+          const float* s = k->view.pixel_checked(x, y);
+          for (int c = 0; c < 4; ++c) d[c] = s ? s[c] : 0.0f;
+        }
+      }
+      if (matte) to_matte(dst);
+      return;
+    }
+    const int f = int(std::lround(t - a));
+    if (Status s = render_interval_frame(*plan, f, dst, ctx.aborted); !s) {
+      if (s.code() == StatusCode::Aborted) return;
+      fail(s);
+    }
+    if (matte) to_matte(dst);
+  }
+
+ private:
+  void render_svg(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params) {
+    std::vector<std::pair<double, std::string>> svgs;
+    if (Status s = parse_key_svg(svgs, params.key_svg); !s) fail(s);
+    if (svgs.size() < 2)
+      fail(Status::bad_input("keySVG: one key only (frame " + frame_name(svgs.empty() ? ctx.time : svgs[0].first) +
+                             "): in-betweens need a key on each side"));
+    std::vector<double> keys;
+    for (const auto& k : svgs) keys.push_back(k.first);
+    const auto [a, b] = interval_around(keys, ctx.time);
+    const std::string& path_a = std::find_if(svgs.begin(), svgs.end(), [&](const auto& k) { return k.first == a; })->second;
+    const std::string& path_b = std::find_if(svgs.begin(), svgs.end(), [&](const auto& k) { return k.first == b; })->second;
+    const Roi frame = ctx.inputs->region_of_definition(kSource, ctx.time);
+    if (frame.empty()) fail(Status::bad_input("keySVG: Keys sets the frame's format: connect an image there"));
+    std::vector<KeyLock> la, lb;
+    if (Status s = rasterise_svg_locks(la, path_a, frame, a); !s) fail(s);
+    if (Status s = rasterise_svg_locks(lb, path_b, frame, b); !s) fail(s);
+    std::vector<int> b_of_a;
+    if (Status s = match_locks_by_name(b_of_a, la, lb, a, b); !s) fail(s);
+    if (ctx.aborted()) return;
+
+    std::string key = "svg";
+    put(key, frame);
+    for (const auto* locks : {&la, &lb})
+      for (const KeyLock& l : *locks) key += l.name + '\0', put(key, hash_pixels(l.pixels.cview(), 1469598103934665603ull));
+    std::shared_ptr<const IntervalPlan> plan = cached_plan(key, a, b, params, [&](IntervalPlan& p) {
+      return build_interval_plan_from_locks(p, la, lb, b_of_a, a, b, params, cache_);
+    });
+    const double t = ctx.time;
+    if (t <= a || t >= b || std::round(t) == a || std::round(t) == b) {
+      composite_locks((t <= a || std::round(t) == a) ? la : lb, dst);
+    } else if (Status s = render_interval_frame(*plan, int(std::lround(t - a)), dst, ctx.aborted); !s) {
+      if (s.code() == StatusCode::Aborted) return;
+      fail(s);
+    }
+    if (layer == kMatteLayer) to_matte(dst);
+  }
+
+  // hairMatte: the hair's alpha in every channel (a grey matte in RGB, as
+  // hosts show mattes; hairMatte.A is the alpha).
+  static void to_matte(ImageView dst) {
+    if (dst.nchannels() != 4) return;
+    const Roi& r = dst.bounds();
+    for (int y = r.y1; y < r.y2; ++y) {
+      float* d = dst.pixel(r.x1, y);
+      for (int x = 0; x < r.width(); ++x, d += 4) d[0] = d[1] = d[2] = d[3];
+    }
+  }
+
+  // The keys (a, b) of the interval holding t: the nearest ones around it,
+  // the first or last interval outside the keys, and at a key the interval
+  // that follows it (the one before for the last key).
+  static std::pair<double, double> interval_around(const std::vector<double>& keys, double t) {
+    if (keys.size() < 2) return {keys.empty() ? t : keys[0], keys.empty() ? t : keys[0]};
+    size_t i = 0;
+    while (i + 2 < keys.size() && keys[i + 1] <= t) ++i;
+    return {keys[i], keys[i + 1]};
+  }
+
+  std::shared_ptr<const IntervalPlan> plan_for(ConstImageView ka, ConstImageView kb, double a, double b,
+                                               const HairParams& p) {
+    std::string key = "raster";
+    put(key, hash_pixels(ka, 1469598103934665603ull));
+    put(key, hash_pixels(kb, 1469598103934665603ull));
+    return cached_plan(key, a, b, p, [&](IntervalPlan& plan) {
+      return build_interval_plan(plan, ka, kb, a, b, p, cache_);
+    });
+  }
+
+  // The plan for `inputs` (the keys' identity) and the parameters, built
+  // once by `build` and kept (the 8 most recent).
+  template <typename Build>
+  std::shared_ptr<const IntervalPlan> cached_plan(std::string key, double a, double b, const HairParams& p,
+                                                  Build&& build) {
+    put(key, a), put(key, b), put(key, p.render_scale), put(key, p.auto_anchor), put(key, p.anchor.x()),
+        put(key, p.anchor.y()), put(key, p.joint_count), put(key, p.mesh_spacing), put(key, p.arap_iterations),
+        put(key, p.feature_oversample);
+    for (const ImpulseSpec& im : p.impulses)
+      put(key, im.link), put(key, im.frame), put(key, im.impulse.x()), put(key, im.impulse.y());
+    key += hair::interval_cache_key(hair::LockKeys{}, p.interval);
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = plans_.begin(); it != plans_.end(); ++it)
+      if (it->first == key) {
+        plans_.splice(plans_.begin(), plans_, it);
+        return plans_.front().second;
+      }
+    auto plan = std::make_shared<IntervalPlan>();
+    if (Status s = build(*plan); !s) fail(s);
+    plans_.emplace_front(key, plan);
+    while (plans_.size() > 8) plans_.pop_back();
+    return plan;
+  }
+
+  std::mutex mutex_;
+  std::list<std::pair<std::string, std::shared_ptr<const IntervalPlan>>> plans_;  // most recent first
+  hair::IntervalCache cache_;
+};
+
+}  // namespace
+}  // namespace celfx::hair_inbetween
+
+namespace celfx::ofx {
+std::vector<EffectFactory> bundle_effects() {
+  return {EffectFactory{hair_inbetween::describe,
+                        [] { return std::make_unique<hair_inbetween::HairInbetweenEffect>(); }}};
+}
+}  // namespace celfx::ofx
