@@ -73,6 +73,13 @@ const ParamDesc* EffectDesc::find_param(std::string_view name) const {
   return nullptr;
 }
 
+bool EffectDesc::wants_planes() const {
+  if (outputs.size() > 1) return true;
+  for (const ClipDesc& c : clips)
+    if (!c.layers.empty()) return true;
+  return false;
+}
+
 const ClipDesc* EffectDesc::find_clip(std::string_view name) const {
   for (const auto& c : clips)
     if (c.name == name) return &c;

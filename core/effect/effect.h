@@ -40,6 +40,11 @@ struct ClipDesc {
   std::vector<Components> components = {Components::RGBA};
   bool temporal = false;  ///< reads frames other than the one rendered
   bool is_mask = false;
+  /// Layers of this clip the node reads with Inputs::fetch_layer besides its
+  /// main image: names, or patterns with a trailing '*' ("lock*"). A host
+  /// with the multi-plane extension is told the node needs those of the
+  /// clip's planes that match; others give fetch_layer's fallback.
+  std::vector<std::string> layers;
 };
 
 enum class ParamType { Double, Int, Bool, Choice, Double2D, Double3D, RGB, RGBA, String, File };
@@ -99,11 +104,17 @@ struct ParamDesc {
   bool is_string() const { return type == ParamType::String || type == ParamType::File; }
 };
 
+/// How a host should store an output layer when it writes it to a file:
+/// half for colour and mattes (what Nuke's Write defaults to), float for
+/// geometric data (normals, heights, vectors, depth). `celfx -d` overrides it.
+enum class LayerStorage { Half, Float };
+
 /// One output layer an effect can produce, e.g. {"shadow", {"R","G","B","A"}}.
 struct OutputLayerDesc {
   std::string name;
   std::vector<std::string> channels = {"R", "G", "B", "A"};
   std::string label;
+  LayerStorage storage = LayerStorage::Half;
 };
 
 enum class ThreadSafety { Unsafe, InstanceSafe, FullySafe };
@@ -126,6 +137,9 @@ struct EffectDesc {
 
   const ParamDesc* find_param(std::string_view name) const;
   const ClipDesc* find_clip(std::string_view name) const;
+  /// Several output layers, or a clip reading named layers: the adapter
+  /// declares such a node multi-planar to hosts with the plane suite.
+  bool wants_planes() const;
   /// Checks the description is coherent (unique names, first clip "Source",
   /// defaults inside ranges, at least one output). A plugin's describe fails
   /// with this message rather than publish a broken node.
@@ -138,6 +152,8 @@ struct EffectDesc {
 /// host that wants all layers (celfx) can render each in turn.
 inline constexpr const char* kOutputLayerParam = "outputLayer";
 inline constexpr const char* kOutputLayersSpecParam = "celfxOutputLayers";
+/// Layer name fetch_layer() takes as "the clip's main image" (its RGBA).
+inline constexpr const char* kClipColourLayer = "";
 /// Name of the boolean parameter of nodes that have a GPU path; `celfx --gpu`
 /// turns it on for every node that declares it.
 inline constexpr const char* kUseGpuParam = "useGPU";
@@ -185,6 +201,20 @@ class Inputs {
   virtual Roi region_of_definition(std::string_view clip, double time) const = 0;
   /// First and last frame the clip has.
   virtual std::pair<double, double> frame_range(std::string_view clip) const = 0;
+
+  /// Names of the layers (planes) the host offers on `clip` besides its main
+  /// image, e.g. {"Lines", "Hair", "lock1"}; empty when the host offers none
+  /// (no multi-plane support, or a clip without extra layers).
+  virtual std::vector<std::string> layers(std::string_view /*clip*/) const { return {}; }
+  /// Layer `layer` of the clip (its channels as the file has them, 1 to 4);
+  /// with `layer` empty (kClipColourLayer), or when the host offers no such
+  /// layer, the clip's main image as fetch() gives it (`fell_back` then says
+  /// so when non-null). std::nullopt as for fetch().
+  virtual std::optional<InputImage> fetch_layer(std::string_view clip, std::string_view /*layer*/, double time,
+                                                const Roi& region, bool* fell_back = nullptr) const {
+    if (fell_back) *fell_back = true;
+    return fetch(clip, time, region);
+  }
 };
 
 /// Everything an action is evaluated at.
@@ -194,6 +224,9 @@ struct ActionContext {
   const ParamValues* params = nullptr;
   const Inputs* inputs = nullptr;
   int nthreads = 0;  ///< 0 = as many as the host allows
+  /// The project (the host's frame: kOfxImageEffectPropProjectOffset and
+  /// ProjectSize), render-scaled pixels; empty when the host gives none.
+  Roi project;
 };
 
 struct RenderContext : ActionContext {
@@ -233,6 +266,13 @@ class Effect {
   /// window; channels = the layer's channel count, packed first into RGBA).
   /// Throws Error with a message naming what was wrong.
   virtual void render(const RenderContext& ctx, const std::string& layer, ImageView dst) = 0;
+  /// Writes every layer of `layers` (name, destination as for render()) in
+  /// one go, so that work they share is done once. Default: render() once
+  /// per layer, in order. Hosts with the multi-plane extension (and `celfx`)
+  /// call this once per frame with every layer they want.
+  virtual void render_layers(const RenderContext& ctx, const std::vector<std::pair<std::string, ImageView>>& layers) {
+    for (const auto& [name, dst] : layers) render(ctx, name, dst);
+  }
 
   virtual void begin_sequence(double /*first*/, double /*last*/) {}
   virtual void end_sequence() {}

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "ofx_support/host/internal.h"
+#include "ofx_support/planes.h"
 
 namespace celfx::host::detail {
 
@@ -376,6 +377,199 @@ void dispatch_plugin_edits(InstanceState& inst) {
   --depth;
 }
 
+namespace {
+
+ActionResult run_clip_components(InstanceState& inst, double time,
+                                 std::map<std::string, std::vector<std::string>, std::less<>>& dst) {
+  const char* action = kFnOfxImageEffectActionGetClipComponents;
+  PropertySet in(SetKind::ActionArgs, args_name("inArgs", action), &inst);
+  in.def_double(kOfxPropTime, {time});
+  in.def_int(kFnOfxImageEffectPropView, {0});
+  PropertySet out(SetKind::ActionArgs, args_name("outArgs", action), &inst);
+  const std::string prefix = kFnOfxImageEffectActionGetClipComponentsPropString;
+  for (const auto& c : inst.effect->clips) out.def_string(prefix + c->name, {}, -1);
+  out.def_string(kFnOfxImageEffectPropPassThroughClip, {""});
+  out.def_double(kFnOfxImageEffectPropPassThroughTime, {time});
+  out.def_int(kFnOfxImageEffectPropPassThroughView, {0});
+  ActionContext ctx;
+  init_ctx(ctx, inst, action, time, 1.0, 1.0);
+  const OfxStatus st = invoke_action(ctx, inst.effect->handle(), &in, &out);
+  if (is_failure(st)) return ActionResult(action_status(ctx, st), st);
+  dst.clear();
+  for (const auto& c : inst.effect->clips) {
+    auto v = st == kOfxStatOK ? out.get_strings(prefix + c->name) : std::vector<std::string>{};
+    if (v.empty()) v = {kFnOfxImagePlaneColour};
+    dst[c->name] = v;
+  }
+  std::lock_guard<std::mutex> lock(inst.state_mutex);
+  inst.declared_planes = dst;
+  inst.planes_known = true;
+  return ActionResult(celfx::Status::ok(), st);
+}
+
+/// One Render (or, in strict mode, one per band) into `outputs` (plane
+/// string, "" for colour -> image). `with_planes`: render_planes(), the
+/// inArgs list the planes.
+ActionResult render_impl(InstanceState& inst, double time, double scale, const Roi& window,
+                         const std::vector<std::pair<std::string, celfx::ImageView>>& outputs, bool with_planes) {
+  const std::string& id = inst.plugin->info.id;
+  for (const auto& [plane, output] : outputs) {
+    if (window.empty() || !output.bounds().contains(window)) {
+      std::ostringstream os;
+      os << id << ": render window " << window << " is empty or outside the output image " << output.bounds();
+      return ActionResult(celfx::Status::bad_param(os.str()), kOfxStatErrValue);
+    }
+  }
+  if (!(scale > 0) || !std::isfinite(scale) || !std::isfinite(time)) {
+    return ActionResult(celfx::Status::bad_param(id + ": render time and scale must be finite, scale > 0"),
+                        kOfxStatErrValue);
+  }
+  if (auto s = ensure_prefs(inst); !s) return ActionResult(s, kOfxStatFailed);
+  // A multi-planar plugin tells which input planes it reads before it may
+  // fetch one (strict: undeclared planes are refused).
+  if (inst.desc->multi_planar && inst.multiplane.load() && !with_planes) {
+    bool known;
+    {
+      std::lock_guard<std::mutex> lock(inst.state_mutex);
+      known = inst.planes_known;
+    }
+    std::map<std::string, std::vector<std::string>, std::less<>> raw;
+    if (!known)
+      if (auto s = run_clip_components(inst, time, raw); !s.ok()) return s;
+  }
+
+  // Honour the plugin's thread safety.
+  std::unique_lock<std::mutex> serial;
+  if (inst.desc->thread_safety == kOfxImageEffectRenderUnsafe) {
+    serial = std::unique_lock<std::mutex>(inst.plugin->unsafe_render_mutex);
+  } else if (inst.desc->thread_safety != kOfxImageEffectRenderFullySafe || inst.desc->sequential_render == 1) {
+    serial = std::unique_lock<std::mutex>(inst.render_mutex);
+  }
+
+  auto rod_c = instance_rod(inst, time, scale, scale);
+  if (!rod_c) return ActionResult(rod_c.status(), rod_c.ofx_status());
+  const double par = project_par(inst);
+  const Roi rod = to_pixels(rod_c.value(), scale, scale, par);
+  const Roi win = roi_intersection(window, rod);
+  if (win != window)
+    for (const auto& o : outputs) fill_zero(o.second, window);  // outside the RoD is transparent black
+  if (win.empty()) return ActionResult();
+
+  const bool tiles = inst.desc->supports_tiles;
+  const Roi render_win = tiles ? win : rod;
+  std::string out_comps;
+  bool in_sequence;
+  {
+    std::lock_guard<std::mutex> lock(inst.state_mutex);
+    out_comps = inst.prefs.clips[kOfxImageEffectOutputClipName].components;
+    in_sequence = inst.in_sequence;
+  }
+  const bool check = inst.check_output.load();
+  struct Target {
+    std::string plane;
+    celfx::ImageView output, target;
+    std::unique_ptr<celfx::Image> scratch;
+  };
+  std::vector<Target> targets;
+  for (const auto& [plane, output] : outputs) {
+    Target t;
+    t.plane = plane;
+    t.output = output;
+    t.target = output;
+    const int nc = ofx_planes::is_colour(plane) ? (out_comps == kOfxImageComponentAlpha ? 1 : 4) : output.nchannels();
+    if (nc != output.nchannels() || !output.bounds().contains(render_win)) {
+      t.scratch = std::make_unique<celfx::Image>(render_win, nc);
+      t.target = t.scratch->view();
+    }
+    if (check) {
+      const float u = unwritten_value();
+      for (int y = render_win.y1; y < render_win.y2; ++y)
+        std::fill(t.target.pixel(render_win.x1, y),
+                  t.target.pixel(render_win.x1, y) + size_t(render_win.width()) * size_t(nc), u);
+    }
+    targets.push_back(std::move(t));
+  }
+
+  // One GetRegionsOfInterest + Render for `tile` (the whole window, or one
+  // band of it in strict mode).
+  auto render_tile = [&](const Roi& tile) -> ActionResult {
+    ActionContext ctx;
+    init_ctx(ctx, inst, kOfxImageEffectActionRender, time, scale, scale);
+    ctx.rendering = true;
+    ctx.window = tile;
+    for (const Target& t : targets) {
+      if (ofx_planes::is_colour(t.plane)) ctx.output = t.target;
+      if (with_planes) ctx.out_planes.emplace_back(t.plane.empty() ? std::string(kFnOfxImagePlaneColour) : t.plane,
+                                                   t.target);
+    }
+    ctx.output_rod = rod;
+    OfxStatus roi_code = kOfxStatOK;
+    if (auto s = run_roi(inst, time, scale, to_canonical(tile, scale, scale, par), ctx.rois, &roi_code); !s) {
+      return ActionResult(s, roi_code);
+    }
+    PropertySet in(SetKind::ActionArgs, args_name("inArgs", kOfxImageEffectActionRender), &inst);
+    in.def_double(kOfxPropTime, {time});
+    in.def_string(kOfxImageEffectPropFieldToRender, {kOfxImageFieldNone});
+    in.def_int(kOfxImageEffectPropRenderWindow, {tile.x1, tile.y1, tile.x2, tile.y2});
+    in.def_double(kOfxImageEffectPropRenderScale, {scale, scale});
+    in.def_int(kOfxImageEffectPropSequentialRenderStatus, {in_sequence ? 1 : 0});
+    in.def_int(kOfxImageEffectPropInteractiveRenderStatus, {0});
+    in.def_int(kOfxImageEffectPropRenderQualityDraft, {0});
+    if (inst.desc->multi_planar && inst.multiplane.load()) {
+      std::vector<std::string> names;
+      for (const auto& p : ctx.out_planes) names.push_back(p.first);
+      if (names.empty()) names.push_back(kFnOfxImagePlaneColour);
+      in.def_string(kFnOfxImageEffectPropRenderPlanes, names, -1);
+      in.def_int(kFnOfxImageEffectPropView, {0});
+    }
+    inst.renders.fetch_add(1);
+    const OfxStatus code = invoke_action(ctx, inst.effect->handle(), &in, nullptr);
+    if (code == kOfxStatReplyDefault) {
+      return ActionResult(
+          action_status(ctx, kOfxStatFailed, "it did not handle the render action (kOfxStatReplyDefault)"), code);
+    }
+    if (is_failure(code)) return ActionResult(action_status(ctx, code), code);
+    return ActionResult(celfx::Status::ok(), code);
+  };
+
+  // Strict mode splits the window into bands rendered from several threads
+  // at once, as tiling hosts do; the first failure (in band order) wins.
+  std::vector<Roi> bands{render_win};
+  const bool concurrent = !serial.owns_lock() && inst.desc->thread_safety == kOfxImageEffectRenderFullySafe;
+  if (inst.strict.load() && tiles && concurrent) bands = split_rows(render_win, inst.strict_tiles.load());
+  std::vector<ActionResult> results(bands.size());
+  if (bands.size() == 1) {
+    results[0] = render_tile(bands[0]);
+  } else {
+    std::vector<std::thread> workers;
+    for (size_t i = 0; i < bands.size(); ++i) workers.emplace_back([&, i] { results[i] = render_tile(bands[i]); });
+    for (std::thread& t : workers) t.join();
+  }
+  for (const ActionResult& r : results)
+    if (!r.ok()) return r;
+  const OfxStatus st = results[0].ofx_status();
+
+  for (const Target& t : targets) {
+    if (check) {
+      int64_t left = 0;
+      const int nc = t.target.nchannels();
+      for (int y = render_win.y1; y < render_win.y2; ++y) {
+        const float* p = t.target.pixel(render_win.x1, y);
+        for (int k = 0; k < render_win.width() * nc; k += nc) left += is_unwritten(p[k]) ? 1 : 0;
+      }
+      if (left > 0) {
+        inst.warn("render at time " + std::to_string(time) + " left " + std::to_string(left) + " of " +
+                  std::to_string(render_win.npixels()) + " pixels of the window unwritten" +
+                  (t.plane.empty() ? std::string() : " in plane '" + t.plane + "'"));
+      }
+    }
+    if (t.scratch) convert_copy(t.scratch->cview().cropped(win), t.output.cropped(win));
+  }
+  return ActionResult(celfx::Status::ok(), st);
+}
+
+}  // namespace
+
 }  // namespace celfx::host::detail
 
 namespace celfx::host {
@@ -512,122 +706,61 @@ ActionResult Instance::end_sequence(double first, double last, double step, doub
 }
 
 ActionResult Instance::render(double time, double scale, const Roi& window, celfx::ImageView output) {
-  InstanceState& inst = *state_;
   const std::string& id = plugin_id();
   if (!output.valid() || (output.nchannels() != 4 && output.nchannels() != 1)) {
     return ActionResult(celfx::Status::bad_param(id + ": render needs an RGBA or Alpha float output image"),
                         kOfxStatErrValue);
   }
-  if (window.empty() || !output.bounds().contains(window)) {
-    std::ostringstream os;
-    os << id << ": render window " << window << " is empty or outside the output image " << output.bounds();
-    return ActionResult(celfx::Status::bad_param(os.str()), kOfxStatErrValue);
-  }
-  if (!(scale > 0) || !std::isfinite(scale) || !std::isfinite(time)) {
-    return ActionResult(celfx::Status::bad_param(id + ": render time and scale must be finite, scale > 0"),
-                        kOfxStatErrValue);
-  }
-  if (auto s = ensure_prefs(inst); !s) return ActionResult(s, kOfxStatFailed);
+  return render_impl(*state_, time, scale, window, {{std::string(), output}}, false);
+}
 
-  // Honour the plugin's thread safety.
-  std::unique_lock<std::mutex> serial;
-  if (inst.desc->thread_safety == kOfxImageEffectRenderUnsafe) {
-    serial = std::unique_lock<std::mutex>(inst.plugin->unsafe_render_mutex);
-  } else if (inst.desc->thread_safety != kOfxImageEffectRenderFullySafe || inst.desc->sequential_render == 1) {
-    serial = std::unique_lock<std::mutex>(inst.render_mutex);
-  }
-
-  auto rod_c = instance_rod(inst, time, scale, scale);
-  if (!rod_c) return ActionResult(rod_c.status(), rod_c.ofx_status());
-  const double par = project_par(inst);
-  const Roi rod = to_pixels(rod_c.value(), scale, scale, par);
-  const Roi win = roi_intersection(window, rod);
-  if (win != window) fill_zero(output, window);  // outside the RoD is transparent black
-  if (win.empty()) return ActionResult();
-
-  const bool tiles = inst.desc->supports_tiles;
-  const Roi render_win = tiles ? win : rod;
-  std::string out_comps;
-  bool in_sequence;
-  {
-    std::lock_guard<std::mutex> lock(inst.state_mutex);
-    out_comps = inst.prefs.clips[kOfxImageEffectOutputClipName].components;
-    in_sequence = inst.in_sequence;
-  }
-  const int nc = out_comps == kOfxImageComponentAlpha ? 1 : 4;
-  std::unique_ptr<celfx::Image> scratch;
-  celfx::ImageView target = output;
-  if (nc != output.nchannels() || !output.bounds().contains(render_win)) {
-    scratch = std::make_unique<celfx::Image>(render_win, nc);
-    target = scratch->view();
-  }
-  const bool check = inst.check_output.load();
-  if (check) {
-    const float u = unwritten_value();
-    for (int y = render_win.y1; y < render_win.y2; ++y)
-      std::fill(target.pixel(render_win.x1, y), target.pixel(render_win.x1, y) + size_t(render_win.width()) * nc, u);
-  }
-
-  // One GetRegionsOfInterest + Render for `tile` (the whole window, or one
-  // band of it in strict mode).
-  auto render_tile = [&](const Roi& tile) -> ActionResult {
-    ActionContext ctx;
-    init_ctx(ctx, inst, kOfxImageEffectActionRender, time, scale, scale);
-    ctx.rendering = true;
-    ctx.window = tile;
-    ctx.output = target;
-    ctx.output_rod = rod;
-    OfxStatus roi_code = kOfxStatOK;
-    if (auto s = run_roi(inst, time, scale, to_canonical(tile, scale, scale, par), ctx.rois, &roi_code); !s) {
-      return ActionResult(s, roi_code);
+Result<std::map<std::string, std::vector<PlaneInfo>, std::less<>>> Instance::clip_components(double time) {
+  using Map = std::map<std::string, std::vector<PlaneInfo>, std::less<>>;
+  InstanceState& inst = *state_;
+  if (!inst.desc->multi_planar || !inst.multiplane.load())
+    return Result<Map>::failure(celfx::Status::bad_param(plugin_id() + ": not multi-planar in this host"),
+                                kOfxStatErrUnsupported);
+  std::map<std::string, std::vector<std::string>, std::less<>> raw;
+  if (auto s = run_clip_components(inst, time, raw); !s.ok()) return Result<Map>::failure(s.status(), s.ofx_status());
+  Map out;
+  for (const auto& [clip, planes] : raw)
+    for (const std::string& p : planes) {
+      if (ofx_planes::is_colour(p)) out[clip].push_back(PlaneInfo{"", {"R", "G", "B", "A"}});
+      else if (auto d = ofx_planes::decode_plane(p)) out[clip].push_back(PlaneInfo{d->name, d->channels});
     }
-    PropertySet in(SetKind::ActionArgs, args_name("inArgs", kOfxImageEffectActionRender), &inst);
-    in.def_double(kOfxPropTime, {time});
-    in.def_string(kOfxImageEffectPropFieldToRender, {kOfxImageFieldNone});
-    in.def_int(kOfxImageEffectPropRenderWindow, {tile.x1, tile.y1, tile.x2, tile.y2});
-    in.def_double(kOfxImageEffectPropRenderScale, {scale, scale});
-    in.def_int(kOfxImageEffectPropSequentialRenderStatus, {in_sequence ? 1 : 0});
-    in.def_int(kOfxImageEffectPropInteractiveRenderStatus, {0});
-    in.def_int(kOfxImageEffectPropRenderQualityDraft, {0});
-    const OfxStatus code = invoke_action(ctx, inst.effect->handle(), &in, nullptr);
-    if (code == kOfxStatReplyDefault) {
-      return ActionResult(
-          action_status(ctx, kOfxStatFailed, "it did not handle the render action (kOfxStatReplyDefault)"), code);
-    }
-    if (is_failure(code)) return ActionResult(action_status(ctx, code), code);
-    return ActionResult(celfx::Status::ok(), code);
-  };
+  return Result<Map>(std::move(out));
+}
 
-  // Strict mode splits the window into bands rendered from several threads
-  // at once, as tiling hosts do; the first failure (in band order) wins.
-  std::vector<Roi> bands{render_win};
-  const bool concurrent = !serial.owns_lock() && inst.desc->thread_safety == kOfxImageEffectRenderFullySafe;
-  if (inst.strict.load() && tiles && concurrent) bands = split_rows(render_win, inst.strict_tiles.load());
-  std::vector<ActionResult> results(bands.size());
-  if (bands.size() == 1) {
-    results[0] = render_tile(bands[0]);
-  } else {
-    std::vector<std::thread> workers;
-    for (size_t i = 0; i < bands.size(); ++i) workers.emplace_back([&, i] { results[i] = render_tile(bands[i]); });
-    for (std::thread& t : workers) t.join();
-  }
-  for (const ActionResult& r : results)
-    if (!r.ok()) return r;
-  const OfxStatus st = results[0].ofx_status();
-
-  if (check) {
-    int64_t left = 0;
-    for (int y = render_win.y1; y < render_win.y2; ++y) {
-      const float* p = target.pixel(render_win.x1, y);
-      for (int k = 0; k < render_win.width() * nc; k += nc) left += is_unwritten(p[k]) ? 1 : 0;
+ActionResult Instance::render_planes(double time, double scale, const Roi& window,
+                                     const std::vector<std::pair<std::string, celfx::ImageView>>& planes) {
+  InstanceState& inst = *state_;
+  const std::string& id = plugin_id();
+  if (!inst.desc->multi_planar || !inst.multiplane.load())
+    return ActionResult(celfx::Status::bad_param(id + ": render_planes needs a multi-planar plugin and host"),
+                        kOfxStatErrUnsupported);
+  if (planes.empty()) return ActionResult(celfx::Status::bad_param(id + ": no plane to render"), kOfxStatErrValue);
+  std::map<std::string, std::vector<std::string>, std::less<>> raw;
+  if (auto s = run_clip_components(inst, time, raw); !s.ok()) return s;
+  std::vector<std::pair<std::string, celfx::ImageView>> encoded;
+  const auto& declared = raw[kOfxImageEffectOutputClipName];
+  for (const auto& [name, view] : planes) {
+    std::string found;
+    for (const std::string& d : declared) {
+      if (name.empty() ? ofx_planes::is_colour(d) : (ofx_planes::decode_plane(d) && ofx_planes::decode_plane(d)->name == name))
+        found = d;
     }
-    if (left > 0) {
-      inst.warn("render at time " + std::to_string(time) + " left " + std::to_string(left) + " of " +
-                std::to_string(render_win.npixels()) + " pixels of the window unwritten");
-    }
+    if (found.empty())
+      return ActionResult(celfx::Status::bad_param(id + ": Output has no plane '" + name +
+                                                   "' (GetClipComponents did not declare it)"),
+                          kOfxStatErrValue);
+    const int nc = ofx_planes::is_colour(found) ? view.nchannels() : int(ofx_planes::decode_plane(found)->channels.size());
+    if (!view.valid() || view.nchannels() != nc || (ofx_planes::is_colour(found) && nc != 4 && nc != 1))
+      return ActionResult(celfx::Status::bad_param(id + ": the image for plane '" + name + "' must have " +
+                                                   std::to_string(nc) + " channels"),
+                          kOfxStatErrValue);
+    encoded.emplace_back(found, view);
   }
-  if (scratch) convert_copy(scratch->cview().cropped(win), output.cropped(win));
-  return ActionResult(celfx::Status::ok(), st);
+  return render_impl(inst, time, scale, window, encoded, true);
 }
 
 ActionResult Instance::instance_changed(const std::string& name, const std::string& reason, double time,

@@ -243,6 +243,10 @@ struct EffectDescriptor {
   std::string grouping;
   std::vector<std::string> pixel_depths;  ///< kOfxBitDepth* strings
   std::vector<std::string> clip_preferences_slave_params;
+  /// kFnOfxImageEffectPropMultiPlanar: the plugin answers GetClipComponents
+  /// and renders several planes in one render action (render_planes()).
+  bool multi_planar = false;
+  int pass_through_components = 0;  ///< kFnOfxImageEffectPropPassThroughComponents
   const ClipInfo* find_clip(std::string_view name) const;
   const ParamInfo* find_param(std::string_view name) const;
 };
@@ -277,10 +281,27 @@ struct ParamValue {
 /// One frame a ClipSource hands the host: a full-resolution (render scale 1)
 /// image whose bounds are in canonical pixels (its region of definition);
 /// 4 channels (RGBA), 3 (RGB, alpha 1 is added) or 1 (alpha).
+/// A plane of a clip besides its colour image (an OpenEXR layer): its name
+/// and its 1 to 4 channel names.
+struct PlaneInfo {
+  std::string name;
+  std::vector<std::string> channels;
+};
+
+/// One plane of a Frame: `image` has channels.size() channels, bounds as
+/// for Frame::image.
+struct FramePlane {
+  PlaneInfo info;
+  std::shared_ptr<const celfx::Image> image;
+};
+
 struct Frame {
   std::shared_ptr<const celfx::Image> image;
   bool premultiplied = true;
   double pixel_aspect = 1.0;
+  /// The frame's other planes, handed to multi-planar plugins through
+  /// clipGetImagePlane (by name; a plane missing here → kOfxStatFailed).
+  std::vector<FramePlane> planes;
 };
 
 /// Where an input clip's frames come from. `fetch` may be called from several
@@ -299,6 +320,10 @@ struct ClipSource {
   /// see in their first image, RGBA otherwise.
   std::string components;
   bool premultiplied = true;  ///< reported as the clip's premultiplication
+  /// The planes the clip offers besides colour (its planes-present property,
+  /// kFnOfxImageEffectPropComponentsPresent); each frame's Frame::planes
+  /// holds their pixels.
+  std::vector<PlaneInfo> planes;
 
   /// The same image at every time in [first, last].
   static ClipSource still(std::shared_ptr<const celfx::Image> image, double first = 0, double last = 0,
@@ -427,6 +452,25 @@ class Instance {
   /// GetRegionsOfInterest first. For a plugin without tile support the whole
   /// RoD is rendered into a scratch image and the window copied out.
   ActionResult render(double time, double scale, const Roi& window, celfx::ImageView output);
+  /// Planes a multi-planar plugin produces and needs, per clip (Output
+  /// included): kFnOfxImageEffectActionGetClipComponents, plane strings
+  /// decoded to names and channels (the colour plane is named "").
+  Result<std::map<std::string, std::vector<PlaneInfo>, std::less<>>> clip_components(double time);
+  /// One render action for several output planes: `planes` pairs a plane
+  /// (its name, "" for colour) with the image to fill (channels = the
+  /// plane's as GetClipComponents declared them, 4 for colour; bounds holding
+  /// the window). Fails without calling the plugin when it is not
+  /// multi-planar, when a plane is not one it declared on Output, or when
+  /// multi-plane is off for this instance (set_multiplane).
+  ActionResult render_planes(double time, double scale, const Roi& window,
+                             const std::vector<std::pair<std::string, celfx::ImageView>>& planes);
+  /// Multi-plane on (default) or off for this instance: off, the render
+  /// action carries no plane list and clipGetImagePlane answers
+  /// kOfxStatErrUnsupported, as in a host without the suite.
+  void set_multiplane(bool on);
+  bool multiplane() const;
+  /// Render actions called on this instance so far (tiles count one each).
+  uint64_t render_count() const;
   /// Begin/InstanceChanged/End for a parameter or a clip; `reason` is a
   /// kOfxChange* string (default user edited).
   ActionResult instance_changed(const std::string& name, const std::string& reason = "OfxChangeUserEdited",
@@ -453,6 +497,9 @@ class Instance {
   /// Project size/offset/extent (canonical) and pixel aspect; default: the
   /// Source clip's RoD when connected, 1920x1080 otherwise.
   void set_project(double width, double height, double pixel_aspect = 1.0);
+  /// The same with an offset: the project is `r` (canonical), e.g. the
+  /// display window of the input a runner renders.
+  void set_project(const RectD& r, double pixel_aspect = 1.0);
 
   /// Every message posted through this instance (and host warnings about it).
   std::vector<Message> messages() const;

@@ -1,11 +1,20 @@
 // SPDX-License-Identifier: Apache-2.0
 // The host: its property set (what celfx tells plugins it can do) and
 // fetchSuite. Unknown suites and versions answer NULL.
+#include <cstdlib>
 #include <cstring>
 
 #include "ofx_support/host/internal.h"
 
 namespace celfx::host::detail {
+
+bool multiplane_offered() {
+  static const bool on = [] {
+    const char* e = std::getenv("CELFX_HOST_NO_MULTIPLANE");
+    return !(e && *e && std::strcmp(e, "0") != 0);
+  }();
+  return on;
+}
 
 PropertySet& host_props() {
   // Never destroyed: plugins may keep the handle until they are unloaded.
@@ -30,6 +39,7 @@ const void* fetch_suite(OfxPropertySetHandle /*host*/, const char* name, int ver
   if (is(kOfxProgressSuite) && version == 1) return &g_progress_suite_v1;
   if (is(kOfxProgressSuite) && version == 2) return &g_progress_suite_v2;
   if (is(kOfxTimeLineSuite) && version == 1) return &g_timeline_suite;
+  if (is(kFnOfxImageEffectPlaneSuite) && version == 2 && multiplane_offered()) return &g_plane_suite;
   return nullptr;
 }
 

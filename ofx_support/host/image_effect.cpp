@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "ofx_support/host/internal.h"
+#include "ofx_support/planes.h"
 
 namespace celfx::host::detail {
 
@@ -112,7 +113,8 @@ void adopt(ActionContext* ctx, ImageHandle* img) {
   ctx->images.insert(img);
 }
 
-OfxStatus output_image(ClipHandle* clip, ActionContext* ctx, double time, OfxPropertySetHandle* out) {
+OfxStatus output_image(ClipHandle* clip, ActionContext* ctx, double time, OfxPropertySetHandle* out,
+                       const char* plane = nullptr) {
   InstanceState* inst = clip->effect->instance;
   if (!ctx || ctx->instance != inst || !ctx->rendering) {
     inst->warn_once("output-outside-render", "plugin asked for the Output image outside a render");
@@ -123,14 +125,38 @@ OfxStatus output_image(ClipHandle* clip, ActionContext* ctx, double time, OfxPro
                                              " while rendering time " + std::to_string(ctx->time));
     return kOfxStatFailed;
   }
-  const celfx::ImageView& o = ctx->output;
+  celfx::ImageView o = ctx->output;
+  std::string comps = o.nchannels() == 1 ? kOfxImageComponentAlpha : kOfxImageComponentRGBA;
+  if (plane && !ofx_planes::is_colour(plane)) {
+    const celfx::ImageView* found = nullptr;
+    for (const auto& [name, view] : ctx->out_planes)
+      if (name == plane) found = &view;
+    if (!found) {
+      inst->warn_once(std::string("output-plane:") + plane,
+                      "plugin asked for Output plane '" + std::string(plane) +
+                          "', which this render did not ask for (kOfxImageEffectPropRenderPlanes)");
+      return kOfxStatErrValue;
+    }
+    o = *found;
+    comps = plane;
+  } else if (!ctx->out_planes.empty()) {
+    // render_planes(): the colour plane only when it was asked for.
+    const celfx::ImageView* found = nullptr;
+    for (const auto& [name, view] : ctx->out_planes)
+      if (ofx_planes::is_colour(name)) found = &view;
+    if (!found) {
+      inst->warn_once("output-plane:colour", "plugin asked for the Output colour plane, which this render did not "
+                                             "ask for (kOfxImageEffectPropRenderPlanes)");
+      return kOfxStatErrValue;
+    }
+    o = *found;
+  }
   auto* img = new ImageHandle("Output image", inst);
   img->set_pointer(kOfxImagePropData, o.origin());
   set_rect(*img, kOfxImagePropBounds, o.bounds());
   set_rect(*img, kOfxImagePropRegionOfDefinition, ctx->output_rod);
   img->set_int(kOfxImagePropRowBytes, int(o.row_bytes()));
-  img->set_string(kOfxImageEffectPropComponents, o.nchannels() == 1 ? kOfxImageComponentAlpha
-                                                                        : kOfxImageComponentRGBA);
+  img->set_string(kOfxImageEffectPropComponents, comps);
   img->set_string(kOfxImageEffectPropPreMultiplication,
                   clip->props.get_string(kOfxImageEffectPropPreMultiplication, 0, kOfxImagePreMultiplied));
   img->set_double(kOfxImagePropPixelAspectRatio, clip->props.get_double(kOfxImagePropPixelAspectRatio, 0, 1.0));
@@ -142,7 +168,7 @@ OfxStatus output_image(ClipHandle* clip, ActionContext* ctx, double time, OfxPro
 }
 
 OfxStatus input_image(ClipHandle* clip, ActionContext* ctx, double time, const OfxRectD* region,
-                      OfxPropertySetHandle* out) {
+                      OfxPropertySetHandle* out, const char* plane = nullptr) {
   InstanceState* inst = clip->effect->instance;
   const bool ours = ctx && ctx->instance == inst;
   auto src = clip->source();
@@ -169,6 +195,31 @@ OfxStatus input_image(ClipHandle* clip, ActionContext* ctx, double time, const O
   }
   std::optional<Frame> f = fetch_frame(*src, time, inst, clip->name);
   if (!f || !f->image || f->image->empty()) return kOfxStatFailed;
+  // A plane other than colour: the frame's plane of that name, as it is.
+  std::shared_ptr<const celfx::Image> pixels = f->image;
+  std::string plane_comps;
+  if (plane && !ofx_planes::is_colour(plane)) {
+    const auto want_plane = ofx_planes::decode_plane(plane);
+    if (!want_plane) {
+      inst->warn_once(std::string("bad-plane:") + plane, "plugin asked clip '" + clip->name + "' for plane '" +
+                                                             plane + "', which is not a plane string");
+      return kOfxStatErrValue;
+    }
+    const FramePlane* fp = nullptr;
+    for (const FramePlane& p : f->planes)
+      if (p.info.name == want_plane->name) fp = &p;
+    if (!fp || !fp->image || fp->image->empty()) return kOfxStatFailed;  // no such plane at this time
+    if (fp->info.channels.size() != want_plane->channels.size() ||
+        int(fp->info.channels.size()) != fp->image->nchannels()) {
+      inst->warn_once(std::string("plane-channels:") + clip->name + ":" + plane,
+                      "plugin asked clip '" + clip->name + "' for plane '" + want_plane->name + "' with " +
+                          std::to_string(want_plane->channels.size()) + " channels; it has " +
+                          std::to_string(fp->info.channels.size()));
+      return kOfxStatErrValue;
+    }
+    pixels = fp->image;
+    plane_comps = ofx_planes::encode_plane({fp->info.name, fp->info.channels, ""});
+  }
   const double par = f->pixel_aspect > 0 ? f->pixel_aspect : 1.0;
   const RectD rod_c = source_rod(*src, time, par).value_or(RectD{});
   const Roi rod = to_pixels(rod_c, sx, sy, par);
@@ -197,8 +248,10 @@ OfxStatus input_image(ClipHandle* clip, ActionContext* ctx, double time, const O
                          : roi_intersection(want.expanded(strict ? 0 : std::max(0, layout.margin)), rod);
   if (bounds.empty()) return kOfxStatFailed;
 
-  const std::string comps = clip->props.get_string(kOfxImageEffectPropComponents, 0, kOfxImageComponentRGBA);
-  const int nc = comps == kOfxImageComponentAlpha ? 1 : 4;
+  const std::string comps = plane_comps.empty()
+                                ? clip->props.get_string(kOfxImageEffectPropComponents, 0, kOfxImageComponentRGBA)
+                                : plane_comps;
+  const int nc = !plane_comps.empty() ? pixels->nchannels() : comps == kOfxImageComponentAlpha ? 1 : 4;
   const size_t pad = size_t((std::max(0, layout.row_padding) + 3) / 4);  // in floats
   const size_t row_floats = size_t(bounds.width()) * size_t(nc) + pad;
   const size_t total = row_floats * size_t(bounds.height());
@@ -219,7 +272,7 @@ OfxStatus input_image(ClipHandle* clip, ActionContext* ctx, double time, const O
     row_bytes = -rb;
   }
   celfx::ImageView view(origin, bounds, nc, row_bytes);
-  resample_into(f->image->cview(), sx, sy, view);
+  resample_into(pixels->cview(), sx, sy, view);
 
   img->set_pointer(kOfxImagePropData, origin);
   set_rect(*img, kOfxImagePropBounds, bounds);
@@ -227,7 +280,7 @@ OfxStatus input_image(ClipHandle* clip, ActionContext* ctx, double time, const O
   img->set_int(kOfxImagePropRowBytes, int(row_bytes));
   img->set_string(kOfxImageEffectPropComponents, comps);
   img->set_string(kOfxImageEffectPropPreMultiplication,
-                  nc == 1 ? kOfxImageOpaque : (f->premultiplied ? kOfxImagePreMultiplied : kOfxImageUnPreMultiplied));
+                  nc == 1 || !plane_comps.empty() ? kOfxImageOpaque : (f->premultiplied ? kOfxImagePreMultiplied : kOfxImageUnPreMultiplied));
   img->set_double(kOfxImagePropPixelAspectRatio, par);
   img->set_doubles(kOfxImageEffectPropRenderScale, {sx, sy});
   img->set_string(kOfxImagePropUniqueIdentifier, unique_id(inst, clip->name, time));
@@ -346,7 +399,81 @@ int abortFn(OfxImageEffectHandle h) {
   return e->instance->abort.load() ? 1 : 0;
 }
 
+// --- the plane suite (FnOfxImageEffectPlaneSuiteV2) ---------------------------------
+
+bool plane_suite_on(ClipHandle* clip) { return clip->effect->instance->multiplane.load(); }
+
+OfxStatus clipGetImagePlane(OfxImageClipHandle h, OfxTime time, int view, const char* plane, const OfxRectD* region,
+                            OfxPropertySetHandle* out) {
+  ClipHandle* clip = ClipHandle::from(h);
+  if (!clip || !clip->is_instance || !clip->effect->instance) return kOfxStatErrBadHandle;
+  if (!out) return kOfxStatErrValue;
+  *out = nullptr;
+  if (!plane_suite_on(clip)) return kOfxStatErrUnsupported;
+  if (!std::isfinite(time)) return kOfxStatErrValue;
+  InstanceState* inst = clip->effect->instance;
+  if (view != 0) {
+    inst->warn_once("plane-view", "plugin asked for view " + std::to_string(view) + " (this host has one view, 0)");
+    return kOfxStatErrBadIndex;
+  }
+  if (!plane) plane = kFnOfxImagePlaneColour;
+  ActionContext* ctx = current_context();
+  if (clip->is_output) return output_image(clip, ctx, time, out, plane);
+  if (!ofx_planes::is_colour(plane)) {
+    // Strict about what was declared: a plane GetClipComponents did not list
+    // for this clip is refused (the plugin never said it needs it).
+    bool declared = false, known = false;
+    {
+      std::lock_guard<std::mutex> lock(inst->state_mutex);
+      known = inst->planes_known;
+      auto it = inst->declared_planes.find(clip->name);
+      if (it != inst->declared_planes.end()) {
+        const auto want = ofx_planes::decode_plane(plane);
+        for (const std::string& d : it->second) {
+          const auto got = ofx_planes::decode_plane(d);
+          if (d == plane || (want && got && got->name == want->name)) declared = true;
+        }
+      }
+    }
+    if (!known || !declared) {
+      inst->warn_once(std::string("undeclared-plane:") + clip->name + ":" + plane,
+                      "plugin asked clip '" + clip->name + "' for plane '" + plane +
+                          "', which its GetClipComponents did not declare for that clip");
+      return kOfxStatErrValue;
+    }
+  }
+  return input_image(clip, ctx, time, region, out, plane);
+}
+
+OfxStatus planeClipGetRegionOfDefinition(OfxImageClipHandle h, OfxTime time, int view, OfxRectD* bounds) {
+  ClipHandle* clip = ClipHandle::from(h);
+  if (!clip || !clip->is_instance || !clip->effect->instance) return kOfxStatErrBadHandle;
+  if (!plane_suite_on(clip)) return kOfxStatErrUnsupported;
+  if (view != 0) return kOfxStatErrBadIndex;
+  return clipGetRegionOfDefinition(h, time, bounds);
+}
+
+OfxStatus getViewCount(OfxImageEffectHandle h, int* n) {
+  EffectHandle* e = EffectHandle::from(h);
+  if (!e || !e->instance) return kOfxStatErrBadHandle;
+  if (!n) return kOfxStatErrValue;
+  *n = 1;
+  return kOfxStatOK;
+}
+
+OfxStatus getViewName(OfxImageEffectHandle h, int view, const char** name) {
+  EffectHandle* e = EffectHandle::from(h);
+  if (!e || !e->instance) return kOfxStatErrBadHandle;
+  if (!name) return kOfxStatErrValue;
+  if (view != 0) return kOfxStatErrBadIndex;
+  *name = "Main";
+  return kOfxStatOK;
+}
+
 }  // namespace
+
+const FnOfxImageEffectPlaneSuiteV2 g_plane_suite = {clipGetImagePlane, planeClipGetRegionOfDefinition, getViewCount,
+                                                   getViewName};
 
 const OfxImageEffectSuiteV1 g_image_effect_suite = {
     getPropertySet,     getParamSet,        clipDefine,          clipGetHandle,      clipGetPropertySet,

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ofx_support/host/internal.h"
+#include "ofx_support/planes.h"
 
 namespace celfx::host {
 
@@ -114,6 +115,14 @@ celfx::Status Instance::connect(const std::string& name, ClipSource source) {
   p.set_string(kOfxImageEffectPropPreMultiplication,
                s->premultiplied ? kOfxImagePreMultiplied : kOfxImageUnPreMultiplied);
   p.set_string(kOfxImageClipPropUnmappedComponents, s->components);
+  {
+    std::vector<std::string> present{kFnOfxImagePlaneColour};
+    for (const PlaneInfo& pl : s->planes) {
+      const std::string enc = ofx_planes::encode_plane({pl.name, pl.channels, ""});
+      if (!enc.empty()) present.push_back(enc);
+    }
+    p.set_strings(kFnOfxImageEffectPropComponentsPresent, present);
+  }
   clip->set_source(s);
   bool set_project_from_source = false;
   {
@@ -140,6 +149,7 @@ celfx::Status Instance::disconnect(const std::string& name) {
   if (clip->is_output) return celfx::Status::bad_param(plugin_id() + ": the Output clip cannot be disconnected");
   clip->set_source(nullptr);
   clip->props.set_int(kOfxImageClipPropConnected, 0);
+  clip->props.set_strings(kFnOfxImageEffectPropComponentsPresent, {kFnOfxImagePlaneColour});
   {
     std::lock_guard<std::mutex> lock(state_->state_mutex);
     state_->prefs_valid = false;
@@ -282,6 +292,13 @@ void Instance::set_project(double width, double height, double pixel_aspect) {
   state_->prefs_valid = false;
 }
 
+void Instance::set_project(const RectD& r, double pixel_aspect) {
+  set_project(r.x2 - r.x1, r.y2 - r.y1, pixel_aspect);
+  PropertySet& ep = state_->effect->props;
+  ep.set_doubles(kOfxImageEffectPropProjectOffset, {r.x1, r.y1});
+  ep.set_doubles(kOfxImageEffectPropProjectExtent, {r.x2, r.y2});
+}
+
 // --- messages ----------------------------------------------------------------------------
 
 std::vector<Message> Instance::messages() const {
@@ -299,4 +316,10 @@ std::optional<Message> Instance::persistent_message() const {
   return state_->persistent;
 }
 
+}  // namespace celfx::host
+
+namespace celfx::host {
+void Instance::set_multiplane(bool on) { state_->multiplane.store(on); }
+bool Instance::multiplane() const { return state_->multiplane.load() && state_->desc->multi_planar; }
+uint64_t Instance::render_count() const { return state_->renders.load(); }
 }  // namespace celfx::host

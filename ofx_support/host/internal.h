@@ -377,6 +377,13 @@ struct InstanceState : MessageSink {
   bool project_set = false;
   std::vector<std::string> pending_plugin_edits;
 
+  std::atomic<bool> multiplane{true};
+  std::atomic<uint64_t> renders{0};
+  /// GetClipComponents' last answer: clip -> plane strings (guarded by
+  /// state_mutex; `planes_known` false until it ran).
+  std::map<std::string, std::vector<std::string>, std::less<>> declared_planes;
+  bool planes_known = false;
+
   std::mutex prefs_mutex;   ///< serialises running GetClipPreferences
   std::mutex render_mutex;  ///< serialises renders of InstanceSafe / sequential plugins
 };
@@ -403,6 +410,8 @@ struct ActionContext {
   std::map<std::string, RectD, std::less<>> rois;  ///< canonical, from GetRegionsOfInterest
 
   Roi output_rod;  ///< the effect's RoD (pixels) while rendering
+  /// The output planes of a render_planes() action: plane string -> target.
+  std::vector<std::pair<std::string, celfx::ImageView>> out_planes;
   /// Strict mode: what the plugin did that a strict host refuses (the action
   /// then fails with this text); guarded by `mutex`.
   std::string violation;
@@ -484,6 +493,10 @@ extern const OfxMessageSuiteV2 g_message_suite_v2;
 extern const OfxProgressSuiteV1 g_progress_suite_v1;
 extern const OfxProgressSuiteV2 g_progress_suite_v2;
 extern const OfxTimeLineSuiteV1 g_timeline_suite;
+extern const FnOfxImageEffectPlaneSuiteV2 g_plane_suite;
+/// Whether this process's host offers the plane suite: yes unless
+/// CELFX_HOST_NO_MULTIPLANE=1 was set when it first asked.
+bool multiplane_offered();
 
 /// The sink for a handle the plugin passes to message/progress/timeline
 /// suites (an effect descriptor or instance), else the current action's.

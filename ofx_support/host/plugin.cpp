@@ -116,6 +116,8 @@ std::unique_ptr<EffectDescriptor> read_descriptor(const EffectHandle& e, const s
   d->supports_multiple_clip_depths = ep.get_int(kOfxImageEffectPropSupportsMultipleClipDepths) != 0;
   d->supports_multiple_clip_pars = ep.get_int(kOfxImageEffectPropSupportsMultipleClipPARs) != 0;
   d->sequential_render = ep.get_int(kOfxImageEffectInstancePropSequentialRender);
+  d->multi_planar = multiplane_offered() && ep.get_int(kFnOfxImageEffectPropMultiPlanar) != 0;
+  d->pass_through_components = ep.get_int(kFnOfxImageEffectPropPassThroughComponents);
   d->grouping = ep.get_string(kOfxImageEffectPluginPropGrouping);
   d->pixel_depths = ep.get_strings(kOfxImageEffectPropSupportedPixelDepths);
   d->clip_preferences_slave_params = ep.get_strings(kOfxImageEffectPropClipPreferencesSlaveParam);

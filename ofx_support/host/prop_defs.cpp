@@ -57,6 +57,7 @@ void define_host_props(PropertySet& ps) {
   ps.def_string(kOfxImageEffectHostPropNativeOrigin, {kOfxImageEffectHostPropNativeOriginBottomLeft});
   ps.def_string(kOfxImageEffectPropOpenGLRenderSupported, {"false"});
   ps.def_int(kOfxImageEffectPropRenderQualityDraft, {0});
+  ps.def_int(kFnOfxImageEffectPropMultiPlanar, {multiplane_offered() ? 1 : 0});
   ps.def_int(kOfxParamHostPropSupportsCustomInteract, {0});
   ps.def_int(kOfxParamHostPropSupportsStringAnimation, {1});
   ps.def_int(kOfxParamHostPropSupportsChoiceAnimation, {1});
@@ -89,6 +90,8 @@ void define_effect_descriptor_props(PropertySet& ps, const std::string& file_pat
   ps.def_int(kOfxImageEffectPropSupportsMultipleClipPARs, {0});
   ps.def_string(kOfxImageEffectPropClipPreferencesSlaveParam, {}, -1);
   ps.def_int(kOfxImageEffectInstancePropSequentialRender, {0});
+  ps.def_int(kFnOfxImageEffectPropMultiPlanar, {0});
+  ps.def_int(kFnOfxImageEffectPropPassThroughComponents, {0});
   ps.def_string(kOfxPluginPropFilePath, {file_path});
   ps.def_string(kOfxImageEffectPropOpenGLRenderSupported, {"false"});
   ps.def_int(kOfxImageEffectPropRenderQualityDraft, {0});
@@ -135,6 +138,7 @@ void define_clip_instance_props(PropertySet& ps) {
   ps.def_double(kOfxImageEffectPropUnmappedFrameRange, {0, 0});
   ps.def_double(kOfxImageEffectPropUnmappedFrameRate, {24.0});
   ps.def_int(kOfxImageClipPropContinuousSamples, {0});
+  ps.def_string(kFnOfxImageEffectPropComponentsPresent, {kFnOfxImagePlaneColour}, -1);
 }
 
 void define_param_props(PropertySet& ps, const ParamTypeDesc& type, const std::string& name) {

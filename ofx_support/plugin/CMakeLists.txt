@@ -12,7 +12,8 @@ add_library(celfx_ofx_plugin STATIC
   inputs.cpp
   pixels.cpp
   actions.cpp
-  render.cpp)
+  render.cpp
+  planes.cpp)
 celfx_warnings(celfx_ofx_plugin)
 target_link_libraries(celfx_ofx_plugin PUBLIC celfx_effect celfx_image celfx_ofx_abi Threads::Threads)
 set_target_properties(celfx_ofx_plugin PROPERTIES

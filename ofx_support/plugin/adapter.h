@@ -47,6 +47,8 @@ struct HostSuites : std::enable_shared_from_this<HostSuites> {
   const OfxMessageSuiteV1* message_v1 = nullptr;  ///< set only when v2 is absent
   const OfxProgressSuiteV2* progress_v2 = nullptr;
   const OfxProgressSuiteV1* progress_v1 = nullptr;  ///< set only when v2 is absent
+  /// The plane suite, only when the host also says it is multi-planar.
+  const FnOfxImageEffectPlaneSuiteV2* plane = nullptr;
 
   bool has_required() const { return prop && effect && param; }
   /// Posts `text` through the message suite (v2, else v1) on `handle` (an
@@ -98,6 +100,8 @@ class Props {
   double get_double_or(const char* name, double def, int index = 0) const;
   std::string get_string_or(const char* name, const std::string& def, int index = 0) const;
   void* get_pointer_or(const char* name, void* def) const;
+  /// The property's dimension, `def` when the host does not know it.
+  int dimension_or(const char* name, int def) const;
   template <size_t N>
   std::array<double, N> get_doubles(const char* name) const {
     std::array<double, N> v{};
@@ -202,12 +206,19 @@ class ClipInputs final : public Inputs {
   std::optional<InputImage> fetch(std::string_view clip, double time, const Roi& region) const override;
   Roi region_of_definition(std::string_view clip, double time) const override;
   std::pair<double, double> frame_range(std::string_view clip) const override;
+  std::vector<std::string> layers(std::string_view clip) const override;
+  std::optional<InputImage> fetch_layer(std::string_view clip, std::string_view layer, double time,
+                                        const Roi& region, bool* fell_back) const override;
 
  private:
   const Instance& inst_;
   std::shared_ptr<const HostSuites> s_;
   double sx_, sy_;
 };
+
+/// The project (offset + size) of the instance in render-scaled pixels;
+/// empty when the host gives none.
+Roi read_project(const HostSuites& s, const Instance& inst, const ActionArgs& args);
 
 /// What an action hands the effect, gathered from its inArgs: time and scale,
 /// the parameter values there, the clips, and the context pointing at them.
@@ -222,6 +233,7 @@ struct Evaluation {
     ctx.params = &values;
     ctx.inputs = &inputs;
     ctx.nthreads = int(std::min(s.cpu_count(), 1024u));
+    ctx.project = read_project(s, inst, args);
   }
   Evaluation(const Evaluation&) = delete;
   Evaluation& operator=(const Evaluation&) = delete;
@@ -247,6 +259,15 @@ OfxStatus begin_sequence(Instance& inst, const Props& in);
 OfxStatus end_sequence(Instance& inst);
 OfxStatus instance_changed(Instance& inst, const HostSuites& s, const Props& in);
 OfxStatus render(Instance& inst, const HostSuites& s, const Props& in);
+OfxStatus clip_components(Instance& inst, const HostSuites& s, const Props& in, const Props& out);
+/// Whether this instance's node is multi-planar in this host (the host has
+/// the plane suite and the node wants planes, EffectDesc::wants_planes).
+bool multi_planar(const Plugin& plugin, const HostSuites& s);
+/// The Natron plane string of an output layer.
+std::string output_plane(const OutputLayerDesc& layer);
+/// Whether a layer name matches one of a clip's `layers` (names, or
+/// patterns ending in '*').
+bool layer_matches(const std::vector<std::string>& patterns, std::string_view name);
 
 /// OFX name of a component set, and the number of channels of an OFX one
 /// (0 for a set celfx does not handle).

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "ofx_support/plugin/adapter.h"
+#include "ofx_support/planes.h"
 
 namespace celfx::ofx {
 namespace {
@@ -60,6 +61,7 @@ int components_count(std::string_view ofx) {
   if (ofx == kOfxImageComponentRGBA) return 4;
   if (ofx == kOfxImageComponentRGB) return 3;
   if (ofx == kOfxImageComponentAlpha) return 1;
+  if (auto plane = ofx_planes::decode_plane(ofx)) return int(plane->channels.size());
   return 0;
 }
 

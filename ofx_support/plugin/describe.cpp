@@ -68,6 +68,13 @@ void describe(const Plugin& plugin, const HostSuites& s, OfxImageEffectHandle de
   p.set_int(kOfxImageEffectPropSupportsMultipleClipPARs, 0, Need::Optional);
   // Fields are rendered as whole frames (see render.cpp).
   p.set_int(kOfxImageEffectPluginPropFieldRenderTwiceAlways, 0, Need::Optional);
+  // Multi-plane (docs/multiplane.md): every output layer is a plane of
+  // Output, rendered all at once; planes the node does not make pass through
+  // from Source.
+  if (multi_planar(plugin, s)) {
+    p.set_int(kFnOfxImageEffectPropMultiPlanar, 1, Need::Optional);
+    p.set_int(kFnOfxImageEffectPropPassThroughComponents, 1, Need::Optional);
+  }
   // kOfxPropIcon is left unset: hosts find Contents/Resources/<id>.png.
 }
 

@@ -183,6 +183,7 @@ OfxStatus run_action(Reporter& r, const char* action, const void* handle, OfxPro
   if (is(action, kOfxImageEffectActionBeginSequenceRender)) return begin_sequence(instance_of(s, effect), in);
   if (is(action, kOfxImageEffectActionEndSequenceRender)) return end_sequence(instance_of(s, effect));
   if (is(action, kOfxActionInstanceChanged)) return instance_changed(instance_of(s, effect), s, in);
+  if (is(action, kFnOfxImageEffectActionGetClipComponents)) return clip_components(instance_of(s, effect), s, in, out);
   return kOfxStatReplyDefault;
 }
 

@@ -139,6 +139,7 @@ std::string output_layers_spec(const EffectDesc& desc) {
     if (!spec.empty()) spec += ';';
     spec += o.name + ':';
     for (size_t i = 0; i < o.channels.size(); ++i) spec += (i ? "," : "") + o.channels[i];
+    if (o.storage == LayerStorage::Float) spec += ":float";
   }
   return spec;
 }

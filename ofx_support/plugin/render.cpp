@@ -20,11 +20,18 @@
 //    several threads.
 //  * RenderContext::nthreads is the multi-thread suite's CPU count (1 when
 //    the host has no such suite).
+//  * Multi-plane (planes.cpp): when the node is multi-planar and the inArgs
+//    list kFnOfxImageEffectPropRenderPlanes, every listed plane is fetched
+//    with clipGetImagePlane and Effect::render_layers gets them all in one
+//    call (the colour plane is the outputLayer choice's layer). A listed
+//    plane that is not one of the node's layers fails the render naming it.
+#include <algorithm>
 #include <cstdio>
 #include <atomic>
 #include <mutex>
 #include <sstream>
 
+#include "ofx_support/planes.h"
 #include "ofx_support/plugin/adapter.h"
 
 namespace celfx::ofx {
@@ -81,15 +88,27 @@ OfxStatus render(Instance& inst, const HostSuites& s, const Props& in) {
   Evaluation<RenderContext> e(inst, s, in);
   const double time = e.args.time;
   const Roi window = rect_to_roi(in.get_ints<4>(kOfxImageEffectPropRenderWindow));
-  const OutputLayerDesc& layer = d.outputs[read_output_layer(inst, s, time)];
+  const OutputLayerDesc& chosen = d.outputs[read_output_layer(inst, s, time)];
 
-  ImageRef out = fetch_image(s.shared_from_this(), inst.output.handle, time, nullptr);
-  if (!out) throw Error("the host gave no Output image at time " + std::to_string(time));
-  const HostImage dst = image_layout(s, out.get(), kOfxImageEffectOutputClipName);
-  if (!dst.data) throw Error("the host gave an Output image without pixels");
-  if (!dst.bounds.contains(window))
-    throw Error("the Output image bounds " + str(dst.bounds) + " do not contain the render window " + str(window));
-  if (window.empty()) return kOfxStatOK;
+  // The planes asked for: (layer, plane string) pairs; the colour plane alone
+  // without the extension.
+  std::vector<std::pair<const OutputLayerDesc*, std::string>> wanted;
+  const int nplanes = multi_planar(*inst.plugin, s) ? in.dimension_or(kFnOfxImageEffectPropRenderPlanes, 0) : 0;
+  for (int i = 0; i < nplanes; ++i) {
+    const std::string plane = in.get_string(kFnOfxImageEffectPropRenderPlanes, i);
+    if (ofx_planes::is_colour(plane)) {
+      wanted.emplace_back(&chosen, plane);
+      continue;
+    }
+    const auto desc = ofx_planes::decode_plane(plane);
+    const OutputLayerDesc* found = nullptr;
+    for (const OutputLayerDesc& o : d.outputs)
+      if (desc && o.name == desc->name) found = &o;
+    if (!found) throw Error("the host asked for Output plane '" + plane + "', which is none of this node's layers");
+    wanted.emplace_back(found, plane);
+  }
+  const bool planes = !wanted.empty();
+  if (!planes) wanted.emplace_back(&chosen, std::string());
 
   RenderContext& ctx = e.ctx;
   ctx.window = window;
@@ -102,13 +121,67 @@ OfxStatus render(Instance& inst, const HostSuites& s, const Props& in) {
   };
   ctx.log = [&s, h, label = d.label](const std::string& text) { s.post_message(h, kOfxMessageLog, label + ": " + text); };
 
-  if (dst.depth == Depth::Float && dst.nchannels == 4 && layer.channels.size() == 4) {
-    ImageView view(static_cast<float*>(dst.data), dst.bounds, 4, dst.row_bytes);
-    inst.effect->render(ctx, layer.name, view.cropped(window));
-  } else {
-    Image tmp(window, int(layer.channels.size()));
-    inst.effect->render(ctx, layer.name, tmp.view());
-    write_layer(tmp.cview(), dst);
+  // Every destination: in place when the host's image is float with the
+  // layer's channel count, else a float image packed into it afterwards.
+  struct Dest {
+    const OutputLayerDesc* layer;
+    ImageRef image;
+    HostImage host;
+    std::unique_ptr<Image> tmp;
+    int same_as = -1;  ///< a layer asked for twice (colour and its own plane): copied from that one
+    ImageView view;
+  };
+  std::vector<Dest> dests;
+  std::vector<std::pair<std::string, ImageView>> layers;
+  std::string names;
+  for (const auto& [layer, plane] : wanted) {
+    Dest dd;
+    dd.layer = layer;
+    if (planes) {
+      OfxPropertySetHandle img = nullptr;
+      const OfxStatus st = s.plane->clipGetImagePlane(inst.output.handle, time, 0, plane.c_str(), nullptr, &img);
+      if (st != kOfxStatOK || !img)
+        throw Error("the host gave no Output image for plane '" + layer->name + "' at time " + std::to_string(time));
+      auto suites = s.shared_from_this();
+      dd.image = ImageRef(img, [suites](OfxPropertySetHandle i) { suites->effect->clipReleaseImage(i); });
+    } else {
+      dd.image = fetch_image(s.shared_from_this(), inst.output.handle, time, nullptr);
+      if (!dd.image) throw Error("the host gave no Output image at time " + std::to_string(time));
+    }
+    dd.host = image_layout(s, dd.image.get(), kOfxImageEffectOutputClipName);
+    if (!dd.host.data) throw Error("the host gave an Output image without pixels");
+    if (!dd.host.bounds.contains(window))
+      throw Error("the Output image bounds " + str(dd.host.bounds) + " do not contain the render window " + str(window));
+    const int n = int(layer->channels.size());
+    ImageView view;
+    if (dd.host.depth == Depth::Float && dd.host.nchannels == n) {
+      view = ImageView(static_cast<float*>(dd.host.data), dd.host.bounds, n, dd.host.row_bytes).cropped(window);
+    } else {
+      dd.tmp = std::make_unique<Image>(window, n);
+      view = dd.tmp->view();
+    }
+    if (window.empty()) continue;
+    dd.view = view;
+    for (size_t k = 0; k < dests.size(); ++k)
+      if (dests[k].layer == layer && dests[k].same_as < 0) dd.same_as = int(k);
+    if (dd.same_as < 0) {
+      layers.emplace_back(layer->name, view);
+      names += (names.empty() ? "" : ",") + layer->name;
+    }
+    dests.push_back(std::move(dd));
+  }
+  if (window.empty()) return kOfxStatOK;
+
+  ctx.log("render " + names + (planes ? " (planes)" : ""));
+  inst.effect->render_layers(ctx, layers);
+  for (Dest& dd : dests) {
+    if (dd.same_as >= 0) {
+      const ImageView& from = dests[size_t(dd.same_as)].view;
+      for (int y = window.y1; y < window.y2; ++y)
+        std::copy(from.pixel(window.x1, y), from.pixel(window.x1, y) + size_t(window.width()) * size_t(from.nchannels()),
+                  dd.view.pixel(window.x1, y));
+    }
+    if (dd.tmp) write_layer(dd.tmp->cview(), dd.host);
   }
   return kOfxStatOK;
 }

@@ -29,6 +29,8 @@ std::shared_ptr<const HostSuites> fetch_from(OfxHost* host) {
   if (!s->message_v2) s->message_v1 = fetch<OfxMessageSuiteV1>(host, kOfxMessageSuite, 1);
   s->progress_v2 = fetch<OfxProgressSuiteV2>(host, kOfxProgressSuite, 2);
   if (!s->progress_v2) s->progress_v1 = fetch<OfxProgressSuiteV1>(host, kOfxProgressSuite, 1);
+  if (s->prop && s->host_int(kFnOfxImageEffectPropMultiPlanar, 0) != 0)
+    s->plane = fetch<FnOfxImageEffectPlaneSuiteV2>(host, kFnOfxImageEffectPlaneSuite, 2);
   return s;
 }
 
@@ -160,6 +162,12 @@ std::string Props::get_string_or(const char* name, const std::string& def, int i
   char* v = nullptr;
   return s_->propGetString(h_, name, index, &v) == kOfxStatOK && v ? std::string(v) : def;
 }
+int Props::dimension_or(const char* name, int def) const {
+  int n = 0;
+  if (s_->propGetDimension(h_, name, &n) != kOfxStatOK) return def;
+  return n;
+}
+
 void* Props::get_pointer_or(const char* name, void* def) const {
   void* v = nullptr;
   return s_->propGetPointer(h_, name, 0, &v) == kOfxStatOK ? v : def;

@@ -25,6 +25,28 @@ std::string frame_text(double t) {
 
 std::string dims(const Roi& r) { return std::to_string(r.width()) + "x" + std::to_string(r.height()); }
 
+// Every layer of 1 to 4 channels as a plane a multi-planar node may fetch
+// (the first of two with the same name).
+template <typename Layers, typename Get>
+std::vector<host::FramePlane> planes_of(const Layers& layers, Get get) {
+  std::vector<host::FramePlane> out;
+  for (const auto& l : layers) {
+    std::shared_ptr<const Layer> layer = get(l);
+    if (!layer || layer->channels.empty() || layer->channels.size() > 4) continue;
+    bool dup = false;
+    for (const auto& p : out) dup = dup || p.info.name == layer->name;
+    if (dup) continue;
+    out.push_back({{layer->name, layer->channels}, std::shared_ptr<const Image>(layer, &layer->image)});
+  }
+  return out;
+}
+
+std::vector<host::PlaneInfo> infos(const std::vector<host::FramePlane>& planes) {
+  std::vector<host::PlaneInfo> out;
+  for (const auto& p : planes) out.push_back(p.info);
+  return out;
+}
+
 Roi scaled(const Roi& r, double s) {
   if (s == 1.0) return r;
   return Roi(int(std::floor(r.x1 * s)), int(std::floor(r.y1 * s)), int(std::ceil(r.x2 * s)), int(std::ceil(r.y2 * s)));
@@ -56,7 +78,12 @@ std::vector<OutputLayer> parse_output_layers(const std::string& spec) {
     if (item.empty() || colon == std::string::npos) continue;
     OutputLayer l;
     l.name = item.substr(0, colon);
-    std::istringstream cs(item.substr(colon + 1));
+    std::string chans = item.substr(colon + 1);
+    if (const auto c2 = chans.find(':'); c2 != std::string::npos) {
+      l.storage = chans.substr(c2 + 1) == "float" ? StorageType::Float : StorageType::Half;
+      chans = chans.substr(0, c2);
+    }
+    std::istringstream cs(chans);
     std::string c;
     while (std::getline(cs, c, ',')) l.channels.push_back(c);
     if (!l.name.empty() && !l.channels.empty() && l.channels.size() <= 4) out.push_back(l);
@@ -71,6 +98,8 @@ struct Pipeline::Node {
   std::vector<OutputLayer> outputs;
   size_t default_output = 0;
   bool has_layer_choice = false;
+  /// Multi-planar in this host: every output layer in one render action.
+  bool planes = false;
   // Selecting the output layer and rendering it are one step.
   std::mutex mutex;
   // Why the last fetch of an input failed, to explain a plugin's failure.
@@ -149,6 +178,27 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
       if (node->default_output >= node->outputs.size()) node->default_output = 0;
     }
 
+    // Multi-plane: all output layers at once, when the node's planes are
+    // its layers (CELFX_HOST_NO_MULTIPLANE=1 turns the suite off: the
+    // Output Layer choice, one render per layer).
+    if (fxi.multiplane()) {
+      auto comps = fxi.clip_components(range.first);
+      if (!comps) return comps.status();
+      const auto& out = comps.value();
+      auto it = out.find("Output");
+      bool all = it != out.end();
+      for (const OutputLayer& o : node->outputs) {
+        bool found = false;
+        if (all)
+          for (const host::PlaneInfo& pl : it->second) found = found || (pl.name == o.name && pl.channels.size() == o.channels.size());
+        all = all && found;
+      }
+      node->planes = all;
+    }
+    // The project is the input's display window (ShadowCaster's camera).
+    fxi.set_project(host::RectD{double(self->display_window_.x1), double(self->display_window_.y1),
+                                double(self->display_window_.x2), double(self->display_window_.y2)});
+
     for (const std::string& text : fx.assignments) {
       ParamAssignment a;
       if (Status s = parse_assignment(a, text, desc, fx.plugin_id); !s) return s;
@@ -179,6 +229,9 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
                                      dims(probe->display_window) + " differs from the input's " +
                                      dims(self->display_window_));
           const std::string want = attached->layer.empty() ? std::string(kMainLayer) : attached->layer;
+          src.planes = infos(planes_of(probe->layers, [&probe](const Layer& l) {
+            return std::shared_ptr<const Layer>(probe, &l);
+          }));
           if (!probe->find(want)) {
             std::string have;
             for (const auto& l : probe->layers) have += (have.empty() ? "" : ", ") + l.name;
@@ -205,15 +258,18 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
           const Layer* l = set->find(layer);
           if (!l) return std::nullopt;
           std::shared_ptr<const Layer> keep(set, l);
-          return host::Frame{rgba_of_layer(keep), true, set->pixel_aspect};
+          host::Frame f{rgba_of_layer(keep), true, set->pixel_aspect, {}};
+          f.planes = planes_of(set->layers, [&set](const Layer& x) { return std::shared_ptr<const Layer>(set, &x); });
+          return f;
         };
         self->attached_.push_back(std::move(reader));
       } else {
         const bool is_source = clip.name == "Source";
-        if (!is_source) {
+        {
           std::shared_ptr<const Stack> probe;
           if (Status s = self->stack_before(probe, k, range.first); !s) return s;
-          if (!find_layer_nocase(probe->layers, clip.name)) {
+          src.planes = infos(planes_of(probe->layers, [](const std::shared_ptr<const Layer>& l) { return l; }));
+          if (!is_source && !find_layer_nocase(probe->layers, clip.name)) {
             if (clip.optional) continue;  // unconnected, as a host leaves an unplugged input
             return Status::bad_input("clip " + clip.name + " of " + fx.plugin_id + " needs a layer named '" +
                                      clip.name + "' or --clip " + clip.name + "=FILE");
@@ -242,7 +298,9 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
                                                     std::to_string(frame));
             return std::nullopt;
           }
-          return host::Frame{rgba_of_layer(layer), true, st->pixel_aspect};
+          host::Frame f{rgba_of_layer(layer), true, st->pixel_aspect, {}};
+          f.planes = planes_of(st->layers, [](const std::shared_ptr<const Layer>& l) { return l; });
+          return f;
         };
       }
       if (Status s = fxi.connect(clip.name, std::move(src)); !s) return s;
@@ -326,27 +384,44 @@ Status Pipeline::render_node(Stack& out, Node& node, double time) {
   if (!rod) return failed(rod.status());
   Roi bounds = rod.value();
   if (bounds.empty()) bounds = out.display_window;
+  auto add = [&out](const OutputLayer& o, Image image) {
+    auto layer = std::make_shared<Layer>();
+    layer->name = o.name;
+    layer->channels = o.channels;
+    layer->storage = o.storage;
+    layer->image = std::move(image);
+    if (std::find(out.node_outputs.begin(), out.node_outputs.end(), o.name) == out.node_outputs.end())
+      out.node_outputs.push_back(o.name);
+    out.put(std::move(layer));
+  };
+  if (node.planes) {
+    // One render action for every layer, each into an image of its own
+    // channel count.
+    std::vector<Image> images;
+    std::vector<std::pair<std::string, ImageView>> planes;
+    images.reserve(node.outputs.size());
+    for (const OutputLayer& o : node.outputs) images.emplace_back(bounds, int(o.channels.size()));
+    for (size_t i = 0; i < node.outputs.size(); ++i) planes.emplace_back(node.outputs[i].name, images[i].view());
+    if (auto r = fx.render_planes(time, options_.scale, bounds, planes); !r) return failed(r.status());
+    for (size_t i = 0; i < node.outputs.size(); ++i) add(node.outputs[i], std::move(images[i]));
+    out.current = node.outputs[node.default_output].name;
+    return Status::ok();
+  }
   for (size_t i = 0; i < node.outputs.size(); ++i) {
     const OutputLayer& o = node.outputs[i];
     if (node.has_layer_choice)
       if (Status s = fx.set_value(kOutputLayerParam, int(i)); !s) return failed(s);
     Image rgba(bounds, 4);
     if (auto r = fx.render(time, options_.scale, bounds, rgba.view()); !r) return failed(r.status());
-    auto layer = std::make_shared<Layer>();
-    layer->name = o.name;
-    layer->channels = o.channels;
-    layer->storage = StorageType::Float;
     if (o.channels.size() == 4) {
-      layer->image = std::move(rgba);
+      add(o, std::move(rgba));
     } else {
-      layer->image = Image(bounds, int(o.channels.size()));
+      Image img(bounds, int(o.channels.size()));
       for (int y = bounds.y1; y < bounds.y2; ++y)
         for (int x = bounds.x1; x < bounds.x2; ++x)
-          for (size_t c = 0; c < o.channels.size(); ++c) layer->image.pixel(x, y)[c] = rgba.pixel(x, y)[c];
+          for (size_t c = 0; c < o.channels.size(); ++c) img.pixel(x, y)[c] = rgba.pixel(x, y)[c];
+      add(o, std::move(img));
     }
-    if (std::find(out.node_outputs.begin(), out.node_outputs.end(), o.name) == out.node_outputs.end())
-      out.node_outputs.push_back(o.name);
-    out.put(std::move(layer));
   }
   if (node.has_layer_choice)
     if (Status s = fx.set_value(kOutputLayerParam, int(node.default_output)); !s) return failed(s);

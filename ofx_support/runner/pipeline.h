@@ -43,8 +43,10 @@ struct Stack {
 struct OutputLayer {
   std::string name;
   std::vector<std::string> channels;
+  StorageType storage = StorageType::Half;  ///< how the node wants it written
 };
-/// Parses the hidden "celfxOutputLayers" value "name:R,G,B,A;N:X,Y,Z".
+/// Parses the hidden "celfxOutputLayers" value "name:R,G,B,A;N:X,Y,Z:float"
+/// (a third field names the storage, half when absent).
 std::vector<OutputLayer> parse_output_layers(const std::string& spec);
 
 class Pipeline {

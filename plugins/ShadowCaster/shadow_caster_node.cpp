@@ -174,13 +174,19 @@ class ShadowCasterEffect final : public Effect {
   }
 
   void render(const RenderContext& ctx, const std::string& layer, ImageView dst) override {
+    render_layers(ctx, {{layer, dst}});
+  }
+
+  // Every asked-for layer from one projection: render_shadow_caster fills
+  // each output it is given in the same pass.
+  void render_layers(const RenderContext& ctx, const std::vector<std::pair<std::string, ImageView>>& layers) override {
     const ShadowCasterParams p = checked_params(*ctx.params);
     std::optional<InputImage> source;
     ShadowCasterInputs in = bounds_inputs(ctx);
     in.analysis = analyse_source(ctx, ctx.time, &source);
     if (!source) {
       // No character at this frame: nothing casts, nothing to show.
-      clear(dst, ctx.window);
+      for (const auto& l : layers) clear(l.second, ctx.window);
       return;
     }
     in.character = source->view;
@@ -217,9 +223,12 @@ class ShadowCasterEffect final : public Effect {
     }
 
     shadow::ShadowCasterOutputs out;
-    if (layer == kShadowLayer) out.shadow = dst;
-    else if (layer == kCharacterLayer) out.character = dst;
-    else out.comp = dst;
+    for (const auto& [layer, dst] : layers) {
+      if (layer == kShadowLayer) out.shadow = dst;
+      else if (layer == kCharacterLayer) out.character = dst;
+      else if (layer == kCompLayer) out.comp = dst;
+      else throw Error("ShadowCaster: no output layer '" + layer + "'", StatusCode::BadParam);
+    }
     Status s = shadow::render_shadow_caster(out, in, p, ctx.window, ctx.nthreads, ctx.aborted,
                                             projector_for(ctx, gpu_warned_));
     if (s.code() == StatusCode::Aborted) throw Error(s);
@@ -235,7 +244,9 @@ class ShadowCasterEffect final : public Effect {
       in.background = bounds_only(ctx.inputs->region_of_definition(kBackground, ctx.time));
     // The camera and the opacity's "top" follow the frame: the union of the
     // inputs' regions stands for the display window the host does not pass.
-    in.display_window = roi_union(in.character.bounds(), in.background.bounds());
+    // The camera frames the project when the host gives one (a character
+    // cropped to its bounding box must not move it), else the inputs' union.
+    in.display_window = ctx.project.empty() ? roi_union(in.character.bounds(), in.background.bounds()) : ctx.project;
     return in;
   }
 

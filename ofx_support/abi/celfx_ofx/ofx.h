@@ -7,4 +7,5 @@
 #include "celfx_ofx/param.h"
 #include "celfx_ofx/image_effect.h"
 #include "celfx_ofx/suites.h"
+#include "celfx_ofx/multiplane.h"
 #endif
