@@ -123,6 +123,7 @@ std::optional<InputImage> ClipInputs::fetch_layer(std::string_view clip, std::st
   const OfxStatus st = s_->plane->clipGetImagePlane(c.handle, time, 0, plane.c_str(), region.empty() ? nullptr : &r, &h);
   if (st != kOfxStatOK || !h) {
     if (st == kOfxStatFailed) return std::nullopt;  // no image there
+    if (st == kOfxStatErrUnsupported) return fetch(clip, time, region);  // planes off in this host after all
     throw Error("clip '" + std::string(clip) + "': the host refused plane '" + std::string(layer) + "' (OFX status " +
                     std::to_string(st) + ")",
                 StatusCode::BadInput);

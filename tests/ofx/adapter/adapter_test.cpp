@@ -255,7 +255,8 @@ TEST_F(Adapter, TheHostHasNothingToWarnAbout) {
   auto fx = instance();
   (void)render(*fx, Roi(0, 0, 16, 12));
   for (const auto& m : probe().messages()) ADD_FAILURE() << "describe: " << m.text;
-  for (const auto& m : fx->messages()) ADD_FAILURE() << "instance: " << m.text;
+  for (const auto& m : fx->messages())
+    if (m.type != MessageType::Log) ADD_FAILURE() << "instance: " << m.text;  // logs say what ran
 }
 
 // --- render --------------------------------------------------------------------
@@ -535,3 +536,111 @@ TEST_F(Adapter, InstanceChangedPassesTheParamNameAndValues) {
 }
 
 }  // namespace
+
+// --- multi-plane (docs/multiplane.md) -------------------------------------------
+
+namespace {
+
+std::shared_ptr<const Image> constant(const Roi& r, int nc, float v) {
+  auto im = std::make_shared<Image>(r, nc);
+  for (int y = r.y1; y < r.y2; ++y)
+    for (int x = r.x1; x < r.x2; ++x)
+      for (int c = 0; c < nc; ++c) im->pixel(x, y)[c] = v + 0.01f * float(c);
+  return im;
+}
+
+// Every pixel of the first n channels equal.
+void expect_same(ConstImageView a, ConstImageView b, int n, const std::string& what) {
+  ASSERT_EQ(a.bounds(), b.bounds()) << what;
+  int bad = 0;
+  for (int y = a.bounds().y1; y < a.bounds().y2; ++y)
+    for (int x = a.bounds().x1; x < a.bounds().x2; ++x)
+      for (int c = 0; c < n; ++c) bad += a.pixel(x, y)[c] != b.pixel(x, y)[c] ? 1 : 0;
+  EXPECT_EQ(bad, 0) << what;
+}
+
+}  // namespace
+
+TEST_F(Adapter, MultiPlanarDeclaresEveryLayerAsAPlane) {
+  auto fx = instance();
+  EXPECT_TRUE(descriptor().multi_planar);
+  EXPECT_EQ(descriptor().pass_through_components, 1);
+  auto comps = fx->clip_components(0);
+  ASSERT_TRUE(comps.ok()) << comps.status().message();
+  const auto& out = comps.value().at("Output");
+  ASSERT_EQ(out.size(), 4u);  // colour, then every layer
+  EXPECT_EQ(out[0].name, "");
+  EXPECT_EQ(out[1].name, "rgba");
+  EXPECT_EQ(out[2].name, "info");
+  EXPECT_EQ(out[2].channels, (std::vector<std::string>{"X", "Y", "Z"}));
+  EXPECT_EQ(out[3].name, "matte");
+  EXPECT_EQ(out[3].channels, (std::vector<std::string>{"A"}));
+}
+
+TEST_F(Adapter, OneRenderActionGivesEveryLayerWithThePixelsOfTheFallback) {
+  const Roi w(0, 0, 16, 12);
+  auto fx = instance();
+  Image rgba(w, 4), info(w, 3), matte(w, 1);
+  const uint64_t before = fx->render_count();
+  ActionResult r = fx->render_planes(0, 1.0, w, {{"rgba", rgba.view()}, {"info", info.view()}, {"matte", matte.view()}});
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(fx->render_count() - before, 1u);
+
+  // Without the extension: the Output Layer choice, one render per layer.
+  auto plain = instance();
+  plain->set_multiplane(false);
+  const std::pair<int, const Image*> layers[] = {{0, &rgba}, {1, &info}, {2, &matte}};
+  for (const auto& [index, planes_image] : layers) {
+    ASSERT_TRUE(plain->set_value(kOutputLayerParam, index).is_ok());
+    Image one = render(*plain, w);
+    expect_same(one.cview(), planes_image->cview(), planes_image->nchannels(), "layer " + std::to_string(index));
+  }
+  // The colour plane alone is the chosen layer, as without the extension.
+  Image colour(w, 4);
+  ASSERT_TRUE(fx->render_planes(0, 1.0, w, {{"", colour.view()}}).ok());
+  ASSERT_TRUE(plain->set_value(kOutputLayerParam, 1).is_ok());
+  expect_same(colour.cview(), render(*plain, w).cview(), 4, "colour plane");
+}
+
+TEST_F(Adapter, AnUndeclaredPlaneIsAClearFailure) {
+  const Roi w(0, 0, 16, 12);
+  auto fx = instance();
+  Image img(w, 4), three(w, 4);
+  ActionResult r = fx->render_planes(0, 1.0, w, {{"nope", img.view()}});
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("'nope'"), std::string::npos) << r.status().message();
+  r = fx->render_planes(0, 1.0, w, {{"info", three.view()}});  // 4 channels for a 3-channel plane
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("3 channels"), std::string::npos) << r.status().message();
+  fx->set_multiplane(false);
+  EXPECT_FALSE(fx->render_planes(0, 1.0, w, {{"rgba", img.view()}}).ok());
+}
+
+TEST_F(Adapter, ANodeReadsANamedLayerOfItsClipElseTheRgba) {
+  const Roi w(0, 0, 16, 12);
+  for (int nc = 1; nc <= 4; ++nc) {
+    auto fx = instance(kGeneral, false);
+    ClipSource src = ClipSource::still(source_image(), 0, 20);
+    const auto lines = constant(w, nc, 0.25f);
+    src.planes = {{"Lines", std::vector<std::string>(size_t(nc), "Y")}};
+    src.fetch = [lines, base = source_image()](double) -> std::optional<Frame> {
+      Frame f{base, true, 1.0, {}};
+      f.planes.push_back({{"Lines", std::vector<std::string>(size_t(lines->nchannels()), "Y")}, lines});
+      return f;
+    };
+    ASSERT_TRUE(fx->connect("Source", src).is_ok());
+    auto comps = fx->clip_components(0);
+    ASSERT_TRUE(comps.ok());
+    ASSERT_EQ(comps.value().at("Source").size(), 2u);  // colour and Lines
+    EXPECT_EQ(comps.value().at("Source")[1].name, "Lines");
+    Image rgba(w, 4);
+    ASSERT_TRUE(fx->render_planes(0, 1.0, w, {{"rgba", rgba.view()}}).ok());
+    for (int c = 0; c < 4; ++c)
+      EXPECT_FLOAT_EQ(rgba.pixel(3, 4)[c], 0.25f + 0.01f * float(std::min(c, nc - 1))) << nc << " channels, c " << c;
+    // Without the extension the node falls back to the RGBA.
+    fx->set_multiplane(false);
+    ASSERT_TRUE(fx->set_value(kOutputLayerParam, 0).is_ok());
+    Image plain = render(*fx, w);
+    EXPECT_FLOAT_EQ(plain.pixel(3, 4)[0], 3.0f / 16.0f);
+  }
+}

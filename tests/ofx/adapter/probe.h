@@ -6,7 +6,9 @@
 // Probe (kProbeId) has two clips (Source RGBA; Matte, an optional Alpha
 // mask), a parameter of every ParamType on two pages, spatial parameters and
 // three output layers:
-//   rgba  (R,G,B,A): Source * gain, alpha kept.
+//   rgba  (R,G,B,A): Source * gain, alpha kept; Source's layer "Lines"
+//                    instead when the host offers it (fetch_layer), its
+//                    last channel repeated when it has fewer than 4.
 //   info  (X,Y,Z)  : X = radius (scaled), Y = offset.x (scaled),
 //                    Z = count + 100*invert + 1000*mode. The default layer.
 //   matte (A)      : the Matte clip's alpha, 0.25 where it has none.

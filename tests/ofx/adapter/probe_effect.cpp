@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The effects of the adapter test bundle (see probe.h for what they do).
+#include <algorithm>
 #include <memory>
 #include <new>
 #include <stdexcept>
@@ -33,6 +34,7 @@ EffectDesc probe_desc() {
   matte.optional = true;
   matte.components = {Components::Alpha};
   matte.is_mask = true;
+  source.layers = {"Lines"};  // rgba reads Source's Lines layer when the host offers it
   d.clips = {source, matte};
 
   d.params = {
@@ -107,7 +109,7 @@ class Probe final : public Effect {
       throw Error("dst has " + std::to_string(dst.nchannels()) + " channels for layer " + layer);
 
     std::optional<InputImage> src, matte;
-    if (layer == "rgba") src = ctx.inputs->fetch("Source", ctx.time, ctx.window);
+    if (layer == "rgba") src = ctx.inputs->fetch_layer("Source", "Lines", ctx.time, ctx.window);
     if (layer == "matte") matte = ctx.inputs->fetch("Matte", ctx.time, ctx.window);
     const double gain = p.real(probe::kGain);
     const float info[3] = {float(p.real(probe::kRadius)), float(p.real(probe::kOffset, 0)),
@@ -118,7 +120,8 @@ class Probe final : public Effect {
         float* out = dst.pixel(x, y);
         if (layer == "rgba") {
           for (int c = 0; c < 4; ++c) {
-            const float v = src ? src->view.sample(x, y, c) : 0.0f;
+            // A layer of fewer channels: its last channel repeated.
+            const float v = src ? src->view.sample(x, y, std::min(c, src->view.nchannels() - 1)) : 0.0f;
             out[c] = c < 3 ? float(v * gain) : v;
           }
         } else if (layer == "info") {
