@@ -3,6 +3,7 @@
 # test-only plugin folder (never installed):
 #   ${CELFX_TEST_PLUGIN_DIR}/CInvert.ofx.bundle       org.celfx.test.CInvert
 #   ${CELFX_TEST_PLUGIN_DIR}/CMisbehaving.ofx.bundle  org.celfx.test.Misbehaving & co
+#   ${CELFX_TEST_PLUGIN_DIR}/CPlanes.ofx.bundle       org.celfx.test.CPlanes (multi-plane suite)
 # and, outside that folder, a binary without OfxGetPlugin that the host tests
 # copy into a broken bundle.
 function(celfx_c_test_module target output_dir output_name)
@@ -29,4 +30,5 @@ endfunction()
 
 celfx_c_test_bundle(CInvert cinvert.c)
 celfx_c_test_bundle(CMisbehaving misbehaving.c)
+celfx_c_test_bundle(CPlanes cplanes.c)
 celfx_c_test_module(celfx_test_nogetplugin "${CMAKE_CURRENT_BINARY_DIR}/broken" NoGetPlugin nogetplugin.c)
