@@ -64,7 +64,9 @@ Options:
   --colorspace NAME    colour space of INPUT (default: from the file; 8-bit = sRGB)
   --compression C      EXR compression: zip (default), zips, piz, dwaa, none, ...
   -d half|float        store every layer as half or float (default: inputs keep
-                       theirs, node outputs float)
+                       theirs, node outputs as each node declares: half for
+                       colour and mattes, float for geometric data)
+  --node-type half|float  store node outputs so, inputs keeping theirs
   --scale S            render scale (proxy), e.g. 0.5; only node outputs are written
   --threads N          threads per node (default: all cores)
   --gpu                use the GPU path of nodes that have one
@@ -101,7 +103,7 @@ Status parse_command_line(Job& dst, const std::vector<std::string>& args) {
     } else if (a == "--no-progress") {
       dst.progress = false;
     } else if (a == "-o" || a == "--frames" || a == "--fx" || a == "--clip" || a == "--preview" ||
-               a == "--colorspace" || a == "--compression" || a == "-d" || a == "--scale" || a == "--threads" ||
+               a == "--colorspace" || a == "--compression" || a == "-d" || a == "--node-type" || a == "--scale" || a == "--threads" ||
                a == "--plugin-path") {
       if (Status s = need_value(a); !s) return s;
       const std::string& v = args[++i];
@@ -134,6 +136,9 @@ Status parse_command_line(Job& dst, const std::vector<std::string>& args) {
       } else if (a == "-d") {
         if (v != "half" && v != "float") return Status::bad_param("-d expects half or float, got '" + v + "'");
         dst.data_type = v;
+      } else if (a == "--node-type") {
+        if (v != "half" && v != "float") return Status::bad_param("--node-type expects half or float, got '" + v + "'");
+        dst.node_data_type = v;
       } else if (a == "--scale") {
         if (!parse_double(v, dst.scale) || dst.scale <= 0 || dst.scale > 1)
           return Status::bad_param("--scale expects a number in (0, 1], got '" + v + "'");

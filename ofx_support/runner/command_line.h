@@ -43,7 +43,8 @@ struct Job {
   std::vector<std::string> plugin_paths;  ///< searched before OFX_PLUGIN_PATH
   std::string input_colorspace;           ///< overrides the guess from the file
   std::string compression = "zip";
-  std::string data_type;                  ///< "half", "float" or "" (inputs keep theirs, outputs float)
+  std::string data_type;                  ///< "half", "float" or "" (inputs keep theirs, outputs as declared)
+  std::string node_data_type;             ///< "half", "float" or "": node outputs only
   double scale = 1.0;                     ///< render scale (proxy)
   int threads = 0;
   bool verbose = false;

@@ -191,6 +191,8 @@ int cmd_process(const Job& job) {
     opt.threads = job.threads;
     opt.gpu = job.gpu;
     opt.verbose = job.verbose;
+    if (!job.node_data_type.empty())
+      opt.node_storage = job.node_data_type == "half" ? StorageType::Half : StorageType::Float;
     opt.log = [](const std::string& line) { std::cerr << "celfx: " << line << "\n"; };
     const auto range = input->frame_range({frames.front(), frames.back()});
     if (Status s = Pipeline::create(pipeline, job, cache, input, {std::min(range.first, frames.front()),

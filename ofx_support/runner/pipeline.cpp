@@ -384,11 +384,11 @@ Status Pipeline::render_node(Stack& out, Node& node, double time) {
   if (!rod) return failed(rod.status());
   Roi bounds = rod.value();
   if (bounds.empty()) bounds = out.display_window;
-  auto add = [&out](const OutputLayer& o, Image image) {
+  auto add = [&out, this](const OutputLayer& o, Image image) {
     auto layer = std::make_shared<Layer>();
     layer->name = o.name;
     layer->channels = o.channels;
-    layer->storage = o.storage;
+    layer->storage = options_.node_storage.value_or(o.storage);
     layer->image = std::move(image);
     if (std::find(out.node_outputs.begin(), out.node_outputs.end(), o.name) == out.node_outputs.end())
       out.node_outputs.push_back(o.name);

@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,7 @@ class Pipeline {
     int threads = 0;
     bool gpu = false;
     bool verbose = false;
+    std::optional<StorageType> node_storage;  ///< instead of what each node declares
     std::function<void(const std::string&)> log;  ///< verbose lines and plugin messages
   };
 

@@ -90,7 +90,7 @@ def main():
     case_args = case["args"]
     if args.update:
         case_args = [a for a in case_args if a not in case.get("update_without", [])]
-    cmd = [args.celfx] + [expand(a, subst) for a in case_args]
+    cmd = [args.celfx] + float_outputs(case_args) + [expand(a, subst) for a in case_args]
     env = celfx_env(args)
     if args.host == "strict":
         env["CELFX_HOST_STRICT"] = "1"
@@ -140,12 +140,19 @@ def run_variants(args, case, subst, env):
     for name, values in case.get("variants", {}).items():
         vsubst = dict(subst, out=os.path.join(subst["out"], name))
         os.makedirs(vsubst["out"], exist_ok=True)
-        cmd = [args.celfx] + [expand(a, vsubst) for a in checks.variant_args(case["args"], values)]
+        cmd = [args.celfx] + float_outputs(case["args"]) + [expand(a, vsubst) for a in checks.variant_args(case["args"], values)]
         print("$", " ".join(cmd), flush=True)
         if subprocess.run(cmd, env=env).returncode != 0:
             print(f"FAIL: variant {name} of the case failed")
             return False
     return True
+
+
+def float_outputs(case_args):
+    """Node layers are written as their descriptions say (half for colour and
+    mattes); references compare node outputs at float precision, so a case
+    that does not choose a data type writes them float (--node-type)."""
+    return [] if "-d" in case_args or "--node-type" in case_args else ["--node-type", "float"]
 
 
 def celfx_env(args):
@@ -291,7 +298,7 @@ def run_in_natron(args, case):
             raise RuntimeError("Natron could not read " + path)
         return out
 
-    cmd = [args.celfx, as_natron_reads(source)] + ([] if still else fr) + ["--fx", job["plugin"]] + job["params"]
+    cmd = [args.celfx, "--node-type", "float", as_natron_reads(source)] + ([] if still else fr) + ["--fx", job["plugin"]] + job["params"]
     for name, path in clips:
         cmd += ["--clip", f"{name}={as_natron_reads(path)}"]
     cel_out = os.path.join(args.out, "celfx" + (".exr" if still else ".####.exr"))
