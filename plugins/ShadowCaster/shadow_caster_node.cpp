@@ -244,7 +244,9 @@ class ShadowCasterEffect final : public Effect {
       in.background = bounds_only(ctx.inputs->region_of_definition(kBackground, ctx.time));
     // The camera and the opacity's "top" follow the frame: the union of the
     // inputs' regions stands for the display window the host does not pass.
-    in.display_window = roi_union(in.character.bounds(), in.background.bounds());
+    // The camera frames the project when the host gives one (a character
+    // cropped to its bounding box must not move it), else the inputs' union.
+    in.display_window = ctx.project.empty() ? roi_union(in.character.bounds(), in.background.bounds()) : ctx.project;
     return in;
   }
 
