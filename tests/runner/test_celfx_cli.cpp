@@ -31,9 +31,9 @@ struct CliRun {
   std::string output;   // stdout and stderr together
 };
 
-CliRun run_celfx(const std::string& args) {
+CliRun run_celfx(const std::string& args, const std::string& env = "") {
   fs::create_directories(kOut);
-  const std::string cmd = "OFX_PLUGIN_PATH='" + std::string(CELFX_BUNDLE_DIR) + "' OCIO= '" +
+  const std::string cmd = env + " OFX_PLUGIN_PATH='" + std::string(CELFX_BUNDLE_DIR) + "' OCIO= '" +
                           std::string(CELFX_BIN_DIR) + "/celfx' --no-progress " + args + " 2>&1";
   CliRun r;
   FILE* p = popen(cmd.c_str(), "r");
@@ -120,6 +120,57 @@ TEST(CelfxCli, NodeAddsItsLayerBesideTheInput) {
   EXPECT_EQ(s.display_window, Roi(0, 0, 400, 328));
   // The blurred layer grows by the blur's support.
   EXPECT_TRUE(s.find("blur")->image.bounds().contains(Roi(-5, -5, 405, 333)));
+}
+
+size_t count(const std::string& hay, const std::string& needle) {
+  size_t n = 0;
+  for (size_t at = hay.find(needle); at != std::string::npos; at = hay.find(needle, at + 1)) ++n;
+  return n;
+}
+
+// The adapter logs every render action it runs ("<node>: render <layers>"),
+// which -v prints: ShadowCaster's three layers come from one action per
+// frame, and without the multi-plane suite from one per layer, with the same
+// pixels.
+TEST(CelfxCli, EveryNodeRendersOncePerFrame) {
+  const std::string a = out("once.#.exr"), b = out("per_layer.#.exr");
+  const std::string cmd = "-v '" + kData + "/characters/tux_small/walk-@.png' --frames 0-1 --fx org.celfx.ShadowCaster -o ";
+  CliRun planes = run_celfx(cmd + "'" + a + "'");
+  ASSERT_EQ(planes.code, 0) << planes.output;
+  EXPECT_EQ(count(planes.output, "ShadowCaster: render "), 2u) << planes.output;
+  EXPECT_EQ(count(planes.output, "ShadowCaster: render shadow,character,comp (planes)"), 2u) << planes.output;
+  CliRun fallback = run_celfx(cmd + "'" + b + "'", "CELFX_HOST_NO_MULTIPLANE=1");
+  ASSERT_EQ(fallback.code, 0) << fallback.output;
+  EXPECT_EQ(count(fallback.output, "ShadowCaster: render "), 6u) << fallback.output;
+  for (const char* f : {"0", "1"}) {
+    test::CompareResult cmp;
+    test::CompareThresholds exact;
+    exact.fail = 0;
+    ASSERT_TRUE(test::compare_layer_sets(cmp, read(kOut + "/once." + f + ".exr"), read(kOut + "/per_layer." + f + ".exr"),
+                                         exact)
+                    .is_ok());
+    EXPECT_TRUE(cmp.pass) << cmp.report();
+    EXPECT_GE(cmp.channels.size(), 16u);
+  }
+}
+
+// Node outputs are stored as their nodes declare (half for ShadowCaster's
+// colour and mattes); -d overrides every layer, --node-type node outputs.
+TEST(CelfxCli, LayersAreStoredAsTheirNodesDeclare) {
+  const std::string in = "'" + kData + "/characters/tux_small/walk-0.png' --fx org.celfx.ShadowCaster -o ";
+  const std::string a = out("declared.exr"), b = out("all_float.exr"), c = out("nodes_float.exr");
+  ASSERT_EQ(run_celfx(in + "'" + a + "'").code, 0);
+  ASSERT_EQ(run_celfx(in + "'" + b + "' -d float").code, 0);
+  ASSERT_EQ(run_celfx(in + "'" + c + "' --node-type float").code, 0);
+  const LayerSet declared = read(a), all_float = read(b), nodes_float = read(c);
+  for (const char* l : {"shadow", "character", "comp"}) {
+    ASSERT_NE(declared.find(l), nullptr) << l;
+    EXPECT_EQ(declared.find(l)->storage, StorageType::Half) << l;
+    EXPECT_EQ(all_float.find(l)->storage, StorageType::Float) << l;
+    EXPECT_EQ(nodes_float.find(l)->storage, StorageType::Float) << l;
+  }
+  EXPECT_EQ(all_float.find("rgba")->storage, StorageType::Float);
+  EXPECT_EQ(nodes_float.find("rgba")->storage, declared.find("rgba")->storage);  // inputs keep theirs
 }
 
 TEST(CelfxCli, SameOutputOnAnyThreadCount) {
