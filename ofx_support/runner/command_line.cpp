@@ -68,6 +68,7 @@ Options:
                        colour and mattes, float for geometric data)
   --node-type half|float  store node outputs so, inputs keeping theirs
   --scale S            render scale (proxy), e.g. 0.5; only node outputs are written
+  --proxy-layers       with --scale: also the input's layers, resampled (OpenImageIO)
   --threads N          threads per node (default: all cores)
   --gpu                use the GPU path of nodes that have one
   --plugin-path DIR    search DIR for .ofx.bundle before OFX_PLUGIN_PATH
@@ -100,6 +101,8 @@ Status parse_command_line(Job& dst, const std::vector<std::string>& args) {
       dst.verbose = true;
     } else if (a == "--gpu") {
       dst.gpu = true;
+    } else if (a == "--proxy-layers") {
+      dst.proxy_layers = true;
     } else if (a == "--no-progress") {
       dst.progress = false;
     } else if (a == "-o" || a == "--frames" || a == "--fx" || a == "--clip" || a == "--preview" ||

@@ -4,8 +4,12 @@
 // application loads. Exit status: 0 success, 1 failure, 2 bad command line.
 #include <unistd.h>
 
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -137,17 +141,43 @@ class ProgressBar {
   size_t total_;
 };
 
-// At a render scale below 1 (proxy) only the nodes' outputs are written:
-// the input's layers are at full resolution and would not line up.
-LayerSet to_layer_set(const Stack& stack, bool node_outputs_only) {
+// `src` resampled by `scale` with OpenImageIO (its default filter for the
+// ratio), onto its bounds scaled outwards.
+Image resampled(const Image& src, double scale) {
+  const Roi& b = src.bounds();
+  const Roi to(int(std::floor(b.x1 * scale)), int(std::floor(b.y1 * scale)), int(std::ceil(b.x2 * scale)),
+               int(std::ceil(b.y2 * scale)));
+  const int nc = src.nchannels();
+  OIIO::ImageSpec in_spec(b.width(), b.height(), nc, OIIO::TypeDesc::FLOAT);
+  OIIO::ImageBuf in(in_spec);
+  for (int y = b.y1; y < b.y2; ++y)
+    in.set_pixels(OIIO::ROI(0, b.width(), y - b.y1, y - b.y1 + 1, 0, 1, 0, nc), OIIO::TypeDesc::FLOAT,
+                  src.cview().pixel(b.x1, y));
+  OIIO::ImageSpec out_spec(to.width(), to.height(), nc, OIIO::TypeDesc::FLOAT);
+  OIIO::ImageBuf out(out_spec);
+  OIIO::ImageBufAlgo::resize(out, in);
+  Image dst(to, nc);
+  for (int y = to.y1; y < to.y2; ++y)
+    out.get_pixels(OIIO::ROI(0, to.width(), y - to.y1, y - to.y1 + 1, 0, 1, 0, nc), OIIO::TypeDesc::FLOAT,
+                   dst.view().pixel(to.x1, y));
+  return dst;
+}
+
+// At a render scale below 1 (proxy) the input's layers are at full
+// resolution: with `keep_inputs` they are resampled to the scale (so a proxy
+// render writes the same layers as a full one), else left out.
+LayerSet to_layer_set(const Stack& stack, double scale, bool keep_inputs) {
   LayerSet out;
   out.display_window = stack.display_window;
   out.pixel_aspect = stack.pixel_aspect;
   out.metadata = stack.metadata;
-  for (const auto& l : stack.layers)
-    if (!node_outputs_only ||
-        std::find(stack.node_outputs.begin(), stack.node_outputs.end(), l->name) != stack.node_outputs.end())
-      out.layers.push_back(*l);
+  for (const auto& l : stack.layers) {
+    const bool from_node =
+        std::find(stack.node_outputs.begin(), stack.node_outputs.end(), l->name) != stack.node_outputs.end();
+    if (scale != 1.0 && !from_node && !keep_inputs) continue;
+    out.layers.push_back(*l);
+    if (scale != 1.0 && !from_node) out.layers.back().image = resampled(l->image, scale);
+  }
   return out;
 }
 
@@ -216,7 +246,7 @@ int cmd_process(const Job& job) {
       if (!stack->has_input)
         std::cerr << "celfx: warning: frame " << frame << ": no input file " << input->path(frame)
                   << " (the nodes rendered without it)\n";
-      result = to_layer_set(*stack, job.scale != 1.0);
+      result = to_layer_set(*stack, job.scale, job.proxy_layers);
       main_layer = stack->current;
       pipeline->forget_far_from(frame);
     } else {

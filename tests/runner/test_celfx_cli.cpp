@@ -173,6 +173,24 @@ TEST(CelfxCli, LayersAreStoredAsTheirNodesDeclare) {
   EXPECT_EQ(nodes_float.find("rgba")->storage, declared.find("rgba")->storage);  // inputs keep theirs
 }
 
+// A proxy render with --proxy-layers writes the input's layers too,
+// resampled to the scale, beside the node's.
+TEST(CelfxCli, ProxyKeepsTheInputLayersResampled) {
+  const std::string o = out("proxy_layers.exr");
+  CliRun r = run_celfx("'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur size=3,3 --scale 0.5 --proxy-layers -o '" +
+                       o + "'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  LayerSet s = read(o);
+  ASSERT_NE(s.find("rgba"), nullptr);
+  ASSERT_NE(s.find("blur"), nullptr);
+  EXPECT_EQ(s.display_window, Roi(0, 0, 200, 164));
+  EXPECT_TRUE(s.find("rgba")->image.bounds().contains(Roi(0, 0, 200, 164)));  // one part: the union of the layers
+  EXPECT_GT(s.find("rgba")->image.cview().pixel(100, 82)[3], 0.0f);
+  CliRun plain = run_celfx("'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur --scale 0.5 -o '" + o + "'");
+  ASSERT_EQ(plain.code, 0) << plain.output;
+  EXPECT_EQ(read(o).find("rgba"), nullptr);
+}
+
 TEST(CelfxCli, SameOutputOnAnyThreadCount) {
   const std::string a = out("t1.exr"), b = out("t2.exr");
   const std::string in = "'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur size=7,5 -o ";
