@@ -8,6 +8,8 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_custom_target(bench
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/passthrough.py" --celfx "$<TARGET_FILE:celfx>"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/frame_phases.py" --celfx "$<TARGET_FILE:celfx>"
+            --plugin-path "${CELFX_BUNDLE_DIR}"
     COMMAND "$<TARGET_FILE:shadow_caster_bench>"
     DEPENDS celfx shadow_caster_bench USES_TERMINAL COMMENT "celfx benchmarks")
 endif()

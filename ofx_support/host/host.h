@@ -576,6 +576,11 @@ class PluginCache {
 /// The directories scan_default() searches, in order.
 std::vector<std::string> default_plugin_dirs();
 
+/// Time this process's hosts spent copying pixels for plugins (input images
+/// resampled and converted into their buffers, scratch outputs copied back),
+/// summed over threads.
+int64_t copy_nanoseconds();
+
 /// Name of a kOfxStat* code ("kOfxStatFailed"), for messages.
 const char* ofx_status_name(int status);
 

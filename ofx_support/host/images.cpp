@@ -6,6 +6,8 @@
 //   RGBA → Alpha: the alpha;  RGB → Alpha: 1 (RGB is opaque);
 //   RGB → RGBA: alpha 1;      Alpha → RGBA: the alpha in all four channels.
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 
@@ -71,7 +73,27 @@ std::vector<std::vector<Tap>> taps(int d0, int d1, double s) {
 
 }  // namespace
 
+std::atomic<int64_t>& copy_ns() {
+  static std::atomic<int64_t> ns{0};
+  return ns;
+}
+
+struct CopyTimer {
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  ~CopyTimer() {
+    copy_ns().fetch_add(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
+  }
+};
+
+void convert_copy_untimed(const celfx::ConstImageView& src, const celfx::ImageView& dst);
+
 void convert_copy(const celfx::ConstImageView& src, const celfx::ImageView& dst) {
+  CopyTimer timer;
+  convert_copy_untimed(src, dst);
+}
+
+void convert_copy_untimed(const celfx::ConstImageView& src, const celfx::ImageView& dst) {
   const Roi r = roi_intersection(src.bounds(), dst.bounds());
   const int snc = src.nchannels(), dnc = dst.nchannels();
   for (int y = r.y1; y < r.y2; ++y) {
@@ -84,10 +106,11 @@ void convert_copy(const celfx::ConstImageView& src, const celfx::ImageView& dst)
 }
 
 void resample_into(const celfx::ConstImageView& src, double sx, double sy, const celfx::ImageView& dst) {
+  CopyTimer timer;
   const Roi db = dst.bounds();
   if (sx == 1.0 && sy == 1.0) {
     fill_zero(dst, db);
-    convert_copy(src, dst);
+    convert_copy_untimed(src, dst);
     return;
   }
   const auto tx = taps(db.x1, db.x2, sx);
@@ -125,3 +148,7 @@ void fill_zero(const celfx::ImageView& dst, const Roi& r0) {
 }
 
 }  // namespace celfx::host::detail
+
+namespace celfx::host {
+int64_t copy_nanoseconds() { return detail::copy_ns().load(); }
+}  // namespace celfx::host

@@ -5,6 +5,7 @@
 #include <cctype>
 
 #include "core/color/color.h"
+#include "ofx_support/runner/timings.h"
 #include "core/io/exr_io.h"
 #include "core/io/validate.h"
 #include "ofx_support/runner/text.h"
@@ -20,7 +21,11 @@ constexpr size_t kCachedFrames = 8;
 }  // namespace
 
 Status load_linear_frame(LayerSet& dst, const std::string& path, const std::string& colorspace) {
-  if (Status s = read_layers(dst, path); !s) return s;
+  {
+    PhaseTimer t(Phase::Read);
+    if (Status s = read_layers(dst, path); !s) return s;
+  }
+  PhaseTimer t(Phase::Colour);
   std::shared_ptr<const ColorConfig> cfg;
   try {
     cfg = ColorConfig::default_config();

@@ -24,6 +24,7 @@
 #include "ofx_support/runner/output.h"
 #include "ofx_support/runner/param_text.h"
 #include "ofx_support/runner/pipeline.h"
+#include "ofx_support/runner/timings.h"
 
 namespace fs = std::filesystem;
 using namespace celfx;
@@ -259,7 +260,10 @@ int cmd_process(const Job& job) {
       return fail("frame " + std::to_string(frame) + ": nothing to write (no input file " + input->path(frame) +
                   " and no node output)");
     const std::string path = out_pattern.path(frame);
-    if (Status s = write_frame(path, result, main_layer, out_opt); !s) return fail(s.message());
+    {
+      PhaseTimer timer(Phase::Write);
+      if (Status s = write_frame(path, result, main_layer, out_opt); !s) return fail(s.message());
+    }
     for (size_t i = 0; i < job.previews.size(); ++i) {
       const std::string layer = job.previews[i].layer.empty() ? main_layer : job.previews[i].layer;
       if (Status s = write_preview(preview_patterns[i].path(frame), result, layer); !s) return fail(s.message());
@@ -275,6 +279,15 @@ int cmd_process(const Job& job) {
             << job.output;
   for (const auto& p : job.previews) std::cout << ", preview " << p.path;
   std::cout << " in " << std::fixed << std::setprecision(2) << secs << " s\n";
+  if (job.verbose) {
+    // Per frame, summed over threads (bench/ parses this line).
+    auto ms = [&](int64_t ns) { return double(ns) / 1e6 / double(std::max<size_t>(1, frames.size())); };
+    std::cerr << std::fixed << std::setprecision(2) << "celfx: per frame: read " << ms(phase_ns(Phase::Read).load())
+              << " ms, colour " << ms(phase_ns(Phase::Colour).load()) << " ms, host copies "
+              << ms(host::copy_nanoseconds()) << " ms, render " << ms(phase_ns(Phase::Render).load())
+              << " ms, write " << ms(phase_ns(Phase::Write).load()) << " ms, total " << secs * 1000.0 / double(frames.size())
+              << " ms\n";
+  }
   return 0;
 }
 

@@ -2,12 +2,14 @@
 #include "ofx_support/runner/pipeline.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 
 #include "core/effect/effect.h"
 #include "ofx_support/runner/param_text.h"
+#include "ofx_support/runner/timings.h"
 
 namespace celfx::runner {
 namespace {
@@ -371,6 +373,20 @@ Status Pipeline::build(std::shared_ptr<const Stack>& dst, size_t node, double ti
 
 Status Pipeline::render_node(Stack& out, Node& node, double time) {
   std::lock_guard<std::mutex> lock(node.mutex);
+  // Render time: the actions' wall time less what they spent reading files
+  // (attached clips are read on demand) and in the host's copies.
+  const int64_t io0 = phase_ns(Phase::Read).load() + phase_ns(Phase::Colour).load() + host::copy_nanoseconds();
+  const auto t0 = std::chrono::steady_clock::now();
+  struct Account {
+    int64_t io0;
+    std::chrono::steady_clock::time_point t0;
+    ~Account() {
+      const int64_t wall =
+          std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+      const int64_t io = phase_ns(Phase::Read).load() + phase_ns(Phase::Colour).load() + host::copy_nanoseconds() - io0;
+      phase_ns(Phase::Render).fetch_add(std::max<int64_t>(0, wall - io));
+    }
+  } account{io0, t0};
   host::Instance& fx = *node.instance;
   const std::string where = node.plugin_id + " (node " + std::to_string(node.index + 1) + ") at frame " +
                             frame_text(time);
