@@ -134,6 +134,9 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
     if (!first) return Status::bad_input("no file for the first frame " + std::to_string(range.first) + " of " +
                                          p->input_->spec());
     p->display_window_ = first->display_window;
+    p->input_planes_ = infos(planes_of(first->layers, [&first](const Layer& l) {
+      return std::shared_ptr<const Layer>(first, &l);
+    }));
   }
   Pipeline* self = p.get();
   for (size_t k = 0; k < job.fx.size(); ++k) {
@@ -267,11 +270,19 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
         self->attached_.push_back(std::move(reader));
       } else {
         const bool is_source = clip.name == "Source";
-        {
+        // The planes it offers: the input's layers and the earlier nodes'
+        // outputs (known without rendering anything).
+        src.planes = self->input_planes_;
+        for (const auto& earlier : self->nodes_)
+          for (const OutputLayer& o : earlier->outputs) {
+            bool dup = false;
+            for (const auto& pl : src.planes) dup = dup || pl.name == o.name;
+            if (!dup && !o.channels.empty() && o.channels.size() <= 4) src.planes.push_back({o.name, o.channels});
+          }
+        if (!is_source) {
           std::shared_ptr<const Stack> probe;
           if (Status s = self->stack_before(probe, k, range.first); !s) return s;
-          src.planes = infos(planes_of(probe->layers, [](const std::shared_ptr<const Layer>& l) { return l; }));
-          if (!is_source && !find_layer_nocase(probe->layers, clip.name)) {
+          if (!find_layer_nocase(probe->layers, clip.name)) {
             if (clip.optional) continue;  // unconnected, as a host leaves an unplugged input
             return Status::bad_input("clip " + clip.name + " of " + fx.plugin_id + " needs a layer named '" +
                                      clip.name + "' or --clip " + clip.name + "=FILE");
