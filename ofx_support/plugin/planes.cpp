@@ -111,6 +111,9 @@ std::optional<InputImage> ClipInputs::fetch_layer(std::string_view clip, std::st
   const Instance::Clip& c = inst_.input(clip);
   if (fell_back) *fell_back = true;
   if (layer.empty() || !multi_planar(*inst_.plugin, *s_)) return fetch(clip, time, region);
+  if (!c.desc || !layer_matches(c.desc->layers, layer))
+    throw Error("clip '" + std::string(clip) + "': layer '" + std::string(layer) +
+                "' is not one the node declares it reads (ClipDesc::layers)");
   if (!clip_connected(*s_, c)) return std::nullopt;
   std::optional<ofx_planes::PlaneDesc> found;
   for (const auto& p : planes_present(*s_, c.props))
