@@ -196,3 +196,34 @@ TEST(Components, OfxNames) {
 }
 
 }  // namespace
+
+// --- Natron plane strings (ofx_support/planes.h) -------------------------------
+
+#include "ofx_support/planes.h"
+
+TEST(PlaneStrings, EncodeAndDecode) {
+  using celfx::ofx_planes::decode_plane;
+  using celfx::ofx_planes::encode_plane;
+  EXPECT_EQ(encode_plane({"shadow", {"R", "G", "B", "A"}, ""}),
+            "NatronOfxImageComponentsPlaneName_shadow_Channel_R_Channel_G_Channel_B_Channel_A");
+  EXPECT_EQ(encode_plane({"N", {"X", "Y", "Z"}, "Normals"}),
+            "NatronOfxImageComponentsPlaneName_N_PlaneLabel_Normals_Channel_X_Channel_Y_Channel_Z");
+  auto p = decode_plane("NatronOfxImageComponentsPlaneName_fr.id.position_PlaneLabel_Position_ChannelsLabel_XYZ"
+                        "_Channel_X_Channel_Y_Channel_Z");
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->name, "fr.id.position");
+  EXPECT_EQ(p->label, "Position");
+  EXPECT_EQ(p->channels, (std::vector<std::string>{"X", "Y", "Z"}));
+  auto q = decode_plane(encode_plane({"Lines", {"Y"}, ""}));
+  ASSERT_TRUE(q);
+  EXPECT_EQ(q->name, "Lines");
+  EXPECT_EQ(q->channels.size(), 1u);
+  // Not planes: no channel, five channels, another prefix, an empty channel.
+  EXPECT_FALSE(decode_plane("NatronOfxImageComponentsPlaneName_x"));
+  EXPECT_FALSE(decode_plane("NatronOfxImageComponentsPlaneName_x_Channel_A_Channel_B_Channel_C_Channel_D_Channel_E"));
+  EXPECT_FALSE(decode_plane("OfxImageComponentRGBA"));
+  EXPECT_FALSE(decode_plane("NatronOfxImageComponentsPlaneName_x_Channel_"));
+  EXPECT_EQ(encode_plane({"a_Channel_b", {"R"}, ""}), "");  // cannot be encoded
+  EXPECT_EQ(encode_plane({"five", {"A", "B", "C", "D", "E"}, ""}), "");
+  EXPECT_TRUE(celfx::ofx_planes::is_colour("uk.co.thefoundry.OfxImagePlaneColour"));
+}
