@@ -191,6 +191,46 @@ TEST(CelfxCli, ProxyKeepsTheInputLayersResampled) {
   EXPECT_EQ(read(o).find("rgba"), nullptr);
 }
 
+// ShadowCaster's camera frames the project (the input's display window): a
+// character cropped to its bounding box casts the same shadow.
+TEST(CelfxCli, ACroppedCharacterDoesNotMoveTheCamera) {
+  const std::string full = out("char_full.exr"), crop = out("char_crop.exr");
+  ASSERT_EQ(run_celfx("'" + kData + "/characters/tux_small/walk-0.png' -o '" + full + "'").code, 0);
+  LayerSet s = read(full);
+  Layer* rgba = s.find("rgba");
+  ASSERT_NE(rgba, nullptr);
+  const Roi box(50, 0, 120, 80);  // holds every opaque pixel of the walk frame
+  ASSERT_TRUE(rgba->image.bounds().contains(box));
+  Image cropped(box, 4);
+  for (int y = box.y1; y < box.y2; ++y)
+    for (int x = box.x1; x < box.x2; ++x)
+      for (int c = 0; c < 4; ++c) cropped.pixel(x, y)[c] = rgba->image.pixel(x, y)[c];
+  int outside = 0;  // the crop drops nothing opaque
+  const Roi b = rgba->image.bounds();
+  for (int y = b.y1; y < b.y2; ++y)
+    for (int x = b.x1; x < b.x2; ++x) outside += !box.contains(Roi(x, y, x + 1, y + 1)) && rgba->image.pixel(x, y)[3] > 0;
+  ASSERT_EQ(outside, 0);
+  rgba->image = std::move(cropped);
+  ASSERT_TRUE(write_layers(crop, s).is_ok());
+  const std::string a = out("cam_full.exr"), c = out("cam_crop.exr");
+  ASSERT_EQ(run_celfx("'" + full + "' --fx org.celfx.ShadowCaster --node-type float -o '" + a + "'").code, 0);
+  ASSERT_EQ(run_celfx("'" + crop + "' --fx org.celfx.ShadowCaster --node-type float -o '" + c + "'").code, 0);
+  const LayerSet la = read(a), lc = read(c);
+  const Layer* sa = la.find("shadow");
+  const Layer* sc = lc.find("shadow");
+  ASSERT_TRUE(sa && sc);
+  const Roi common = roi_intersection(sa->image.bounds(), sc->image.bounds());
+  ASSERT_FALSE(common.empty());
+  int differ = 0, shadow = 0;
+  for (int y = common.y1; y < common.y2; ++y)
+    for (int x = common.x1; x < common.x2; ++x) {
+      differ += std::fabs(sa->image.pixel(x, y)[3] - sc->image.pixel(x, y)[3]) > 1e-5f;
+      shadow += sa->image.pixel(x, y)[3] > 0.1f;
+    }
+  EXPECT_GT(shadow, 20);
+  EXPECT_EQ(differ, 0);
+}
+
 TEST(CelfxCli, SameOutputOnAnyThreadCount) {
   const std::string a = out("t1.exr"), b = out("t2.exr");
   const std::string in = "'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur size=7,5 -o ";
