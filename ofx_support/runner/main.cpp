@@ -4,8 +4,12 @@
 // application loads. Exit status: 0 success, 1 failure, 2 bad command line.
 #include <unistd.h>
 
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -20,6 +24,7 @@
 #include "ofx_support/runner/output.h"
 #include "ofx_support/runner/param_text.h"
 #include "ofx_support/runner/pipeline.h"
+#include "ofx_support/runner/timings.h"
 
 namespace fs = std::filesystem;
 using namespace celfx;
@@ -137,17 +142,43 @@ class ProgressBar {
   size_t total_;
 };
 
-// At a render scale below 1 (proxy) only the nodes' outputs are written:
-// the input's layers are at full resolution and would not line up.
-LayerSet to_layer_set(const Stack& stack, bool node_outputs_only) {
+// `src` resampled by `scale` with OpenImageIO (its default filter for the
+// ratio), onto its bounds scaled outwards.
+Image resampled(const Image& src, double scale) {
+  const Roi& b = src.bounds();
+  const Roi to(int(std::floor(b.x1 * scale)), int(std::floor(b.y1 * scale)), int(std::ceil(b.x2 * scale)),
+               int(std::ceil(b.y2 * scale)));
+  const int nc = src.nchannels();
+  OIIO::ImageSpec in_spec(b.width(), b.height(), nc, OIIO::TypeDesc::FLOAT);
+  OIIO::ImageBuf in(in_spec);
+  for (int y = b.y1; y < b.y2; ++y)
+    in.set_pixels(OIIO::ROI(0, b.width(), y - b.y1, y - b.y1 + 1, 0, 1, 0, nc), OIIO::TypeDesc::FLOAT,
+                  src.cview().pixel(b.x1, y));
+  OIIO::ImageSpec out_spec(to.width(), to.height(), nc, OIIO::TypeDesc::FLOAT);
+  OIIO::ImageBuf out(out_spec);
+  OIIO::ImageBufAlgo::resize(out, in);
+  Image dst(to, nc);
+  for (int y = to.y1; y < to.y2; ++y)
+    out.get_pixels(OIIO::ROI(0, to.width(), y - to.y1, y - to.y1 + 1, 0, 1, 0, nc), OIIO::TypeDesc::FLOAT,
+                   dst.view().pixel(to.x1, y));
+  return dst;
+}
+
+// At a render scale below 1 (proxy) the input's layers are at full
+// resolution: with `keep_inputs` they are resampled to the scale (so a proxy
+// render writes the same layers as a full one), else left out.
+LayerSet to_layer_set(const Stack& stack, double scale, bool keep_inputs) {
   LayerSet out;
   out.display_window = stack.display_window;
   out.pixel_aspect = stack.pixel_aspect;
   out.metadata = stack.metadata;
-  for (const auto& l : stack.layers)
-    if (!node_outputs_only ||
-        std::find(stack.node_outputs.begin(), stack.node_outputs.end(), l->name) != stack.node_outputs.end())
-      out.layers.push_back(*l);
+  for (const auto& l : stack.layers) {
+    const bool from_node =
+        std::find(stack.node_outputs.begin(), stack.node_outputs.end(), l->name) != stack.node_outputs.end();
+    if (scale != 1.0 && !from_node && !keep_inputs) continue;
+    out.layers.push_back(*l);
+    if (scale != 1.0 && !from_node) out.layers.back().image = resampled(l->image, scale);
+  }
   return out;
 }
 
@@ -191,6 +222,8 @@ int cmd_process(const Job& job) {
     opt.threads = job.threads;
     opt.gpu = job.gpu;
     opt.verbose = job.verbose;
+    if (!job.node_data_type.empty())
+      opt.node_storage = job.node_data_type == "half" ? StorageType::Half : StorageType::Float;
     opt.log = [](const std::string& line) { std::cerr << "celfx: " << line << "\n"; };
     const auto range = input->frame_range({frames.front(), frames.back()});
     if (Status s = Pipeline::create(pipeline, job, cache, input, {std::min(range.first, frames.front()),
@@ -214,7 +247,7 @@ int cmd_process(const Job& job) {
       if (!stack->has_input)
         std::cerr << "celfx: warning: frame " << frame << ": no input file " << input->path(frame)
                   << " (the nodes rendered without it)\n";
-      result = to_layer_set(*stack, job.scale != 1.0);
+      result = to_layer_set(*stack, job.scale, job.proxy_layers);
       main_layer = stack->current;
       pipeline->forget_far_from(frame);
     } else {
@@ -227,7 +260,10 @@ int cmd_process(const Job& job) {
       return fail("frame " + std::to_string(frame) + ": nothing to write (no input file " + input->path(frame) +
                   " and no node output)");
     const std::string path = out_pattern.path(frame);
-    if (Status s = write_frame(path, result, main_layer, out_opt); !s) return fail(s.message());
+    {
+      PhaseTimer timer(Phase::Write);
+      if (Status s = write_frame(path, result, main_layer, out_opt); !s) return fail(s.message());
+    }
     for (size_t i = 0; i < job.previews.size(); ++i) {
       const std::string layer = job.previews[i].layer.empty() ? main_layer : job.previews[i].layer;
       if (Status s = write_preview(preview_patterns[i].path(frame), result, layer); !s) return fail(s.message());
@@ -243,6 +279,15 @@ int cmd_process(const Job& job) {
             << job.output;
   for (const auto& p : job.previews) std::cout << ", preview " << p.path;
   std::cout << " in " << std::fixed << std::setprecision(2) << secs << " s\n";
+  if (job.verbose) {
+    // Per frame, summed over threads (bench/ parses this line).
+    auto ms = [&](int64_t ns) { return double(ns) / 1e6 / double(std::max<size_t>(1, frames.size())); };
+    std::cerr << std::fixed << std::setprecision(2) << "celfx: per frame: read " << ms(phase_ns(Phase::Read).load())
+              << " ms, colour " << ms(phase_ns(Phase::Colour).load()) << " ms, host copies "
+              << ms(host::copy_nanoseconds()) << " ms, render " << ms(phase_ns(Phase::Render).load())
+              << " ms, write " << ms(phase_ns(Phase::Write).load()) << " ms, total " << secs * 1000.0 / double(frames.size())
+              << " ms\n";
+  }
   return 0;
 }
 

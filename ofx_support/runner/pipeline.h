@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,8 +44,10 @@ struct Stack {
 struct OutputLayer {
   std::string name;
   std::vector<std::string> channels;
+  StorageType storage = StorageType::Half;  ///< how the node wants it written
 };
-/// Parses the hidden "celfxOutputLayers" value "name:R,G,B,A;N:X,Y,Z".
+/// Parses the hidden "celfxOutputLayers" value "name:R,G,B,A;N:X,Y,Z:float"
+/// (a third field names the storage, half when absent).
 std::vector<OutputLayer> parse_output_layers(const std::string& spec);
 
 class Pipeline {
@@ -54,6 +57,7 @@ class Pipeline {
     int threads = 0;
     bool gpu = false;
     bool verbose = false;
+    std::optional<StorageType> node_storage;  ///< instead of what each node declares
     std::function<void(const std::string&)> log;  ///< verbose lines and plugin messages
   };
 
@@ -80,6 +84,7 @@ class Pipeline {
   std::vector<std::unique_ptr<Node>> nodes_;
   std::vector<std::unique_ptr<FrameReader>> attached_;
   Roi display_window_;  ///< of the first input frame: every frame must match
+  std::vector<host::PlaneInfo> input_planes_;  ///< the first input frame's layers of 1-4 channels
 
   std::mutex mutex_;
   using StackFuture = std::shared_future<std::pair<Status, std::shared_ptr<const Stack>>>;

@@ -122,6 +122,115 @@ TEST(CelfxCli, NodeAddsItsLayerBesideTheInput) {
   EXPECT_TRUE(s.find("blur")->image.bounds().contains(Roi(-5, -5, 405, 333)));
 }
 
+size_t count(const std::string& hay, const std::string& needle) {
+  size_t n = 0;
+  for (size_t at = hay.find(needle); at != std::string::npos; at = hay.find(needle, at + 1)) ++n;
+  return n;
+}
+
+// The adapter logs every render action it runs ("<node>: render <layers>"),
+// which -v prints: ShadowCaster's three layers come from one action per
+// frame, and without the multi-plane suite from one per layer, with the same
+// pixels.
+TEST(CelfxCli, EveryNodeRendersOncePerFrame) {
+  const std::string a = out("once.#.exr"), b = out("per_layer.#.exr");
+  const std::string cmd = "-v '" + kData + "/characters/tux_small/walk-@.png' --frames 0-1 --fx org.celfx.ShadowCaster -o ";
+  CliRun planes = run_celfx(cmd + "'" + a + "'");
+  ASSERT_EQ(planes.code, 0) << planes.output;
+  EXPECT_EQ(count(planes.output, "ShadowCaster: render "), 2u) << planes.output;
+  EXPECT_EQ(count(planes.output, "ShadowCaster: render shadow,character,comp (planes)"), 2u) << planes.output;
+  CliRun fallback = run_celfx(cmd + "'" + b + "'", "CELFX_HOST_NO_MULTIPLANE=1");
+  ASSERT_EQ(fallback.code, 0) << fallback.output;
+  EXPECT_EQ(count(fallback.output, "ShadowCaster: render "), 6u) << fallback.output;
+  for (const char* f : {"0", "1"}) {
+    test::CompareResult cmp;
+    test::CompareThresholds exact;
+    exact.fail = 0;
+    ASSERT_TRUE(test::compare_layer_sets(cmp, read(kOut + "/once." + f + ".exr"), read(kOut + "/per_layer." + f + ".exr"),
+                                         exact)
+                    .is_ok());
+    EXPECT_TRUE(cmp.pass) << cmp.report();
+    EXPECT_GE(cmp.channels.size(), 16u);
+  }
+}
+
+// Node outputs are stored as their nodes declare (half for ShadowCaster's
+// colour and mattes); -d overrides every layer, --node-type node outputs.
+TEST(CelfxCli, LayersAreStoredAsTheirNodesDeclare) {
+  const std::string in = "'" + kData + "/characters/tux_small/walk-0.png' --fx org.celfx.ShadowCaster -o ";
+  const std::string a = out("declared.exr"), b = out("all_float.exr"), c = out("nodes_float.exr");
+  ASSERT_EQ(run_celfx(in + "'" + a + "'").code, 0);
+  ASSERT_EQ(run_celfx(in + "'" + b + "' -d float").code, 0);
+  ASSERT_EQ(run_celfx(in + "'" + c + "' --node-type float").code, 0);
+  const LayerSet declared = read(a), all_float = read(b), nodes_float = read(c);
+  for (const char* l : {"shadow", "character", "comp"}) {
+    ASSERT_NE(declared.find(l), nullptr) << l;
+    EXPECT_EQ(declared.find(l)->storage, StorageType::Half) << l;
+    EXPECT_EQ(all_float.find(l)->storage, StorageType::Float) << l;
+    EXPECT_EQ(nodes_float.find(l)->storage, StorageType::Float) << l;
+  }
+  EXPECT_EQ(all_float.find("rgba")->storage, StorageType::Float);
+  EXPECT_EQ(nodes_float.find("rgba")->storage, declared.find("rgba")->storage);  // inputs keep theirs
+}
+
+// A proxy render with --proxy-layers writes the input's layers too,
+// resampled to the scale, beside the node's.
+TEST(CelfxCli, ProxyKeepsTheInputLayersResampled) {
+  const std::string o = out("proxy_layers.exr");
+  CliRun r = run_celfx("'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur size=3,3 --scale 0.5 --proxy-layers -o '" +
+                       o + "'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  LayerSet s = read(o);
+  ASSERT_NE(s.find("rgba"), nullptr);
+  ASSERT_NE(s.find("blur"), nullptr);
+  EXPECT_EQ(s.display_window, Roi(0, 0, 200, 164));
+  EXPECT_TRUE(s.find("rgba")->image.bounds().contains(Roi(0, 0, 200, 164)));  // one part: the union of the layers
+  EXPECT_GT(s.find("rgba")->image.cview().pixel(100, 82)[3], 0.0f);
+  CliRun plain = run_celfx("'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur --scale 0.5 -o '" + o + "'");
+  ASSERT_EQ(plain.code, 0) << plain.output;
+  EXPECT_EQ(read(o).find("rgba"), nullptr);
+}
+
+// ShadowCaster's camera frames the project (the input's display window): a
+// character cropped to its bounding box casts the same shadow.
+TEST(CelfxCli, ACroppedCharacterDoesNotMoveTheCamera) {
+  const std::string full = out("char_full.exr"), crop = out("char_crop.exr");
+  ASSERT_EQ(run_celfx("'" + kData + "/characters/tux_small/walk-0.png' -o '" + full + "'").code, 0);
+  LayerSet s = read(full);
+  Layer* rgba = s.find("rgba");
+  ASSERT_NE(rgba, nullptr);
+  const Roi box(50, 0, 120, 80);  // holds every opaque pixel of the walk frame
+  ASSERT_TRUE(rgba->image.bounds().contains(box));
+  Image cropped(box, 4);
+  for (int y = box.y1; y < box.y2; ++y)
+    for (int x = box.x1; x < box.x2; ++x)
+      for (int c = 0; c < 4; ++c) cropped.pixel(x, y)[c] = rgba->image.pixel(x, y)[c];
+  int outside = 0;  // the crop drops nothing opaque
+  const Roi b = rgba->image.bounds();
+  for (int y = b.y1; y < b.y2; ++y)
+    for (int x = b.x1; x < b.x2; ++x) outside += !box.contains(Roi(x, y, x + 1, y + 1)) && rgba->image.pixel(x, y)[3] > 0;
+  ASSERT_EQ(outside, 0);
+  rgba->image = std::move(cropped);
+  ASSERT_TRUE(write_layers(crop, s).is_ok());
+  const std::string a = out("cam_full.exr"), c = out("cam_crop.exr");
+  ASSERT_EQ(run_celfx("'" + full + "' --fx org.celfx.ShadowCaster --node-type float -o '" + a + "'").code, 0);
+  ASSERT_EQ(run_celfx("'" + crop + "' --fx org.celfx.ShadowCaster --node-type float -o '" + c + "'").code, 0);
+  const LayerSet la = read(a), lc = read(c);
+  const Layer* sa = la.find("shadow");
+  const Layer* sc = lc.find("shadow");
+  ASSERT_TRUE(sa && sc);
+  const Roi common = roi_intersection(sa->image.bounds(), sc->image.bounds());
+  ASSERT_FALSE(common.empty());
+  int differ = 0, shadow = 0;
+  for (int y = common.y1; y < common.y2; ++y)
+    for (int x = common.x1; x < common.x2; ++x) {
+      differ += std::fabs(sa->image.pixel(x, y)[3] - sc->image.pixel(x, y)[3]) > 1e-5f;
+      shadow += sa->image.pixel(x, y)[3] > 0.1f;
+    }
+  EXPECT_GT(shadow, 20);
+  EXPECT_EQ(differ, 0);
+}
+
 TEST(CelfxCli, SameOutputOnAnyThreadCount) {
   const std::string a = out("t1.exr"), b = out("t2.exr");
   const std::string in = "'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur size=7,5 -o ";
