@@ -300,6 +300,18 @@ Status toon_shade(const ShadeOutputs& out, const ShadeInputs& in, const ShadePar
   return Status::ok();
 }
 
+std::array<float, 3> orientation_colour(double vx, double vy) {
+  const double sat = std::min(1.0, std::hypot(vx, vy));
+  double hue = sat > 0 ? std::atan2(vy, vx) * 180.0 / kPi : 0.0;
+  if (hue < 0) hue += 360.0;
+  // HSV with value 1: channel = 1 - sat * clamp(min(k, 4 - k), 0, 1), k = (n + hue / 60) mod 6.
+  auto f = [hue](double n) {
+    const double k = std::fmod(n + hue / 60.0, 6.0);
+    return std::clamp(std::min(k, 4.0 - k), 0.0, 1.0);
+  };
+  return {float(1.0 - sat * f(5)), float(1.0 - sat * f(3)), float(1.0 - sat * f(1))};
+}
+
 void sphere_normals(ImageView dst, double cx, double cy, double r) {
   const Roi& b = dst.bounds();
   for (int y = b.y1; y < b.y2; ++y)

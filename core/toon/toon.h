@@ -138,6 +138,11 @@ struct ShadeOutputs {
 Status toon_shade(const ShadeOutputs& out, const ShadeInputs& in, const ShadeParams& p, const Roi& roi = {},
                   int nthreads = 0, const std::function<bool()>& aborted = {});
 
+/// Colour wheel of Fig. 4-3 for a 2D vector (vx, vy) (x right, y up): hue is
+/// the direction (0 deg, +x: red; 120 deg: green; 240 deg: blue), saturation
+/// the length clamped to 1 (a zero vector is white), value 1. Straight RGB in [0, 1].
+std::array<float, 3> orientation_colour(double vx, double vy);
+
 /// Normals of a sphere of radius r (pixels) centred at (cx, cy), written as
 /// unit N into channels 0-2 of dst over its bounds; outside the disc
 /// N = (0, 0, 1) and channel 3 (when present) is the disc's coverage (0/1).

@@ -294,3 +294,17 @@ TEST(Toon, LinesAreDrawnOverAndBadInputsNamed) {
   EXPECT_FALSE(validate(params_with({})));
   EXPECT_FALSE(validate(params_with({directional(0, 0, 0)})));
 }
+
+TEST(Toon, OrientationColourWheel) {
+  auto near3 = [](std::array<float, 3> c, float r, float g, float b) {
+    EXPECT_NEAR(c[0], r, 1e-6);
+    EXPECT_NEAR(c[1], g, 1e-6);
+    EXPECT_NEAR(c[2], b, 1e-6);
+  };
+  near3(orientation_colour(1, 0), 1, 0, 0);
+  near3(orientation_colour(std::cos(2 * M_PI / 3), std::sin(2 * M_PI / 3)), 0, 1, 0);
+  near3(orientation_colour(std::cos(4 * M_PI / 3), std::sin(4 * M_PI / 3)), 0, 0, 1);
+  near3(orientation_colour(0, 0), 1, 1, 1);
+  near3(orientation_colour(0.5, 0), 1, 0.5f, 0.5f);
+  near3(orientation_colour(-3, 0), 0, 1, 1);
+}

@@ -1,0 +1,187 @@
+// SPDX-License-Identifier: Apache-2.0
+// AutoShade glue: fetches the clips, solves the geometry once per frame
+// (core/autoshade, or the Normals clip), and shades it (core/toon). No
+// shading or geometry algorithm lives here.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "core/algo/parallel.h"
+#include "core/toon/toon.h"
+#include "ofx_support/plugin/bundle.h"
+#include "plugins/AutoShade/geometry.h"
+#include "plugins/AutoShade/schema.h"
+
+namespace celfx::autoshade_node {
+namespace {
+
+toon::ShadeParams checked_params(const ParamValues& v) {
+  toon::ShadeParams p = shade_params(v);
+  if (Status s = toon::validate(p); !s) throw Error("AutoShade: " + s.message(), StatusCode::BadParam);
+  return p;
+}
+
+std::string dims(const Roi& r) {
+  return std::to_string(r.width()) + "x" + std::to_string(r.height()) + " at (" + std::to_string(r.x1) + ", " +
+         std::to_string(r.y1) + ")";
+}
+
+// Fast hash of pixels and bounds (64-bit words): the cache key of a frame's geometry.
+uint64_t hash_pixels(ConstImageView v, uint64_t h) {
+  auto mix = [&h](uint64_t w) {
+    h ^= w + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    h *= 0xff51afd7ed558ccdull;
+  };
+  const Roi& r = v.bounds();
+  mix(uint64_t(uint32_t(r.x1)) << 32 | uint32_t(r.y1));
+  mix(uint64_t(uint32_t(r.x2)) << 32 | uint32_t(r.y2));
+  mix(uint64_t(v.nchannels()));
+  if (!v.valid() || !v.origin()) return h;
+  const size_t n = size_t(r.width()) * size_t(v.nchannels());
+  for (int y = r.y1; y < r.y2; ++y) {
+    const float* p = v.pixel(r.x1, y);
+    size_t i = 0;
+    for (; i + 2 <= n; i += 2) {
+      uint64_t w;
+      std::memcpy(&w, p + i, 8);
+      mix(w);
+    }
+    if (i < n) {
+      uint32_t w;
+      std::memcpy(&w, p + i, 4);
+      mix(w);
+    }
+  }
+  return h;
+}
+
+uint64_t hash_double(double d, uint64_t h) {
+  uint64_t w;
+  std::memcpy(&w, &d, 8);
+  return (h ^ (w + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2))) * 0xff51afd7ed558ccdull;
+}
+
+void clear(ImageView dst, const Roi& window) {
+  for (int y = window.y1; y < window.y2; ++y)
+    std::memset(dst.pixel(window.x1, y), 0, size_t(window.width()) * size_t(dst.nchannels()) * sizeof(float));
+}
+
+// Channel 0..n-1 of `src` over `window` into dst (0 where src has none).
+void copy_channels(ImageView dst, ConstImageView src, const Roi& window, int nthreads) {
+  parallel_for(window.y1, window.y2, nthreads, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = window.x1; x < window.x2; ++x) {
+        float* d = dst.pixel(x, y);
+        const float* s = src.pixel_checked(x, y);
+        for (int c = 0; c < dst.nchannels(); ++c) d[c] = (s && c < src.nchannels()) ? s[c] : 0.0f;
+      }
+  });
+}
+
+class AutoShadeEffect final : public Effect {
+ public:
+  // The output covers the Flats (the default); every clip is read whole,
+  // because the solve needs the whole frame.
+  void regions_of_interest(const ActionContext& ctx, const Roi& /*window*/, RoiMap& rois) const override {
+    for (auto& [clip, roi] : rois) roi = ctx.inputs->region_of_definition(clip, ctx.time);
+  }
+
+  void render(const RenderContext& ctx, const std::string& layer, ImageView dst) override {
+    const toon::ShadeParams p = checked_params(*ctx.params);
+    const Roi rod = ctx.inputs->region_of_definition(kSource, ctx.time);
+    std::optional<InputImage> flats = rod.empty() ? std::nullopt : ctx.inputs->fetch(kSource, ctx.time, rod);
+    if (!flats) {
+      clear(dst, ctx.window);
+      return;
+    }
+    if (flats->view.nchannels() != 4) throw Error("AutoShade: the Flats (Source) clip must be RGBA", StatusCode::BadInput);
+
+    auto fetch_whole = [&](const char* clip) -> std::optional<InputImage> {
+      if (!ctx.inputs->connected(clip)) return std::nullopt;
+      const Roi r = ctx.inputs->region_of_definition(clip, ctx.time);
+      if (r.empty()) return std::nullopt;
+      auto img = ctx.inputs->fetch(clip, ctx.time, r);
+      if (img && img->view.nchannels() != 4)
+        throw Error(std::string("AutoShade: the ") + clip + " clip must be RGBA", StatusCode::BadInput);
+      return img;
+    };
+    auto registered = [&](const char* clip, const std::optional<InputImage>& img) {
+      if (img && img->view.bounds() != flats->view.bounds())
+        throw Error(std::string("AutoShade: the ") + clip + " clip (" + dims(img->view.bounds()) +
+                        ") must be registered with Flats (" + dims(flats->view.bounds()) + "): same size and place",
+                    StatusCode::BadInput);
+    };
+    GeometryInputs gin;
+    gin.flats = flats->view;
+    std::optional<InputImage> lines = fetch_whole(kLines), guides = fetch_whole(kGuides), hair = fetch_whole(kHair),
+                              normals = fetch_whole(kNormals), ramp = fetch_whole(kRamp);
+    registered(kLines, lines);
+    registered(kGuides, guides);
+    registered(kHair, hair);
+    registered(kNormals, normals);
+    if (lines) gin.lines = lines->view;
+    if (guides) gin.guides = guides->view;
+    if (hair) gin.hair = hair->view;
+    if (normals) gin.normals = normals->view;
+    if (!lines && !normals)
+      throw Error("AutoShade: connect the Lines clip (line art registered with Flats), or a Normals clip to relight",
+                  StatusCode::BadInput);
+    const GeometryParams gp = geometry_params(*ctx.params);
+
+    std::shared_ptr<const Geometry> geo = geometry(ctx, gin, gp);
+    const Roi& w = ctx.window;
+    if (layer == kNormalsLayer) return copy_channels(dst, geo->normals.cview(), w, ctx.nthreads);
+    if (layer == kHeightLayer) return copy_channels(dst, geo->height.cview(), w, ctx.nthreads);
+    if (layer == kVectorsLayer) return copy_channels(dst, geo->vectors.cview(), w, ctx.nthreads);
+
+    toon::ShadeInputs in;
+    in.normals = geo->normals.cview();
+    in.height = geo->height.cview();
+    in.flats = flats->view;
+    if (ramp) in.ramp = ramp->view;
+    in.lines = geo->lines.cview();
+    toon::ShadeOutputs out;
+    if (layer == kShadeLayer) out.shade = dst;
+    else if (layer == kHighlightLayer) out.highlight = dst;
+    else out.shaded = dst;
+    Status s = toon::toon_shade(out, in, p, w, ctx.nthreads, ctx.aborted);
+    if (s.code() == StatusCode::Aborted) throw Error(s);
+    if (!s) throw Error("AutoShade: " + s.message(), s.code());
+    ctx.progress(1.0);
+  }
+
+ private:
+  // The frame's geometry, solved once for every layer and tile of a frame:
+  // keyed by the inputs' pixels and the geometry parameters.
+  std::shared_ptr<const Geometry> geometry(const RenderContext& ctx, const GeometryInputs& in,
+                                           const GeometryParams& gp) {
+    uint64_t key = 1469598103934665603ull;
+    for (ConstImageView v : {in.flats, in.lines, in.guides, in.hair, in.normals}) key = hash_pixels(v, key);
+    for (double d : geometry_params_key(gp)) key = hash_double(d, key);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (geometry_ && key_ == key) return geometry_;
+    auto g = std::make_shared<Geometry>();
+    Status s = solve_geometry(*g, in, gp, ctx.nthreads, ctx.aborted);
+    if (s.code() == StatusCode::Aborted) throw Error(s);
+    if (!s) throw Error("AutoShade: " + s.message(), s.code());
+    geometry_ = std::move(g);
+    key_ = key;
+    return geometry_;
+  }
+
+  std::mutex mutex_;
+  std::shared_ptr<const Geometry> geometry_;
+  uint64_t key_ = 0;
+};
+
+}  // namespace
+}  // namespace celfx::autoshade_node
+
+namespace celfx::ofx {
+std::vector<EffectFactory> bundle_effects() {
+  return {EffectFactory{autoshade_node::describe, [] { return std::make_unique<autoshade_node::AutoShadeEffect>(); }}};
+}
+}  // namespace celfx::ofx
