@@ -84,6 +84,14 @@ Status normals_from_clip(Geometry& g, const GeometryInputs& in, int nthreads) {
   return Status::ok();
 }
 
+bool any_coverage(ConstImageView flats) {
+  const Roi& b = flats.bounds();
+  for (int y = b.y1; y < b.y2; ++y)
+    for (int x = b.x1; x < b.x2; ++x)
+      if (flats.pixel(x, y)[3] > 0) return true;
+  return false;
+}
+
 // The surface from the line art: core/autoshade (regions, initial vectors,
 // vector inpainting, integration).
 Status solve_surface(Geometry& g, const GeometryInputs& in, const GeometryParams& p, int nthreads,
@@ -116,6 +124,12 @@ Status solve_geometry(Geometry& g, const GeometryInputs& in, const GeometryParam
   else g.lines = Image(in.flats.bounds(), 4);
   if (in.normals.valid()) {
     if (Status s = normals_from_clip(g, in, nthreads); !s) return s;
+  } else if (!any_coverage(in.flats)) {
+    // No character: no surface to solve; N faces the viewer, height 0.
+    g.normals = Image(in.flats.bounds(), 3);
+    g.height = Image(in.flats.bounds(), 1);
+    for (int y = g.normals.bounds().y1; y < g.normals.bounds().y2; ++y)
+      for (int x = g.normals.bounds().x1; x < g.normals.bounds().x2; ++x) g.normals.pixel(x, y)[2] = 1.0f;
   } else {
     if (Status s = solve_surface(g, in, p, nthreads, aborted); !s) return s;
   }

@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: Apache-2.0
+// AutoShade run through celfx as a user runs it: real files, the real bundle.
+// Bad input gives a defined result, or a message naming the clip with a
+// non-zero exit and no output file.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <sys/wait.h>
+
+#include "core/io/exr_io.h"
+
+namespace fs = std::filesystem;
+using namespace celfx;
+
+namespace {
+
+const std::string kData = std::string(CELFX_TEST_DATA) + "/lineart/synthetic";
+const std::string kOut = std::string(CELFX_TEST_OUT) + "/autoshade_cli";
+
+struct CliRun {
+  int code = -1;
+  std::string output;
+};
+
+CliRun run_celfx(const std::string& args) {
+  fs::create_directories(kOut);
+  const std::string cmd = "OFX_PLUGIN_PATH='" + std::string(CELFX_BUNDLE_DIR) + "' OCIO= '" +
+                          std::string(CELFX_BIN_DIR) + "/celfx' --no-progress " + args + " 2>&1";
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string out(const std::string& name) {
+  const std::string p = kOut + "/" + name;
+  fs::remove(p);
+  return p;
+}
+
+bool contains(const std::string& hay, const std::string& needle) { return hay.find(needle) != std::string::npos; }
+
+LayerSet read(const std::string& path) {
+  LayerSet s;
+  Status st = read_layers(s, path);
+  EXPECT_TRUE(st.is_ok()) << st.message();
+  return s;
+}
+
+// An RGBA float EXR of w x h filled with `fill` (alpha included); pixel
+// (w/2, h/2) channel 1 set to `poison` when it is not 0.
+std::string write_rgba(const std::string& name, int w, int h, float fill, float poison = 0.0f) {
+  LayerSet s;
+  s.display_window = Roi(0, 0, w, h);
+  Layer l;
+  l.name = "rgba";
+  l.channels = {"R", "G", "B", "A"};
+  l.storage = StorageType::Float;
+  l.image = Image(Roi(0, 0, w, h), 4);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 4; ++c) l.image.pixel(x, y)[c] = fill;
+  if (poison != 0.0f) l.image.pixel(w / 2, h / 2)[1] = poison;
+  s.layers.push_back(std::move(l));
+  const std::string path = kOut + "/" + name;
+  fs::create_directories(kOut);
+  EXPECT_TRUE(write_layers(path, s).is_ok());
+  return path;
+}
+
+const std::string kFx = " --fx org.celfx.AutoShade";
+
+}  // namespace
+
+TEST(AutoShadeCli, LinesOfAnotherSizeAreRefusedNamingTheClip) {
+  const std::string lines = write_rgba("lines_64.exr", 64, 64, 0.0f);
+  const std::string o = out("mismatch.exr");
+  const CliRun r = run_celfx(kData + "/blob_flats.png" + kFx + " --clip Lines=" + lines + " -o " + o);
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "Lines")) << r.output;
+  // celfx refuses it before the node sees it; a host that passes it on gets
+  // the node's own "must be registered with Flats".
+  EXPECT_TRUE(contains(r.output, "differs") || contains(r.output, "registered with Flats")) << r.output;
+  EXPECT_FALSE(fs::exists(o));
+}
+
+TEST(AutoShadeCli, NoLinesAndNoNormalsIsRefused) {
+  const std::string o = out("nolines.exr");
+  const CliRun r = run_celfx(kData + "/blob_flats.png" + kFx + " -o " + o);
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "Lines clip")) << r.output;
+  EXPECT_FALSE(fs::exists(o));
+}
+
+TEST(AutoShadeCli, NanInRampOrNormalsIsRefusedNamingTheInput) {
+  const std::string flats = kData + "/sphere_flats.png";
+  const std::string normals = kData + "/sphere_normals.exr";
+  const std::string bad_ramp = write_rgba("ramp_nan.exr", 4, 2, 0.5f, NAN);
+  std::string o = out("nan_ramp.exr");
+  CliRun r = run_celfx(flats + kFx + " --clip Normals=" + normals + " --clip Ramp=" + bad_ramp + " -o " + o);
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "ramp_nan.exr")) << r.output;
+  EXPECT_TRUE(contains(r.output, "NaN")) << r.output;
+  EXPECT_FALSE(fs::exists(o));
+
+  const std::string bad_normals = write_rgba("normals_nan.exr", 96, 96, 0.5f, NAN);
+  o = out("nan_normals.exr");
+  r = run_celfx(flats + kFx + " --clip Normals=" + bad_normals + " -o " + o);
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "normals_nan.exr")) << r.output;
+  EXPECT_FALSE(fs::exists(o));
+}
+
+TEST(AutoShadeCli, NoRegionsGiveTheLinesAlone) {
+  const std::string empty = write_rgba("empty_flats.exr", 128, 128, 0.0f);
+  const std::string o = out("noregions.exr");
+  const CliRun r = run_celfx(empty + kFx + " --clip Lines=" + kData + "/blob_lines.png -o " + o);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const LayerSet s = read(o);
+  const Layer* shade = s.find("shade");
+  const Layer* shaded = s.find("shaded");
+  const Layer* n = s.find("N");
+  ASSERT_TRUE(shade && shaded && n);
+  double shade_sum = 0, line_alpha = 0;
+  for (int y = 0; y < 128; ++y)
+    for (int x = 0; x < 128; ++x) {
+      shade_sum += shade->image.pixel(x, y)[0];
+      line_alpha += shaded->image.pixel(x, y)[3];
+      EXPECT_EQ(n->image.pixel(x, y)[2], 1.0f) << "no surface: N faces the viewer";
+    }
+  EXPECT_EQ(shade_sum, 0.0);
+  EXPECT_GT(line_alpha, 100.0) << "the lines are drawn";
+}
+
+TEST(AutoShadeCli, EmptyLinesStillShadeTheFlats) {
+  const std::string lines = write_rgba("empty_lines.exr", 128, 128, 0.0f);
+  const std::string o = out("emptylines.exr");
+  const CliRun r = run_celfx(kData + "/blob_flats.png" + kFx + " --clip Lines=" + lines + " -o " + o);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const LayerSet s = read(o);
+  const Layer* n = s.find("N");
+  ASSERT_TRUE(n);
+  for (int y = 0; y < 128; ++y)
+    for (int x = 0; x < 128; ++x) {
+      const float* p = n->image.pixel(x, y);
+      ASSERT_TRUE(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]));
+      EXPECT_NEAR(p[0] * p[0] + p[1] * p[1] + p[2] * p[2], 1.0, 1e-4);
+    }
+}
+
+TEST(AutoShadeCli, SamePixelsOnOneAndTwoThreads) {
+  const std::string args = kData + "/blob_flats.png" + kFx + " --clip Lines=" + kData + "/blob_lines.png";
+  const std::string o1 = out("t1.exr"), o2 = out("t2.exr");
+  ASSERT_EQ(run_celfx(args + " --threads 1 -o " + o1).code, 0);
+  ASSERT_EQ(run_celfx(args + " --threads 2 -o " + o2).code, 0);
+  const LayerSet a = read(o1), b = read(o2);
+  ASSERT_EQ(a.layers.size(), b.layers.size());
+  for (size_t i = 0; i < a.layers.size(); ++i) {
+    const Image& ia = a.layers[i].image;
+    const Image& ib = b.layers[i].image;
+    ASSERT_EQ(ia.bounds(), ib.bounds());
+    EXPECT_EQ(0, std::memcmp(ia.data(), ib.data(), ia.npixels_bytes())) << a.layers[i].name;
+  }
+}
+
+TEST(AutoShadeCli, BadParameterIsNamed) {
+  const std::string o = out("badparam.exr");
+  const CliRun r = run_celfx(kData + "/sphere_flats.png" + kFx + " lightDirection=0,0,0 --clip Normals=" + kData +
+                             "/sphere_normals.exr -o " + o);
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "light 1: direction")) << r.output;
+  EXPECT_FALSE(fs::exists(o));
+}
