@@ -57,9 +57,9 @@ LayerSet read(const std::string& path) {
 
 // An RGBA float EXR of w x h filled with `fill` (alpha included); pixel
 // (w/2, h/2) channel 1 set to `poison` when it is not 0.
-std::string write_rgba(const std::string& name, int w, int h, float fill, float poison = 0.0f) {
+std::string write_rgba(const std::string& name, int w, int h, float fill, float poison = 0.0f, Roi frame = {}) {
   LayerSet s;
-  s.display_window = Roi(0, 0, w, h);
+  s.display_window = frame.empty() ? Roi(0, 0, w, h) : frame;
   Layer l;
   l.name = "rgba";
   l.channels = {"R", "G", "B", "A"};
@@ -103,7 +103,7 @@ TEST(AutoShadeCli, NoLinesAndNoNormalsIsRefused) {
 TEST(AutoShadeCli, NanInRampOrNormalsIsRefusedNamingTheInput) {
   const std::string flats = kData + "/sphere_flats.png";
   const std::string normals = kData + "/sphere_normals.exr";
-  const std::string bad_ramp = write_rgba("ramp_nan.exr", 4, 2, 0.5f, NAN);
+  const std::string bad_ramp = write_rgba("ramp_nan.exr", 4, 2, 0.5f, NAN, Roi(0, 0, 96, 96));
   std::string o = out("nan_ramp.exr");
   CliRun r = run_celfx(flats + kFx + " --clip Normals=" + normals + " --clip Ramp=" + bad_ramp + " -o " + o);
   EXPECT_NE(r.code, 0) << r.output;

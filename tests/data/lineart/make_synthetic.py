@@ -180,6 +180,10 @@ def ramp():
             row += bytes([round(255 * v * k) for v in c] + [255])
         rows.append(row)
     write_png(f"{OUT}/ramp_4x2.png", 4, 2, rows)
+    # celfx wants every clip in the input's frame (display window): the same
+    # texture as the 4x2 data window of a 96x96 frame.
+    subprocess.run(["oiiotool", f"{OUT}/ramp_4x2.png", "-d", "half", "--fullsize", "96x96+0+0", "--compression", "zip",
+                    "-o", f"{OUT}/ramp_4x2_in96.exr"], check=True)
 
 
 if __name__ == "__main__":
