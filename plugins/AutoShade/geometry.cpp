@@ -8,25 +8,38 @@
 #include "core/algo/parallel.h"
 #include "core/toon/toon.h"
 #include "plugins/AutoShade/schema.h"
+#if CELFX_HAVE_AUTOSHADE_CORE
+#include "core/autoshade/autoshade.h"
+#endif
 
 namespace celfx::autoshade_node {
 
 GeometryParams geometry_params(const ParamValues& v) {
   GeometryParams p;
   p.lines_from = v.choice(kLinesFrom);
+  p.line_threshold = v.real(kLineThreshold);
   p.tolerance = v.real(kTolerance);
+  p.min_region = v.integer(kMinRegion);
   p.model = v.choice(kModel);
+  p.pattern = v.choice(kPattern);
+  p.interior = v.choice(kInterior);
   p.magnitude = v.real(kMagnitude);
   p.rotation_deg = v.real(kRotation);
+  p.interior_magnitude = v.real(kInteriorMagnitude);
+  p.tjunction_damping = v.real(kTJunctionDamping);
+  p.tjunction_radius = v.real(kTJunctionRadius);
   p.guide_magnitude = v.real(kGuideMagnitude);
   p.hair_magnitude = v.real(kHairMagnitude);
+  p.fidelity = v.real(kFidelity);
   p.height_scale = v.real(kHeightScale);
   return p;
 }
 
 std::vector<double> geometry_params_key(const GeometryParams& p) {
-  return {double(p.lines_from), p.tolerance,       double(p.model),  p.magnitude,
-          p.rotation_deg,       p.guide_magnitude, p.hair_magnitude, p.height_scale};
+  return {double(p.lines_from), p.line_threshold,     p.tolerance,         double(p.min_region),
+          double(p.model),      double(p.pattern),    double(p.interior),  p.magnitude,
+          p.rotation_deg,       p.interior_magnitude, p.tjunction_damping, p.tjunction_radius,
+          p.guide_magnitude,    p.hair_magnitude,     p.fidelity,          p.height_scale};
 }
 
 void lines_layer(Image& dst, ConstImageView lines, int lines_from) {
@@ -36,7 +49,7 @@ void lines_layer(Image& dst, ConstImageView lines, int lines_from) {
   if (lines_from == kLinesAuto) {
     for (int y = b.y1; y < b.y2 && !alpha; ++y)
       for (int x = b.x1; x < b.x2; ++x)
-        if (lines.pixel(x, y)[3] < 0.999f) { alpha = true; break; }
+        if (lines.pixel(x, y)[3] < 1.0f) { alpha = true; break; }
   }
   for (int y = b.y1; y < b.y2; ++y)
     for (int x = b.x1; x < b.x2; ++x) {
@@ -92,12 +105,66 @@ bool any_coverage(ConstImageView flats) {
   return false;
 }
 
+#if CELFX_HAVE_AUTOSHADE_CORE
+autoshade::AutoShadeGeometryParams core_params(const GeometryParams& p) {
+  autoshade::AutoShadeGeometryParams c;
+  c.flat_tolerance = float(p.tolerance);
+  c.min_region_pixels = p.min_region;
+  c.lines_from = p.lines_from == kLinesAlpha       ? autoshade::LinesFrom::Alpha
+                 : p.lines_from == kLinesLuminance ? autoshade::LinesFrom::Luminance
+                                                   : autoshade::LinesFrom::Auto;
+  c.line_threshold = float(p.line_threshold);
+  c.magnitude = float(p.magnitude);
+  c.rotation_deg = float(p.rotation_deg);
+  c.pattern = p.pattern == kPatternRampUp     ? autoshade::MagnitudePattern::RampUp
+              : p.pattern == kPatternRampDown ? autoshade::MagnitudePattern::RampDown
+              : p.pattern == kPatternTaper    ? autoshade::MagnitudePattern::Taper
+                                              : autoshade::MagnitudePattern::Constant;
+  c.interior = p.interior == kInteriorParallel ? autoshade::InteriorStrokes::Parallel
+               : p.interior == kInteriorIgnore ? autoshade::InteriorStrokes::Ignore
+                                               : autoshade::InteriorStrokes::Perpendicular;
+  c.interior_magnitude = float(p.interior_magnitude);
+  c.tjunction_damping = float(p.tjunction_damping);
+  c.tjunction_radius = float(p.tjunction_radius);
+  c.guide_magnitude = float(p.guide_magnitude);
+  c.hair_magnitude = float(p.hair_magnitude);
+  c.model = p.model == kModelHarmonic ? autoshade::InpaintModel::H1 : autoshade::InpaintModel::DivergenceFree;
+  c.fidelity = float(p.fidelity);
+  c.height_scale = float(p.height_scale);
+  return c;
+}
+#endif
+
 // The surface from the line art: core/autoshade (regions, initial vectors,
 // vector inpainting, integration).
 Status solve_surface(Geometry& g, const GeometryInputs& in, const GeometryParams& p, int nthreads,
                      const std::function<bool()>& aborted) {
+#if CELFX_HAVE_AUTOSHADE_CORE
+  autoshade::AutoShadeGeometry geo;
+  autoshade::AutoShadeOptionalInputs opt;
+  opt.guides = in.guides;
+  opt.hair = in.hair;
+  const autoshade::AutoShadeGeometryParams cp = core_params(p);
+  if (Status s = autoshade::validate(cp); !s) return Status::bad_param(s.message());
+  if (Status s = autoshade::estimate_surface(geo, in.flats, in.lines, opt, cp, nthreads, aborted); !s) return s;
+  g.normals = std::move(geo.normals);
+  g.height = std::move(geo.height);
+  // The orientation map of the inpainted vectors, over the character.
+  const Roi& b = in.flats.bounds();
+  g.vectors = Image(b, 4);
+  for (int y = b.y1; y < b.y2; ++y)
+    for (int x = b.x1; x < b.x2; ++x) {
+      const float a = std::clamp(in.flats.pixel(x, y)[3], 0.0f, 1.0f);
+      const float* c = geo.vectors.pixel(x, y);
+      float* d = g.vectors.pixel(x, y);
+      for (int k = 0; k < 3; ++k) d[k] = c[k] * a;
+      d[3] = a;
+    }
+  return Status::ok();
+#else
   (void)g, (void)in, (void)p, (void)nthreads, (void)aborted;
-  return Status::error("the surface solver (core/autoshade) is not built yet: connect a Normals clip");
+  return Status::error("built without the surface solver (core/autoshade): connect a Normals clip");
+#endif
 }
 
 void orientation_layer(Geometry& g, ConstImageView flats, int nthreads) {
@@ -133,7 +200,7 @@ Status solve_geometry(Geometry& g, const GeometryInputs& in, const GeometryParam
   } else {
     if (Status s = solve_surface(g, in, p, nthreads, aborted); !s) return s;
   }
-  orientation_layer(g, in.flats, nthreads);
+  if (in.normals.valid() || g.vectors.empty()) orientation_layer(g, in.flats, nthreads);
   return Status::ok();
 }
 

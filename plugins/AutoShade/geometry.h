@@ -22,12 +22,16 @@ struct GeometryInputs {
   ConstImageView normals;  ///< optional RGBA, unit normals in RGB
 };
 
+/// The geometry parameters, as the schema's choices and values (mapped onto
+/// core/autoshade's AutoShadeGeometryParams in geometry.cpp).
 struct GeometryParams {
   int lines_from = 0;  ///< LinesFrom of schema.h
-  double tolerance = 0.5;
-  int model = 0;       ///< Model of schema.h
-  double magnitude = 1, rotation_deg = 0, guide_magnitude = 1, hair_magnitude = 1;
-  double height_scale = 1;
+  double line_threshold = 0.5, tolerance = 0.04;
+  int min_region = 16;
+  int model = 0, pattern = 0, interior = 0;  ///< Model, Pattern, Interior of schema.h
+  double magnitude = 1, rotation_deg = 0, interior_magnitude = 0.5;
+  double tjunction_damping = 0.8, tjunction_radius = 12;
+  double guide_magnitude = 1, hair_magnitude = 1, fidelity = 20, height_scale = 1;
 };
 
 struct Geometry {
@@ -43,7 +47,7 @@ std::vector<double> geometry_params_key(const GeometryParams& p);
 
 /// Lines as drawn: premultiplied RGBA of the Lines clip when its lines are in
 /// the alpha, else black lines of coverage 1 - luminance. Auto takes the alpha
-/// unless the clip is opaque (alpha >= 0.999) everywhere.
+/// unless it is 1 everywhere (as core/autoshade reads the lines).
 void lines_layer(Image& dst, ConstImageView lines, int lines_from);
 
 /// Solves the frame's geometry. Messages name the clip at fault.

@@ -79,30 +79,55 @@ EffectDesc describe() {
                      true, {Components::RGBA}});
 
   auto& p = d.params;
-  // Lines and surface (§4.1.31-4.1.32).
+  // Lines and surface (§4.1.31-4.1.32; core/autoshade).
   p.push_back(ParamDesc::choice(kLinesFrom, "Lines From", {"Auto", "Alpha", "Luminance"}, kLinesAuto)
                   .on_page(kPageSurface)
                   .with_hint("Where the Lines clip holds its strokes: the alpha, or the darkness of opaque "
-                             "paper (1 - luminance). Auto: the alpha unless the clip is opaque everywhere."));
-  p.push_back(ParamDesc::real(kTolerance, "Line Tolerance", 0.5).range(0.001, 1).on_page(kPageSurface)
-                  .with_hint("Line coverage above which a pixel is a stroke (and splits regions)."));
+                             "paper (1 - luminance). Auto: the alpha unless it is 1 everywhere."));
+  p.push_back(ParamDesc::real(kLineThreshold, "Line Threshold", 0.5).range(0.001, 1).on_page(kPageSurface)
+                  .with_hint("Line strength from which a pixel is line art."));
+  p.push_back(ParamDesc::real(kTolerance, "Flat Tolerance", 0.04).range(0, 1).display(0, 0.3).on_page(kPageSurface)
+                  .with_hint("Largest channel difference from a region's colour (scene-linear) within one flat "
+                             "region: each connected area of one flat colour is one surface."));
+  p.push_back(ParamDesc::integer(kMinRegion, "Min Region", 16).range(1, 1000000).display(1, 500).on_page(kPageSurface)
+                  .with_hint("Regions of fewer pixels (antialiasing, specks) join their nearest region."));
   p.push_back(ParamDesc::choice(kModel, "Model", {"Divergence-free (eq. 4.2)", "Harmonic (eq. 4.1)"},
                                 kModelDivergenceFree)
                   .on_page(kPageSurface)
                   .with_hint("Vector inpainting: H1 with the divergence-free constraint on the tangent field "
-                             "(eq. 4.2, the thesis' model) or the plain harmonic extension (eq. 4.1)."));
+                             "t = (n2, -n1) (eq. 4.2, the thesis' model) or the plain harmonic extension (eq. 4.1)."));
   p.push_back(ParamDesc::real(kMagnitude, "Magnitude", 1).range(0, 100).display(0, 4).on_page(kPageSurface)
-                  .with_hint("Magnitude of the initial vectors on the strokes: how steep the surface falls "
-                             "at the lines (0: flat)."));
-  p.push_back(ParamDesc::real(kRotation, "Rotation", 0).range(-180, 180).on_page(kPageSurface)
-                  .with_hint("Rotation of the initial vectors in degrees: 0 perpendicular to the strokes "
-                             "(occluding contours), 90 parallel to them."));
+                  .with_hint("Slope of the initial vectors on region boundaries: how steeply the surface falls "
+                             "at the outlines (0: flat)."));
+  p.push_back(ParamDesc::real(kRotation, "Rotation", 0).range(-360, 360).display(-180, 180).on_page(kPageSurface)
+                  .with_hint("Rotates every initial stroke vector counter-clockwise, in degrees (Fig. 4-6)."));
+  p.push_back(ParamDesc::choice(kPattern, "Magnitude Pattern", {"Constant", "Ramp up", "Ramp down", "Taper"}, 0)
+                  .on_page(kPageSurface)
+                  .with_hint("Magnitude along each stroke (Fig. 4-6): constant, rising or falling from its start, "
+                             "or 0 at both ends."));
+  p.push_back(ParamDesc::choice(kInterior, "Interior Strokes", {"Perpendicular", "Parallel", "Ignore"}, 0)
+                  .on_page(kPageSurface)
+                  .with_hint("Vectors on strokes inside a region: perpendicular to the stroke (a fold), along it, "
+                             "or none."));
+  p.push_back(ParamDesc::real(kInteriorMagnitude, "Interior Magnitude", 0.5).range(0, 100).display(0, 4)
+                  .on_page(kPageSurface).with_hint("Slope of the vectors on interior strokes."));
+  p.push_back(ParamDesc::real(kTJunctionDamping, "T-junction Damping", 0.8).range(0, 1).on_page(kPageSurface)
+                  .with_hint("Fraction of the magnitude removed on the occluded contour at a T-junction, so "
+                             "it does not disturb the contour in front (section 4.1.31)."));
+  p.push_back(ParamDesc::real(kTJunctionRadius, "T-junction Radius", 12).range(0, 10000).display(0, 100)
+                  .spatial().on_page(kPageSurface)
+                  .with_hint("Pixels along the occluded contour over which the damping fades out."));
   p.push_back(ParamDesc::real(kGuideMagnitude, "Guide Magnitude", 1).range(0, 100).display(0, 4)
-                  .on_page(kPageSurface).with_hint("Magnitude of the initial vectors on Guides strokes."));
+                  .on_page(kPageSurface)
+                  .with_hint("Slope of a Guides pixel of alpha 1 (its RGB gives the direction on the colour "
+                             "wheel)."));
   p.push_back(ParamDesc::real(kHairMagnitude, "Hair Magnitude", 1).range(0, 100).display(0, 4)
-                  .on_page(kPageSurface).with_hint("Magnitude of the tangent vectors on the hair skeletons."));
+                  .on_page(kPageSurface)
+                  .with_hint("Slope of the tangent vectors along the skeletons of the Hair matte's locks."));
+  p.push_back(ParamDesc::real(kFidelity, "Fidelity", 20).range(0.001, 1e6).display(1, 100).on_page(kPageSurface)
+                  .with_hint("Eta of eqs. 4.1/4.2: weight of the initial vectors against smoothness."));
   p.push_back(ParamDesc::real(kHeightScale, "Height Scale", 1).range(0, 1e3).display(0, 4).on_page(kPageSurface)
-                  .with_hint("Scales the height layer (and the surface point lights see)."));
+                  .with_hint("Multiplies the heights; the normals tilt with it."));
 
   for (int i = 0; i < kMaxLights; ++i) add_light(p, i);
 
@@ -111,7 +136,7 @@ EffectDesc describe() {
                   .with_hint("s = N.L below which the default ramp gives shade."));
   p.push_back(ParamDesc::real(kHighlightThreshold, "Highlight Threshold", 0.93).range(-1, 1).on_page(kPageRamp)
                   .with_hint("s above which the Band highlight style gives highlight."));
-  p.push_back(ParamDesc::real(kLineThreshold, "Rim Line Threshold", 0).range(0, 1).on_page(kPageRamp)
+  p.push_back(ParamDesc::real(kRimThreshold, "Rim Line Threshold", 0).range(0, 1).on_page(kPageRamp)
                   .with_hint("t = N.E below which the ramp gives the line colour (a rim line at the silhouette; "
                              "0: none, the drawn lines are enough)."));
   p.push_back(ParamDesc::real(kSoftness, "Band Softness", 0.02).range(0, 1).display(0, 0.3).on_page(kPageRamp)
@@ -122,7 +147,7 @@ EffectDesc describe() {
                   .on_page(kPageRamp).with_hint("Colour the highlight mixes towards (scene-linear)."));
   p.push_back(ParamDesc::real(kHighlightStrength, "Highlight Strength", 0.55).range(0, 1).on_page(kPageRamp)
                   .with_hint("Highlight = mix(flat colour, Highlight Tint, strength)."));
-  p.push_back(ParamDesc::rgb(kLineColour, "Rim Line Colour", 0, 0, 0).range(0, 100).display(0, 1)
+  p.push_back(ParamDesc::rgb(kRimColour, "Rim Line Colour", 0, 0, 0).range(0, 100).display(0, 1)
                   .on_page(kPageRamp).with_hint("Colour of the ramp's line band."));
   p.push_back(ParamDesc::choice(kRampApply, "Ramp Image", {"Multiply flats", "Replace"}, 0).on_page(kPageRamp)
                   .with_hint("How a Ramp clip applies: its colour times each region's flat colour, or its colour "
@@ -185,7 +210,7 @@ toon::ShadeParams shade_params(const ParamValues& v) {
   toon::RampParams& r = p.ramp;
   r.shade_threshold = v.real(kShadeThreshold);
   r.highlight_threshold = v.real(kHighlightThreshold);
-  r.line_threshold = v.real(kLineThreshold);
+  r.line_threshold = v.real(kRimThreshold);
   r.softness = v.real(kSoftness);
   auto rgb = [&](const char* name) {
     const auto c = v.vec(name);
@@ -194,7 +219,7 @@ toon::ShadeParams shade_params(const ParamValues& v) {
   r.shade_tint = rgb(kShadeTint);
   r.highlight_tint = rgb(kHighlightTint);
   r.highlight_strength = v.real(kHighlightStrength);
-  r.line_colour = rgb(kLineColour);
+  r.line_colour = rgb(kRimColour);
   r.apply = v.choice(kRampApply) == 1 ? toon::RampApply::Replace : toon::RampApply::Multiply;
   toon::HighlightParams& h = p.highlight;
   const int style = v.choice(kHighlightStyle);

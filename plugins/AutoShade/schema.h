@@ -27,12 +27,20 @@ inline constexpr const char* kVectorsLayer = "vectors";
 
 // Parameters: lines and surface (core/autoshade).
 inline constexpr const char* kLinesFrom = "linesFrom";
+inline constexpr const char* kLineThreshold = "lineThreshold";
 inline constexpr const char* kTolerance = "tolerance";
+inline constexpr const char* kMinRegion = "minRegion";
 inline constexpr const char* kModel = "model";
 inline constexpr const char* kMagnitude = "magnitude";
 inline constexpr const char* kRotation = "rotation";
+inline constexpr const char* kPattern = "magnitudePattern";
+inline constexpr const char* kInterior = "interiorStrokes";
+inline constexpr const char* kInteriorMagnitude = "interiorMagnitude";
+inline constexpr const char* kTJunctionDamping = "tJunctionDamping";
+inline constexpr const char* kTJunctionRadius = "tJunctionRadius";
 inline constexpr const char* kGuideMagnitude = "guideMagnitude";
 inline constexpr const char* kHairMagnitude = "hairMagnitude";
+inline constexpr const char* kFidelity = "fidelity";
 inline constexpr const char* kHeightScale = "heightScale";
 // Lights (§4.1.42): light 1 (the key light, which also makes the stylised
 // highlight) has unsuffixed names; lights 2-4 add a digit.
@@ -55,12 +63,12 @@ inline constexpr const char* kSpotFalloff[kMaxLights] = {"spotFalloff", "light2S
 // Ramp (§4.1.41).
 inline constexpr const char* kShadeThreshold = "shadeThreshold";
 inline constexpr const char* kHighlightThreshold = "highlightThreshold";
-inline constexpr const char* kLineThreshold = "lineThreshold";
+inline constexpr const char* kRimThreshold = "rimThreshold";
 inline constexpr const char* kSoftness = "softness";
 inline constexpr const char* kShadeTint = "shadeTint";
 inline constexpr const char* kHighlightTint = "highlightTint";
 inline constexpr const char* kHighlightStrength = "highlightStrength";
-inline constexpr const char* kLineColour = "lineColour";
+inline constexpr const char* kRimColour = "rimColour";
 inline constexpr const char* kRampApply = "rampApply";
 // Highlight (Anjyo & Hiramitsu).
 inline constexpr const char* kHighlightStyle = "highlightStyle";
@@ -75,6 +83,8 @@ inline constexpr const char* kCrescentSize = "crescentSize";
 
 enum LinesFrom { kLinesAuto = 0, kLinesAlpha = 1, kLinesLuminance = 2 };
 enum Model { kModelDivergenceFree = 0, kModelHarmonic = 1 };
+enum Pattern { kPatternConstant = 0, kPatternRampUp = 1, kPatternRampDown = 2, kPatternTaper = 3 };
+enum Interior { kInteriorPerpendicular = 0, kInteriorParallel = 1, kInteriorIgnore = 2 };
 /// Light 1 has no Off; lights 2-4 start Off.
 enum LightTypeChoice { kLightOff = 0, kLightDirectional = 1, kLightPoint = 2, kLightSpot = 3 };
 
