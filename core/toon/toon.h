@@ -63,7 +63,7 @@ struct Light {
 enum class RampApply { Multiply, Replace };
 
 struct RampParams {
-  double shade_threshold = 0.15;      ///< s below: shade
+  double shade_threshold = 0.4;       ///< s below: shade
   double highlight_threshold = 0.93;  ///< s above: highlight (band style)
   double line_threshold = 0.0;        ///< t below: line colour (0: no rim line)
   double softness = 0.02;             ///< half width of each band edge, in s (or t) units
@@ -78,7 +78,7 @@ enum class HighlightStyle { Off, Band, Stylised };
 
 struct HighlightParams {
   HighlightStyle style = HighlightStyle::Stylised;
-  double size = 0.06;                ///< highlight where N·H' >= 1 - size
+  double size = 0.03;                ///< highlight where N·H' >= 1 - size
   double translate_u = 0, translate_v = 0;  ///< tangent-frame translation (A&H alpha, beta)
   double scale_u = 0, scale_v = 0;   ///< directional scaling in [0, 1): > 0 stretches along that axis
   double split_u = 0, split_v = 0;   ///< splitting: >0 parts the highlight in two along that axis

@@ -96,7 +96,7 @@ EffectDesc describe() {
                   .on_page(kPageSurface)
                   .with_hint("Vector inpainting: H1 with the divergence-free constraint on the tangent field "
                              "t = (n2, -n1) (eq. 4.2, the thesis' model) or the plain harmonic extension (eq. 4.1)."));
-  p.push_back(ParamDesc::real(kMagnitude, "Magnitude", 1).range(0, 100).display(0, 4).on_page(kPageSurface)
+  p.push_back(ParamDesc::real(kMagnitude, "Magnitude", 2).range(0, 100).display(0, 4).on_page(kPageSurface)
                   .with_hint("Slope of the initial vectors on region boundaries: how steeply the surface falls "
                              "at the outlines (0: flat)."));
   p.push_back(ParamDesc::real(kRotation, "Rotation", 0).range(-360, 360).display(-180, 180).on_page(kPageSurface)
@@ -132,7 +132,7 @@ EffectDesc describe() {
   for (int i = 0; i < kMaxLights; ++i) add_light(p, i);
 
   // Ramp (§4.1.41).
-  p.push_back(ParamDesc::real(kShadeThreshold, "Shade Threshold", 0.15).range(-1, 1).on_page(kPageRamp)
+  p.push_back(ParamDesc::real(kShadeThreshold, "Shade Threshold", 0.4).range(-1, 1).on_page(kPageRamp)
                   .with_hint("s = N.L below which the default ramp gives shade."));
   p.push_back(ParamDesc::real(kHighlightThreshold, "Highlight Threshold", 0.93).range(-1, 1).on_page(kPageRamp)
                   .with_hint("s above which the Band highlight style gives highlight."));
@@ -158,7 +158,7 @@ EffectDesc describe() {
                   .on_page(kPageHighlight)
                   .with_hint("Stylised: a specular highlight of the key light shaped in the tangent frame "
                              "(translate, scale, split, square, crescent)."));
-  p.push_back(ParamDesc::real(kHighlightSize, "Size", 0.06).range(0, 2).display(0, 0.3).on_page(kPageHighlight)
+  p.push_back(ParamDesc::real(kHighlightSize, "Size", 0.03).range(0, 2).display(0, 0.3).on_page(kPageHighlight)
                   .with_hint("Highlight where N.H >= 1 - size (H: the key light's half vector)."));
   p.push_back(ParamDesc::real2d(kHighlightTranslate, "Translate", 0, 0).range(-10, 10).display(-1, 1)
                   .on_page(kPageHighlight).with_hint("Moves the highlight along the surface (u right, v up)."));
