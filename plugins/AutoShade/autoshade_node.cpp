@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "core/algo/parallel.h"
 #include "core/toon/toon.h"
@@ -29,39 +30,47 @@ std::string dims(const Roi& r) {
          std::to_string(r.y1) + ")";
 }
 
-// Fast hash of pixels and bounds (64-bit words): the cache key of a frame's geometry.
-uint64_t hash_pixels(ConstImageView v, uint64_t h) {
-  auto mix = [&h](uint64_t w) {
-    h ^= w + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-    h *= 0xff51afd7ed558ccdull;
-  };
+uint64_t mix64(uint64_t h, uint64_t w) {
+  h ^= w + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+  return h * 0xff51afd7ed558ccdull;
+}
+
+// Hash of pixels and bounds: the cache key of a frame's geometry. Every row
+// is hashed on its own (four independent lanes, rows split over threads) and
+// the row hashes are folded in row order, so the key is the same on any
+// thread count.
+uint64_t hash_pixels(ConstImageView v, uint64_t h, int nthreads) {
   const Roi& r = v.bounds();
-  mix(uint64_t(uint32_t(r.x1)) << 32 | uint32_t(r.y1));
-  mix(uint64_t(uint32_t(r.x2)) << 32 | uint32_t(r.y2));
-  mix(uint64_t(v.nchannels()));
+  h = mix64(h, uint64_t(uint32_t(r.x1)) << 32 | uint32_t(r.y1));
+  h = mix64(h, uint64_t(uint32_t(r.x2)) << 32 | uint32_t(r.y2));
+  h = mix64(h, uint64_t(v.nchannels()));
   if (!v.valid() || !v.origin()) return h;
-  const size_t n = size_t(r.width()) * size_t(v.nchannels());
-  for (int y = r.y1; y < r.y2; ++y) {
-    const float* p = v.pixel(r.x1, y);
-    size_t i = 0;
-    for (; i + 2 <= n; i += 2) {
-      uint64_t w;
-      std::memcpy(&w, p + i, 8);
-      mix(w);
+  const size_t bytes = size_t(r.width()) * size_t(v.nchannels()) * sizeof(float);
+  std::vector<uint64_t> rows(size_t(r.height()));
+  parallel_for(r.y1, r.y2, nthreads, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const auto* p = reinterpret_cast<const unsigned char*>(v.pixel(r.x1, y));
+      uint64_t lane[4] = {1, 2, 3, 4};
+      size_t i = 0;
+      for (; i + 32 <= bytes; i += 32)
+        for (int k = 0; k < 4; ++k) {
+          uint64_t w;
+          std::memcpy(&w, p + i + 8 * size_t(k), 8);
+          lane[k] = (lane[k] ^ w) * 0x100000001b3ull + (lane[k] >> 29);
+        }
+      uint64_t t = mix64(mix64(lane[0], lane[1]), mix64(lane[2], lane[3]));
+      for (; i < bytes; ++i) t = mix64(t, p[i]);
+      rows[size_t(y - r.y1)] = t;
     }
-    if (i < n) {
-      uint32_t w;
-      std::memcpy(&w, p + i, 4);
-      mix(w);
-    }
-  }
+  });
+  for (uint64_t t : rows) h = mix64(h, t);
   return h;
 }
 
 uint64_t hash_double(double d, uint64_t h) {
   uint64_t w;
   std::memcpy(&w, &d, 8);
-  return (h ^ (w + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2))) * 0xff51afd7ed558ccdull;
+  return mix64(h, w);
 }
 
 void clear(ImageView dst, const Roi& window) {
@@ -159,7 +168,7 @@ class AutoShadeEffect final : public Effect {
   std::shared_ptr<const Geometry> geometry(const RenderContext& ctx, const GeometryInputs& in,
                                            const GeometryParams& gp) {
     uint64_t key = 1469598103934665603ull;
-    for (ConstImageView v : {in.flats, in.lines, in.guides, in.hair, in.normals}) key = hash_pixels(v, key);
+    for (ConstImageView v : {in.flats, in.lines, in.guides, in.hair, in.normals}) key = hash_pixels(v, key, ctx.nthreads);
     for (double d : geometry_params_key(gp)) key = hash_double(d, key);
     std::lock_guard<std::mutex> lock(mutex_);
     if (geometry_ && key_ == key) return geometry_;
