@@ -145,6 +145,19 @@ TEST(Toon, DirectionalLightsAverageByWeight) {
   EXPECT_NEAR(light_coordinate({s2, s1}, n, {}), std::max(e1, e2), 1e-12);
 }
 
+TEST(Toon, PointLightFallsOffWithTheAngleToThePoint) {
+  Light pt;
+  pt.kind = LightKind::Point;
+  pt.position = {10, 20, 30};
+  const Vec3 up{0, 0, 1};
+  EXPECT_NEAR(light_coordinate({pt}, up, {10, 20, 0}), 1.0, 1e-12) << "right below it";
+  EXPECT_NEAR(light_coordinate({pt}, up, {50, 20, 0}), 30.0 / 50.0, 1e-12) << "3-4-5 triangle";
+  EXPECT_NEAR(light_coordinate({pt}, up, {10, 20, 10}), 1.0, 1e-12) << "height moves the surface point";
+  // A point light and a directional one: the larger s.
+  const Light dir = directional(0, 0, -1);
+  EXPECT_NEAR(light_coordinate({dir, pt}, up, {50, 20, 0}), 0.6, 1e-12);
+}
+
 TEST(Toon, RelitSphereNormalsGiveTheAnalyticAnswer) {
   // Light direction L; a pixel is shade exactly where N·L < threshold.
   const Image n = sphere();
