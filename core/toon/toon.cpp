@@ -89,11 +89,12 @@ Vec3 styled_half_vector(const HighlightParams& p, Vec3 h, const Vec3& du, const 
     h = normalised(sub(h, add(mul(du, p.split_u * su), mul(dv, p.split_v * sv))));
   }
   if (p.square > 0) {
+    // Squaring: the tangential part p of h is measured by max(|pu|, |pv|)
+    // instead of |p|, so the edge N·H' = 1 - size becomes a square (blended by
+    // `square`).
     const double pu = dot(h, du), pv = dot(h, dv), pl = std::hypot(pu, pv);
     if (pl > 1e-12) {
-      const double theta = std::min(std::acos(std::min(1.0, std::fabs(pu) / pl)),
-                                    std::acos(std::min(1.0, std::fabs(pv) / pl)));
-      const double k = p.square * std::pow(std::sin(2 * theta), 3);
+      const double k = p.square * (1.0 - std::max(std::fabs(pu), std::fabs(pv)) / pl);
       h = normalised(sub(h, add(mul(du, k * pu), mul(dv, k * pv))));
     }
   }

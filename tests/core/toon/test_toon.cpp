@@ -275,6 +275,11 @@ TEST(Toon, StylisedHighlightMovesSplitsAndCrescents) {
   centroid(split.highlight, cx, cy);
   EXPECT_NEAR(cx, kC, 0.5) << "symmetric halves";
   p.highlight.split_u = 0;
+  p.highlight.square = 1;
+  const double area_sq = centroid(shade_disc(p, n, f).highlight, cx, cy);
+  EXPECT_NEAR(area_sq / area0, 4 / M_PI, 0.15) << "squared: the circle's circumscribed square";
+  EXPECT_NEAR(cx, kC, 0.5);
+  p.highlight.square = 0;
   p.highlight.crescent_u = 0.15;
   const double area_c = centroid(shade_disc(p, n, f).highlight, cx, cy);
   EXPECT_LT(area_c, 0.8 * area0) << "crescent cuts a bite";
