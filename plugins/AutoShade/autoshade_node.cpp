@@ -12,7 +12,6 @@
 
 #include "core/algo/parallel.h"
 #include "core/toon/toon.h"
-#include "ofx_support/plugin/bundle.h"
 #include "plugins/AutoShade/geometry.h"
 #include "plugins/AutoShade/schema.h"
 
@@ -187,10 +186,7 @@ class AutoShadeEffect final : public Effect {
 };
 
 }  // namespace
-}  // namespace celfx::autoshade_node
 
-namespace celfx::ofx {
-std::vector<EffectFactory> bundle_effects() {
-  return {EffectFactory{autoshade_node::describe, [] { return std::make_unique<autoshade_node::AutoShadeEffect>(); }}};
-}
-}  // namespace celfx::ofx
+std::unique_ptr<Effect> make_effect() { return std::make_unique<AutoShadeEffect>(); }
+
+}  // namespace celfx::autoshade_node

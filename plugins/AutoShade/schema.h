@@ -4,6 +4,8 @@
 // values become core/toon's ShadeParams. The geometry is core/autoshade, the
 // shading core/toon; the node (autoshade_node.cpp) only connects them.
 
+#include <memory>
+
 #include "core/effect/effect.h"
 #include "core/toon/toon.h"
 
@@ -89,6 +91,8 @@ enum Interior { kInteriorPerpendicular = 0, kInteriorParallel = 1, kInteriorIgno
 enum LightTypeChoice { kLightOff = 0, kLightDirectional = 1, kLightPoint = 2, kLightSpot = 3 };
 
 EffectDesc describe();
+/// A new instance of the node (autoshade_node.cpp).
+std::unique_ptr<Effect> make_effect();
 
 /// The shading parameters at one time (spatial ones already at the render
 /// scale, as the adapter hands them over).
