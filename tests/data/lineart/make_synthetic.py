@@ -79,6 +79,13 @@ def blob():
     render(f"{OUT}/blob_flats.png", w, h, flats)
     render(f"{OUT}/blob_lines.png", w, h, lines)
 
+    # A guide stroke down the middle: red = vectors pointing +x (the surface
+    # falls to the right there: a ridge left of centre), alpha = magnitude 1.
+    def guides(x, y):
+        return (1.0, 0.0, 0.0, 1.0) if abs(x - 58) < 1.5 and 40 < y < 92 else (0, 0, 0, 0)
+
+    render(f"{OUT}/blob_guides.png", w, h, guides)
+
 
 def tjunction():
     # A disc in front of a rounded slab: the slab's outline stops at the disc's
@@ -187,7 +194,11 @@ def ramp():
 
 
 if __name__ == "__main__":
+    import sys
     os.makedirs(OUT, exist_ok=True)
+    if sys.argv[1:] == ["blob"]:
+        blob()
+        sys.exit(0)
     blob()
     tjunction()
     hair()
