@@ -76,6 +76,11 @@ struct Fixture {
   Fixture() {
     inputs.clips[kSource] = load("tjunction_flats.png");
     inputs.clips[kLines] = load("tjunction_lines.png");
+    // The glue is under test, not the model: the harmonic model (eq. 4.1)
+    // solves many times faster (these tests solve eight times, under ASan too).
+    ParamValues::Value h1;
+    h1.v = {double(kModelHarmonic), 0, 0, 0};
+    params.set(kModel, h1);
   }
   RenderContext context(const Roi& window, int nthreads) const {
     RenderContext ctx;
