@@ -106,30 +106,38 @@ class AutoShadeEffect final : public Effect {
       return;
     }
     if (flats->view.nchannels() != 4) throw Error("AutoShade: the Flats (Source) clip must be RGBA", StatusCode::BadInput);
+    // Hosts may hand over more than was asked: every image is seen over the
+    // Flats' region, and must cover it.
+    auto whole = [&](const char* clip, InputImage& img) {
+      img.view = img.view.cropped(rod);
+      if (img.view.bounds() != rod)
+        throw Error(std::string("AutoShade: the host gave the ") + clip + " clip over " + dims(img.view.bounds()) +
+                        ", not the whole frame " + dims(rod),
+                    StatusCode::BadInput);
+    };
+    whole("Flats (Source)", *flats);
 
-    auto fetch_whole = [&](const char* clip) -> std::optional<InputImage> {
+    // Clips other than Ramp are registered with the Flats (checked on their
+    // regions of definition, before any fetch).
+    auto fetch_whole = [&](const char* clip, bool registered) -> std::optional<InputImage> {
       if (!ctx.inputs->connected(clip)) return std::nullopt;
       const Roi r = ctx.inputs->region_of_definition(clip, ctx.time);
       if (r.empty()) return std::nullopt;
+      if (registered && r != rod)
+        throw Error(std::string("AutoShade: the ") + clip + " clip (" + dims(r) + ") must be registered with Flats (" +
+                        dims(rod) + "): same size and place",
+                    StatusCode::BadInput);
       auto img = ctx.inputs->fetch(clip, ctx.time, r);
       if (img && img->view.nchannels() != 4)
         throw Error(std::string("AutoShade: the ") + clip + " clip must be RGBA", StatusCode::BadInput);
+      if (img && registered) whole(clip, *img);
       return img;
-    };
-    auto registered = [&](const char* clip, const std::optional<InputImage>& img) {
-      if (img && img->view.bounds() != flats->view.bounds())
-        throw Error(std::string("AutoShade: the ") + clip + " clip (" + dims(img->view.bounds()) +
-                        ") must be registered with Flats (" + dims(flats->view.bounds()) + "): same size and place",
-                    StatusCode::BadInput);
     };
     GeometryInputs gin;
     gin.flats = flats->view;
-    std::optional<InputImage> lines = fetch_whole(kLines), guides = fetch_whole(kGuides), hair = fetch_whole(kHair),
-                              normals = fetch_whole(kNormals), ramp = fetch_whole(kRamp);
-    registered(kLines, lines);
-    registered(kGuides, guides);
-    registered(kHair, hair);
-    registered(kNormals, normals);
+    std::optional<InputImage> lines = fetch_whole(kLines, true), guides = fetch_whole(kGuides, true),
+                              hair = fetch_whole(kHair, true), normals = fetch_whole(kNormals, true),
+                              ramp = fetch_whole(kRamp, false);
     if (lines) gin.lines = lines->view;
     if (guides) gin.guides = guides->view;
     if (hair) gin.hair = hair->view;
@@ -148,7 +156,7 @@ class AutoShadeEffect final : public Effect {
     toon::ShadeInputs in;
     in.normals = geo->normals.cview();
     in.height = geo->height.cview();
-    in.flats = flats->view;
+    in.flats = gin.flats;
     if (ramp) in.ramp = ramp->view;
     in.lines = geo->lines.cview();
     toon::ShadeOutputs out;

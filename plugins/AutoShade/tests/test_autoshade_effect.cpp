@@ -23,6 +23,7 @@ const std::string kData = std::string(CELFX_TEST_DATA) + "/lineart/synthetic";
 class FakeInputs : public Inputs {
  public:
   std::map<std::string, std::shared_ptr<Image>, std::less<>> clips;
+  std::map<std::string, Roi, std::less<>> rods;  ///< overrides: a region smaller than the image given
   mutable std::atomic<int> fetches{0};
 
   bool connected(std::string_view clip) const override { return clips.count(clip) > 0; }
@@ -36,6 +37,7 @@ class FakeInputs : public Inputs {
     return im;
   }
   Roi region_of_definition(std::string_view clip, double) const override {
+    if (auto r = rods.find(clip); r != rods.end()) return r->second;
     auto it = clips.find(clip);
     return it == clips.end() ? Roi() : it->second->bounds();
   }
@@ -222,4 +224,25 @@ TEST(AutoShadeEffect, BadInputNamesTheClip) {
     EXPECT_EQ(e.code(), StatusCode::BadInput);
     EXPECT_NE(std::string(e.what()).find("Hair"), std::string::npos) << e.what();
   }
+}
+
+TEST(AutoShadeEffect, ImagesLargerThanAskedAreSeenOverTheFrame) {
+  Fixture f;
+  auto reference_fx = make_effect();
+  Image reference(f.frame(), 4);
+  reference_fx->render(f.context(f.frame(), 1), kShadedLayer, reference.view());
+  // The host hands over Lines with 8 more pixels on every side (its region
+  // of definition is still the frame).
+  const Image& lines = *f.inputs.clips[kLines];
+  auto padded = std::make_shared<Image>(f.frame().expanded(8), 4);
+  for (int y = f.frame().y1; y < f.frame().y2; ++y)
+    for (int x = f.frame().x1; x < f.frame().x2; ++x)
+      for (int c = 0; c < 4; ++c) padded->pixel(x, y)[c] = lines.pixel(x, y)[c];
+  padded->pixel(f.frame().x1 - 4, f.frame().y1 - 4)[3] = 1;  // outside the frame: ignored
+  f.inputs.clips[kLines] = padded;
+  f.inputs.rods[kLines] = f.frame();
+  auto fx = make_effect();
+  Image img(f.frame(), 4);
+  fx->render(f.context(f.frame(), 1), kShadedLayer, img.view());
+  EXPECT_TRUE(same_pixels(img, reference.cview(), f.frame()));
 }
