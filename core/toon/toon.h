@@ -78,7 +78,7 @@ enum class HighlightStyle { Off, Band, Stylised };
 
 struct HighlightParams {
   HighlightStyle style = HighlightStyle::Stylised;
-  double size = 0.03;                ///< highlight where N·H' >= 1 - size
+  double size = 0.02;                ///< highlight where N·H' >= 1 - size
   double translate_u = 0, translate_v = 0;  ///< tangent-frame translation (A&H alpha, beta)
   double scale_u = 0, scale_v = 0;   ///< directional scaling in [0, 1): > 0 stretches along that axis
   double split_u = 0, split_v = 0;   ///< splitting: >0 parts the highlight in two along that axis

@@ -158,7 +158,7 @@ EffectDesc describe() {
                   .on_page(kPageHighlight)
                   .with_hint("Stylised: a specular highlight of the key light shaped in the tangent frame "
                              "(translate, scale, split, square, crescent)."));
-  p.push_back(ParamDesc::real(kHighlightSize, "Size", 0.03).range(0, 2).display(0, 0.3).on_page(kPageHighlight)
+  p.push_back(ParamDesc::real(kHighlightSize, "Size", 0.02).range(0, 2).display(0, 0.3).on_page(kPageHighlight)
                   .with_hint("Highlight where N.H >= 1 - size (H: the key light's half vector)."));
   p.push_back(ParamDesc::real2d(kHighlightTranslate, "Translate", 0, 0).range(-10, 10).display(-1, 1)
                   .on_page(kPageHighlight).with_hint("Moves the highlight along the surface (u right, v up)."));
