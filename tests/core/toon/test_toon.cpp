@@ -326,3 +326,34 @@ TEST(Toon, OrientationColourWheel) {
   near3(orientation_colour(0.5, 0), 1, 0.5f, 0.5f);
   near3(orientation_colour(-3, 0), 0, 1, 1);
 }
+
+TEST(Toon, BandHighlightAndReplacingRamp) {
+  const Image n = sphere();
+  const Image f = disc_flats(n, 0.9f, 0.6f, 0.3f);
+  ShadeParams p = params_with({directional(0, 0, 1)});
+  p.highlight.style = HighlightStyle::Band;
+  p.ramp.highlight_threshold = 0.9;
+  const Mattes m = shade_disc(p, n, f);
+  // s = N.z: highlight inside radius sqrt(1 - 0.81) R = 0.436 R.
+  EXPECT_EQ(m.highlight.pixel(int(kC), int(kC))[0], 1.0f);
+  EXPECT_EQ(m.highlight.pixel(int(kC + 0.3 * kR), int(kC))[0], 1.0f);
+  EXPECT_EQ(m.highlight.pixel(int(kC + 0.6 * kR), int(kC))[0], 0.0f);
+  p.highlight.style = HighlightStyle::Off;
+  EXPECT_EQ(shade_disc(p, n, f).highlight.pixel(int(kC), int(kC))[0], 0.0f);
+
+  // Replace: the texture's colour whatever the flats.
+  Image tex(Roi(0, 0, 2, 2), 4);
+  for (int i = 0; i < 4; ++i) {
+    float* t = tex.data() + 4 * i;
+    t[0] = 0.2f, t[1] = 0.3f, t[2] = 0.4f, t[3] = 1;
+  }
+  p.ramp.apply = RampApply::Replace;
+  Image out(n.bounds(), 4);
+  ShadeInputs in;
+  in.normals = n.cview();
+  in.flats = f.cview();
+  in.ramp = tex.cview();
+  ASSERT_TRUE(toon_shade({out.view(), {}, {}}, in, p));
+  EXPECT_FLOAT_EQ(out.pixel(int(kC), int(kC))[1], 0.3f);
+  EXPECT_EQ(out.pixel(1, 1)[3], 0.0f) << "outside the character";
+}
