@@ -96,7 +96,7 @@ EffectDesc describe() {
                   .on_page(kPageSurface)
                   .with_hint("Vector inpainting: H1 with the divergence-free constraint on the tangent field "
                              "t = (n2, -n1) (eq. 4.2, the thesis' model) or the plain harmonic extension (eq. 4.1)."));
-  p.push_back(ParamDesc::real(kMagnitude, "Magnitude", 2).range(0, 100).display(0, 4).on_page(kPageSurface)
+  p.push_back(ParamDesc::real(kMagnitude, "Magnitude", 1).range(0, 100).display(0, 4).on_page(kPageSurface)
                   .with_hint("Slope of the initial vectors on region boundaries: how steeply the surface falls "
                              "at the outlines (0: flat)."));
   p.push_back(ParamDesc::real(kRotation, "Rotation", 0).range(-360, 360).display(-180, 180).on_page(kPageSurface)
