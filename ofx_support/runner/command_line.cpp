@@ -67,8 +67,9 @@ Options:
                        theirs, node outputs as each node declares: half for
                        colour and mattes, float for geometric data)
   --node-type half|float  store node outputs so, inputs keeping theirs
-  --scale S            render scale (proxy), e.g. 0.5; only node outputs are written
-  --proxy-layers       with --scale: also the input's layers, resampled (OpenImageIO)
+  --scale S            render scale (proxy), e.g. 0.5: node outputs and the input's
+                       layers, resampled (OpenImageIO), as a full render writes them
+  --no-proxy-layers    with --scale: node outputs only
   --threads N          threads per node (default: all cores)
   --gpu                use the GPU path of nodes that have one
   --plugin-path DIR    search DIR for .ofx.bundle before OFX_PLUGIN_PATH
@@ -102,7 +103,9 @@ Status parse_command_line(Job& dst, const std::vector<std::string>& args) {
     } else if (a == "--gpu") {
       dst.gpu = true;
     } else if (a == "--proxy-layers") {
-      dst.proxy_layers = true;
+      dst.proxy_layers = true;  // the default; kept for scripts that say it
+    } else if (a == "--no-proxy-layers") {
+      dst.proxy_layers = false;
     } else if (a == "--no-progress") {
       dst.progress = false;
     } else if (a == "-o" || a == "--frames" || a == "--fx" || a == "--clip" || a == "--preview" ||

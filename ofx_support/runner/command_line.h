@@ -46,7 +46,7 @@ struct Job {
   std::string data_type;                  ///< "half", "float" or "" (inputs keep theirs, outputs as declared)
   std::string node_data_type;             ///< "half", "float" or "": node outputs only
   double scale = 1.0;                     ///< render scale (proxy)
-  bool proxy_layers = false;              ///< at scale < 1, write the input layers resampled
+  bool proxy_layers = true;               ///< at scale < 1, write the input layers resampled
   int threads = 0;
   bool verbose = false;
   bool gpu = false;

@@ -179,8 +179,10 @@ EffectDesc describe() {
                   .with_hint("Size of the cut-out copy relative to the highlight."));
 
   d.outputs.push_back({kShadedLayer, {"R", "G", "B", "A"}, "Shaded"});
-  d.outputs.push_back({kNormalsLayer, {"X", "Y", "Z"}, "Normals"});
-  d.outputs.push_back({kHeightLayer, {"Y"}, "Height"});
+  // Geometric data is stored as float (normals and heights feed relighting
+  // and displacement downstream); colour and mattes as half.
+  d.outputs.push_back({kNormalsLayer, {"X", "Y", "Z"}, "Normals", LayerStorage::Float});
+  d.outputs.push_back({kHeightLayer, {"Y"}, "Height", LayerStorage::Float});
   d.outputs.push_back({kShadeLayer, {"A"}, "Shade matte"});
   d.outputs.push_back({kHighlightLayer, {"A"}, "Highlight matte"});
   d.outputs.push_back({kVectorsLayer, {"R", "G", "B", "A"}, "Orientation map"});

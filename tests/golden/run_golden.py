@@ -227,14 +227,15 @@ def json_value(text):
 
 
 def node_layers(args, plugin):
-    """(layer name, outputLayer label) of every output layer, from `celfx info`."""
+    """(layer name, its channels, outputLayer label) of every output layer, from `celfx info`."""
     info = subprocess.run([args.celfx, "info", plugin], env=celfx_env(args), capture_output=True, text=True).stdout
-    layers = re.findall(r"^  (\S+) \(([^)]*)\)$", info.split("Output layers:", 1)[-1], re.M)
+    layers = re.findall(r"^  (\S+) \(([^)]*)\)", info.split("Output layers:", 1)[-1], re.M)
+    layers = [(name, [c.strip() for c in chans.split(",")]) for name, chans in layers]
     m = re.search(r"^  outputLayer\s+Choice.*options: (.*)$", info, re.M)
     labels = [o.strip() for o in m.group(1).split(",")] if m else []
     if len(labels) != len(layers):
-        return [(name, None) for name, _ in layers[:1]]
-    return [(name, label) for (name, _), label in zip(layers, labels)]
+        return [(name, chans, None) for name, chans in layers[:1]]
+    return [(name, chans, label) for (name, chans), label in zip(layers, labels)]
 
 
 def clip_labels(args, plugin):
@@ -340,7 +341,7 @@ def run_in_natron(args, case):
     labels = clip_labels(args, job["plugin"])
     thresholds = dict(DEFAULT_THRESHOLDS, **case.get("thresholds", {}))
     ok = True
-    for layer, label in node_layers(args, job["plugin"]):
+    for layer, channels, label in node_layers(args, job["plugin"]):
         nat_out = os.path.join(args.out, "natron_" + layer + (".exr" if still else ".####.exr"))
         p = dict(params)
         if label:
@@ -359,13 +360,19 @@ def run_in_natron(args, case):
             nat = nat_out.replace("####", f"{frame:04d}")
             cel = cel_out.replace("####", f"{frame:04d}")
             mine = os.path.join(args.out, f"celfx_{layer}.{frame:04d}.exr")
-            chans = ",".join(f"{layer}.{c}" for c in "RGBA") if layer != "rgba" else "R,G,B,A"
-            if subprocess.run(["oiiotool", cel, "--ch", chans, "--chnames", "R,G,B,A", "-o", mine]).returncode != 0:
-                print(f"FAIL: no layer {layer} in {cel}")
+            theirs = os.path.join(args.out, f"natron_{layer}_only.{frame:04d}.exr")
+            # Natron's Output clip carries a layer of n channels in the first n
+            # of RGBA (the rest is filler): compare those n.
+            n = len(channels)
+            rgba = ",".join("RGBA"[:n])
+            chans = ",".join(f"{layer}.{c}" for c in channels) if layer != "rgba" else rgba
+            if subprocess.run(["oiiotool", cel, "--ch", chans, "--chnames", rgba, "-o", mine]).returncode != 0 or \
+                    subprocess.run(["oiiotool", nat, "--ch", rgba, "-o", theirs]).returncode != 0:
+                print(f"FAIL: no layer {layer} ({chans}) in {cel}, or no {rgba} in {nat}")
                 ok = False
                 continue
-            print(f"compare {layer} frame {frame}: Natron {nat} vs celfx {mine}")
-            if not compare(args, thresholds, nat, mine):
+            print(f"compare {layer} frame {frame}: Natron {theirs} vs celfx {mine}")
+            if not compare(args, thresholds, theirs, mine):
                 ok = False
     return 0 if ok else 1
 

@@ -86,7 +86,10 @@ std::string write_rgba(const std::string& name, int w, int h, float poison = 0.0
 TEST(CelfxCli, ListShowsBundlesIdentifierFirst) {
   CliRun r = run_celfx("list");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(r.output.rfind("org.celfx.Blur", 0), 0u) << r.output;
+  // One line per plugin, identifier first, every node of the suite listed.
+  for (const char* id : {"org.celfx.AutoShade", "org.celfx.Blur", "org.celfx.HairInbetween", "org.celfx.ShadowCaster"})
+    EXPECT_TRUE(contains(r.output, std::string("\n") + id + "  ") || r.output.rfind(std::string(id) + "  ", 0) == 0)
+        << id << " is not at the start of a line of:\n" << r.output;
 }
 
 TEST(CelfxCli, InfoDescribesClipsParamsLayers) {
@@ -173,12 +176,11 @@ TEST(CelfxCli, LayersAreStoredAsTheirNodesDeclare) {
   EXPECT_EQ(nodes_float.find("rgba")->storage, declared.find("rgba")->storage);  // inputs keep theirs
 }
 
-// A proxy render with --proxy-layers writes the input's layers too,
-// resampled to the scale, beside the node's.
+// A proxy render writes the input's layers too, resampled to the scale,
+// beside the node's, as a full render does; --no-proxy-layers only the node's.
 TEST(CelfxCli, ProxyKeepsTheInputLayersResampled) {
   const std::string o = out("proxy_layers.exr");
-  CliRun r = run_celfx("'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur size=3,3 --scale 0.5 --proxy-layers -o '" +
-                       o + "'");
+  CliRun r = run_celfx("'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur size=3,3 --scale 0.5 -o '" + o + "'");
   ASSERT_EQ(r.code, 0) << r.output;
   LayerSet s = read(o);
   ASSERT_NE(s.find("rgba"), nullptr);
@@ -186,7 +188,8 @@ TEST(CelfxCli, ProxyKeepsTheInputLayersResampled) {
   EXPECT_EQ(s.display_window, Roi(0, 0, 200, 164));
   EXPECT_TRUE(s.find("rgba")->image.bounds().contains(Roi(0, 0, 200, 164)));  // one part: the union of the layers
   EXPECT_GT(s.find("rgba")->image.cview().pixel(100, 82)[3], 0.0f);
-  CliRun plain = run_celfx("'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur --scale 0.5 -o '" + o + "'");
+  CliRun plain =
+      run_celfx("'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur --scale 0.5 --no-proxy-layers -o '" + o + "'");
   ASSERT_EQ(plain.code, 0) << plain.output;
   EXPECT_EQ(read(o).find("rgba"), nullptr);
 }

@@ -16,5 +16,6 @@ foreach(check shadow read-layer)
                    --plugin-path "${CELFX_BUNDLE_DIR}"
                    --test-bundle "${CELFX_TEST_PLUGIN_DIR}/CelfxAdapterTest.ofx.bundle"
                    --data "${CELFX_TEST_DATA}" --out "${CELFX_TEST_OUT}/natron_planes/${check}")
-  set_tests_properties(natron_planes.${check} PROPERTIES SKIP_RETURN_CODE 77)
+  # One Natron at a time, as the natron.* golden tests (tests/golden).
+  set_tests_properties(natron_planes.${check} PROPERTIES SKIP_RETURN_CODE 77 RESOURCE_LOCK natron)
 endforeach()

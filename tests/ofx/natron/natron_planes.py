@@ -24,8 +24,16 @@ import sys
 SKIP = 77
 
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "golden"))
+from run_golden import run_natron  # noqa: E402  (Natron's teardown race, handled once)
+
+
 def run(cmd, env=None):
     print("$", " ".join(cmd), flush=True)
+    if os.path.basename(cmd[0]) == "natron-render":
+        if not run_natron(cmd, env)[0]:
+            raise RuntimeError(f"Natron failed: {' '.join(cmd)}")
+        return None
     r = subprocess.run(cmd, env=env, capture_output=True, text=True)
     if r.returncode != 0:
         print(r.stdout[-3000:], r.stderr[-3000:])
