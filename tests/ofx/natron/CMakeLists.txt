@@ -9,10 +9,16 @@ find_package(Python3 COMPONENTS Interpreter)
 if(NOT TARGET celfx OR NOT TARGET celfx_test_bundle_adapter OR NOT Python3_FOUND)
   return()
 endif()
+# Sanitized bundles cannot load into an uninstrumented Natron (the ASan
+# runtime must come first in the process): there these tests skip.
+set(natron_dir "${CELFX_NATRON_DIR}")
+if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  set(natron_dir "sanitized-build")
+endif()
 foreach(check shadow read-layer)
   add_test(NAME natron_planes.${check}
            COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/natron_planes.py" ${check}
-                   --natron "${CELFX_NATRON_DIR}" --celfx "$<TARGET_FILE:celfx>" --idiff "$<TARGET_FILE:celfx-idiff>"
+                   --natron "${natron_dir}" --celfx "$<TARGET_FILE:celfx>" --idiff "$<TARGET_FILE:celfx-idiff>"
                    --plugin-path "${CELFX_BUNDLE_DIR}"
                    --test-bundle "${CELFX_TEST_PLUGIN_DIR}/CelfxAdapterTest.ofx.bundle"
                    --data "${CELFX_TEST_DATA}" --out "${CELFX_TEST_OUT}/natron_planes/${check}")

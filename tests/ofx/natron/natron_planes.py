@@ -52,6 +52,9 @@ def main():
     ap.add_argument("--data", required=True)
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
+    if args.natron == "sanitized-build":
+        print("SKIP: a sanitized build's bundles cannot load into an uninstrumented Natron")
+        return SKIP
     render = os.path.join(args.natron, "natron-render")
     if not os.access(render, os.X_OK):
         print(f"SKIP: no natron-render in {args.natron}")
