@@ -15,36 +15,24 @@
 #include <OpenImageIO/imagebuf.h>
 
 #include "core/io/exr_io.h"
+#include "tests/harness/celfx_cli.h"
 #include "tests/harness/image_compare.h"
 
 namespace fs = std::filesystem;
 using namespace celfx;
+
+using celfx::test::CliRun;
+using celfx::test::contains;
 
 namespace {
 
 const std::string kData = CELFX_TEST_DATA;
 const std::string kOut = std::string(CELFX_TEST_OUT) + "/runner";
 
-struct CliRun {
-  int code = -1;        // the exit status; -1 when celfx did not exit (a signal)
-  int signal = 0;       // the signal that ended it, if one did
-  std::string output;   // stdout and stderr together
-};
-
+// celfx itself (tests/harness/celfx_cli.h), with this file's output folder made first.
 CliRun run_celfx(const std::string& args, const std::string& env = "") {
   fs::create_directories(kOut);
-  const std::string cmd = env + " OFX_PLUGIN_PATH='" + std::string(CELFX_BUNDLE_DIR) + "' OCIO= '" +
-                          std::string(CELFX_BIN_DIR) + "/celfx' --no-progress " + args + " 2>&1";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
-  return r;
+  return celfx::test::run_celfx(args, env);
 }
 
 std::string out(const std::string& name) {
@@ -53,7 +41,6 @@ std::string out(const std::string& name) {
   return p;
 }
 
-bool contains(const std::string& hay, const std::string& needle) { return hay.find(needle) != std::string::npos; }
 
 LayerSet read(const std::string& path) {
   LayerSet s;

@@ -11,33 +11,23 @@
 #include <sys/wait.h>
 
 #include "core/io/exr_io.h"
+#include "tests/harness/celfx_cli.h"
 
 namespace fs = std::filesystem;
 using namespace celfx;
+
+using celfx::test::CliRun;
+using celfx::test::contains;
 
 namespace {
 
 const std::string kData = std::string(CELFX_TEST_DATA) + "/lineart/synthetic";
 const std::string kOut = std::string(CELFX_TEST_OUT) + "/autoshade_cli";
 
-struct CliRun {
-  int code = -1;
-  std::string output;
-};
-
+// celfx itself (tests/harness/celfx_cli.h), with this file's output folder made first.
 CliRun run_celfx(const std::string& args) {
   fs::create_directories(kOut);
-  const std::string cmd = "OFX_PLUGIN_PATH='" + std::string(CELFX_BUNDLE_DIR) + "' OCIO= '" +
-                          std::string(CELFX_BIN_DIR) + "/celfx' --no-progress " + args + " 2>&1";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return celfx::test::run_celfx(args);
 }
 
 std::string out(const std::string& name) {
@@ -46,7 +36,6 @@ std::string out(const std::string& name) {
   return p;
 }
 
-bool contains(const std::string& hay, const std::string& needle) { return hay.find(needle) != std::string::npos; }
 
 LayerSet read(const std::string& path) {
   LayerSet s;
