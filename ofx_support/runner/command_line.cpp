@@ -70,7 +70,7 @@ Options:
   --scale S            render scale (proxy), e.g. 0.5: node outputs and the input's
                        layers, resampled (OpenImageIO), as a full render writes them
   --no-proxy-layers    with --scale: node outputs only
-  --threads N          threads per node (default: all cores)
+  --threads N          threads per node and for file compression (default: all cores)
   --gpu                use the GPU path of nodes that have one
   --plugin-path DIR    search DIR for .ofx.bundle before OFX_PLUGIN_PATH
   --no-progress        no progress bar

@@ -8,6 +8,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +21,7 @@
 #include "core/io/sequence.h"
 #include "ofx_support/host/host.h"
 #include "ofx_support/runner/command_line.h"
+#include "ofx_support/runner/frame_writer.h"
 #include "ofx_support/runner/inputs.h"
 #include "ofx_support/runner/output.h"
 #include "ofx_support/runner/param_text.h"
@@ -185,6 +187,11 @@ LayerSet to_layer_set(const Stack& stack, double scale, bool keep_inputs) {
 int cmd_process(const Job& job) {
   using clock = std::chrono::steady_clock;
   const auto t_start = clock::now();
+  if (job.threads > 0) {
+    // --threads bounds OpenImageIO's and OpenEXR's pools too (reads, zip).
+    OIIO::attribute("threads", job.threads);
+    OIIO::attribute("exr_threads", job.threads);
+  }
   std::unique_ptr<FrameReader> reader;
   if (Status s = FrameReader::open(reader, job.input, job.input_colorspace); !s) return fail(s.message());
   std::shared_ptr<FrameReader> input(std::move(reader));
@@ -235,11 +242,14 @@ int cmd_process(const Job& job) {
 
   OutputOptions out_opt{job.compression, job.data_type};
   ProgressBar bar(job.progress && !job.verbose, frames.size());
-  size_t done = 0;
+  std::atomic<size_t> done{0};
+  // One thread in all when the user asks for one; else frame N is written
+  // while frame N+1 renders.
+  FrameWriter writer(job.threads != 1, [&](int) { ++done; });
   for (int frame : frames) {
     bar.update(done, frame);
     const auto t0 = clock::now();
-    LayerSet result;
+    auto result = std::make_shared<LayerSet>();
     std::string main_layer = kMainLayer;
     if (pipeline) {
       std::shared_ptr<const Stack> stack;
@@ -247,32 +257,36 @@ int cmd_process(const Job& job) {
       if (!stack->has_input)
         std::cerr << "celfx: warning: frame " << frame << ": no input file " << input->path(frame)
                   << " (the nodes rendered without it)\n";
-      result = to_layer_set(*stack, job.scale, job.proxy_layers);
+      *result = to_layer_set(*stack, job.scale, job.proxy_layers);
       main_layer = stack->current;
       pipeline->forget_far_from(frame);
     } else {
       std::shared_ptr<const LayerSet> set;
       if (Status s = input->read(set, frame); !s) return fail(s.message());
       if (!set) return fail("frame " + std::to_string(frame) + ": no file " + input->path(frame));
-      result = *set;
+      *result = *set;
     }
-    if (result.layers.empty())
+    if (result->layers.empty())
       return fail("frame " + std::to_string(frame) + ": nothing to write (no input file " + input->path(frame) +
                   " and no node output)");
     const std::string path = out_pattern.path(frame);
-    {
-      PhaseTimer timer(Phase::Write);
-      if (Status s = write_frame(path, result, main_layer, out_opt); !s) return fail(s.message());
-    }
-    for (size_t i = 0; i < job.previews.size(); ++i) {
-      const std::string layer = job.previews[i].layer.empty() ? main_layer : job.previews[i].layer;
-      if (Status s = write_preview(preview_patterns[i].path(frame), result, layer); !s) return fail(s.message());
-    }
-    ++done;
-    if (job.verbose)
-      std::cerr << "celfx: frame " << frame << " -> " << path << " ("
-                << std::chrono::duration<double, std::milli>(clock::now() - t0).count() << " ms)\n";
+    auto write = [&, result, main_layer, path, frame, t0]() -> Status {
+      {
+        PhaseTimer timer(Phase::Write);
+        if (Status s = write_frame(path, *result, main_layer, out_opt); !s) return s;
+      }
+      for (size_t i = 0; i < job.previews.size(); ++i) {
+        const std::string layer = job.previews[i].layer.empty() ? main_layer : job.previews[i].layer;
+        if (Status s = write_preview(preview_patterns[i].path(frame), *result, layer); !s) return s;
+      }
+      if (job.verbose)
+        std::cerr << "celfx: frame " << frame << " -> " << path << " ("
+                  << std::chrono::duration<double, std::milli>(clock::now() - t0).count() << " ms)\n";
+      return Status::ok();
+    };
+    if (Status s = writer.submit(frame, std::move(write)); !s) return fail(s.message());
   }
+  if (Status s = writer.finish(); !s) return fail(s.message());
   bar.update(done, frames.back());
   const double secs = std::chrono::duration<double>(clock::now() - t_start).count();
   std::cout << "celfx: wrote " << frames.size() << " frame" << (frames.size() > 1 ? "s" : "") << " to "

@@ -1,5 +1,5 @@
 # The celfx command line, run as a user runs it, through the real bundles.
-celfx_add_gtest(test_runner SOURCES test_command_line.cpp test_celfx_cli.cpp
+celfx_add_gtest(test_runner SOURCES test_command_line.cpp test_celfx_cli.cpp test_frame_writer.cpp
                 LIBRARIES celfx_runner celfx_test_harness)
 add_dependencies(test_runner celfx)
 get_property(plugin_targets GLOBAL PROPERTY CELFX_PLUGIN_TARGETS)
