@@ -6,9 +6,12 @@ and writes (the character and the plate in, 16 channels out, zip), in one run.
 
 Runs, interleaved (median of --runs each):
   oiiotool        reads both sequences, writes 16 float channels per frame
-  celfx today     one render per output layer, float outputs (what celfx did
-                  before multi-plane: CELFX_HOST_NO_MULTIPLANE=1, --node-type float)
-  celfx float     one render per frame, float outputs
+  celfx today     what celfx did before multi-plane: one render per output
+                  layer, float outputs, each frame written before the next
+                  renders (CELFX_HOST_NO_MULTIPLANE=1 CELFX_NO_WRITE_OVERLAP=1,
+                  --node-type float)
+  celfx float     one render per frame, float outputs, frame N written while
+                  frame N+1 renders
   celfx default   one render per frame, layers as the node declares (half)
 Prints celfx's per-frame phases (read, colour, host copies, render, write;
 from `celfx -v`), the ratios to oiiotool and the speed-up of the defaults over
@@ -62,7 +65,7 @@ def main():
             for n in ("char", "plate"):
                 shutil.copy(p(f"{n}.0001.exr"), p(f"{n}.{f:04d}.exr"))
         env = dict(os.environ, OFX_PLUGIN_PATH=args.plugin_path, OCIO="")
-        legacy = dict(env, CELFX_HOST_NO_MULTIPLANE="1")
+        legacy = dict(env, CELFX_HOST_NO_MULTIPLANE="1", CELFX_NO_WRITE_OVERLAP="1")
         celfx = [args.celfx, "--no-progress", "-v", "--threads", str(args.threads), p("char.####.exr"), "--frames",
                  f"1-{last}", "--fx", "org.celfx.ShadowCaster", "--clip", "Background=" + p("plate.####.exr"),
                  "--compression", "zip"]

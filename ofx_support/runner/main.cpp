@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -243,9 +244,10 @@ int cmd_process(const Job& job) {
   OutputOptions out_opt{job.compression, job.data_type};
   ProgressBar bar(job.progress && !job.verbose, frames.size());
   std::atomic<size_t> done{0};
-  // One thread in all when the user asks for one; else frame N is written
-  // while frame N+1 renders.
-  FrameWriter writer(job.threads != 1, [&](int) { ++done; });
+  // Frame N is written while frame N+1 renders; in submit() itself when the
+  // user asks for one thread (or CELFX_NO_WRITE_OVERLAP=1, for A/B timings).
+  const char* serial = std::getenv("CELFX_NO_WRITE_OVERLAP");
+  FrameWriter writer(job.threads != 1 && !(serial && *serial && std::string(serial) != "0"), [&](int) { ++done; });
   for (int frame : frames) {
     bar.update(done, frame);
     const auto t0 = clock::now();

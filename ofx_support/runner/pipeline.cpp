@@ -100,8 +100,10 @@ struct Pipeline::Node {
   std::vector<OutputLayer> outputs;
   size_t default_output = 0;
   bool has_layer_choice = false;
-  /// Multi-planar in this host: every output layer in one render action.
+  /// Multi-planar in this host: every output layer in one render action,
+  /// output i into the plane plane_names[i] ("" the colour plane).
   bool planes = false;
+  std::vector<std::string> plane_names;
   // Selecting the output layer and rendering it are one step.
   std::mutex mutex;
   // Why the last fetch of an input failed, to explain a plugin's failure.
@@ -173,9 +175,10 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
       });
 
     // Output layers: as the celfx adapter publishes them; a third-party
-    // plugin's single output becomes the main layer.
-    if (const host::ParamInfo* spec = desc.find_param(kOutputLayersSpecParam))
-      node->outputs = parse_output_layers(spec->default_string);
+    // plugin's are the planes it produces (below), or its single output
+    // becomes the main layer.
+    const host::ParamInfo* layers_spec = desc.find_param(kOutputLayersSpecParam);
+    if (layers_spec) node->outputs = parse_output_layers(layers_spec->default_string);
     if (node->outputs.empty()) node->outputs.push_back({kMainLayer, {"R", "G", "B", "A"}});
     if (const host::ParamInfo* choice = desc.find_param(kOutputLayerParam)) {
       node->has_layer_choice = true;
@@ -183,23 +186,6 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
       if (node->default_output >= node->outputs.size()) node->default_output = 0;
     }
 
-    // Multi-plane: all output layers at once, when the node's planes are
-    // its layers (CELFX_HOST_NO_MULTIPLANE=1 turns the suite off: the
-    // Output Layer choice, one render per layer).
-    if (fxi.multiplane()) {
-      auto comps = fxi.clip_components(range.first);
-      if (!comps) return comps.status();
-      const auto& out = comps.value();
-      auto it = out.find("Output");
-      bool all = it != out.end();
-      for (const OutputLayer& o : node->outputs) {
-        bool found = false;
-        if (all)
-          for (const host::PlaneInfo& pl : it->second) found = found || (pl.name == o.name && pl.channels.size() == o.channels.size());
-        all = all && found;
-      }
-      node->planes = all;
-    }
     // The project is the input's display window (ShadowCaster's camera).
     fxi.set_project(host::RectD{double(self->display_window_.x1), double(self->display_window_.y1),
                                 double(self->display_window_.x2), double(self->display_window_.y2)});
@@ -318,6 +304,42 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
       }
       if (Status s = fxi.connect(clip.name, std::move(src)); !s) return s;
     }
+    // Multi-plane: all output layers at once, when the node's planes are
+    // its layers (CELFX_HOST_NO_MULTIPLANE=1 turns the suite off: the
+    // Output Layer choice, one render per layer). Asked once the clips are
+    // connected: a plugin may answer from the planes its inputs hold.
+    if (fxi.multiplane()) {
+      auto comps = fxi.clip_components(range.first);
+      if (!comps) return comps.status();
+      const auto& all_clips = comps.value();
+      auto it = all_clips.find("Output");
+      if (it != all_clips.end() && !layers_spec) {
+        // A third-party multi-planar plugin: a layer for each plane it
+        // produces, the colour plane as the main layer.
+        node->outputs.clear();
+        bool colour = false;
+        for (const host::PlaneInfo& pl : it->second) {
+          if (pl.name.empty() && std::exchange(colour, true)) continue;  // listed twice
+          node->outputs.push_back(pl.name.empty() ? OutputLayer{kMainLayer, {"R", "G", "B", "A"}}
+                                                  : OutputLayer{pl.name, pl.channels});
+          node->plane_names.push_back(pl.name);
+          if (pl.name.empty()) node->default_output = node->outputs.size() - 1;
+        }
+        node->planes = !node->outputs.empty();
+        if (!node->planes) node->outputs.push_back({kMainLayer, {"R", "G", "B", "A"}});
+      } else {
+        bool all = it != all_clips.end();
+        for (const OutputLayer& o : node->outputs) {
+          bool found = false;
+          if (all)
+            for (const host::PlaneInfo& pl : it->second)
+              found = found || (pl.name == o.name && pl.channels.size() == o.channels.size());
+          all = all && found;
+          node->plane_names.push_back(o.name);
+        }
+        node->planes = all;
+      }
+    }
     p->nodes_.push_back(std::move(node));
   }
   dst = std::move(p);
@@ -428,7 +450,7 @@ Status Pipeline::render_node(Stack& out, Node& node, double time) {
     std::vector<std::pair<std::string, ImageView>> planes;
     images.reserve(node.outputs.size());
     for (const OutputLayer& o : node.outputs) images.emplace_back(bounds, int(o.channels.size()));
-    for (size_t i = 0; i < node.outputs.size(); ++i) planes.emplace_back(node.outputs[i].name, images[i].view());
+    for (size_t i = 0; i < node.outputs.size(); ++i) planes.emplace_back(node.plane_names[i], images[i].view());
     if (auto r = fx.render_planes(time, options_.scale, bounds, planes); !r) return failed(r.status());
     for (size_t i = 0; i < node.outputs.size(); ++i) add(node.outputs[i], std::move(images[i]));
     out.current = node.outputs[node.default_output].name;

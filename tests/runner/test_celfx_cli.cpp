@@ -263,6 +263,36 @@ TEST(CelfxCli, ChainsAThirdPartyPlugin) {
   EXPECT_LT(worst, 1e-3) << "CInvert's output is not 1 - input";  // the layer is stored as half
 }
 
+// A third-party multi-planar plugin (plain C, tests/ofx/c_plugin/cplanes.c):
+// every plane its GetClipComponents says Output produces becomes a layer of
+// the frame, all from one render action per frame.
+TEST(CelfxCli, AThirdPartyPluginsPlanesAreWrittenAsLayers) {
+  if (!fs::exists(CELFX_TEST_PLUGIN_DIR)) GTEST_SKIP() << "no test plugins built";
+  CliRun r = run_celfx("--plugin-path '" + std::string(CELFX_TEST_PLUGIN_DIR) + "' '" + kData +
+                       "/characters/tux_small/walk-@.png' --frames 0-1 --fx org.celfx.test.CPlanes -o '" +
+                       out("cplanes.#.exr") + "'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (int f : {0, 1}) {
+    LayerSet s = read(kOut + "/cplanes." + std::to_string(f) + ".exr");
+    const Layer *rgba = s.find("rgba"), *half = s.find("half"), *count = s.find("count"), *lines = s.find("lines");
+    ASSERT_TRUE(rgba && half && count && lines) << "frame " << f;
+    EXPECT_EQ(count->channels, (std::vector<std::string>{"X", "Y"}));
+    EXPECT_EQ(lines->channels, (std::vector<std::string>{"Y"}));
+    const Roi& b = rgba->image.bounds();
+    ASSERT_EQ(half->image.bounds(), b);
+    double worst = 0;
+    for (int y = b.y1; y < b.y2; ++y)
+      for (int x = b.x1; x < b.x2; ++x) {
+        for (int c = 0; c < 4; ++c)
+          worst = std::max(worst, double(std::fabs(half->image.view().sample(x, y, c) -
+                                                     0.5f * rgba->image.view().sample(x, y, c))));
+        // One render action per frame: the instance's count of renders.
+        ASSERT_EQ(count->image.view().sample(x, y, 0), float(f + 1)) << "frame " << f << " at " << x << "," << y;
+      }
+    EXPECT_LT(worst, 1e-3) << "half is not 0.5 * the colour plane";  // stored as half
+  }
+}
+
 TEST(CelfxCli, PreviewGoesThroughTheDisplayTransform) {
   // An 8-bit sRGB image of four flat grey quadrants (64, 128, 192, 230).
   const int levels[4] = {64, 128, 192, 230};
