@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -13,7 +14,9 @@ namespace celfx::hair_inbetween {
 namespace {
 
 constexpr int kMargin = 2;  // empty pixels around a lock's box: room for the dilated mesh outline
-constexpr int kMinLockPixels = 4;  // smaller regions are specks of dust, not locks
+constexpr int kMinLockPixels = 4;
+constexpr const char* kOwnHairLayer = "hair";  // schema.h's output layers (the glue does not include it)
+constexpr const char* kOwnMatteLayer = "hairMatte";  // smaller regions are specks of dust, not locks
 
 std::string frame_name(double f) {
   const double r = std::round(f);
@@ -248,6 +251,48 @@ bool finish_lock(KeyLock& lock) {
   lock.pixel_count = count;
   lock.top_left = first;
   return true;
+}
+
+std::vector<std::string> lock_layer_names(const std::vector<std::string>& layers) {
+  std::vector<std::string> out;
+  for (const std::string& l : layers) {
+    std::string low = l;
+    for (char& c : low) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (l.empty() || low == "rgba" || low == "color" || low == "colour" || l == kOwnHairLayer || l == kOwnMatteLayer ||
+        l.rfind("uk.co.thefoundry.OfxImagePlane", 0) == 0)
+      continue;
+    if (std::find(out.begin(), out.end(), l) == out.end()) out.push_back(l);
+  }
+  return out;
+}
+
+Status layer_lock(KeyLock& lock, const std::string& name, ConstImageView layer, ConstImageView main,
+                  double key_frame) {
+  lock = KeyLock();
+  lock.name = name;
+  const std::string what = "lock '" + name + "' (layer '" + name + "') of key frame " + frame_name(key_frame);
+  const int nc = layer.valid() ? layer.nchannels() : 0;
+  if (nc != 4 && nc != 1)
+    return Status::bad_input(what + " has " + std::to_string(nc) +
+                             " channels: a lock layer is RGBA (the lock's pixels) or one matte channel");
+  if (nc == 1 && (!main.valid() || main.nchannels() != 4))
+    return Status::bad_input(what + " is a matte but the key has no RGBA image to take the lock's colour from");
+  const Roi r = layer.bounds();
+  lock.pixels = Image(r, 4);
+  for (int y = r.y1; y < r.y2; ++y)
+    for (int x = r.x1; x < r.x2; ++x) {
+      const float* s = layer.pixel(x, y);
+      float* d = lock.pixels.pixel(x, y);
+      if (nc == 4) {
+        for (int c = 0; c < 4; ++c) d[c] = std::isfinite(s[c]) ? s[c] : 0.0f;
+      } else {
+        const float m = std::isfinite(s[0]) ? std::clamp(s[0], 0.0f, 1.0f) : 0.0f;
+        const float* k = main.pixel_checked(x, y);
+        for (int c = 0; c < 4; ++c) d[c] = k && std::isfinite(k[c]) ? k[c] * m : 0.0f;
+      }
+    }
+  if (!finish_lock(lock)) return Status::bad_input(what + " is empty (no pixel with alpha > 0)");
+  return Status::ok();
 }
 
 Status match_locks_by_name(std::vector<int>& b_of_a, const std::vector<KeyLock>& a, const std::vector<KeyLock>& b,

@@ -73,6 +73,18 @@ Status match_locks(std::vector<int>& b_of_a, const std::vector<KeyLock>& a, cons
 Status match_locks_by_name(std::vector<int>& b_of_a, const std::vector<KeyLock>& a, const std::vector<KeyLock>& b,
                            double frame_a, double frame_b);
 
+/// The layers of a key clip that are locks (multi-layer keys): every name
+/// but the main image's ("rgba", the colour plane) and this node's outputs
+/// ("hair", "hairMatte"), in the order given (the stacking order).
+std::vector<std::string> lock_layer_names(const std::vector<std::string>& layers);
+
+/// The lock held by layer `name` of the key at `key_frame`: `layer` has 4
+/// channels (the lock's premultiplied RGBA) or 1 (a matte: the lock is the
+/// key's `main` RGBA times it). Fails naming the key frame and the layer
+/// when it is empty or has another channel count.
+Status layer_lock(KeyLock& lock, const std::string& name, ConstImageView layer, ConstImageView main,
+                  double key_frame);
+
 /// Everything one key interval needs to render any of its frames.
 struct IntervalPlan {
   struct Lock {

@@ -11,7 +11,10 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "ofx_support/plugin/bundle.h"
 #include "plugins/HairInbetween/hair_glue.h"
@@ -67,6 +70,20 @@ bool has_ink(ConstImageView v) {
   return false;
 }
 
+// Whether a lock layer holds a lock: RGBA with some alpha, or a matte
+// (one channel) with some coverage.
+bool layer_has_ink(ConstImageView v) {
+  if (v.nchannels() == 4) return has_ink(v);
+  if (v.nchannels() != 1) return true;  // let layer_lock name it
+  const Roi& r = v.bounds();
+  for (int y = r.y1; y < r.y2; ++y) {
+    const float* p = v.pixel(r.x1, y);
+    for (int x = 0; x < r.width(); ++x)
+      if (p[x] > 0) return true;
+  }
+  return false;
+}
+
 template <typename T>
 void put(std::string& s, const T& v) {
   s.append(reinterpret_cast<const char*>(&v), sizeof v);
@@ -110,7 +127,11 @@ class HairInbetweenEffect final : public Effect {
   void render(const RenderContext& ctx, const std::string& layer, ImageView dst) override {
     const HairParams params = hair_params(*ctx.params, ctx.render_scale_x);
     if (!params.key_svg.empty()) return render_svg(ctx, layer, dst, params);
+    // Multi-layer keys: every non-RGBA layer of the keys is one lock
+    // (fetched here, in the render action only: Natron recurses otherwise).
+    const std::vector<std::string> lock_layers = lock_layer_names(ctx.inputs->layers(kSource));
     std::map<double, InputImage> fetched;
+    std::map<std::pair<double, std::string>, std::optional<InputImage>> fetched_layers;
     std::vector<double> keys = params.key_frames;
     auto fetch = [&](double t) -> const InputImage* {
       if (auto it = fetched.find(t); it != fetched.end()) return &it->second;
@@ -120,11 +141,33 @@ class HairInbetweenEffect final : public Effect {
       if (!img) return nullptr;
       return &fetched.emplace(t, std::move(*img)).first->second;
     };
+    // Layer `name` at t; null when the key has no such layer (a host that
+    // gives the main image instead says so).
+    auto fetch_layer = [&](double t, const std::string& name) -> const InputImage* {
+      auto it = fetched_layers.find({t, name});
+      if (it == fetched_layers.end()) {
+        const Roi rod = ctx.inputs->region_of_definition(kSource, t);
+        bool fell_back = true;
+        std::optional<InputImage> img;
+        if (!rod.empty()) img = ctx.inputs->fetch_layer(kSource, name, t, rod, &fell_back);
+        if (fell_back) img.reset();
+        it = fetched_layers.emplace(std::make_pair(t, name), std::move(img)).first;
+      }
+      return it->second ? &*it->second : nullptr;
+    };
+    auto is_key = [&](double t) {
+      const InputImage* img = fetch(t);
+      if (!img) return false;
+      if (has_ink(img->view)) return true;
+      for (const std::string& name : lock_layers)
+        if (const InputImage* l = fetch_layer(t, name); l && layer_has_ink(l->view)) return true;
+      return false;
+    };
     if (keys.empty()) {
       const auto range = ctx.inputs->frame_range(kSource);
       for (double t = std::ceil(range.first); t <= range.second; t += 1.0) {
         if (ctx.aborted()) return;
-        if (const InputImage* img = fetch(t); img && has_ink(img->view)) keys.push_back(t);
+        if (is_key(t)) keys.push_back(t);
       }
       if (keys.empty())
         fail(Status::bad_input("no key: Keys has no drawing (an image with alpha) in frames " + frame_name(range.first) + "-" +
@@ -141,6 +184,7 @@ class HairInbetweenEffect final : public Effect {
     if (!kb) fail(Status::bad_input("key frame " + frame_name(b) + ": Keys has no image there"));
     if (ka->view.nchannels() != 4 || kb->view.nchannels() != 4)
       fail(Status::bad_input("the keys must be RGBA (key frames " + frame_name(a) + ", " + frame_name(b) + ")"));
+    if (!lock_layers.empty()) return render_layered(ctx, layer, dst, params, lock_layers, *ka, *kb, a, b, fetch_layer);
 
     // The plan validates the interval even at its keys, so that bad keys
     // fail every frame alike and nothing is half-written.
@@ -173,6 +217,46 @@ class HairInbetweenEffect final : public Effect {
   }
 
  private:
+  // Keys with lock layers: one lock per layer, matched by name; at a key
+  // the output is its locks composited in the layers' order.
+  template <typename FetchLayer>
+  void render_layered(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params,
+                      const std::vector<std::string>& names, const InputImage& ka, const InputImage& kb, double a,
+                      double b, FetchLayer&& fetch_layer) {
+    std::vector<KeyLock> la, lb;
+    for (const auto& [locks, key, t] : {std::tuple<std::vector<KeyLock>*, const InputImage*, double>{&la, &ka, a},
+                                        std::tuple<std::vector<KeyLock>*, const InputImage*, double>{&lb, &kb, b}})
+      for (const std::string& name : names) {
+        const InputImage* img = fetch_layer(t, name);
+        if (!img || !layer_has_ink(img->view))
+          fail(Status::bad_input("key frame " + frame_name(t) + " has no lock '" + name + "' (its layer '" + name +
+                                 "' is missing or empty there): each non-RGBA layer of the keys is one lock, and "
+                                 "every key needs every lock (key frames " + frame_name(a) + " and " + frame_name(b) +
+                                 ")"));
+        KeyLock l;
+        if (Status s = layer_lock(l, name, img->view, key->view, t); !s) fail(s);
+        locks->push_back(std::move(l));
+      }
+    std::vector<int> b_of_a;
+    if (Status s = match_locks_by_name(b_of_a, la, lb, a, b); !s) fail(s);
+    if (ctx.aborted()) return;
+    std::string key = "layers";
+    put(key, ka.view.bounds());
+    for (const auto* locks : {&la, &lb})
+      for (const KeyLock& l : *locks) key += l.name + '\0', put(key, hash_pixels(l.pixels.cview(), 1469598103934665603ull));
+    std::shared_ptr<const IntervalPlan> plan = cached_plan(key, a, b, params, [&](IntervalPlan& p) {
+      return build_interval_plan_from_locks(p, la, lb, b_of_a, a, b, params, cache_);
+    });
+    const double t = ctx.time;
+    if (t <= a || t >= b || std::round(t) == a || std::round(t) == b) {
+      composite_locks((t <= a || std::round(t) == a) ? la : lb, dst);
+    } else if (Status s = render_interval_frame(*plan, int(std::lround(t - a)), dst, ctx.aborted); !s) {
+      if (s.code() == StatusCode::Aborted) return;
+      fail(s);
+    }
+    if (layer == kMatteLayer) to_matte(dst);
+  }
+
   void render_svg(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params) {
     std::vector<std::pair<double, std::string>> svgs;
     if (Status s = parse_key_svg(svgs, params.key_svg); !s) fail(s);

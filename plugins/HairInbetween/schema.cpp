@@ -92,7 +92,7 @@ EffectDesc describe() {
   d.clips.push_back({kSource, "Keys",
                      "The key drawings: a sequence with frames only at the key frames (or every frame, "
                      "with Key Frames set).",
-                     false, {Components::RGBA}, /*temporal=*/true});
+                     false, {Components::RGBA}, /*temporal=*/true, false, /*layers=*/{"*"}});
   d.temporal_access = true;
   d.outputs = {{kHairLayer, {"R", "G", "B", "A"}, "Hair"}, {kMatteLayer, {"R", "G", "B", "A"}, "Hair Matte"}};
 

@@ -202,3 +202,56 @@ TEST(HairGlue, RootsFollowTheAnchor) {
     EXPECT_LT(jb.front().y(), jb.back().y()) << l;
   }
 }
+
+// Multi-layer keys: a layer is a lock even where two locks touch (one
+// region of the alpha), a matte layer takes the key's colour, and the
+// main image and this node's outputs are not locks.
+TEST(HairGlue, EachLayerIsOneLock) {
+  EXPECT_EQ(lock_layer_names({"rgba", "lock1", "hair", "fringe.left", "hairMatte", "RGBA", "lock1"}),
+            (std::vector<std::string>{"lock1", "fringe.left"}));
+  const hair_test::Strand left{{66, 130}, 0.25, 0}, right{{94, 130}, -0.25, 0};  // they cross
+  auto la = draw_keys({left}), ra = draw_keys({right});
+  auto both = draw_keys({left, right});
+  std::vector<KeyLock> regions;
+  ASSERT_TRUE(split_locks(regions, both->cview(), 1));
+  EXPECT_EQ(regions.size(), 1u);  // touching: one region of the alpha
+  std::vector<KeyLock> a(2), b(2);
+  ASSERT_TRUE(layer_lock(a[0], "lock1", la->cview(), both->cview(), 1));
+  ASSERT_TRUE(layer_lock(a[1], "fringe.left", ra->cview(), both->cview(), 1));
+  const hair_test::Strand left_b{{66, 130}, 0.6, -0.2, 86}, right_b{{94, 130}, 0.3, -0.2, 86};
+  ASSERT_TRUE(layer_lock(b[0], "lock1", draw_keys({left_b})->cview(), both->cview(), 13));
+  ASSERT_TRUE(layer_lock(b[1], "fringe.left", draw_keys({right_b})->cview(), both->cview(), 13));
+  EXPECT_EQ(a[0].name, "lock1");
+  EXPECT_GT(a[0].pixel_count, 300);
+  std::vector<int> m;
+  ASSERT_TRUE(match_locks_by_name(m, a, b, 1, 13));
+  HairParams p;
+  hair::IntervalCache cache;
+  IntervalPlan plan;
+  ASSERT_TRUE(build_interval_plan_from_locks(plan, a, b, m, 1, 13, p, cache));
+  EXPECT_EQ(plan.locks.size(), 2u);
+
+  // A matte layer: the key's RGBA times the matte.
+  Image matte(la->bounds(), 1);
+  for (int y = la->bounds().y1; y < la->bounds().y2; ++y)
+    for (int x = la->bounds().x1; x < la->bounds().x2; ++x) matte.pixel(x, y)[0] = la->pixel(x, y)[3] > 0 ? 1.0f : 0.0f;
+  KeyLock from_matte;
+  ASSERT_TRUE(layer_lock(from_matte, "lock1", matte.cview(), la->cview(), 1));
+  EXPECT_EQ(from_matte.pixel_count, a[0].pixel_count);
+  const Roi r = from_matte.pixels.bounds();
+  double d = 0;
+  for (int y = r.y1; y < r.y2; ++y)
+    for (int x = r.x1; x < r.x2; ++x)
+      for (int c = 0; c < 4; ++c) d = std::max(d, double(std::abs(from_matte.pixels.pixel(x, y)[c] - a[0].pixels.pixel(x, y)[c])));
+  EXPECT_EQ(d, 0.0);
+
+  // Bad layers name the key frame and the lock.
+  KeyLock bad;
+  const Status empty = layer_lock(bad, "fringe.left", Image(la->bounds(), 4).cview(), la->cview(), 13);
+  ASSERT_FALSE(empty);
+  EXPECT_NE(empty.message().find("lock 'fringe.left'"), std::string::npos) << empty.message();
+  EXPECT_NE(empty.message().find("key frame 13"), std::string::npos) << empty.message();
+  const Status two = layer_lock(bad, "lock2", Image(la->bounds(), 2).cview(), la->cview(), 1);
+  ASSERT_FALSE(two);
+  EXPECT_NE(two.message().find("2 channels"), std::string::npos) << two.message();
+}

@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "core/io/exr_io.h"
 #include "ofx_support/host/host.h"
 #include "plugins/HairInbetween/schema.h"
 #include "plugins/HairInbetween/tests/keys.h"
@@ -230,4 +231,45 @@ TEST(HairInbetweenCli, BadKeysExitNonZeroAndWriteNothing) {
     EXPECT_FALSE(fs::exists(dir / ("extra." + std::string(name))));
     EXPECT_FALSE(fs::exists(dir / ("svg." + std::string(name))));
   }
+}
+
+// Multi-layer keys through celfx: one lock per layer, the same in-betweens
+// as the alpha regions give for the same locks; a layer missing from one
+// key fails naming the key frame and the lock, and writes nothing.
+TEST(HairInbetweenCli, LayeredKeysOneLockPerLayer) {
+  const fs::path dir = fs::path(CELFX_TEST_OUT) / "hair_inbetween_layers";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string data = CELFX_TEST_DATA;
+  const std::string celfx = std::string(CELFX_BIN_DIR) + "/celfx --plugin-path " + CELFX_BUNDLE_DIR + " ";
+  const std::string missing = celfx + data + "/hair/layered/missing.####.exr --frames 1-13 --fx org.celfx.HairInbetween -o " +
+                              (dir / "missing.####.exr").string() + " > " + (dir / "missing.log").string() + " 2>&1";
+  EXPECT_NE(std::system(missing.c_str()), 0);
+  {
+    std::ifstream log(dir / "missing.log");
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("key frame 13 has no lock 'fringe.left'"), std::string::npos) << text;
+  }
+  for (int f = 1; f <= 13; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "missing.%04d.exr", f);
+    EXPECT_FALSE(fs::exists(dir / name)) << name;
+  }
+  const std::string layered = celfx + data + "/hair/layered/keys.####.exr --frames 1-13 --fx org.celfx.HairInbetween -o " +
+                              (dir / "layered.####.exr").string() + " > " + (dir / "layered.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(layered.c_str()), 0);
+  const std::string regions = celfx + data + "/hair/keys.####.exr --frames 1-13 --fx org.celfx.HairInbetween -o " +
+                              (dir / "regions.####.exr").string() + " > " + (dir / "regions.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(regions.c_str()), 0);
+  LayerSet l, r;
+  ASSERT_TRUE(read_layers(l, (dir / "layered.0006.exr").string()));
+  ASSERT_TRUE(read_layers(r, (dir / "regions.0006.exr").string()));
+  const Layer* hl = l.find("hair");
+  const Layer* hr = r.find("hair");
+  ASSERT_TRUE(hl && hr);
+  double ink = 0;
+  for (int y = hl->image.bounds().y1; y < hl->image.bounds().y2; ++y)
+    for (int x = hl->image.bounds().x1; x < hl->image.bounds().x2; ++x) ink += hl->image.pixel(x, y)[3];
+  EXPECT_GT(ink, 1000);
+  EXPECT_LT(max_diff(hl->image, hr->image.cview()), 1e-3);
 }
