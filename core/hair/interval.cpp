@@ -24,6 +24,33 @@ Ease quintic_ease(double s) {
 
 }  // namespace
 
+HeadOffset head_offset(const std::vector<Vec2>& head, double frame_time, double t, double ease, double ease_d1,
+                       double ease_d2, double span) {
+  HeadOffset o;
+  if (head.size() < 2) return o;
+  const int last = int(head.size()) - 1;
+  // Catmull-Rom through the frames' heads (one-sided tangents at the ends).
+  const double u = std::clamp(t / frame_time, 0.0, double(last));
+  const int i = std::min(last - 1, int(std::floor(u)));
+  const double x = u - i;
+  auto tangent = [&](int k) -> Vec2 {
+    if (k <= 0) return head[1] - head[0];
+    if (k >= last) return head[size_t(last)] - head[size_t(last - 1)];
+    return 0.5 * (head[size_t(k + 1)] - head[size_t(k - 1)]);
+  };
+  const Vec2 p0 = head[size_t(i)], p1 = head[size_t(i + 1)], m0 = tangent(i), m1 = tangent(i + 1);
+  const double x2 = x * x, x3 = x2 * x;
+  const Vec2 pos = (2 * x3 - 3 * x2 + 1) * p0 + (x3 - 2 * x2 + x) * m0 + (-2 * x3 + 3 * x2) * p1 + (x3 - x2) * m1;
+  const Vec2 d1 = (6 * x2 - 6 * x) * p0 + (3 * x2 - 4 * x + 1) * m0 + (-6 * x2 + 6 * x) * p1 + (3 * x2 - 2 * x) * m1;
+  const Vec2 d2 = (12 * x - 6) * p0 + (6 * x - 4) * m0 + (-12 * x + 6) * p1 + (6 * x - 2) * m1;
+  // offset(t) = head(t) - head(0) - ease(s) (head(T) - head(0)), s = t / span.
+  const Vec2 total = head.back() - head.front();
+  o.position = pos - head.front() - ease * total;
+  o.velocity = d1 / frame_time - (ease_d1 / span) * total;
+  o.acceleration = d2 / (frame_time * frame_time) - (ease_d2 / (span * span)) * total;
+  return o;
+}
+
 Status simulate_interval(IntervalResult& out, const LockKeys& keys, const IntervalParams& params) {
   out = IntervalResult{};
   if (keys.key_a.size() < 2 || keys.key_a.size() != keys.key_b.size())
@@ -33,6 +60,9 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
   if (params.frames < 1) return Status::bad_param("simulate_interval: frames must be >= 1");
   if (!(params.fps > 0) || !std::isfinite(params.fps)) return Status::bad_param("simulate_interval: fps must be > 0");
   if (!(params.sim.step > 0)) return Status::bad_param("simulate_interval: the step must be > 0");
+  if (!params.head.empty() && params.head.size() != size_t(params.frames) + 1)
+    return Status::bad_param("simulate_interval: the head has " + std::to_string(params.head.size()) +
+                             " points for " + std::to_string(params.frames + 1) + " frames");
 
   linkage::SerialChain chain_a, chain_b;
   Eigen::VectorXd qa, qb;
@@ -50,12 +80,24 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
   const double h = params.sim.step;
   const double span = double(total) * h;  // the simulated interval (T to within h/2)
   const Vec2 root_a = keys.key_a.front(), root_b = keys.key_b.front();
+  // A still head (or none) leaves the eased base as it is, bit for bit.
+  bool moving_head = false;
+  for (const Vec2& p : params.head) moving_head = moving_head || p != params.head.front();
+  const std::vector<Vec2> head = moving_head ? params.head : std::vector<Vec2>{};
+  // The head's frames lie at f * span / frames (the frames' steps, as recorded).
+  const double frame_time = span / params.frames;
   linkage::BaseTrajectory base = [=](double t) {
     const Ease e = quintic_ease(t / span);
     linkage::BaseState b;
     b.position = root_a + e.value * (root_b - root_a);
     b.velocity = (e.d1 / span) * (root_b - root_a);
     b.acceleration = (e.d2 / (span * span)) * (root_b - root_a);
+    if (!head.empty()) {
+      const HeadOffset o = head_offset(head, frame_time, std::clamp(t, 0.0, span), e.value, e.d1, e.d2, span);
+      b.position += o.position;
+      b.velocity += o.velocity;
+      b.acceleration += o.acceleration;
+    }
     return b;
   };
 

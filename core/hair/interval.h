@@ -40,7 +40,24 @@ struct IntervalParams {
   linkage::SimulationParams sim;
   ConvergenceParams convergence;
   std::vector<linkage::Impulse> impulses;  ///< times in seconds from key A
+  /// The head (the anchor the roots hang from) at every frame, 0..frames
+  /// (frames + 1 points, canonical frame), or empty for a still head. A
+  /// moving head drives the base: the root goes as head(t) - head(0) from
+  /// A's root, plus the eased share of what is left to B's root, so it is
+  /// A's root at key A and B's at key B (head_offset).
+  std::vector<Vec2> head;
 };
+
+/// Where the base is at time t (seconds from key A) of an interval of
+/// `span` seconds: still, or following `head` (params.head) through a
+/// Catmull-Rom spline of its frames, its velocity and acceleration exact for
+/// that spline. The offset from the base's eased path, zero for a still or
+/// absent head; frame_time = 1 / fps.
+struct HeadOffset {
+  Vec2 position{0, 0}, velocity{0, 0}, acceleration{0, 0};
+};
+HeadOffset head_offset(const std::vector<Vec2>& head, double frame_time, double t, double ease, double ease_d1,
+                       double ease_d2, double span);
 
 struct IntervalResult {
   /// frames + 1 poses: the joint positions of every frame, root first.
@@ -59,7 +76,8 @@ struct IntervalResult {
 };
 
 /// Simulates the interval. Fails on mismatched or degenerate keys (joint
-/// counts, coincident joints) or bad parameters.
+/// counts, coincident joints) or bad parameters (a head of another length
+/// than frames + 1).
 Status simulate_interval(IntervalResult& out, const LockKeys& keys, const IntervalParams& params);
 
 }  // namespace celfx::hair

@@ -68,6 +68,8 @@ std::string interval_cache_key(const LockKeys& keys, const IntervalParams& p) {
     w.put(im.impulse);
     w.put(im.position);
   }
+  w.put(std::uint64_t(p.head.size()));
+  for (const Vec2& v : p.head) w.put(v);
   return w.take();
 }
 

@@ -5,4 +5,5 @@ celfx_add_gtest(test_core_hair
     test_interval_cache.cpp
     test_feature_frames.cpp
     test_pipeline.cpp
+    test_moving_head.cpp
   LIBRARIES celfx_hair celfx_skeleton celfx_deform)
