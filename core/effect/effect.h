@@ -227,6 +227,11 @@ struct ActionContext {
   /// The project (the host's frame: kOfxImageEffectPropProjectOffset and
   /// ProjectSize), render-scaled pixels; empty when the host gives none.
   Roi project;
+  /// The parameters at another time (animated ones take their value there),
+  /// spatial ones scaled as `params`; unset where the caller has no host
+  /// (then values_at gives `params`). Throws Error as reading `params` does.
+  std::function<ParamValues(double time)> params_at;
+  ParamValues values_at(double t) const { return params_at ? params_at(t) : *params; }
 };
 
 struct RenderContext : ActionContext {

@@ -234,6 +234,11 @@ struct Evaluation {
     ctx.inputs = &inputs;
     ctx.nthreads = int(std::min(s.cpu_count(), 1024u));
     ctx.project = read_project(s, inst, args);
+    ctx.params_at = [&inst, &s, a = args](double t) {
+      ActionArgs at = a;
+      at.time = t;
+      return read_params(inst, s, at);
+    };
   }
   Evaluation(const Evaluation&) = delete;
   Evaluation& operator=(const Evaluation&) = delete;

@@ -6,7 +6,9 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <sstream>
 #include <string>
+#include <tuple>
 
 #include "core/skeleton/skeleton.h"
 
@@ -34,6 +36,12 @@ std::string lock_name(const KeyLock& l, size_t i, double frame) {
 
 std::string at(const Vec2& p) {
   return "(" + std::to_string(long(std::floor(p.x()))) + ", " + std::to_string(long(std::floor(p.y()))) + ")";
+}
+
+std::string num(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
 }
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -352,9 +360,48 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
   if (la.empty()) return Status::bad_input("key frame " + frame_name(frame_a) + " has no lock");
   if (b_of_a.size() != la.size()) return Status::bad_param("lock matching");
 
-  const Vec2 anchor_a = params.auto_anchor ? top_centre(la) : params.anchor;
-  const Vec2 anchor_b = params.auto_anchor ? top_centre(lb) : params.anchor;
+  const bool path = !params.auto_anchor && !params.head_path.empty();
+  const int k_over = std::max(1, params.feature_oversample);
+  if (path && params.head_path.size() != size_t(plan.frames * k_over) + 1)
+    return Status::bad_param("anchor: " + std::to_string(params.head_path.size()) + " positions for the " +
+                             std::to_string(plan.frames * k_over + 1) + " simulated frames of the interval");
+  const Vec2 anchor_a = params.auto_anchor ? top_centre(la) : path ? params.head_path.front() : params.anchor;
+  const Vec2 anchor_b = params.auto_anchor ? top_centre(lb) : path ? params.head_path.back() : params.anchor;
   const double scale = plan.scale;
+
+  // lockRoots: every entry names a lock of these keys.
+  auto lock_id = [&](size_t i) { return la[i].name.empty() ? std::to_string(i + 1) : la[i].name; };
+  for (const LockRoot& r : params.roots) {
+    bool found = false;
+    for (size_t i = 0; i < la.size() && !found; ++i) found = lock_id(i) == r.lock;
+    if (!found) {
+      std::string ids;
+      for (size_t i = 0; i < la.size(); ++i) ids += (i ? ", " : "") + lock_id(i);
+      return Status::bad_param("lockRoots: no lock '" + r.lock + "' in key frames " + frame_name(frame_a) + " and " +
+                               frame_name(frame_b) + " (their locks: " + ids + ")");
+    }
+  }
+  // The root given for lock `id` at key `frame` (an entry for that key
+  // first, then one for every key).
+  auto given_root = [&](const std::string& id, double frame) -> const LockRoot* {
+    const LockRoot* any = nullptr;
+    for (const LockRoot& r : params.roots) {
+      if (r.lock != id) continue;
+      if (!r.any_key && r.key == frame) return &r;
+      if (r.any_key && !any) any = &r;
+    }
+    return any;
+  };
+  // A root must lie on its lock: within 2 px of its alpha > 0.5 pixels.
+  auto on_lock = [](const KeyLock& l, const Vec2& p) {
+    const int x = int(std::floor(p.x())), y = int(std::floor(p.y()));
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx) {
+        const float* m = l.mask.cview().pixel_checked(x + dx, y + dy);
+        if (m && m[0] > 0.5f) return true;
+      }
+    return false;
+  };
 
   for (size_t i = 0; i < la.size(); ++i) {
     const size_t j = size_t(b_of_a[i]);
@@ -366,10 +413,19 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     skeleton::SkeletonParams sp;
     sp.joint_count = params.joint_count;
     skeleton::Skeleton sa, sb;
-    sp.root_hint = anchor_a;
+    const LockRoot* ra = given_root(lock_id(i), frame_a);
+    const LockRoot* rb = given_root(lock_id(i), frame_b);
+    for (const auto& [r, lock, key, fr] : {std::tuple<const LockRoot*, const KeyLock*, size_t, double>{ra, &la[i], i, frame_a},
+                                           std::tuple<const LockRoot*, const KeyLock*, size_t, double>{rb, &lb[j], j, frame_b}})
+      if (r && !on_lock(*lock, r->at))
+        return Status::bad_param("lockRoots: root (" + num(r->at.x() / scale) + ", " + num(r->at.y() / scale) +
+                                 ") of lock '" + r->lock +
+                                 "' is outside the lock in key frame " + frame_name(fr) + " (" +
+                                 lock_name(*lock, key, fr) + ", first pixel at " + at(lock->top_left) + ")");
+    sp.root_hint = ra ? ra->at : anchor_a;
     if (Status s = skeleton::extract_skeleton(sa, la[i].mask.cview(), 0, sp); !s)
       return Status::bad_input(lock_name(la[i], i, frame_a) + ": skeleton: " + s.message());
-    sp.root_hint = anchor_b;
+    sp.root_hint = rb ? rb->at : anchor_b;
     if (Status s = skeleton::extract_skeleton(sb, lb[j].mask.cview(), 0, sp); !s)
       return Status::bad_input(lock_name(lb[j], j, frame_b) + ": skeleton: " + s.message());
     if (sa.joints.size() < 2 || sb.trunk.size() < 2)
@@ -398,6 +454,9 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     const int k = std::max(1, params.feature_oversample);
     ip.frames = plan.frames * k;
     ip.impulses.clear();
+    ip.head.clear();
+    if (path)
+      for (const Vec2& h : params.head_path) ip.head.push_back(h / scale);
     const int links = int(keys.key_a.size()) - 1;
     for (const ImpulseSpec& im : params.impulses) {
       if (im.link >= links)

@@ -29,11 +29,25 @@ struct ImpulseSpec {
   Vec2 impulse{0, 0};
 };
 
+/// A lock's root given by the user (lockRoots): the lock's trunk end
+/// nearer `at` is its root, instead of the end nearer the head anchor.
+struct LockRoot {
+  std::string lock;   ///< a layer or SVG id, or "1", "2", ... for key A's alpha regions in reading order
+  double key = 0;     ///< the key frame it applies to
+  bool any_key = true;  ///< every key (key is then unused)
+  Vec2 at{0, 0};      ///< render-scaled pixels, canonical (y up), as the anchor
+};
+
 struct HairParams {
   std::vector<double> key_frames;  ///< empty: the frames the Source has
   std::string key_svg;             ///< "frame:file.svg;..."; empty: raster keys
   bool auto_anchor = true;
   Vec2 anchor{0, 0};          ///< render-scaled pixels
+  /// The anchor at every simulated frame of the interval (frames x
+  /// featureOversample + 1 points, key A's first, key B's last),
+  /// render-scaled; empty: `anchor` throughout. Unused with auto_anchor.
+  std::vector<Vec2> head_path;
+  std::vector<LockRoot> roots;  ///< lockRoots
   int joint_count = 8;
   double mesh_spacing = 4;    ///< render-scaled pixels
   int arap_iterations = 8;

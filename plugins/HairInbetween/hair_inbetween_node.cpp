@@ -125,7 +125,7 @@ class HairInbetweenEffect final : public Effect {
   }
 
   void render(const RenderContext& ctx, const std::string& layer, ImageView dst) override {
-    const HairParams params = hair_params(*ctx.params, ctx.render_scale_x);
+    HairParams params = hair_params(*ctx.params, ctx.render_scale_x);
     if (!params.key_svg.empty()) return render_svg(ctx, layer, dst, params);
     // Multi-layer keys: every non-RGBA layer of the keys is one lock
     // (fetched here, in the render action only: Natron recurses otherwise).
@@ -184,6 +184,7 @@ class HairInbetweenEffect final : public Effect {
     if (!kb) fail(Status::bad_input("key frame " + frame_name(b) + ": Keys has no image there"));
     if (ka->view.nchannels() != 4 || kb->view.nchannels() != 4)
       fail(Status::bad_input("the keys must be RGBA (key frames " + frame_name(a) + ", " + frame_name(b) + ")"));
+    read_head_path(ctx, params, a, b);
     if (!lock_layers.empty()) return render_layered(ctx, layer, dst, params, lock_layers, *ka, *kb, a, b, fetch_layer);
 
     // The plan validates the interval even at its keys, so that bad keys
@@ -217,6 +218,19 @@ class HairInbetweenEffect final : public Effect {
   }
 
  private:
+  // The anchor (when not automatic) at every simulated frame of the
+  // interval a..b: an animated anchor moves the head (moving base).
+  static void read_head_path(const RenderContext& ctx, HairParams& p, double a, double b) {
+    p.head_path.clear();
+    if (p.auto_anchor || b - a != std::round(b - a) || b - a < 1) return;
+    const int k = std::max(1, p.feature_oversample);
+    const int n = int(std::lround(b - a)) * k;
+    for (int i = 0; i <= n; ++i) {
+      const ParamValues v = ctx.values_at(a + double(i) / double(k));
+      p.head_path.emplace_back(v.real(kAnchor, 0), v.real(kAnchor, 1));
+    }
+  }
+
   // Keys with lock layers: one lock per layer, matched by name; at a key
   // the output is its locks composited in the layers' order.
   template <typename FetchLayer>
@@ -257,7 +271,7 @@ class HairInbetweenEffect final : public Effect {
     if (layer == kMatteLayer) to_matte(dst);
   }
 
-  void render_svg(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params) {
+  void render_svg(const RenderContext& ctx, const std::string& layer, ImageView dst, HairParams params) {
     std::vector<std::pair<double, std::string>> svgs;
     if (Status s = parse_key_svg(svgs, params.key_svg); !s) fail(s);
     if (svgs.size() < 2)
@@ -266,6 +280,7 @@ class HairInbetweenEffect final : public Effect {
     std::vector<double> keys;
     for (const auto& k : svgs) keys.push_back(k.first);
     const auto [a, b] = interval_around(keys, ctx.time);
+    read_head_path(ctx, params, a, b);
     const std::string& path_a = std::find_if(svgs.begin(), svgs.end(), [&](const auto& k) { return k.first == a; })->second;
     const std::string& path_b = std::find_if(svgs.begin(), svgs.end(), [&](const auto& k) { return k.first == b; })->second;
     const Roi frame = ctx.inputs->region_of_definition(kSource, ctx.time);
@@ -335,6 +350,10 @@ class HairInbetweenEffect final : public Effect {
         put(key, p.feature_oversample);
     for (const ImpulseSpec& im : p.impulses)
       put(key, im.link), put(key, im.frame), put(key, im.impulse.x()), put(key, im.impulse.y());
+    put(key, p.head_path.size());
+    for (const Vec2& h : p.head_path) put(key, h.x()), put(key, h.y());
+    put(key, p.roots.size());
+    for (const LockRoot& r : p.roots) key += r.lock + '\0', put(key, r.key), put(key, r.any_key), put(key, r.at.x()), put(key, r.at.y());
     key += hair::interval_cache_key(hair::LockKeys{}, p.interval);
     std::lock_guard<std::mutex> lock(mutex_);
     for (auto it = plans_.begin(); it != plans_.end(); ++it)

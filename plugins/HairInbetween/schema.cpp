@@ -60,7 +60,45 @@ std::vector<ImpulseSpec> parse_impulses(const std::string& text) {
   return out;
 }
 
+std::string trim(const std::string& s) {
+  const size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+}
+
 }  // namespace
+
+std::vector<LockRoot> parse_lock_roots(const std::string& text, double render_scale) {
+  std::vector<LockRoot> out;
+  for (const std::string& raw : split(text, ";")) {
+    const std::string entry = trim(raw);
+    if (entry.empty()) continue;
+    const size_t eq = entry.find('=');
+    if (eq == std::string::npos)
+      throw Error("lockRoots: entry '" + entry + "' is not 'lock=x,y' or 'lock@frame=x,y'", StatusCode::BadParam);
+    LockRoot r;
+    std::string name = trim(entry.substr(0, eq));
+    if (const size_t at = name.rfind('@'); at != std::string::npos) {
+      const double k = number(trim(name.substr(at + 1)), "lockRoots: the key frame of '" + entry + "'");
+      if (k != std::round(k)) throw Error("lockRoots: key frame " + name.substr(at + 1) + " of '" + entry +
+                                          "' is not a whole frame", StatusCode::BadParam);
+      r.key = k;
+      r.any_key = false;
+      name = trim(name.substr(0, at));
+    }
+    if (name.empty()) throw Error("lockRoots: entry '" + entry + "' names no lock", StatusCode::BadParam);
+    const std::vector<std::string> xy = split(entry.substr(eq + 1), ", \t");
+    if (xy.size() != 2)
+      throw Error("lockRoots: the root of '" + entry + "' is not 'x,y'", StatusCode::BadParam);
+    r.lock = name;
+    r.at = Vec2(number(xy[0], "lockRoots: '" + entry + "'"), number(xy[1], "lockRoots: '" + entry + "'")) * render_scale;
+    for (const LockRoot& o : out)
+      if (o.lock == r.lock && o.any_key == r.any_key && o.key == r.key)
+        throw Error("lockRoots: lock '" + name + "' has two roots" + (r.any_key ? "" : " at key frame " + std::to_string(long(r.key))),
+                    StatusCode::BadParam);
+    out.push_back(r);
+  }
+  return out;
+}
 
 std::vector<double> parse_key_frames(const std::string& text) {
   std::vector<double> keys;
@@ -110,8 +148,15 @@ EffectDesc describe() {
                   .with_hint("The head anchor is the top centre of the union of the locks of each key. Off: "
                              "the Anchor below. A lock's root is its skeleton end nearer the anchor."));
   p.push_back(ParamDesc::real2d(kAnchor, "Anchor", 0, 0).spatial(Spatial::Position).on_page(kPageKeys)
-                  .with_hint("The head, in pixels, when Auto Anchor is off. Read at the key frames' "
-                             "interval as the value at the rendered frame: keep it still within an interval."));
+                  .with_hint("The head, in pixels, when Auto Anchor is off. Animate it to move the head: it is "
+                             "read at every simulated frame of the interval, and the roots follow it (moving "
+                             "base); at each key its value there picks the roots."));
+  p.push_back(ParamDesc::string(kLockRoots, "Lock Roots", "").on_page(kPageKeys).not_animated()
+                  .with_hint("Roots given per lock, instead of the anchor: 'lock=x,y' entries separated by ';' "
+                             "(pixels as Anchor: origin bottom left, y up), 'lock@frame=x,y' for one key only. A "
+                             "lock is named by its layer or SVG id, or by its number (1, 2, ...: key A's alpha "
+                             "regions in reading order). The lock's skeleton end nearer the point is its root; "
+                             "the point must lie on the lock."));
   p.push_back(ParamDesc::integer(kJointCount, "Joints", 8).range(2, 40).display(3, 20).on_page(kPageKeys)
                   .with_hint("Joints of each lock's linkage, root and tip included (DCE of the trunk)."));
   p.push_back(ParamDesc::real(kMeshSpacing, "Mesh Spacing", 4).range(1, 64).display(2, 16).spatial()
@@ -179,6 +224,7 @@ HairParams hair_params(const ParamValues& v, double render_scale) {
   h.key_svg = v.string(kKeySVG);
   h.auto_anchor = v.boolean(kAutoAnchor);
   h.anchor = Vec2(v.real(kAnchor, 0), v.real(kAnchor, 1));
+  h.roots = parse_lock_roots(v.string(kLockRoots), render_scale);
   h.joint_count = v.integer(kJointCount);
   h.mesh_spacing = std::max(1.0, v.real(kMeshSpacing));
   h.arap_iterations = v.integer(kArapIterations);

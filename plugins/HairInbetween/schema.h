@@ -24,6 +24,7 @@ inline constexpr const char* kKeyFrames = "keyFrames";
 inline constexpr const char* kKeySVG = "keySVG";
 inline constexpr const char* kAutoAnchor = "autoAnchor";
 inline constexpr const char* kAnchor = "anchor";
+inline constexpr const char* kLockRoots = "lockRoots";
 inline constexpr const char* kJointCount = "jointCount";
 inline constexpr const char* kMeshSpacing = "meshSpacing";
 inline constexpr const char* kArapIterations = "arapIterations";
@@ -54,6 +55,11 @@ EffectDesc describe();
 /// The parameters at one time (spatial ones at the render scale). Throws
 /// Error naming a malformed keyFrames or impulses string.
 HairParams hair_params(const ParamValues& v, double render_scale);
+
+/// "lock1=120,40;fringe.left@13=200,38;2=80,130" -> roots in
+/// full-resolution pixels times `render_scale`. Throws Error naming the bad
+/// entry.
+std::vector<LockRoot> parse_lock_roots(const std::string& text, double render_scale);
 
 /// "1,13" or "1 7 13" -> {1, 13}; empty for "" (the keys are the frames
 /// the Source has). Throws Error naming the bad entry.

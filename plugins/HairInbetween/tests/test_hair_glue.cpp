@@ -255,3 +255,75 @@ TEST(HairGlue, EachLayerIsOneLock) {
   ASSERT_FALSE(two);
   EXPECT_NE(two.message().find("2 channels"), std::string::npos) << two.message();
 }
+
+// lockRoots: a root given per lock (and key) picks the skeleton end nearer
+// it; one off the lock, or for a lock that is not there, is a clear error.
+TEST(HairGlue, GivenRootsPickTheEnd) {
+  auto a = draw_keys(hair_test::hanging()), b = draw_keys(hair_test::blown());
+  hair::IntervalCache cache;
+  HairParams p;
+  IntervalPlan top;
+  ASSERT_TRUE(build_interval_plan(top, a->cview(), b->cview(), 1, 5, p, cache));
+  const Vec2 tip_a = top.locks[1]->key_a_joints.back(), tip_b = top.locks[1]->key_b_joints.back();
+  p.roots = {{"2", 1, false, tip_a}, {"2", 5, false, tip_b}};
+  IntervalPlan given;
+  ASSERT_TRUE(build_interval_plan(given, a->cview(), b->cview(), 1, 5, p, cache));
+  EXPECT_EQ(given.locks[0]->key_a_joints.front(), top.locks[0]->key_a_joints.front());  // lock 1: from the anchor
+  const auto& j = given.locks[1]->key_a_joints;
+  EXPECT_LT(j.front().y(), j.back().y());  // lock 2 rooted at its (lower) tip
+  EXPECT_LT((j.front() - tip_a).norm(), 3.0);
+  EXPECT_LT((given.locks[1]->key_b_joints.front() - tip_b).norm(), 3.0);
+
+  IntervalPlan bad;
+  p.roots = {{"1", 0, true, Vec2(5, 5)}};
+  Status s = build_interval_plan(bad, a->cview(), b->cview(), 1, 5, p, cache);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("lockRoots: root (5, 5) of lock '1' is outside the lock in key frame 1"), std::string::npos)
+      << s.message();
+  p.roots = {{"1", 5, false, tip_a}};  // on lock 2 at key A, but given for key 5 and lock 1
+  s = build_interval_plan(bad, a->cview(), b->cview(), 1, 5, p, cache);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("is outside the lock in key frame 5"), std::string::npos) << s.message();
+  p.roots = {{"lock9", 0, true, tip_a}};
+  s = build_interval_plan(bad, a->cview(), b->cview(), 1, 5, p, cache);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("lockRoots: no lock 'lock9'"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("their locks: 1, 2"), std::string::npos) << s.message();
+}
+
+// An anchor path: a still one is the constant anchor, bit for bit; a
+// moving one moves the in-betweens; one of the wrong length is refused.
+TEST(HairGlue, AnchorPathMovesTheBase) {
+  auto a = draw_keys(hair_test::hanging()), b = draw_keys(hair_test::blown());
+  hair::IntervalCache cache;
+  HairParams p;
+  p.auto_anchor = false;
+  p.anchor = Vec2(81, 140);
+  IntervalPlan fixed, still, moving;
+  ASSERT_TRUE(build_interval_plan(fixed, a->cview(), b->cview(), 1, 5, p, cache));
+  p.head_path.assign(5, p.anchor);
+  ASSERT_TRUE(build_interval_plan(still, a->cview(), b->cview(), 1, 5, p, cache));
+  p.head_path = {Vec2(81, 140), Vec2(91, 140), Vec2(101, 140), Vec2(91, 140), Vec2(81, 140)};
+  ASSERT_TRUE(build_interval_plan(moving, a->cview(), b->cview(), 1, 5, p, cache));
+  for (size_t l = 0; l < 2; ++l)
+    for (int f = 0; f <= 4; ++f) {
+      std::vector<Vec2> cf, cs, cm;
+      ASSERT_TRUE(deformed_contour(cf, fixed, l, f));
+      ASSERT_TRUE(deformed_contour(cs, still, l, f));
+      ASSERT_TRUE(deformed_contour(cm, moving, l, f));
+      EXPECT_EQ(cf, cs) << l << " " << f;
+      double dx = 0;
+      for (size_t i = 0; i < cf.size(); ++i) dx += (cm[i] - cf[i]).x() / double(cf.size());
+      if (f == 2) {
+        EXPECT_GT(dx, 5.0) << l;  // the head is 20 px right at frame 2
+      }
+      if (f == 0 || f == 4) {
+        EXPECT_LT(std::abs(dx), 1e-6) << l;
+      }
+    }
+  p.head_path.pop_back();
+  IntervalPlan bad;
+  const Status s = build_interval_plan(bad, a->cview(), b->cview(), 1, 5, p, cache);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("anchor: 4 positions for the 5 simulated frames"), std::string::npos) << s.message();
+}

@@ -104,6 +104,19 @@ TEST(HairInbetweenSchema, DescribesKeysLayersAndParameters) {
   EXPECT_EQ(hair_inbetween::parse_key_frames("13, 1;7"), (std::vector<double>{1, 7, 13}));
   EXPECT_THROW(hair_inbetween::parse_key_frames("1,x"), Error);
   EXPECT_THROW(hair_inbetween::parse_key_frames("1.5"), Error);
+  const auto roots = hair_inbetween::parse_lock_roots("lock1=120,40; fringe.left@13 = 200 38;2=8,9", 0.5);
+  ASSERT_EQ(roots.size(), 3u);
+  EXPECT_EQ(roots[0].lock, "lock1");
+  EXPECT_TRUE(roots[0].any_key);
+  EXPECT_EQ(roots[0].at, Eigen::Vector2d(60, 20));
+  EXPECT_EQ(roots[1].lock, "fringe.left");
+  EXPECT_FALSE(roots[1].any_key);
+  EXPECT_EQ(roots[1].key, 13);
+  EXPECT_EQ(roots[1].at, Eigen::Vector2d(100, 19));
+  EXPECT_THROW(hair_inbetween::parse_lock_roots("lock1", 1), Error);
+  EXPECT_THROW(hair_inbetween::parse_lock_roots("lock1=1", 1), Error);
+  EXPECT_THROW(hair_inbetween::parse_lock_roots("lock1@1.5=1,2", 1), Error);
+  EXPECT_THROW(hair_inbetween::parse_lock_roots("lock1=1,2;lock1=3,4", 1), Error);
 }
 
 TEST(HairInbetweenNode, KeysAreKeysAndInbetweensMove) {
@@ -272,4 +285,38 @@ TEST(HairInbetweenCli, LayeredKeysOneLockPerLayer) {
     for (int x = hl->image.bounds().x1; x < hl->image.bounds().x2; ++x) ink += hl->image.pixel(x, y)[3];
   EXPECT_GT(ink, 1000);
   EXPECT_LT(max_diff(hl->image, hr->image.cview()), 1e-3);
+}
+
+// The anchor is read at every frame of the interval: keyed to the same
+// value it is the constant anchor, bit for bit; keyed to move right and
+// back, the in-between moves right with it (the host's keyframes).
+TEST(HairInbetweenNode, AnimatedAnchorMovesTheHead) {
+  Node n(interval());
+  ASSERT_TRUE(n.fx);
+  ASSERT_TRUE(n.fx->set_value("autoAnchor", false).is_ok());
+  ASSERT_TRUE(n.fx->set_value("anchor", {81.0, 140.0}).is_ok());
+  const Image fixed = n.render(3);
+  ASSERT_TRUE(fixed.view().valid());
+  ASSERT_TRUE(n.fx->set_key("anchor", 1, {81.0, 140.0}).is_ok());
+  ASSERT_TRUE(n.fx->set_key("anchor", 5, {81.0, 140.0}).is_ok());
+  const Image still = n.render(3);
+  EXPECT_TRUE(same(fixed, still));
+  ASSERT_TRUE(n.fx->set_key("anchor", 3, {111.0, 140.0}).is_ok());
+  const Image moved = n.render(3);
+  ASSERT_TRUE(moved.view().valid());
+  auto centroid_x = [](const Image& im) {
+    double sx = 0, s = 0;
+    for (int y = im.bounds().y1; y < im.bounds().y2; ++y)
+      for (int x = im.bounds().x1; x < im.bounds().x2; ++x) sx += x * im.pixel(x, y)[3], s += im.pixel(x, y)[3];
+    return sx / s;
+  };
+  EXPECT_GT(centroid_x(moved), centroid_x(fixed) + 10);  // the head is 30 px right at frame 3
+  // The keys stay the keys.
+  ASSERT_TRUE(n.fx->delete_keys("anchor").is_ok());
+  ASSERT_TRUE(n.fx->set_value("anchor", {81.0, 140.0}).is_ok());
+  const Image key_fixed = n.render(5);
+  ASSERT_TRUE(n.fx->set_key("anchor", 1, {81.0, 140.0}).is_ok());
+  ASSERT_TRUE(n.fx->set_key("anchor", 3, {111.0, 140.0}).is_ok());
+  ASSERT_TRUE(n.fx->set_key("anchor", 5, {81.0, 140.0}).is_ok());
+  EXPECT_TRUE(same(n.render(5), key_fixed));
 }
