@@ -15,8 +15,8 @@ namespace {
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-// The closed polygon resampled at arc-length steps of about `spacing`
-// (a whole number of equal steps), starting at its first point.
+}  // namespace
+
 std::vector<Vec2> resample_closed(const std::vector<Vec2>& poly, double spacing) {
   const size_t n = poly.size();
   double total = 0;
@@ -39,6 +39,8 @@ std::vector<Vec2> resample_closed(const std::vector<Vec2>& poly, double spacing)
   }
   return out;
 }
+
+namespace {
 
 double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 d = b - a;

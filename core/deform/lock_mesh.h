@@ -37,6 +37,11 @@ struct LockMeshParams {
 Status build_lock_mesh(LockMesh& mesh, const std::vector<Vec2>& contour, const std::vector<Vec2>& joints,
                        const LockMeshParams& params = {});
 
+/// The closed polygon (>= 2 points, spacing > 0) resampled at arc-length
+/// steps of about `spacing` (a whole number of equal steps, >= 3 points),
+/// starting at its first point: the mesh's contour points.
+std::vector<Vec2> resample_closed(const std::vector<Vec2>& poly, double spacing);
+
 /// Whether p lies inside the closed polygon (even-odd rule).
 bool inside_polygon(const std::vector<Vec2>& polygon, const Vec2& p);
 

@@ -3,12 +3,19 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
 #include <string>
 #include <tuple>
+
+#include <unistd.h>
 
 #include "core/skeleton/skeleton.h"
 
@@ -445,6 +452,13 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     if (Status s = deform::build_lock_mesh(mesh, outline, lock->key_a_joints, mp); !s)
       return Status::bad_input(lock_name(la[i], i, frame_a) + ": mesh: " + s.message());
     if (Status s = lock->arap.init(mesh); !s) return Status::bad_input(lock_name(la[i], i, frame_a) + ": ARAP: " + s.message());
+    lock->id = lock_id(i);
+    for (int c : mesh.contour) lock->key_a_contour.push_back(mesh.vertices[size_t(c)]);
+    {
+      skeleton::Polyline outline_b;
+      if (Status s = mesh_outline(outline_b, lb[j]); !s) return Status::bad_input(lock_name(lb[j], j, frame_b) + ": " + s.message());
+      lock->key_b_contour = deform::resample_closed(std::vector<Vec2>(outline_b.begin(), outline_b.end()), params.mesh_spacing);
+    }
 
     // The simulation runs in full-resolution pixels, whatever the scale.
     hair::LockKeys keys;
@@ -522,6 +536,156 @@ Status deformed_contour(std::vector<Vec2>& contour, const IntervalPlan& plan, si
   std::vector<Vec2> v;
   if (Status s = frame_vertices(v, plan, *plan.locks[lock], f); !s) return s;
   for (int c : plan.locks[lock]->arap.mesh().contour) contour.push_back(v[size_t(c)]);
+  return Status::ok();
+}
+
+Status interval_contours(std::vector<LockContour>& out, const IntervalPlan& plan, int f) {
+  out.clear();
+  if (f < 0 || f > plan.frames) return Status::bad_param("frame " + std::to_string(f) + " outside the interval");
+  for (size_t l = 0; l < plan.locks.size(); ++l) {
+    LockContour c;
+    c.id = plan.locks[l]->id;
+    if (f == 0) {
+      c.points = plan.locks[l]->key_a_contour;
+    } else if (f == plan.frames) {
+      c.points = plan.locks[l]->key_b_contour;
+    } else if (Status s = deformed_contour(c.points, plan, l, f); !s) {
+      return s;
+    }
+    out.push_back(std::move(c));
+  }
+  return Status::ok();
+}
+
+namespace {
+
+std::string fixed3(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.3f", std::abs(v) < 5e-4 ? 0.0 : v);
+  return b;
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", unsigned(static_cast<unsigned char>(c)));
+      o += b;
+    } else {
+      o += c;
+    }
+  }
+  return o;
+}
+
+// Full-resolution pixels of the frame, origin top left, y down.
+Vec2 to_file(const Vec2& p, const Roi& frame, double scale) {
+  return Vec2((p.x() - frame.x1) / scale, (frame.y2 - p.y()) / scale);
+}
+
+}  // namespace
+
+std::string contours_svg(const std::vector<LockContour>& contours, const Roi& frame, double scale) {
+  const std::string w = fixed3(frame.width() / scale), h = fixed3(frame.height() / scale);
+  std::string o = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w +
+                  "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h + "\">\n";
+  for (const LockContour& c : contours) {
+    o += "  <path id=\"" + xml_escape(c.id) + "\" fill=\"none\" stroke=\"black\" stroke-width=\"1\" d=\"";
+    for (size_t i = 0; i < c.points.size(); ++i) {
+      const Vec2 q = to_file(c.points[i], frame, scale);
+      o += (i ? " L " : "M ") + fixed3(q.x()) + " " + fixed3(q.y());
+    }
+    o += " Z\"/>\n";
+  }
+  return o + "</svg>\n";
+}
+
+std::string contours_json(const std::vector<LockContour>& contours, const Roi& frame, double scale, double time,
+                          bool at_key) {
+  std::string o = "{\n  \"frame\": " + frame_name(time) + ",\n  \"width\": " + fixed3(frame.width() / scale) +
+                  ",\n  \"height\": " + fixed3(frame.height() / scale) + ",\n  \"key\": " +
+                  (at_key ? "true" : "false") + ",\n  \"locks\": [";
+  for (size_t l = 0; l < contours.size(); ++l) {
+    o += std::string(l ? "," : "") + "\n    {\"id\": \"" + json_escape(contours[l].id) + "\", \"points\": [";
+    for (size_t i = 0; i < contours[l].points.size(); ++i) {
+      const Vec2 q = to_file(contours[l].points[i], frame, scale);
+      o += std::string(i ? ", " : "") + "[" + fixed3(q.x()) + ", " + fixed3(q.y()) + "]";
+    }
+    o += "]}";
+  }
+  return o + "\n  ]\n}\n";
+}
+
+Status frame_path(std::string& out, const std::string& pattern, long frame, const std::string& what) {
+  // Tokens: a run of '#'/'@', or %d / %Nd / %0Nd.
+  size_t start = std::string::npos, len = 0;
+  int width = 0;
+  int tokens = 0;
+  for (size_t i = 0; i < pattern.size();) {
+    if (pattern[i] == '#' || pattern[i] == '@') {
+      size_t j = i;
+      while (j < pattern.size() && (pattern[j] == '#' || pattern[j] == '@')) ++j;
+      ++tokens, start = i, len = j - i, width = int(j - i);
+      i = j;
+    } else if (pattern[i] == '%') {
+      size_t j = i + 1;
+      while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
+      if (j < pattern.size() && pattern[j] == 'd') {
+        ++tokens, start = i, len = j + 1 - i;
+        width = j > i + 1 ? std::atoi(pattern.substr(i + 1, j - i - 1).c_str()) : 0;
+        i = j + 1;
+      } else {
+        ++i;
+      }
+    } else {
+      ++i;
+    }
+  }
+  if (tokens != 1)
+    return Status::bad_param(what + ": '" + pattern + "' needs one frame token (#### or %04d), it has " +
+                             std::to_string(tokens));
+  char num[64];
+  std::snprintf(num, sizeof num, "%0*ld", std::min(width, 30), frame);
+  out = pattern.substr(0, start) + num + pattern.substr(start + len);
+  return Status::ok();
+}
+
+Status write_file_atomically(const std::string& path, const std::string& text) {
+  static std::atomic<unsigned long> counter{0};
+  const std::string tmp = path + ".tmp" + std::to_string(long(::getpid())) + "." + std::to_string(++counter);
+  {
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) return Status::bad_input("cannot write '" + path + "': " + std::strerror(errno));
+    const size_t n = std::fwrite(text.data(), 1, text.size(), f);
+    const int err = std::ferror(f) ? errno : 0;
+    if (std::fclose(f) != 0 || n != text.size()) {
+      std::remove(tmp.c_str());
+      return Status::bad_input("cannot write '" + path + "': " + std::strerror(err ? err : EIO));
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    std::remove(tmp.c_str());
+    return Status::bad_input("cannot write '" + path + "': " + std::strerror(err));
+  }
   return Status::ok();
 }
 

@@ -48,6 +48,7 @@ struct HairParams {
   /// render-scaled; empty: `anchor` throughout. Unused with auto_anchor.
   std::vector<Vec2> head_path;
   std::vector<LockRoot> roots;  ///< lockRoots
+  std::string contour_export;   ///< contourExport: a path pattern, empty for none
   int joint_count = 8;
   double mesh_spacing = 4;    ///< render-scaled pixels
   int arap_iterations = 8;
@@ -106,6 +107,10 @@ struct IntervalPlan {
     deform::ArapDeformer arap;           ///< A's mesh, joints as handles
     std::shared_ptr<const hair::IntervalResult> motion;  ///< full-resolution joints
     std::vector<Vec2> key_a_joints, key_b_joints;        ///< render-scaled
+    std::string id;  ///< its name (layer, SVG id), or "1", "2", ...: key A's regions in reading order
+    /// The keys' own outlines (alpha > 0 dilated by one, resampled every
+    /// meshSpacing px), render-scaled: the contours exported at the keys.
+    std::vector<Vec2> key_a_contour, key_b_contour;
   };
   std::vector<std::unique_ptr<Lock>> locks;  ///< in A's stacking (reading) order
   double frame_a = 0, frame_b = 0;
@@ -137,6 +142,37 @@ Status render_interval_frame(const IntervalPlan& plan, int f, ImageView dst,
 /// The locks composited over, in order, into `dst` over its bounds (4
 /// channels: RGBA; 1: alpha): an SVG key as one image.
 void composite_locks(const std::vector<KeyLock>& locks, ImageView dst);
+
+/// One lock's outline at one frame (closed polygon, render-scaled canonical
+/// pixels).
+struct LockContour {
+  std::string id;
+  std::vector<Vec2> points;
+};
+
+/// Every lock's outline at frame f (0 = key A .. plan.frames = key B): at
+/// the keys their own outlines, in between key A's mesh outline deformed
+/// (deformed_contour), in stacking order.
+Status interval_contours(std::vector<LockContour>& out, const IntervalPlan& plan, int f);
+
+/// The contours as an SVG document (one closed <path> per lock, id = the
+/// lock's id, stacking order) and as JSON ({"frame", "width", "height",
+/// "key", "locks": [{"id", "points": [[x, y], ...]}]}), both in
+/// full-resolution pixels of `frame` (render-scaled, divided by `scale`):
+/// origin at its top left, y down, as SVG has it.
+std::string contours_svg(const std::vector<LockContour>& contours, const Roi& frame, double scale);
+std::string contours_json(const std::vector<LockContour>& contours, const Roi& frame, double scale, double time,
+                          bool at_key);
+
+/// `pattern` with its frame token ("####" or "@@@@": zero-padded to the
+/// run's length; "%d", "%04d") replaced by `frame`. Fails (BadParam, naming
+/// `what`) on no token or more than one.
+Status frame_path(std::string& out, const std::string& pattern, long frame, const std::string& what);
+
+/// Writes `text` to `path` through a temporary file beside it and a rename
+/// (readers never see half a file; concurrent writers of the same text are
+/// harmless). Fails naming the path and the reason.
+Status write_file_atomically(const std::string& path, const std::string& text);
 
 /// The deformed contour (closed polygon, render-scaled) of lock `lock` at
 /// frame f: for tests and vector outputs.

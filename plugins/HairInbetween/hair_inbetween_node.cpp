@@ -125,7 +125,18 @@ class HairInbetweenEffect final : public Effect {
   }
 
   void render(const RenderContext& ctx, const std::string& layer, ImageView dst) override {
+    render_layer(ctx, layer, dst, true);
+  }
+
+  // Every layer of a frame at once: the contours are exported once.
+  void render_layers(const RenderContext& ctx, const std::vector<std::pair<std::string, ImageView>>& layers) override {
+    for (size_t i = 0; i < layers.size(); ++i) render_layer(ctx, layers[i].first, layers[i].second, i == 0);
+  }
+
+ private:
+  void render_layer(const RenderContext& ctx, const std::string& layer, ImageView dst, bool export_contours) {
     HairParams params = hair_params(*ctx.params, ctx.render_scale_x);
+    if (!export_contours) params.contour_export.clear();
     if (!params.key_svg.empty()) return render_svg(ctx, layer, dst, params);
     // Multi-layer keys: every non-RGBA layer of the keys is one lock
     // (fetched here, in the render action only: Natron recurses otherwise).
@@ -191,6 +202,7 @@ class HairInbetweenEffect final : public Effect {
     // fail every frame alike and nothing is half-written.
     std::shared_ptr<const IntervalPlan> plan = plan_for(ka->view, kb->view, a, b, params);
     if (ctx.aborted()) return;
+    write_contours(ctx, params, *plan);
 
     const double t = ctx.time;
     const Roi win = ctx.window;
@@ -217,7 +229,33 @@ class HairInbetweenEffect final : public Effect {
     if (matte) to_matte(dst);
   }
 
- private:
+  // contourExport: the frame's lock outlines as SVG and JSON (a temporary
+  // file renamed, so a host rendering a frame twice or in tiles rewrites
+  // the same text).
+  static void write_contours(const RenderContext& ctx, const HairParams& p, const IntervalPlan& plan) {
+    if (p.contour_export.empty()) return;
+    std::string pattern = p.contour_export;
+    for (const char* ext : {".json", ".svg"}) {
+      const std::string e = ext;
+      if (pattern.size() > e.size() && pattern.compare(pattern.size() - e.size(), e.size(), e) == 0)
+        pattern.resize(pattern.size() - e.size());
+    }
+    const double t = ctx.time;
+    const double a = plan.frame_a, b = plan.frame_b;
+    const bool at_key = t <= a || t >= b || std::round(t) == a || std::round(t) == b;
+    const int f = (t <= a || std::round(t) == a) ? 0 : (t >= b || std::round(t) == b) ? plan.frames : int(std::lround(t - a));
+    std::vector<LockContour> contours;
+    if (Status s = interval_contours(contours, plan, f); !s) fail(s);
+    const Roi frame = ctx.inputs->region_of_definition(kSource, a);
+    const double scale = plan.scale;
+    std::string base;
+    if (Status s = frame_path(base, pattern, std::lround(t), "contourExport"); !s) fail(s);
+    if (Status s = write_file_atomically(base + ".svg", contours_svg(contours, frame, scale)); !s)
+      fail(Status::bad_input("contourExport: " + s.message()));
+    if (Status s = write_file_atomically(base + ".json", contours_json(contours, frame, scale, std::round(t), at_key)); !s)
+      fail(Status::bad_input("contourExport: " + s.message()));
+  }
+
   // The anchor (when not automatic) at every simulated frame of the
   // interval a..b: an animated anchor moves the head (moving base).
   static void read_head_path(const RenderContext& ctx, HairParams& p, double a, double b) {
@@ -261,6 +299,7 @@ class HairInbetweenEffect final : public Effect {
     std::shared_ptr<const IntervalPlan> plan = cached_plan(key, a, b, params, [&](IntervalPlan& p) {
       return build_interval_plan_from_locks(p, la, lb, b_of_a, a, b, params, cache_);
     });
+    write_contours(ctx, params, *plan);
     const double t = ctx.time;
     if (t <= a || t >= b || std::round(t) == a || std::round(t) == b) {
       composite_locks((t <= a || std::round(t) == a) ? la : lb, dst);
@@ -299,6 +338,7 @@ class HairInbetweenEffect final : public Effect {
     std::shared_ptr<const IntervalPlan> plan = cached_plan(key, a, b, params, [&](IntervalPlan& p) {
       return build_interval_plan_from_locks(p, la, lb, b_of_a, a, b, params, cache_);
     });
+    write_contours(ctx, params, *plan);
     const double t = ctx.time;
     if (t <= a || t >= b || std::round(t) == a || std::round(t) == b) {
       composite_locks((t <= a || std::round(t) == a) ? la : lb, dst);

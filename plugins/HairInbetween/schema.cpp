@@ -157,6 +157,12 @@ EffectDesc describe() {
                              "lock is named by its layer or SVG id, or by its number (1, 2, ...: key A's alpha "
                              "regions in reading order). The lock's skeleton end nearer the point is its root; "
                              "the point must lie on the lock."));
+  p.push_back(ParamDesc::string(kContourExport, "Contour Export", "").on_page(kPageKeys).not_animated()
+                  .with_hint("For vector pipelines: a path pattern with a frame token, e.g. 'out/contours.####'; "
+                             "each rendered frame also writes <pattern>.svg (one closed path per lock, id = the "
+                             "lock's layer or SVG id, or 1, 2, ... for alpha regions) and <pattern>.json (the same "
+                             "points), in full-resolution pixels with the origin at the top left, y down. At a "
+                             "key the key's own outlines, in between key A's outlines deformed. Empty: none."));
   p.push_back(ParamDesc::integer(kJointCount, "Joints", 8).range(2, 40).display(3, 20).on_page(kPageKeys)
                   .with_hint("Joints of each lock's linkage, root and tip included (DCE of the trunk)."));
   p.push_back(ParamDesc::real(kMeshSpacing, "Mesh Spacing", 4).range(1, 64).display(2, 16).spatial()
@@ -225,6 +231,7 @@ HairParams hair_params(const ParamValues& v, double render_scale) {
   h.auto_anchor = v.boolean(kAutoAnchor);
   h.anchor = Vec2(v.real(kAnchor, 0), v.real(kAnchor, 1));
   h.roots = parse_lock_roots(v.string(kLockRoots), render_scale);
+  h.contour_export = v.string(kContourExport);
   h.joint_count = v.integer(kJointCount);
   h.mesh_spacing = std::max(1.0, v.real(kMeshSpacing));
   h.arap_iterations = v.integer(kArapIterations);

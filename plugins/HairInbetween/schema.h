@@ -25,6 +25,7 @@ inline constexpr const char* kKeySVG = "keySVG";
 inline constexpr const char* kAutoAnchor = "autoAnchor";
 inline constexpr const char* kAnchor = "anchor";
 inline constexpr const char* kLockRoots = "lockRoots";
+inline constexpr const char* kContourExport = "contourExport";
 inline constexpr const char* kJointCount = "jointCount";
 inline constexpr const char* kMeshSpacing = "meshSpacing";
 inline constexpr const char* kArapIterations = "arapIterations";

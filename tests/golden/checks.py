@@ -35,6 +35,14 @@ expression sees:
   centroid_x(a)          the a-weighted mean column
   median_x(a, t=0.5)     the median column of the pixels of a above t
   grow(mask, r)          a boolean mask dilated by r pixels (a square)
+  exists(file)           whether the case wrote that file (folder as for img)
+  json_of(file)          a JSON file the case wrote, parsed
+  svg_paths(file)        an SVG file the case wrote: {path id: Nx2 array of
+                         its M/L points}
+  outline_distance(points, mask)  the symmetric Hausdorff distance between
+                         points (Nx2, x right and y down in pixels, as
+                         json_of / svg_paths give them) and the centres of
+                         the mask's boundary pixels
   np                     numpy
 """
 import json
@@ -111,6 +119,28 @@ def grow(mask, r):
     return out
 
 
+def svg_paths(path):
+    import xml.etree.ElementTree as ET
+    out = {}
+    for el in ET.parse(path).getroot().iter():
+        if el.tag.rsplit("}", 1)[-1] != "path":
+            continue
+        nums = [float(t) for t in el.get("d", "").replace(",", " ").split() if t not in ("M", "L", "Z")]
+        out[el.get("id")] = np.array(nums, dtype=np.float64).reshape(-1, 2)
+    return out
+
+
+def outline_distance(points, mask):
+    p = np.asarray(points, dtype=np.float64).reshape(-1, 2)
+    inner = mask & ~grow(~mask, 1)
+    ys, xs = np.nonzero(mask & ~inner)
+    b = np.stack([xs + 0.5, ys + 0.5], axis=1)
+    if len(p) == 0 or len(b) == 0:
+        return float("inf")
+    d = np.sqrt(((p[:, None, :] - b[None, :, :]) ** 2).sum(axis=2))
+    return float(max(d.min(axis=1).max(), d.min(axis=0).max()))
+
+
 def namespace(images, node_dir):
     def img(name, channel):
         return images.out(name, channel)
@@ -132,6 +162,10 @@ def namespace(images, node_dir):
         "width": lambda name: img(name, "A").shape[1],
         "foot": foot, "top": top, "rows": rows, "cols": cols, "centroid_x": centroid_x, "median_x": median_x,
         "grow": grow,
+        "exists": lambda name: os.path.exists(os.path.join(images.out_dir, name)),
+        "json_of": lambda name: json.load(open(os.path.join(images.out_dir, name))),
+        "svg_paths": lambda name: svg_paths(os.path.join(images.out_dir, name)),
+        "outline_distance": outline_distance,
     }
 
 

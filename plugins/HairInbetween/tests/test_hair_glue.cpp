@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "core/io/exr_io.h"
 #include "plugins/HairInbetween/hair_glue.h"
@@ -326,4 +328,76 @@ TEST(HairGlue, AnchorPathMovesTheBase) {
   const Status s = build_interval_plan(bad, a->cview(), b->cview(), 1, 5, p, cache);
   ASSERT_FALSE(s);
   EXPECT_NE(s.message().find("anchor: 4 positions for the 5 simulated frames"), std::string::npos) << s.message();
+}
+
+// Contour export: the keys' own outlines at the keys, the deformed mesh
+// outline between; files in full-resolution pixels, y down; frame tokens;
+// failures name the path.
+TEST(HairGlue, ContoursForVectorPipelines) {
+  auto a = draw_keys(hair_test::hanging()), b = draw_keys(hair_test::blown());
+  hair::IntervalCache cache;
+  HairParams p;
+  IntervalPlan plan;
+  ASSERT_TRUE(build_interval_plan(plan, a->cview(), b->cview(), 1, 5, p, cache));
+  std::vector<LockContour> c0, c2, c4;
+  ASSERT_TRUE(interval_contours(c0, plan, 0));
+  ASSERT_TRUE(interval_contours(c2, plan, 2));
+  ASSERT_TRUE(interval_contours(c4, plan, 4));
+  ASSERT_EQ(c0.size(), 2u);
+  EXPECT_EQ(c0[0].id, "1");
+  EXPECT_EQ(c0[1].id, "2");
+  std::vector<Vec2> d2;
+  ASSERT_TRUE(deformed_contour(d2, plan, 1, 2));
+  EXPECT_EQ(c2[1].points, d2);
+  // At a key: every point of its outline lies just outside the key's ink
+  // (the ink dilated by one), on the lock's own side.
+  for (const auto& [contours, key] : {std::pair{&c0, a}, std::pair{&c4, b}})
+    for (const LockContour& c : *contours)
+      for (const Vec2& q : c.points) {
+        double best = 1e9;
+        for (int y = 0; y < key->bounds().y2; ++y)
+          for (int x = 0; x < key->bounds().x2; ++x)
+            if (key->pixel(x, y)[3] > 0) best = std::min(best, (Vec2(x + 0.5, y + 0.5) - q).norm());
+        EXPECT_LT(best, 2.0) << c.id;
+      }
+  EXPECT_FALSE(interval_contours(c0, plan, 5));
+
+  // Files: full-resolution pixels, origin top left, y down.
+  const Roi frame(0, 0, 80, 72);  // a half-scale frame of 160x144
+  const std::vector<LockContour> one{{"lock \"1\"", {Vec2(10, 72), Vec2(20, 62), Vec2(10, 52)}}};
+  const std::string json = contours_json(one, frame, 0.5, 7, false);
+  EXPECT_NE(json.find("\"width\": 160.000"), std::string::npos) << json;
+  EXPECT_NE(json.find("{\"id\": \"lock \\\"1\\\"\", \"points\": [[20.000, 0.000], [40.000, 20.000], [20.000, 40.000]]}"),
+            std::string::npos)
+      << json;
+  EXPECT_NE(json.find("\"frame\": 7"), std::string::npos) << json;
+  const std::string svg = contours_svg(one, frame, 0.5);
+  EXPECT_NE(svg.find("id=\"lock &quot;1&quot;\""), std::string::npos) << svg;
+  EXPECT_NE(svg.find("d=\"M 20.000 0.000 L 40.000 20.000 L 20.000 40.000 Z\""), std::string::npos) << svg;
+
+  std::string path;
+  ASSERT_TRUE(frame_path(path, "out/c.####", 7, "contourExport"));
+  EXPECT_EQ(path, "out/c.0007");
+  ASSERT_TRUE(frame_path(path, "out/c_%03d_x", 12, "contourExport"));
+  EXPECT_EQ(path, "out/c_012_x");
+  ASSERT_TRUE(frame_path(path, "c.#", 1234, "contourExport"));
+  EXPECT_EQ(path, "c.1234");
+  EXPECT_FALSE(frame_path(path, "out/c", 7, "contourExport"));
+  const Status two = frame_path(path, "o##/c.####", 7, "contourExport");
+  ASSERT_FALSE(two);
+  EXPECT_NE(two.message().find("contourExport: 'o##/c.####' needs one frame token"), std::string::npos) << two.message();
+
+  const std::string dir = std::string(CELFX_TEST_OUT) + "/hair_glue_contours";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  ASSERT_TRUE(write_file_atomically(dir + "/c.json", json));
+  std::ifstream in(dir + "/c.json");
+  const std::string back((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(back, json);
+  size_t files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1u);  // no temporary left
+  const Status bad = write_file_atomically(dir + "/no/such/c.json", json);
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.message().find("cannot write '" + dir + "/no/such/c.json'"), std::string::npos) << bad.message();
 }

@@ -11,6 +11,7 @@
 #include <iterator>
 #include <memory>
 #include <string>
+#include <tuple>
 
 #include "core/io/exr_io.h"
 #include "ofx_support/host/host.h"
@@ -319,4 +320,32 @@ TEST(HairInbetweenNode, AnimatedAnchorMovesTheHead) {
   ASSERT_TRUE(n.fx->set_key("anchor", 3, {111.0, 140.0}).is_ok());
   ASSERT_TRUE(n.fx->set_key("anchor", 5, {81.0, 140.0}).is_ok());
   EXPECT_TRUE(same(n.render(5), key_fixed));
+}
+
+// contourExport through celfx: a folder that is not there (or a pattern
+// without a frame token) fails naming it, with a non-zero exit and no frame
+// written.
+TEST(HairInbetweenCli, ContourExportFailsClearly) {
+  const fs::path dir = fs::path(CELFX_TEST_OUT) / "hair_inbetween_contours";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string data = CELFX_TEST_DATA;
+  const std::string celfx = std::string(CELFX_BIN_DIR) + "/celfx --plugin-path " + CELFX_BUNDLE_DIR + " ";
+  for (const auto& [name, pattern, said] :
+       {std::tuple<std::string, std::string, std::string>{"nodir", (dir / "no/such/c.####").string(),
+                                                         "contourExport: cannot write '" + (dir / "no/such/c.0001.svg").string() + "'"},
+        std::tuple<std::string, std::string, std::string>{"notoken", (dir / "c").string(), "needs one frame token"}}) {
+    const std::string cmd = celfx + data + "/hair/keys.####.exr --frames 1-13 --fx org.celfx.HairInbetween 'contourExport=" +
+                            pattern + "' -o " + (dir / (name + ".####.exr")).string() + " > " +
+                            (dir / (name + ".log")).string() + " 2>&1";
+    EXPECT_NE(std::system(cmd.c_str()), 0) << name;
+    std::ifstream log(dir / (name + ".log"));
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find(said), std::string::npos) << text;
+    for (int f = 1; f <= 13; ++f) {
+      char file[64];
+      std::snprintf(file, sizeof file, ".%04d.exr", f);
+      EXPECT_FALSE(fs::exists(dir / (name + file))) << name << file;
+    }
+  }
 }
