@@ -9,20 +9,31 @@
 //   (c) ARAP on a ~2,000-vertex lock mesh: one frame's solve with the
 //       factorisation made once, beside building (factorising) it again
 //       every frame;
-//   (d) a whole key interval (6 links, 24 frames at 24 fps, wind).
+//   (d) a whole key interval (6 links, 24 frames at 24 fps, wind);
+//   (e) issue 9's node target: a 24-frame interval of 30 locks x 20 links
+//       at 1920x1080 through the node's glue (hair_glue.h: locks, skeletons,
+//       simulations, feature-frame selection, ARAP meshes, then every
+//       frame's hair and matte rendered) on 2 threads, in wall time, beside
+//       a named peer measured in the same run: writing the same frames'
+//       bytes (memcpy of a finished frame into each output, both layers).
 // Prints the median of several runs and the ratios the issue targets:
-// ABA <= 1 us per step at 20 links, dense / ABA >= 5 at 50 links.
+// ABA <= 1 us per step at 20 links, dense / ABA >= 5 at 50 links, (e) < 2 s.
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstring>
 #include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "core/deform/arap.h"
 #include "core/hair/interval.h"
 #include "core/linkage/linkage.h"
+#include "plugins/HairInbetween/hair_glue.h"
 
 using namespace celfx;
 using Vec2 = Eigen::Vector2d;
@@ -74,9 +85,158 @@ ChainCase chain_case(int n) {
   return c;
 }
 
+// The process's CPU time in ns (all its threads).
+double process_cpu_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e9 + double(t.tv_nsec);
+}
+
+double wall_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// A key of `locks` tapered strands hanging from a head line near the top of
+// a w x h frame (canonical, y up), each turned by `swing` (+ a bend) from
+// straight down; a dark outline over a brown fill, antialiased by distance.
+Image strand_key(int w, int h, int locks, double length, double swing, double bend) {
+  Image img(Roi(0, 0, w, h), 4);
+  const double spacing = double(w - 200) / (locks - 1);
+  for (int l = 0; l < locks; ++l) {
+    const Vec2 root(100 + l * spacing, h - 60.0);
+    std::vector<Vec2> c;
+    std::vector<double> r;
+    Vec2 p = root;
+    const int n = 100;
+    for (int i = 0; i <= n; ++i) {
+      const double t = double(i) / n;
+      c.push_back(p);
+      r.push_back(9.0 * (1 - t) + 1.0);
+      const double a = swing + bend * t + 0.01 * l;
+      p += (length / n) * Vec2(std::sin(a), -std::cos(a));
+    }
+    double x1 = 1e9, y1 = 1e9, x2 = -1e9, y2 = -1e9;
+    for (const Vec2& q : c) x1 = std::min(x1, q.x()), y1 = std::min(y1, q.y()), x2 = std::max(x2, q.x()), y2 = std::max(y2, q.y());
+    for (int y = std::max(0, int(y1) - 12); y < std::min(h, int(y2) + 12); ++y)
+      for (int x = std::max(0, int(x1) - 12); x < std::min(w, int(x2) + 12); ++x) {
+        const Vec2 q(x + 0.5, y + 0.5);
+        double d = 1e9;
+        for (size_t k = 0; k < c.size(); ++k) d = std::min(d, (q - c[k]).norm() - r[k]);
+        const float a = float(std::clamp(0.5 - d, 0.0, 1.0));
+        if (a <= 0) continue;
+        const float line = d > -2.0 ? 1.0f : 0.0f;
+        float* px = img.pixel(x, y);
+        const float rgb[3] = {0.45f - 0.37f * line, 0.25f - 0.21f * line, 0.12f - 0.09f * line};
+        for (int k = 0; k < 3; ++k) px[k] = rgb[k] * a + px[k] * (1 - a);
+        px[3] = a + px[3] * (1 - a);
+      }
+  }
+  return img;
+}
+
+// (e): the interval's plan built (one thread: the first frame asked builds
+// it, the others wait), then its frames rendered on `threads` threads, each
+// frame's hair and matte; seconds of wall time.
+struct NodeRun {
+  double plan_s = 0, frames_s = 0, peer_s = 0;
+  double plan_cpu_s = 0, frames_cpu_s = 0, frames_cpu_max_s = 0;  ///< CPU: the plan's (all threads); the frame threads' sum and largest
+  size_t locks = 0, joints = 0;
+};
+
+NodeRun node_interval(const Image& a, const Image& b, int frames, int threads, int oversample) {
+  NodeRun run;
+  hair_inbetween::HairParams p;
+  p.joint_count = 21;  // 20 links
+  p.feature_oversample = oversample;
+  p.threads = threads;  // the locks built on the same threads as the frames
+  hair::IntervalCache cache;
+  hair_inbetween::IntervalPlan plan;
+  const Roi frame = a.bounds();
+  std::vector<Image> hair(size_t(threads), Image(frame, 4)), matte(size_t(threads), Image(frame, 4));
+  const double t0 = wall_s(), c0 = process_cpu_ns();
+  if (Status s = hair_inbetween::build_interval_plan(plan, a.cview(), b.cview(), 1, 1 + frames, p, cache); !s) {
+    std::printf("  plan failed: %s\n", s.message().c_str());
+    return run;
+  }
+  const double t1 = wall_s();
+  run.plan_cpu_s = (process_cpu_ns() - c0) * 1e-9;
+  run.locks = plan.locks.size();
+  run.joints = plan.locks.empty() ? 0 : plan.locks[0]->key_a_joints.size();
+  const double t1f = wall_s();
+  std::atomic<int> next{0};
+  std::vector<double> cpu(size_t(threads), 0);
+  auto worker = [&](int id) {
+    const double w0 = thread_cpu_ns();
+    for (int f; (f = next++) <= frames;) {
+      Image& h = hair[size_t(id)];
+      Image& m = matte[size_t(id)];
+      if (f == 0 || f == frames) {  // at a key the node copies the key
+        std::memcpy(h.view().pixel(frame.x1, frame.y1), (f == 0 ? a : b).cview().pixel(frame.x1, frame.y1),
+                    size_t(frame.npixels()) * 4 * sizeof(float));
+      } else {
+        (void)hair_inbetween::render_interval_frame(plan, f, h.view());
+      }
+      const float* s = h.cview().pixel(frame.x1, frame.y1);
+      float* d = m.view().pixel(frame.x1, frame.y1);
+      for (size_t i = 0; i < size_t(frame.npixels()); ++i) d[4 * i] = d[4 * i + 1] = d[4 * i + 2] = d[4 * i + 3] = s[4 * i + 3];
+      g_sink = g_sink + m.cview().pixel(frame.x1, frame.y1)[3];
+    }
+    cpu[size_t(id)] = (thread_cpu_ns() - w0) * 1e-9;
+  };
+  std::vector<std::thread> pool;
+  for (int i = 0; i < threads; ++i) pool.emplace_back(worker, i);
+  for (auto& t : pool) t.join();
+  const double t2 = wall_s();
+  // The peer: the same frames' bytes written, both layers (memcpy of a
+  // finished frame), on the same threads.
+  next = 0;
+  auto copier = [&](int id) {
+    for (int f; (f = next++) <= frames;) {
+      std::memcpy(hair[size_t(id)].view().pixel(frame.x1, frame.y1), a.cview().pixel(frame.x1, frame.y1),
+                  size_t(frame.npixels()) * 4 * sizeof(float));
+      std::memcpy(matte[size_t(id)].view().pixel(frame.x1, frame.y1), b.cview().pixel(frame.x1, frame.y1),
+                  size_t(frame.npixels()) * 4 * sizeof(float));
+      g_sink = g_sink + hair[size_t(id)].cview().pixel(frame.x1, frame.y1)[0];
+    }
+  };
+  const double t3 = wall_s();
+  pool.clear();
+  for (int i = 0; i < threads; ++i) pool.emplace_back(copier, i);
+  for (auto& t : pool) t.join();
+  for (double c : cpu) run.frames_cpu_s += c, run.frames_cpu_max_s = std::max(run.frames_cpu_max_s, c);
+  run.plan_s = t1 - t0;
+  run.frames_s = t2 - t1f;
+  run.peer_s = wall_s() - t3;
+  return run;
+}
+
 }  // namespace
 
-int main() {
+bool node_bench(int runs) {
+  bool met = true;
+  std::printf("(e) node interval: 30 locks x 20 links, 24 frames, 1920x1080, 2 threads (wall time, median of %d)\n", runs);
+  const Image ka = strand_key(1920, 1080, 30, 300, 0.05, -0.1), kb = strand_key(1920, 1080, 30, 290, 0.5, 0.2);
+  for (int k : {1, 2}) {
+    std::vector<NodeRun> rs;
+    for (int r = 0; r < runs; ++r) rs.push_back(node_interval(ka, kb, 24, 2, k));
+    std::sort(rs.begin(), rs.end(), [](const NodeRun& x, const NodeRun& y) { return x.plan_s + x.frames_s < y.plan_s + y.frames_s; });
+    const NodeRun& m = rs[rs.size() / 2];
+    const double total = m.plan_s + m.frames_s;
+    std::printf("  featureOversample %d: %zu locks x %zu links\n"
+                "    wall: plan (locks, skeletons, simulations, selection, meshes) %.3f s + 25 frames x 2 layers "
+                "%.3f s = %.3f s (target < 2 s: %s)\n"
+                "    CPU:  plan %.3f s (both threads together), frames %.3f s (%.3f s on the busier thread): on two "
+                "free cores about %.3f s\n"
+                "    peer: memcpy of the same 25 frames x 2 layers on the same threads %.4f s wall; ratio %.1fx\n",
+                k, m.locks, m.joints - 1, m.plan_s, m.frames_s, total, total < 2 ? "met" : "MISSED", m.plan_cpu_s,
+                m.frames_cpu_s, m.frames_cpu_max_s, m.plan_cpu_s / 2 + m.frames_cpu_max_s, m.peer_s,
+                total / std::max(1e-9, m.peer_s));
+  }
+  return met;
+}
+
+int main(int argc, char** argv) {
+  if (argc > 1 && std::strcmp(argv[1], "--node") == 0) return node_bench(argc > 2 ? std::atoi(argv[2]) : 3) ? 0 : 1;
   std::printf("HairInbetween core benchmark (median of 7 runs, thread CPU time)\n\n");
   std::printf("(a) forward dynamics per step: kinematics (shared), ABA alone, kinematics + ABA,\n");
   std::printf("    kinematics + dense (CRBA + RNEA + LDLT)\n");
@@ -171,8 +331,11 @@ int main() {
   });
   std::printf("  %.3f ms per interval (%ld steps)\n", interval * 1e-6, long(std::llround(1.0 / ip.sim.step)));
 
+  std::printf("\n");
+  const bool node_met = node_bench(3);
   std::printf("\nTargets: kinematics + ABA at 20 links %.0f ns (<= 1000: %s); dense/ABA at 50 links %.1f (>= 5: %s)\n",
               aba20,
               aba20 <= 1000 ? "met" : "MISSED", ratio50, ratio50 >= 5 ? "met" : "MISSED");
+  std::printf("         node interval (e) at featureOversample 1 < 2 s: %s\n", node_met ? "met" : "MISSED");
   return 0;
 }

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <tuple>
 
 #include <unistd.h>
@@ -410,7 +411,11 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     return false;
   };
 
-  for (size_t i = 0; i < la.size(); ++i) {
+  // Each lock on its own (skeletons, mesh, ARAP factorisation, simulation):
+  // on up to params.threads threads, the same result on any count.
+  std::vector<std::unique_ptr<IntervalPlan::Lock>> built(la.size());
+  std::vector<Status> status(la.size(), Status::ok());
+  auto build_lock = [&](size_t i) -> Status {
     const size_t j = size_t(b_of_a[i]);
     for (const auto& [lock, key, fr] : {std::tuple<const KeyLock*, size_t, double>{&la[i], i, frame_a},
                                         std::tuple<const KeyLock*, size_t, double>{&lb[j], j, frame_b}})
@@ -494,7 +499,32 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     }
     lock->motion = sim;
     lock->key = std::make_shared<const KeyLock>(std::move(la[i]));
-    plan.locks.push_back(std::move(lock));
+    built[i] = std::move(lock);
+    return Status::ok();
+  };
+  const size_t workers = std::min(la.size(), size_t(std::max(1, params.threads)));
+  std::atomic<size_t> next{0};
+  std::atomic<bool> failed{false};
+  auto work = [&] {
+    for (size_t i; !failed && (i = next++) < la.size();) {
+      status[i] = build_lock(i);
+      if (!status[i]) failed = true;
+    }
+  };
+  if (workers <= 1) {
+    work();
+  } else {
+    std::vector<std::thread> pool;
+    for (size_t w = 0; w + 1 < workers; ++w) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+  }
+  // The first failing lock in stacking order (locks after it may not have run).
+  for (size_t i = 0; i < la.size(); ++i)
+    if (!status[i]) return status[i];
+  for (size_t i = 0; i < la.size(); ++i) {
+    if (!built[i]) return Status::error("lock " + std::to_string(i + 1) + " was not built");
+    plan.locks.push_back(std::move(built[i]));
   }
   return Status::ok();
 }

@@ -54,6 +54,7 @@ struct HairParams {
   int arap_iterations = 8;
   int feature_oversample = 1;
   double render_scale = 1;    ///< the simulation runs at full resolution
+  int threads = 1;            ///< threads building an interval's locks (the result is the same on any count)
   hair::IntervalParams interval;  ///< frames and impulses set per interval
   std::vector<ImpulseSpec> impulses;
 };

@@ -13,6 +13,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <utility>
 
@@ -128,14 +129,38 @@ class HairInbetweenEffect final : public Effect {
     render_layer(ctx, layer, dst, true);
   }
 
-  // Every layer of a frame at once: the contours are exported once.
+  // Every layer of a frame at once: the hair is rendered once (hairMatte is
+  // its alpha) and the contours are exported once.
   void render_layers(const RenderContext& ctx, const std::vector<std::pair<std::string, ImageView>>& layers) override {
-    for (size_t i = 0; i < layers.size(); ++i) render_layer(ctx, layers[i].first, layers[i].second, i == 0);
+    const ImageView* hair = nullptr;
+    for (const auto& [name, dst] : layers)
+      if (name == kHairLayer && dst.nchannels() == 4) hair = &dst;
+    bool exported = false;
+    if (hair) {
+      render_layer(ctx, kHairLayer, *hair, true);
+      exported = true;
+    }
+    for (const auto& [name, dst] : layers) {
+      if (hair && &dst == hair) continue;
+      if (hair && name == kMatteLayer && dst.nchannels() == 4 && dst.bounds() == hair->bounds()) {
+        if (ctx.aborted()) return;
+        const Roi& r = dst.bounds();
+        for (int y = r.y1; y < r.y2; ++y) {
+          const float* s = hair->pixel(r.x1, y);
+          float* d = dst.pixel(r.x1, y);
+          for (int x = 0; x < r.width(); ++x) d[4 * x] = d[4 * x + 1] = d[4 * x + 2] = d[4 * x + 3] = s[4 * x + 3];
+        }
+        continue;
+      }
+      render_layer(ctx, name, dst, !exported);
+      exported = true;
+    }
   }
 
  private:
   void render_layer(const RenderContext& ctx, const std::string& layer, ImageView dst, bool export_contours) {
     HairParams params = hair_params(*ctx.params, ctx.render_scale_x);
+    params.threads = ctx.nthreads > 0 ? ctx.nthreads : int(std::max(1u, std::thread::hardware_concurrency()));
     if (!export_contours) params.contour_export.clear();
     if (!params.key_svg.empty()) return render_svg(ctx, layer, dst, params);
     // Multi-layer keys: every non-RGBA layer of the keys is one lock
