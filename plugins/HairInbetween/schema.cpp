@@ -121,7 +121,8 @@ EffectDesc describe() {
   d.help =
       "Simulation-based in-betweens of hand-drawn hair locks (Sugisaki 2010, sections 3.2 and 5.2). "
       "Keys is a sequence with drawings only at the key frames; each connected region of a key's alpha "
-      "is one lock, matched across keys by overlap and order. Per lock and key interval: the skeleton "
+      "is one lock, matched across keys by overlap and order (multi-layer keys: each non-RGBA layer is one "
+      "lock, matched by name). Per lock and key interval: the skeleton "
       "(DCE, distance transform, skeleton growing, DSE pruning) gives the joints of a linkage, simulated "
       "under gravity, wind and impulses with a convergence torque that lands it on the next key; the "
       "key's pixels are carried along by an as-rigid-as-possible mesh with the joints as handles. "
