@@ -3,9 +3,20 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <cmath>
 #include <cstdint>
+#include <sstream>
 #include <string>
+#include <thread>
+#include <tuple>
+
+#include <unistd.h>
 
 #include "core/skeleton/skeleton.h"
 
@@ -13,7 +24,9 @@ namespace celfx::hair_inbetween {
 namespace {
 
 constexpr int kMargin = 2;  // empty pixels around a lock's box: room for the dilated mesh outline
-constexpr int kMinLockPixels = 4;  // smaller regions are specks of dust, not locks
+constexpr int kMinLockPixels = 4;
+constexpr const char* kOwnHairLayer = "hair";  // schema.h's output layers (the glue does not include it)
+constexpr const char* kOwnMatteLayer = "hairMatte";  // smaller regions are specks of dust, not locks
 
 std::string frame_name(double f) {
   const double r = std::round(f);
@@ -31,6 +44,12 @@ std::string lock_name(const KeyLock& l, size_t i, double frame) {
 
 std::string at(const Vec2& p) {
   return "(" + std::to_string(long(std::floor(p.x()))) + ", " + std::to_string(long(std::floor(p.y()))) + ")";
+}
+
+std::string num(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
 }
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -250,6 +269,48 @@ bool finish_lock(KeyLock& lock) {
   return true;
 }
 
+std::vector<std::string> lock_layer_names(const std::vector<std::string>& layers) {
+  std::vector<std::string> out;
+  for (const std::string& l : layers) {
+    std::string low = l;
+    for (char& c : low) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (l.empty() || low == "rgba" || low == "color" || low == "colour" || l == kOwnHairLayer || l == kOwnMatteLayer ||
+        l.rfind("uk.co.thefoundry.OfxImagePlane", 0) == 0)
+      continue;
+    if (std::find(out.begin(), out.end(), l) == out.end()) out.push_back(l);
+  }
+  return out;
+}
+
+Status layer_lock(KeyLock& lock, const std::string& name, ConstImageView layer, ConstImageView main,
+                  double key_frame) {
+  lock = KeyLock();
+  lock.name = name;
+  const std::string what = "lock '" + name + "' (layer '" + name + "') of key frame " + frame_name(key_frame);
+  const int nc = layer.valid() ? layer.nchannels() : 0;
+  if (nc != 4 && nc != 1)
+    return Status::bad_input(what + " has " + std::to_string(nc) +
+                             " channels: a lock layer is RGBA (the lock's pixels) or one matte channel");
+  if (nc == 1 && (!main.valid() || main.nchannels() != 4))
+    return Status::bad_input(what + " is a matte but the key has no RGBA image to take the lock's colour from");
+  const Roi r = layer.bounds();
+  lock.pixels = Image(r, 4);
+  for (int y = r.y1; y < r.y2; ++y)
+    for (int x = r.x1; x < r.x2; ++x) {
+      const float* s = layer.pixel(x, y);
+      float* d = lock.pixels.pixel(x, y);
+      if (nc == 4) {
+        for (int c = 0; c < 4; ++c) d[c] = std::isfinite(s[c]) ? s[c] : 0.0f;
+      } else {
+        const float m = std::isfinite(s[0]) ? std::clamp(s[0], 0.0f, 1.0f) : 0.0f;
+        const float* k = main.pixel_checked(x, y);
+        for (int c = 0; c < 4; ++c) d[c] = k && std::isfinite(k[c]) ? k[c] * m : 0.0f;
+      }
+    }
+  if (!finish_lock(lock)) return Status::bad_input(what + " is empty (no pixel with alpha > 0)");
+  return Status::ok();
+}
+
 Status match_locks_by_name(std::vector<int>& b_of_a, const std::vector<KeyLock>& a, const std::vector<KeyLock>& b,
                            double frame_a, double frame_b) {
   b_of_a.assign(a.size(), -1);
@@ -307,11 +368,54 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
   if (la.empty()) return Status::bad_input("key frame " + frame_name(frame_a) + " has no lock");
   if (b_of_a.size() != la.size()) return Status::bad_param("lock matching");
 
-  const Vec2 anchor_a = params.auto_anchor ? top_centre(la) : params.anchor;
-  const Vec2 anchor_b = params.auto_anchor ? top_centre(lb) : params.anchor;
+  const bool path = !params.auto_anchor && !params.head_path.empty();
+  const int k_over = std::max(1, params.feature_oversample);
+  if (path && params.head_path.size() != size_t(plan.frames * k_over) + 1)
+    return Status::bad_param("anchor: " + std::to_string(params.head_path.size()) + " positions for the " +
+                             std::to_string(plan.frames * k_over + 1) + " simulated frames of the interval");
+  const Vec2 anchor_a = params.auto_anchor ? top_centre(la) : path ? params.head_path.front() : params.anchor;
+  const Vec2 anchor_b = params.auto_anchor ? top_centre(lb) : path ? params.head_path.back() : params.anchor;
   const double scale = plan.scale;
 
-  for (size_t i = 0; i < la.size(); ++i) {
+  // lockRoots: every entry names a lock of these keys.
+  auto lock_id = [&](size_t i) { return la[i].name.empty() ? std::to_string(i + 1) : la[i].name; };
+  for (const LockRoot& r : params.roots) {
+    bool found = false;
+    for (size_t i = 0; i < la.size() && !found; ++i) found = lock_id(i) == r.lock;
+    if (!found) {
+      std::string ids;
+      for (size_t i = 0; i < la.size(); ++i) ids += (i ? ", " : "") + lock_id(i);
+      return Status::bad_param("lockRoots: no lock '" + r.lock + "' in key frames " + frame_name(frame_a) + " and " +
+                               frame_name(frame_b) + " (their locks: " + ids + ")");
+    }
+  }
+  // The root given for lock `id` at key `frame` (an entry for that key
+  // first, then one for every key).
+  auto given_root = [&](const std::string& id, double frame) -> const LockRoot* {
+    const LockRoot* any = nullptr;
+    for (const LockRoot& r : params.roots) {
+      if (r.lock != id) continue;
+      if (!r.any_key && r.key == frame) return &r;
+      if (r.any_key && !any) any = &r;
+    }
+    return any;
+  };
+  // A root must lie on its lock: within 2 px of its alpha > 0.5 pixels.
+  auto on_lock = [](const KeyLock& l, const Vec2& p) {
+    const int x = int(std::floor(p.x())), y = int(std::floor(p.y()));
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx) {
+        const float* m = l.mask.cview().pixel_checked(x + dx, y + dy);
+        if (m && m[0] > 0.5f) return true;
+      }
+    return false;
+  };
+
+  // Each lock on its own (skeletons, mesh, ARAP factorisation, simulation):
+  // on up to params.threads threads, the same result on any count.
+  std::vector<std::unique_ptr<IntervalPlan::Lock>> built(la.size());
+  std::vector<Status> status(la.size(), Status::ok());
+  auto build_lock = [&](size_t i) -> Status {
     const size_t j = size_t(b_of_a[i]);
     for (const auto& [lock, key, fr] : {std::tuple<const KeyLock*, size_t, double>{&la[i], i, frame_a},
                                         std::tuple<const KeyLock*, size_t, double>{&lb[j], j, frame_b}})
@@ -321,10 +425,19 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     skeleton::SkeletonParams sp;
     sp.joint_count = params.joint_count;
     skeleton::Skeleton sa, sb;
-    sp.root_hint = anchor_a;
+    const LockRoot* ra = given_root(lock_id(i), frame_a);
+    const LockRoot* rb = given_root(lock_id(i), frame_b);
+    for (const auto& [r, lock, key, fr] : {std::tuple<const LockRoot*, const KeyLock*, size_t, double>{ra, &la[i], i, frame_a},
+                                           std::tuple<const LockRoot*, const KeyLock*, size_t, double>{rb, &lb[j], j, frame_b}})
+      if (r && !on_lock(*lock, r->at))
+        return Status::bad_param("lockRoots: root (" + num(r->at.x() / scale) + ", " + num(r->at.y() / scale) +
+                                 ") of lock '" + r->lock +
+                                 "' is outside the lock in key frame " + frame_name(fr) + " (" +
+                                 lock_name(*lock, key, fr) + ", first pixel at " + at(lock->top_left) + ")");
+    sp.root_hint = ra ? ra->at : anchor_a;
     if (Status s = skeleton::extract_skeleton(sa, la[i].mask.cview(), 0, sp); !s)
       return Status::bad_input(lock_name(la[i], i, frame_a) + ": skeleton: " + s.message());
-    sp.root_hint = anchor_b;
+    sp.root_hint = rb ? rb->at : anchor_b;
     if (Status s = skeleton::extract_skeleton(sb, lb[j].mask.cview(), 0, sp); !s)
       return Status::bad_input(lock_name(lb[j], j, frame_b) + ": skeleton: " + s.message());
     if (sa.joints.size() < 2 || sb.trunk.size() < 2)
@@ -344,6 +457,13 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     if (Status s = deform::build_lock_mesh(mesh, outline, lock->key_a_joints, mp); !s)
       return Status::bad_input(lock_name(la[i], i, frame_a) + ": mesh: " + s.message());
     if (Status s = lock->arap.init(mesh); !s) return Status::bad_input(lock_name(la[i], i, frame_a) + ": ARAP: " + s.message());
+    lock->id = lock_id(i);
+    for (int c : mesh.contour) lock->key_a_contour.push_back(mesh.vertices[size_t(c)]);
+    {
+      skeleton::Polyline outline_b;
+      if (Status s = mesh_outline(outline_b, lb[j]); !s) return Status::bad_input(lock_name(lb[j], j, frame_b) + ": " + s.message());
+      lock->key_b_contour = deform::resample_closed(std::vector<Vec2>(outline_b.begin(), outline_b.end()), params.mesh_spacing);
+    }
 
     // The simulation runs in full-resolution pixels, whatever the scale.
     hair::LockKeys keys;
@@ -353,6 +473,9 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     const int k = std::max(1, params.feature_oversample);
     ip.frames = plan.frames * k;
     ip.impulses.clear();
+    ip.head.clear();
+    if (path)
+      for (const Vec2& h : params.head_path) ip.head.push_back(h / scale);
     const int links = int(keys.key_a.size()) - 1;
     for (const ImpulseSpec& im : params.impulses) {
       if (im.link >= links)
@@ -376,7 +499,32 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     }
     lock->motion = sim;
     lock->key = std::make_shared<const KeyLock>(std::move(la[i]));
-    plan.locks.push_back(std::move(lock));
+    built[i] = std::move(lock);
+    return Status::ok();
+  };
+  const size_t workers = std::min(la.size(), size_t(std::max(1, params.threads)));
+  std::atomic<size_t> next{0};
+  std::atomic<bool> failed{false};
+  auto work = [&] {
+    for (size_t i; !failed && (i = next++) < la.size();) {
+      status[i] = build_lock(i);
+      if (!status[i]) failed = true;
+    }
+  };
+  if (workers <= 1) {
+    work();
+  } else {
+    std::vector<std::thread> pool;
+    for (size_t w = 0; w + 1 < workers; ++w) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+  }
+  // The first failing lock in stacking order (locks after it may not have run).
+  for (size_t i = 0; i < la.size(); ++i)
+    if (!status[i]) return status[i];
+  for (size_t i = 0; i < la.size(); ++i) {
+    if (!built[i]) return Status::error("lock " + std::to_string(i + 1) + " was not built");
+    plan.locks.push_back(std::move(built[i]));
   }
   return Status::ok();
 }
@@ -418,6 +566,156 @@ Status deformed_contour(std::vector<Vec2>& contour, const IntervalPlan& plan, si
   std::vector<Vec2> v;
   if (Status s = frame_vertices(v, plan, *plan.locks[lock], f); !s) return s;
   for (int c : plan.locks[lock]->arap.mesh().contour) contour.push_back(v[size_t(c)]);
+  return Status::ok();
+}
+
+Status interval_contours(std::vector<LockContour>& out, const IntervalPlan& plan, int f) {
+  out.clear();
+  if (f < 0 || f > plan.frames) return Status::bad_param("frame " + std::to_string(f) + " outside the interval");
+  for (size_t l = 0; l < plan.locks.size(); ++l) {
+    LockContour c;
+    c.id = plan.locks[l]->id;
+    if (f == 0) {
+      c.points = plan.locks[l]->key_a_contour;
+    } else if (f == plan.frames) {
+      c.points = plan.locks[l]->key_b_contour;
+    } else if (Status s = deformed_contour(c.points, plan, l, f); !s) {
+      return s;
+    }
+    out.push_back(std::move(c));
+  }
+  return Status::ok();
+}
+
+namespace {
+
+std::string fixed3(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.3f", std::abs(v) < 5e-4 ? 0.0 : v);
+  return b;
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", unsigned(static_cast<unsigned char>(c)));
+      o += b;
+    } else {
+      o += c;
+    }
+  }
+  return o;
+}
+
+// Full-resolution pixels of the frame, origin top left, y down.
+Vec2 to_file(const Vec2& p, const Roi& frame, double scale) {
+  return Vec2((p.x() - frame.x1) / scale, (frame.y2 - p.y()) / scale);
+}
+
+}  // namespace
+
+std::string contours_svg(const std::vector<LockContour>& contours, const Roi& frame, double scale) {
+  const std::string w = fixed3(frame.width() / scale), h = fixed3(frame.height() / scale);
+  std::string o = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w +
+                  "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h + "\">\n";
+  for (const LockContour& c : contours) {
+    o += "  <path id=\"" + xml_escape(c.id) + "\" fill=\"none\" stroke=\"black\" stroke-width=\"1\" d=\"";
+    for (size_t i = 0; i < c.points.size(); ++i) {
+      const Vec2 q = to_file(c.points[i], frame, scale);
+      o += (i ? " L " : "M ") + fixed3(q.x()) + " " + fixed3(q.y());
+    }
+    o += " Z\"/>\n";
+  }
+  return o + "</svg>\n";
+}
+
+std::string contours_json(const std::vector<LockContour>& contours, const Roi& frame, double scale, double time,
+                          bool at_key) {
+  std::string o = "{\n  \"frame\": " + frame_name(time) + ",\n  \"width\": " + fixed3(frame.width() / scale) +
+                  ",\n  \"height\": " + fixed3(frame.height() / scale) + ",\n  \"key\": " +
+                  (at_key ? "true" : "false") + ",\n  \"locks\": [";
+  for (size_t l = 0; l < contours.size(); ++l) {
+    o += std::string(l ? "," : "") + "\n    {\"id\": \"" + json_escape(contours[l].id) + "\", \"points\": [";
+    for (size_t i = 0; i < contours[l].points.size(); ++i) {
+      const Vec2 q = to_file(contours[l].points[i], frame, scale);
+      o += std::string(i ? ", " : "") + "[" + fixed3(q.x()) + ", " + fixed3(q.y()) + "]";
+    }
+    o += "]}";
+  }
+  return o + "\n  ]\n}\n";
+}
+
+Status frame_path(std::string& out, const std::string& pattern, long frame, const std::string& what) {
+  // Tokens: a run of '#'/'@', or %d / %Nd / %0Nd.
+  size_t start = std::string::npos, len = 0;
+  int width = 0;
+  int tokens = 0;
+  for (size_t i = 0; i < pattern.size();) {
+    if (pattern[i] == '#' || pattern[i] == '@') {
+      size_t j = i;
+      while (j < pattern.size() && (pattern[j] == '#' || pattern[j] == '@')) ++j;
+      ++tokens, start = i, len = j - i, width = int(j - i);
+      i = j;
+    } else if (pattern[i] == '%') {
+      size_t j = i + 1;
+      while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
+      if (j < pattern.size() && pattern[j] == 'd') {
+        ++tokens, start = i, len = j + 1 - i;
+        width = j > i + 1 ? std::atoi(pattern.substr(i + 1, j - i - 1).c_str()) : 0;
+        i = j + 1;
+      } else {
+        ++i;
+      }
+    } else {
+      ++i;
+    }
+  }
+  if (tokens != 1)
+    return Status::bad_param(what + ": '" + pattern + "' needs one frame token (#### or %04d), it has " +
+                             std::to_string(tokens));
+  char num[64];
+  std::snprintf(num, sizeof num, "%0*ld", std::min(width, 30), frame);
+  out = pattern.substr(0, start) + num + pattern.substr(start + len);
+  return Status::ok();
+}
+
+Status write_file_atomically(const std::string& path, const std::string& text) {
+  static std::atomic<unsigned long> counter{0};
+  const std::string tmp = path + ".tmp" + std::to_string(long(::getpid())) + "." + std::to_string(++counter);
+  {
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) return Status::bad_input("cannot write '" + path + "': " + std::strerror(errno));
+    const size_t n = std::fwrite(text.data(), 1, text.size(), f);
+    const int err = std::ferror(f) ? errno : 0;
+    if (std::fclose(f) != 0 || n != text.size()) {
+      std::remove(tmp.c_str());
+      return Status::bad_input("cannot write '" + path + "': " + std::strerror(err ? err : EIO));
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    std::remove(tmp.c_str());
+    return Status::bad_input("cannot write '" + path + "': " + std::strerror(err));
+  }
   return Status::ok();
 }
 

@@ -29,16 +29,32 @@ struct ImpulseSpec {
   Vec2 impulse{0, 0};
 };
 
+/// A lock's root given by the user (lockRoots): the lock's trunk end
+/// nearer `at` is its root, instead of the end nearer the head anchor.
+struct LockRoot {
+  std::string lock;   ///< a layer or SVG id, or "1", "2", ... for key A's alpha regions in reading order
+  double key = 0;     ///< the key frame it applies to
+  bool any_key = true;  ///< every key (key is then unused)
+  Vec2 at{0, 0};      ///< render-scaled pixels, canonical (y up), as the anchor
+};
+
 struct HairParams {
   std::vector<double> key_frames;  ///< empty: the frames the Source has
   std::string key_svg;             ///< "frame:file.svg;..."; empty: raster keys
   bool auto_anchor = true;
   Vec2 anchor{0, 0};          ///< render-scaled pixels
+  /// The anchor at every simulated frame of the interval (frames x
+  /// featureOversample + 1 points, key A's first, key B's last),
+  /// render-scaled; empty: `anchor` throughout. Unused with auto_anchor.
+  std::vector<Vec2> head_path;
+  std::vector<LockRoot> roots;  ///< lockRoots
+  std::string contour_export;   ///< contourExport: a path pattern, empty for none
   int joint_count = 8;
   double mesh_spacing = 4;    ///< render-scaled pixels
   int arap_iterations = 8;
   int feature_oversample = 1;
   double render_scale = 1;    ///< the simulation runs at full resolution
+  int threads = 1;            ///< threads building an interval's locks (the result is the same on any count)
   hair::IntervalParams interval;  ///< frames and impulses set per interval
   std::vector<ImpulseSpec> impulses;
 };
@@ -73,6 +89,18 @@ Status match_locks(std::vector<int>& b_of_a, const std::vector<KeyLock>& a, cons
 Status match_locks_by_name(std::vector<int>& b_of_a, const std::vector<KeyLock>& a, const std::vector<KeyLock>& b,
                            double frame_a, double frame_b);
 
+/// The layers of a key clip that are locks (multi-layer keys): every name
+/// but the main image's ("rgba", the colour plane) and this node's outputs
+/// ("hair", "hairMatte"), in the order given (the stacking order).
+std::vector<std::string> lock_layer_names(const std::vector<std::string>& layers);
+
+/// The lock held by layer `name` of the key at `key_frame`: `layer` has 4
+/// channels (the lock's premultiplied RGBA) or 1 (a matte: the lock is the
+/// key's `main` RGBA times it). Fails naming the key frame and the layer
+/// when it is empty or has another channel count.
+Status layer_lock(KeyLock& lock, const std::string& name, ConstImageView layer, ConstImageView main,
+                  double key_frame);
+
 /// Everything one key interval needs to render any of its frames.
 struct IntervalPlan {
   struct Lock {
@@ -80,6 +108,10 @@ struct IntervalPlan {
     deform::ArapDeformer arap;           ///< A's mesh, joints as handles
     std::shared_ptr<const hair::IntervalResult> motion;  ///< full-resolution joints
     std::vector<Vec2> key_a_joints, key_b_joints;        ///< render-scaled
+    std::string id;  ///< its name (layer, SVG id), or "1", "2", ...: key A's regions in reading order
+    /// The keys' own outlines (alpha > 0 dilated by one, resampled every
+    /// meshSpacing px), render-scaled: the contours exported at the keys.
+    std::vector<Vec2> key_a_contour, key_b_contour;
   };
   std::vector<std::unique_ptr<Lock>> locks;  ///< in A's stacking (reading) order
   double frame_a = 0, frame_b = 0;
@@ -111,6 +143,37 @@ Status render_interval_frame(const IntervalPlan& plan, int f, ImageView dst,
 /// The locks composited over, in order, into `dst` over its bounds (4
 /// channels: RGBA; 1: alpha): an SVG key as one image.
 void composite_locks(const std::vector<KeyLock>& locks, ImageView dst);
+
+/// One lock's outline at one frame (closed polygon, render-scaled canonical
+/// pixels).
+struct LockContour {
+  std::string id;
+  std::vector<Vec2> points;
+};
+
+/// Every lock's outline at frame f (0 = key A .. plan.frames = key B): at
+/// the keys their own outlines, in between key A's mesh outline deformed
+/// (deformed_contour), in stacking order.
+Status interval_contours(std::vector<LockContour>& out, const IntervalPlan& plan, int f);
+
+/// The contours as an SVG document (one closed <path> per lock, id = the
+/// lock's id, stacking order) and as JSON ({"frame", "width", "height",
+/// "key", "locks": [{"id", "points": [[x, y], ...]}]}), both in
+/// full-resolution pixels of `frame` (render-scaled, divided by `scale`):
+/// origin at its top left, y down, as SVG has it.
+std::string contours_svg(const std::vector<LockContour>& contours, const Roi& frame, double scale);
+std::string contours_json(const std::vector<LockContour>& contours, const Roi& frame, double scale, double time,
+                          bool at_key);
+
+/// `pattern` with its frame token ("####" or "@@@@": zero-padded to the
+/// run's length; "%d", "%04d") replaced by `frame`. Fails (BadParam, naming
+/// `what`) on no token or more than one.
+Status frame_path(std::string& out, const std::string& pattern, long frame, const std::string& what);
+
+/// Writes `text` to `path` through a temporary file beside it and a rename
+/// (readers never see half a file; concurrent writers of the same text are
+/// harmless). Fails naming the path and the reason.
+Status write_file_atomically(const std::string& path, const std::string& text);
 
 /// The deformed contour (closed polygon, render-scaled) of lock `lock` at
 /// frame f: for tests and vector outputs.

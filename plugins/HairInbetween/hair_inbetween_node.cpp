@@ -11,7 +11,11 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
+#include <thread>
+#include <tuple>
+#include <utility>
 
 #include "ofx_support/plugin/bundle.h"
 #include "plugins/HairInbetween/hair_glue.h"
@@ -67,6 +71,20 @@ bool has_ink(ConstImageView v) {
   return false;
 }
 
+// Whether a lock layer holds a lock: RGBA with some alpha, or a matte
+// (one channel) with some coverage.
+bool layer_has_ink(ConstImageView v) {
+  if (v.nchannels() == 4) return has_ink(v);
+  if (v.nchannels() != 1) return true;  // let layer_lock name it
+  const Roi& r = v.bounds();
+  for (int y = r.y1; y < r.y2; ++y) {
+    const float* p = v.pixel(r.x1, y);
+    for (int x = 0; x < r.width(); ++x)
+      if (p[x] > 0) return true;
+  }
+  return false;
+}
+
 template <typename T>
 void put(std::string& s, const T& v) {
   s.append(reinterpret_cast<const char*>(&v), sizeof v);
@@ -108,9 +126,48 @@ class HairInbetweenEffect final : public Effect {
   }
 
   void render(const RenderContext& ctx, const std::string& layer, ImageView dst) override {
-    const HairParams params = hair_params(*ctx.params, ctx.render_scale_x);
+    render_layer(ctx, layer, dst, true);
+  }
+
+  // Every layer of a frame at once: the hair is rendered once (hairMatte is
+  // its alpha) and the contours are exported once.
+  void render_layers(const RenderContext& ctx, const std::vector<std::pair<std::string, ImageView>>& layers) override {
+    const ImageView* hair = nullptr;
+    for (const auto& [name, dst] : layers)
+      if (name == kHairLayer && dst.nchannels() == 4) hair = &dst;
+    bool exported = false;
+    if (hair) {
+      render_layer(ctx, kHairLayer, *hair, true);
+      exported = true;
+    }
+    for (const auto& [name, dst] : layers) {
+      if (hair && &dst == hair) continue;
+      if (hair && name == kMatteLayer && dst.nchannels() == 4 && dst.bounds() == hair->bounds()) {
+        if (ctx.aborted()) return;
+        const Roi& r = dst.bounds();
+        for (int y = r.y1; y < r.y2; ++y) {
+          const float* s = hair->pixel(r.x1, y);
+          float* d = dst.pixel(r.x1, y);
+          for (int x = 0; x < r.width(); ++x) d[4 * x] = d[4 * x + 1] = d[4 * x + 2] = d[4 * x + 3] = s[4 * x + 3];
+        }
+        continue;
+      }
+      render_layer(ctx, name, dst, !exported);
+      exported = true;
+    }
+  }
+
+ private:
+  void render_layer(const RenderContext& ctx, const std::string& layer, ImageView dst, bool export_contours) {
+    HairParams params = hair_params(*ctx.params, ctx.render_scale_x);
+    params.threads = ctx.nthreads > 0 ? ctx.nthreads : int(std::max(1u, std::thread::hardware_concurrency()));
+    if (!export_contours) params.contour_export.clear();
     if (!params.key_svg.empty()) return render_svg(ctx, layer, dst, params);
+    // Multi-layer keys: every non-RGBA layer of the keys is one lock
+    // (fetched here, in the render action only: Natron recurses otherwise).
+    const std::vector<std::string> lock_layers = lock_layer_names(ctx.inputs->layers(kSource));
     std::map<double, InputImage> fetched;
+    std::map<std::pair<double, std::string>, std::optional<InputImage>> fetched_layers;
     std::vector<double> keys = params.key_frames;
     auto fetch = [&](double t) -> const InputImage* {
       if (auto it = fetched.find(t); it != fetched.end()) return &it->second;
@@ -120,11 +177,33 @@ class HairInbetweenEffect final : public Effect {
       if (!img) return nullptr;
       return &fetched.emplace(t, std::move(*img)).first->second;
     };
+    // Layer `name` at t; null when the key has no such layer (a host that
+    // gives the main image instead says so).
+    auto fetch_layer = [&](double t, const std::string& name) -> const InputImage* {
+      auto it = fetched_layers.find({t, name});
+      if (it == fetched_layers.end()) {
+        const Roi rod = ctx.inputs->region_of_definition(kSource, t);
+        bool fell_back = true;
+        std::optional<InputImage> img;
+        if (!rod.empty()) img = ctx.inputs->fetch_layer(kSource, name, t, rod, &fell_back);
+        if (fell_back) img.reset();
+        it = fetched_layers.emplace(std::make_pair(t, name), std::move(img)).first;
+      }
+      return it->second ? &*it->second : nullptr;
+    };
+    auto is_key = [&](double t) {
+      const InputImage* img = fetch(t);
+      if (!img) return false;
+      if (has_ink(img->view)) return true;
+      for (const std::string& name : lock_layers)
+        if (const InputImage* l = fetch_layer(t, name); l && layer_has_ink(l->view)) return true;
+      return false;
+    };
     if (keys.empty()) {
       const auto range = ctx.inputs->frame_range(kSource);
       for (double t = std::ceil(range.first); t <= range.second; t += 1.0) {
         if (ctx.aborted()) return;
-        if (const InputImage* img = fetch(t); img && has_ink(img->view)) keys.push_back(t);
+        if (is_key(t)) keys.push_back(t);
       }
       if (keys.empty())
         fail(Status::bad_input("no key: Keys has no drawing (an image with alpha) in frames " + frame_name(range.first) + "-" +
@@ -141,11 +220,14 @@ class HairInbetweenEffect final : public Effect {
     if (!kb) fail(Status::bad_input("key frame " + frame_name(b) + ": Keys has no image there"));
     if (ka->view.nchannels() != 4 || kb->view.nchannels() != 4)
       fail(Status::bad_input("the keys must be RGBA (key frames " + frame_name(a) + ", " + frame_name(b) + ")"));
+    read_head_path(ctx, params, a, b);
+    if (!lock_layers.empty()) return render_layered(ctx, layer, dst, params, lock_layers, *ka, *kb, a, b, fetch_layer);
 
     // The plan validates the interval even at its keys, so that bad keys
     // fail every frame alike and nothing is half-written.
     std::shared_ptr<const IntervalPlan> plan = plan_for(ka->view, kb->view, a, b, params);
     if (ctx.aborted()) return;
+    write_contours(ctx, params, *plan);
 
     const double t = ctx.time;
     const Roi win = ctx.window;
@@ -172,8 +254,88 @@ class HairInbetweenEffect final : public Effect {
     if (matte) to_matte(dst);
   }
 
- private:
-  void render_svg(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params) {
+  // contourExport: the frame's lock outlines as SVG and JSON (a temporary
+  // file renamed, so a host rendering a frame twice or in tiles rewrites
+  // the same text).
+  static void write_contours(const RenderContext& ctx, const HairParams& p, const IntervalPlan& plan) {
+    if (p.contour_export.empty()) return;
+    std::string pattern = p.contour_export;
+    for (const char* ext : {".json", ".svg"}) {
+      const std::string e = ext;
+      if (pattern.size() > e.size() && pattern.compare(pattern.size() - e.size(), e.size(), e) == 0)
+        pattern.resize(pattern.size() - e.size());
+    }
+    const double t = ctx.time;
+    const double a = plan.frame_a, b = plan.frame_b;
+    const bool at_key = t <= a || t >= b || std::round(t) == a || std::round(t) == b;
+    const int f = (t <= a || std::round(t) == a) ? 0 : (t >= b || std::round(t) == b) ? plan.frames : int(std::lround(t - a));
+    std::vector<LockContour> contours;
+    if (Status s = interval_contours(contours, plan, f); !s) fail(s);
+    const Roi frame = ctx.inputs->region_of_definition(kSource, a);
+    const double scale = plan.scale;
+    std::string base;
+    if (Status s = frame_path(base, pattern, std::lround(t), "contourExport"); !s) fail(s);
+    if (Status s = write_file_atomically(base + ".svg", contours_svg(contours, frame, scale)); !s)
+      fail(Status::bad_input("contourExport: " + s.message()));
+    if (Status s = write_file_atomically(base + ".json", contours_json(contours, frame, scale, std::round(t), at_key)); !s)
+      fail(Status::bad_input("contourExport: " + s.message()));
+  }
+
+  // The anchor (when not automatic) at every simulated frame of the
+  // interval a..b: an animated anchor moves the head (moving base).
+  static void read_head_path(const RenderContext& ctx, HairParams& p, double a, double b) {
+    p.head_path.clear();
+    if (p.auto_anchor || b - a != std::round(b - a) || b - a < 1) return;
+    const int k = std::max(1, p.feature_oversample);
+    const int n = int(std::lround(b - a)) * k;
+    for (int i = 0; i <= n; ++i) {
+      const ParamValues v = ctx.values_at(a + double(i) / double(k));
+      p.head_path.emplace_back(v.real(kAnchor, 0), v.real(kAnchor, 1));
+    }
+  }
+
+  // Keys with lock layers: one lock per layer, matched by name; at a key
+  // the output is its locks composited in the layers' order.
+  template <typename FetchLayer>
+  void render_layered(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params,
+                      const std::vector<std::string>& names, const InputImage& ka, const InputImage& kb, double a,
+                      double b, FetchLayer&& fetch_layer) {
+    std::vector<KeyLock> la, lb;
+    for (const auto& [locks, key, t] : {std::tuple<std::vector<KeyLock>*, const InputImage*, double>{&la, &ka, a},
+                                        std::tuple<std::vector<KeyLock>*, const InputImage*, double>{&lb, &kb, b}})
+      for (const std::string& name : names) {
+        const InputImage* img = fetch_layer(t, name);
+        if (!img || !layer_has_ink(img->view))
+          fail(Status::bad_input("key frame " + frame_name(t) + " has no lock '" + name + "' (its layer '" + name +
+                                 "' is missing or empty there): each non-RGBA layer of the keys is one lock, and "
+                                 "every key needs every lock (key frames " + frame_name(a) + " and " + frame_name(b) +
+                                 ")"));
+        KeyLock l;
+        if (Status s = layer_lock(l, name, img->view, key->view, t); !s) fail(s);
+        locks->push_back(std::move(l));
+      }
+    std::vector<int> b_of_a;
+    if (Status s = match_locks_by_name(b_of_a, la, lb, a, b); !s) fail(s);
+    if (ctx.aborted()) return;
+    std::string key = "layers";
+    put(key, ka.view.bounds());
+    for (const auto* locks : {&la, &lb})
+      for (const KeyLock& l : *locks) key += l.name + '\0', put(key, hash_pixels(l.pixels.cview(), 1469598103934665603ull));
+    std::shared_ptr<const IntervalPlan> plan = cached_plan(key, a, b, params, [&](IntervalPlan& p) {
+      return build_interval_plan_from_locks(p, la, lb, b_of_a, a, b, params, cache_);
+    });
+    write_contours(ctx, params, *plan);
+    const double t = ctx.time;
+    if (t <= a || t >= b || std::round(t) == a || std::round(t) == b) {
+      composite_locks((t <= a || std::round(t) == a) ? la : lb, dst);
+    } else if (Status s = render_interval_frame(*plan, int(std::lround(t - a)), dst, ctx.aborted); !s) {
+      if (s.code() == StatusCode::Aborted) return;
+      fail(s);
+    }
+    if (layer == kMatteLayer) to_matte(dst);
+  }
+
+  void render_svg(const RenderContext& ctx, const std::string& layer, ImageView dst, HairParams params) {
     std::vector<std::pair<double, std::string>> svgs;
     if (Status s = parse_key_svg(svgs, params.key_svg); !s) fail(s);
     if (svgs.size() < 2)
@@ -182,6 +344,7 @@ class HairInbetweenEffect final : public Effect {
     std::vector<double> keys;
     for (const auto& k : svgs) keys.push_back(k.first);
     const auto [a, b] = interval_around(keys, ctx.time);
+    read_head_path(ctx, params, a, b);
     const std::string& path_a = std::find_if(svgs.begin(), svgs.end(), [&](const auto& k) { return k.first == a; })->second;
     const std::string& path_b = std::find_if(svgs.begin(), svgs.end(), [&](const auto& k) { return k.first == b; })->second;
     const Roi frame = ctx.inputs->region_of_definition(kSource, ctx.time);
@@ -200,6 +363,7 @@ class HairInbetweenEffect final : public Effect {
     std::shared_ptr<const IntervalPlan> plan = cached_plan(key, a, b, params, [&](IntervalPlan& p) {
       return build_interval_plan_from_locks(p, la, lb, b_of_a, a, b, params, cache_);
     });
+    write_contours(ctx, params, *plan);
     const double t = ctx.time;
     if (t <= a || t >= b || std::round(t) == a || std::round(t) == b) {
       composite_locks((t <= a || std::round(t) == a) ? la : lb, dst);
@@ -251,6 +415,10 @@ class HairInbetweenEffect final : public Effect {
         put(key, p.feature_oversample);
     for (const ImpulseSpec& im : p.impulses)
       put(key, im.link), put(key, im.frame), put(key, im.impulse.x()), put(key, im.impulse.y());
+    put(key, p.head_path.size());
+    for (const Vec2& h : p.head_path) put(key, h.x()), put(key, h.y());
+    put(key, p.roots.size());
+    for (const LockRoot& r : p.roots) key += r.lock + '\0', put(key, r.key), put(key, r.any_key), put(key, r.at.x()), put(key, r.at.y());
     key += hair::interval_cache_key(hair::LockKeys{}, p.interval);
     std::lock_guard<std::mutex> lock(mutex_);
     for (auto it = plans_.begin(); it != plans_.end(); ++it)

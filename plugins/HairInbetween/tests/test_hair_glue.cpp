@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "core/io/exr_io.h"
 #include "plugins/HairInbetween/hair_glue.h"
@@ -201,4 +203,201 @@ TEST(HairGlue, RootsFollowTheAnchor) {
     EXPECT_GT(jt.front().y(), jt.back().y()) << l;
     EXPECT_LT(jb.front().y(), jb.back().y()) << l;
   }
+}
+
+// Multi-layer keys: a layer is a lock even where two locks touch (one
+// region of the alpha), a matte layer takes the key's colour, and the
+// main image and this node's outputs are not locks.
+TEST(HairGlue, EachLayerIsOneLock) {
+  EXPECT_EQ(lock_layer_names({"rgba", "lock1", "hair", "fringe.left", "hairMatte", "RGBA", "lock1"}),
+            (std::vector<std::string>{"lock1", "fringe.left"}));
+  const hair_test::Strand left{{66, 130}, 0.25, 0}, right{{94, 130}, -0.25, 0};  // they cross
+  auto la = draw_keys({left}), ra = draw_keys({right});
+  auto both = draw_keys({left, right});
+  std::vector<KeyLock> regions;
+  ASSERT_TRUE(split_locks(regions, both->cview(), 1));
+  EXPECT_EQ(regions.size(), 1u);  // touching: one region of the alpha
+  std::vector<KeyLock> a(2), b(2);
+  ASSERT_TRUE(layer_lock(a[0], "lock1", la->cview(), both->cview(), 1));
+  ASSERT_TRUE(layer_lock(a[1], "fringe.left", ra->cview(), both->cview(), 1));
+  const hair_test::Strand left_b{{66, 130}, 0.6, -0.2, 86}, right_b{{94, 130}, 0.3, -0.2, 86};
+  ASSERT_TRUE(layer_lock(b[0], "lock1", draw_keys({left_b})->cview(), both->cview(), 13));
+  ASSERT_TRUE(layer_lock(b[1], "fringe.left", draw_keys({right_b})->cview(), both->cview(), 13));
+  EXPECT_EQ(a[0].name, "lock1");
+  EXPECT_GT(a[0].pixel_count, 300);
+  std::vector<int> m;
+  ASSERT_TRUE(match_locks_by_name(m, a, b, 1, 13));
+  HairParams p;
+  hair::IntervalCache cache;
+  IntervalPlan plan;
+  ASSERT_TRUE(build_interval_plan_from_locks(plan, a, b, m, 1, 13, p, cache));
+  EXPECT_EQ(plan.locks.size(), 2u);
+
+  // A matte layer: the key's RGBA times the matte.
+  Image matte(la->bounds(), 1);
+  for (int y = la->bounds().y1; y < la->bounds().y2; ++y)
+    for (int x = la->bounds().x1; x < la->bounds().x2; ++x) matte.pixel(x, y)[0] = la->pixel(x, y)[3] > 0 ? 1.0f : 0.0f;
+  KeyLock from_matte;
+  ASSERT_TRUE(layer_lock(from_matte, "lock1", matte.cview(), la->cview(), 1));
+  EXPECT_EQ(from_matte.pixel_count, a[0].pixel_count);
+  const Roi r = from_matte.pixels.bounds();
+  double d = 0;
+  for (int y = r.y1; y < r.y2; ++y)
+    for (int x = r.x1; x < r.x2; ++x)
+      for (int c = 0; c < 4; ++c) d = std::max(d, double(std::abs(from_matte.pixels.pixel(x, y)[c] - a[0].pixels.pixel(x, y)[c])));
+  EXPECT_EQ(d, 0.0);
+
+  // Bad layers name the key frame and the lock.
+  KeyLock bad;
+  const Status empty = layer_lock(bad, "fringe.left", Image(la->bounds(), 4).cview(), la->cview(), 13);
+  ASSERT_FALSE(empty);
+  EXPECT_NE(empty.message().find("lock 'fringe.left'"), std::string::npos) << empty.message();
+  EXPECT_NE(empty.message().find("key frame 13"), std::string::npos) << empty.message();
+  const Status two = layer_lock(bad, "lock2", Image(la->bounds(), 2).cview(), la->cview(), 1);
+  ASSERT_FALSE(two);
+  EXPECT_NE(two.message().find("2 channels"), std::string::npos) << two.message();
+}
+
+// lockRoots: a root given per lock (and key) picks the skeleton end nearer
+// it; one off the lock, or for a lock that is not there, is a clear error.
+TEST(HairGlue, GivenRootsPickTheEnd) {
+  auto a = draw_keys(hair_test::hanging()), b = draw_keys(hair_test::blown());
+  hair::IntervalCache cache;
+  HairParams p;
+  IntervalPlan top;
+  ASSERT_TRUE(build_interval_plan(top, a->cview(), b->cview(), 1, 5, p, cache));
+  const Vec2 tip_a = top.locks[1]->key_a_joints.back(), tip_b = top.locks[1]->key_b_joints.back();
+  p.roots = {{"2", 1, false, tip_a}, {"2", 5, false, tip_b}};
+  IntervalPlan given;
+  ASSERT_TRUE(build_interval_plan(given, a->cview(), b->cview(), 1, 5, p, cache));
+  EXPECT_EQ(given.locks[0]->key_a_joints.front(), top.locks[0]->key_a_joints.front());  // lock 1: from the anchor
+  const auto& j = given.locks[1]->key_a_joints;
+  EXPECT_LT(j.front().y(), j.back().y());  // lock 2 rooted at its (lower) tip
+  EXPECT_LT((j.front() - tip_a).norm(), 3.0);
+  EXPECT_LT((given.locks[1]->key_b_joints.front() - tip_b).norm(), 3.0);
+
+  IntervalPlan bad;
+  p.roots = {{"1", 0, true, Vec2(5, 5)}};
+  Status s = build_interval_plan(bad, a->cview(), b->cview(), 1, 5, p, cache);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("lockRoots: root (5, 5) of lock '1' is outside the lock in key frame 1"), std::string::npos)
+      << s.message();
+  p.roots = {{"1", 5, false, tip_a}};  // on lock 2 at key A, but given for key 5 and lock 1
+  s = build_interval_plan(bad, a->cview(), b->cview(), 1, 5, p, cache);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("is outside the lock in key frame 5"), std::string::npos) << s.message();
+  p.roots = {{"lock9", 0, true, tip_a}};
+  s = build_interval_plan(bad, a->cview(), b->cview(), 1, 5, p, cache);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("lockRoots: no lock 'lock9'"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("their locks: 1, 2"), std::string::npos) << s.message();
+}
+
+// An anchor path: a still one is the constant anchor, bit for bit; a
+// moving one moves the in-betweens; one of the wrong length is refused.
+TEST(HairGlue, AnchorPathMovesTheBase) {
+  auto a = draw_keys(hair_test::hanging()), b = draw_keys(hair_test::blown());
+  hair::IntervalCache cache;
+  HairParams p;
+  p.auto_anchor = false;
+  p.anchor = Vec2(81, 140);
+  IntervalPlan fixed, still, moving;
+  ASSERT_TRUE(build_interval_plan(fixed, a->cview(), b->cview(), 1, 5, p, cache));
+  p.head_path.assign(5, p.anchor);
+  ASSERT_TRUE(build_interval_plan(still, a->cview(), b->cview(), 1, 5, p, cache));
+  p.head_path = {Vec2(81, 140), Vec2(91, 140), Vec2(101, 140), Vec2(91, 140), Vec2(81, 140)};
+  ASSERT_TRUE(build_interval_plan(moving, a->cview(), b->cview(), 1, 5, p, cache));
+  for (size_t l = 0; l < 2; ++l)
+    for (int f = 0; f <= 4; ++f) {
+      std::vector<Vec2> cf, cs, cm;
+      ASSERT_TRUE(deformed_contour(cf, fixed, l, f));
+      ASSERT_TRUE(deformed_contour(cs, still, l, f));
+      ASSERT_TRUE(deformed_contour(cm, moving, l, f));
+      EXPECT_EQ(cf, cs) << l << " " << f;
+      double dx = 0;
+      for (size_t i = 0; i < cf.size(); ++i) dx += (cm[i] - cf[i]).x() / double(cf.size());
+      if (f == 2) {
+        EXPECT_GT(dx, 5.0) << l;  // the head is 20 px right at frame 2
+      }
+      if (f == 0 || f == 4) {
+        EXPECT_LT(std::abs(dx), 1e-6) << l;
+      }
+    }
+  p.head_path.pop_back();
+  IntervalPlan bad;
+  const Status s = build_interval_plan(bad, a->cview(), b->cview(), 1, 5, p, cache);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("anchor: 4 positions for the 5 simulated frames"), std::string::npos) << s.message();
+}
+
+// Contour export: the keys' own outlines at the keys, the deformed mesh
+// outline between; files in full-resolution pixels, y down; frame tokens;
+// failures name the path.
+TEST(HairGlue, ContoursForVectorPipelines) {
+  auto a = draw_keys(hair_test::hanging()), b = draw_keys(hair_test::blown());
+  hair::IntervalCache cache;
+  HairParams p;
+  IntervalPlan plan;
+  ASSERT_TRUE(build_interval_plan(plan, a->cview(), b->cview(), 1, 5, p, cache));
+  std::vector<LockContour> c0, c2, c4;
+  ASSERT_TRUE(interval_contours(c0, plan, 0));
+  ASSERT_TRUE(interval_contours(c2, plan, 2));
+  ASSERT_TRUE(interval_contours(c4, plan, 4));
+  ASSERT_EQ(c0.size(), 2u);
+  EXPECT_EQ(c0[0].id, "1");
+  EXPECT_EQ(c0[1].id, "2");
+  std::vector<Vec2> d2;
+  ASSERT_TRUE(deformed_contour(d2, plan, 1, 2));
+  EXPECT_EQ(c2[1].points, d2);
+  // At a key: every point of its outline lies just outside the key's ink
+  // (the ink dilated by one), on the lock's own side.
+  for (const auto& [contours, key] : {std::pair{&c0, a}, std::pair{&c4, b}})
+    for (const LockContour& c : *contours)
+      for (const Vec2& q : c.points) {
+        double best = 1e9;
+        for (int y = 0; y < key->bounds().y2; ++y)
+          for (int x = 0; x < key->bounds().x2; ++x)
+            if (key->pixel(x, y)[3] > 0) best = std::min(best, (Vec2(x + 0.5, y + 0.5) - q).norm());
+        EXPECT_LT(best, 2.0) << c.id;
+      }
+  EXPECT_FALSE(interval_contours(c0, plan, 5));
+
+  // Files: full-resolution pixels, origin top left, y down.
+  const Roi frame(0, 0, 80, 72);  // a half-scale frame of 160x144
+  const std::vector<LockContour> one{{"lock \"1\"", {Vec2(10, 72), Vec2(20, 62), Vec2(10, 52)}}};
+  const std::string json = contours_json(one, frame, 0.5, 7, false);
+  EXPECT_NE(json.find("\"width\": 160.000"), std::string::npos) << json;
+  EXPECT_NE(json.find("{\"id\": \"lock \\\"1\\\"\", \"points\": [[20.000, 0.000], [40.000, 20.000], [20.000, 40.000]]}"),
+            std::string::npos)
+      << json;
+  EXPECT_NE(json.find("\"frame\": 7"), std::string::npos) << json;
+  const std::string svg = contours_svg(one, frame, 0.5);
+  EXPECT_NE(svg.find("id=\"lock &quot;1&quot;\""), std::string::npos) << svg;
+  EXPECT_NE(svg.find("d=\"M 20.000 0.000 L 40.000 20.000 L 20.000 40.000 Z\""), std::string::npos) << svg;
+
+  std::string path;
+  ASSERT_TRUE(frame_path(path, "out/c.####", 7, "contourExport"));
+  EXPECT_EQ(path, "out/c.0007");
+  ASSERT_TRUE(frame_path(path, "out/c_%03d_x", 12, "contourExport"));
+  EXPECT_EQ(path, "out/c_012_x");
+  ASSERT_TRUE(frame_path(path, "c.#", 1234, "contourExport"));
+  EXPECT_EQ(path, "c.1234");
+  EXPECT_FALSE(frame_path(path, "out/c", 7, "contourExport"));
+  const Status two = frame_path(path, "o##/c.####", 7, "contourExport");
+  ASSERT_FALSE(two);
+  EXPECT_NE(two.message().find("contourExport: 'o##/c.####' needs one frame token"), std::string::npos) << two.message();
+
+  const std::string dir = std::string(CELFX_TEST_OUT) + "/hair_glue_contours";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  ASSERT_TRUE(write_file_atomically(dir + "/c.json", json));
+  std::ifstream in(dir + "/c.json");
+  const std::string back((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(back, json);
+  size_t files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1u);  // no temporary left
+  const Status bad = write_file_atomically(dir + "/no/such/c.json", json);
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.message().find("cannot write '" + dir + "/no/such/c.json'"), std::string::npos) << bad.message();
 }

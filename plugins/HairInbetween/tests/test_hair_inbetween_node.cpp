@@ -11,7 +11,9 @@
 #include <iterator>
 #include <memory>
 #include <string>
+#include <tuple>
 
+#include "core/io/exr_io.h"
 #include "ofx_support/host/host.h"
 #include "plugins/HairInbetween/schema.h"
 #include "plugins/HairInbetween/tests/keys.h"
@@ -103,6 +105,19 @@ TEST(HairInbetweenSchema, DescribesKeysLayersAndParameters) {
   EXPECT_EQ(hair_inbetween::parse_key_frames("13, 1;7"), (std::vector<double>{1, 7, 13}));
   EXPECT_THROW(hair_inbetween::parse_key_frames("1,x"), Error);
   EXPECT_THROW(hair_inbetween::parse_key_frames("1.5"), Error);
+  const auto roots = hair_inbetween::parse_lock_roots("lock1=120,40; fringe.left@13 = 200 38;2=8,9", 0.5);
+  ASSERT_EQ(roots.size(), 3u);
+  EXPECT_EQ(roots[0].lock, "lock1");
+  EXPECT_TRUE(roots[0].any_key);
+  EXPECT_EQ(roots[0].at, Eigen::Vector2d(60, 20));
+  EXPECT_EQ(roots[1].lock, "fringe.left");
+  EXPECT_FALSE(roots[1].any_key);
+  EXPECT_EQ(roots[1].key, 13);
+  EXPECT_EQ(roots[1].at, Eigen::Vector2d(100, 19));
+  EXPECT_THROW(hair_inbetween::parse_lock_roots("lock1", 1), Error);
+  EXPECT_THROW(hair_inbetween::parse_lock_roots("lock1=1", 1), Error);
+  EXPECT_THROW(hair_inbetween::parse_lock_roots("lock1@1.5=1,2", 1), Error);
+  EXPECT_THROW(hair_inbetween::parse_lock_roots("lock1=1,2;lock1=3,4", 1), Error);
 }
 
 TEST(HairInbetweenNode, KeysAreKeysAndInbetweensMove) {
@@ -229,5 +244,108 @@ TEST(HairInbetweenCli, BadKeysExitNonZeroAndWriteNothing) {
     EXPECT_FALSE(fs::exists(dir / ("one/out." + std::string(name))));
     EXPECT_FALSE(fs::exists(dir / ("extra." + std::string(name))));
     EXPECT_FALSE(fs::exists(dir / ("svg." + std::string(name))));
+  }
+}
+
+// Multi-layer keys through celfx: one lock per layer, the same in-betweens
+// as the alpha regions give for the same locks; a layer missing from one
+// key fails naming the key frame and the lock, and writes nothing.
+TEST(HairInbetweenCli, LayeredKeysOneLockPerLayer) {
+  const fs::path dir = fs::path(CELFX_TEST_OUT) / "hair_inbetween_layers";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string data = CELFX_TEST_DATA;
+  const std::string celfx = std::string(CELFX_BIN_DIR) + "/celfx --plugin-path " + CELFX_BUNDLE_DIR + " ";
+  const std::string missing = celfx + data + "/hair/layered/missing.####.exr --frames 1-13 --fx org.celfx.HairInbetween -o " +
+                              (dir / "missing.####.exr").string() + " > " + (dir / "missing.log").string() + " 2>&1";
+  EXPECT_NE(std::system(missing.c_str()), 0);
+  {
+    std::ifstream log(dir / "missing.log");
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("key frame 13 has no lock 'fringe.left'"), std::string::npos) << text;
+  }
+  for (int f = 1; f <= 13; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "missing.%04d.exr", f);
+    EXPECT_FALSE(fs::exists(dir / name)) << name;
+  }
+  const std::string layered = celfx + data + "/hair/layered/keys.####.exr --frames 1-13 --fx org.celfx.HairInbetween -o " +
+                              (dir / "layered.####.exr").string() + " > " + (dir / "layered.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(layered.c_str()), 0);
+  const std::string regions = celfx + data + "/hair/keys.####.exr --frames 1-13 --fx org.celfx.HairInbetween -o " +
+                              (dir / "regions.####.exr").string() + " > " + (dir / "regions.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(regions.c_str()), 0);
+  LayerSet l, r;
+  ASSERT_TRUE(read_layers(l, (dir / "layered.0006.exr").string()));
+  ASSERT_TRUE(read_layers(r, (dir / "regions.0006.exr").string()));
+  const Layer* hl = l.find("hair");
+  const Layer* hr = r.find("hair");
+  ASSERT_TRUE(hl && hr);
+  double ink = 0;
+  for (int y = hl->image.bounds().y1; y < hl->image.bounds().y2; ++y)
+    for (int x = hl->image.bounds().x1; x < hl->image.bounds().x2; ++x) ink += hl->image.pixel(x, y)[3];
+  EXPECT_GT(ink, 1000);
+  EXPECT_LT(max_diff(hl->image, hr->image.cview()), 1e-3);
+}
+
+// The anchor is read at every frame of the interval: keyed to the same
+// value it is the constant anchor, bit for bit; keyed to move right and
+// back, the in-between moves right with it (the host's keyframes).
+TEST(HairInbetweenNode, AnimatedAnchorMovesTheHead) {
+  Node n(interval());
+  ASSERT_TRUE(n.fx);
+  ASSERT_TRUE(n.fx->set_value("autoAnchor", false).is_ok());
+  ASSERT_TRUE(n.fx->set_value("anchor", {81.0, 140.0}).is_ok());
+  const Image fixed = n.render(3);
+  ASSERT_TRUE(fixed.view().valid());
+  ASSERT_TRUE(n.fx->set_key("anchor", 1, {81.0, 140.0}).is_ok());
+  ASSERT_TRUE(n.fx->set_key("anchor", 5, {81.0, 140.0}).is_ok());
+  const Image still = n.render(3);
+  EXPECT_TRUE(same(fixed, still));
+  ASSERT_TRUE(n.fx->set_key("anchor", 3, {111.0, 140.0}).is_ok());
+  const Image moved = n.render(3);
+  ASSERT_TRUE(moved.view().valid());
+  auto centroid_x = [](const Image& im) {
+    double sx = 0, s = 0;
+    for (int y = im.bounds().y1; y < im.bounds().y2; ++y)
+      for (int x = im.bounds().x1; x < im.bounds().x2; ++x) sx += x * im.pixel(x, y)[3], s += im.pixel(x, y)[3];
+    return sx / s;
+  };
+  EXPECT_GT(centroid_x(moved), centroid_x(fixed) + 10);  // the head is 30 px right at frame 3
+  // The keys stay the keys.
+  ASSERT_TRUE(n.fx->delete_keys("anchor").is_ok());
+  ASSERT_TRUE(n.fx->set_value("anchor", {81.0, 140.0}).is_ok());
+  const Image key_fixed = n.render(5);
+  ASSERT_TRUE(n.fx->set_key("anchor", 1, {81.0, 140.0}).is_ok());
+  ASSERT_TRUE(n.fx->set_key("anchor", 3, {111.0, 140.0}).is_ok());
+  ASSERT_TRUE(n.fx->set_key("anchor", 5, {81.0, 140.0}).is_ok());
+  EXPECT_TRUE(same(n.render(5), key_fixed));
+}
+
+// contourExport through celfx: a folder that is not there (or a pattern
+// without a frame token) fails naming it, with a non-zero exit and no frame
+// written.
+TEST(HairInbetweenCli, ContourExportFailsClearly) {
+  const fs::path dir = fs::path(CELFX_TEST_OUT) / "hair_inbetween_contours";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string data = CELFX_TEST_DATA;
+  const std::string celfx = std::string(CELFX_BIN_DIR) + "/celfx --plugin-path " + CELFX_BUNDLE_DIR + " ";
+  for (const auto& [name, pattern, said] :
+       {std::tuple<std::string, std::string, std::string>{"nodir", (dir / "no/such/c.####").string(),
+                                                         "contourExport: cannot write '" + (dir / "no/such/c.0001.svg").string() + "'"},
+        std::tuple<std::string, std::string, std::string>{"notoken", (dir / "c").string(), "needs one frame token"}}) {
+    const std::string cmd = celfx + data + "/hair/keys.####.exr --frames 1-13 --fx org.celfx.HairInbetween 'contourExport=" +
+                            pattern + "' -o " + (dir / (name + ".####.exr")).string() + " > " +
+                            (dir / (name + ".log")).string() + " 2>&1";
+    EXPECT_NE(std::system(cmd.c_str()), 0) << name;
+    std::ifstream log(dir / (name + ".log"));
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find(said), std::string::npos) << text;
+    for (int f = 1; f <= 13; ++f) {
+      char file[64];
+      std::snprintf(file, sizeof file, ".%04d.exr", f);
+      EXPECT_FALSE(fs::exists(dir / (name + file))) << name << file;
+    }
   }
 }
