@@ -22,6 +22,8 @@
 #include <set>
 #include <utility>
 
+#include "core/io/temp_file.h"
+
 namespace celfx {
 namespace {
 
@@ -493,38 +495,6 @@ struct OutPart {
   Roi bounds;  // canonical data window
   std::vector<OutRun> runs;
   std::string where;  // "part 2 "shadow"" for messages, or empty
-};
-
-// A temporary file next to the destination, removed unless committed.
-class TempFile {
- public:
-  explicit TempFile(const std::string& final_path) {
-    static std::atomic<unsigned> counter{0};
-    const fs::path p(final_path);
-    const std::string name = "." + p.filename().string() + ".celfx-tmp-" + std::to_string(long(::getpid())) + "-" +
-                             std::to_string(counter++) + p.extension().string();
-    path_ = (p.parent_path() / name).string();
-  }
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
-  ~TempFile() {
-    if (!committed_) {
-      std::error_code ec;
-      fs::remove(path_, ec);
-    }
-  }
-  const std::string& path() const { return path_; }
-  Status commit(const std::string& final_path) {
-    std::error_code ec;
-    fs::rename(path_, final_path, ec);
-    if (ec) return Status::error(in_quotes(final_path) + ": cannot rename temporary file into place: " + ec.message());
-    committed_ = true;
-    return Status::ok();
-  }
-
- private:
-  std::string path_;
-  bool committed_ = false;
 };
 
 Status check_destination(const std::string& path) {

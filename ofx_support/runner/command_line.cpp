@@ -46,6 +46,10 @@ Usage:
   celfx list                         list the plugins found (identifier first)
   celfx info PLUGIN_ID               clips, parameters and output layers of a plugin
   celfx INPUT [options] [--fx PLUGIN_ID [name=value ...] [--clip Clip=FILE[:layer]] ...] -o OUTPUT
+  celfx job --openjd DIR [--chunk-size N] INPUT ... -o OUTPUT
+                                     write an Open Job Description job bundle
+                                     (DIR/template.yaml) that renders that
+                                     command line on a farm, instead of rendering
 
 INPUT and OUTPUT may be frame sequences: name.####.exr, name.%04d.exr, name.@@@@.exr.
 Each --fx node reads, for each of its clips, the layer named like the clip (else
@@ -73,7 +77,14 @@ Options:
   --threads N          threads per node (default: all cores)
   --gpu                use the GPU path of nodes that have one
   --plugin-path DIR    search DIR for .ofx.bundle before OFX_PLUGIN_PATH
-  --no-progress        no progress bar
+  --no-progress        no progress bar, no progress lines
+  --progress-lines     one line per frame, 'celfx: frame N done (k/n)' (the
+                       default when stderr is not a terminal)
+  --skip-existing      do not render a frame whose output exists and reads back
+                       whole (resuming a stopped render)
+  --openjd DIR         (celfx job) the bundle's folder, created if needed
+  --chunk-size N       (celfx job) frames per task (default: about a minute's
+                       worth, from a timed render of the first frame)
   -v                   verbose: timings and every plugin message
   -h, --help           this text;  --version  the version
 )";
@@ -108,9 +119,13 @@ Status parse_command_line(Job& dst, const std::vector<std::string>& args) {
       dst.proxy_layers = false;
     } else if (a == "--no-progress") {
       dst.progress = false;
+    } else if (a == "--progress-lines") {
+      dst.progress_lines = true;
+    } else if (a == "--skip-existing") {
+      dst.skip_existing = true;
     } else if (a == "-o" || a == "--frames" || a == "--fx" || a == "--clip" || a == "--preview" ||
                a == "--colorspace" || a == "--compression" || a == "-d" || a == "--node-type" || a == "--scale" || a == "--threads" ||
-               a == "--plugin-path") {
+               a == "--plugin-path" || a == "--openjd" || a == "--chunk-size") {
       if (Status s = need_value(a); !s) return s;
       const std::string& v = args[++i];
       if (a == "-o") {
@@ -153,6 +168,12 @@ Status parse_command_line(Job& dst, const std::vector<std::string>& args) {
           return Status::bad_param("--threads expects a whole number from 1 to 1024, got '" + v + "'");
       } else if (a == "--plugin-path") {
         dst.plugin_paths.push_back(v);
+      } else if (a == "--openjd") {
+        if (v.empty()) return Status::bad_param("--openjd expects a folder");
+        dst.openjd_dir = v;
+      } else if (a == "--chunk-size") {
+        if (!parse_int(v, dst.chunk_size) || dst.chunk_size < 1)
+          return Status::bad_param("--chunk-size expects a whole number of frames, 1 or more, got '" + v + "'");
       }
     } else if (a.size() > 1 && a[0] == '-' && a.find('=') == std::string::npos) {
       return Status::bad_param("unknown option '" + a + "' (see celfx --help)");
@@ -160,21 +181,28 @@ Status parse_command_line(Job& dst, const std::vector<std::string>& args) {
       dst.fx.back().assignments.push_back(a);
     } else if (dst.mode == Job::Mode::Process && dst.input.empty() && dst.fx.empty() && a == "list") {
       dst.mode = Job::Mode::List;
+    } else if (dst.mode == Job::Mode::Process && dst.input.empty() && dst.fx.empty() && a == "job") {
+      dst.mode = Job::Mode::Job;
     } else if (dst.mode == Job::Mode::Process && dst.input.empty() && dst.fx.empty() && a == "info") {
       if (i + 1 >= args.size()) return Status::bad_param("info expects a plugin identifier");
       dst.mode = Job::Mode::Info;
       dst.info_id = args[++i];
-    } else if (dst.mode == Job::Mode::Process && dst.input.empty() && dst.fx.empty()) {
+    } else if ((dst.mode == Job::Mode::Process || dst.mode == Job::Mode::Job) && dst.input.empty() &&
+               dst.fx.empty()) {
       dst.input = a;
     } else {
       return Status::bad_param("unexpected argument '" + a + "'" +
                                (dst.fx.empty() ? "" : " (parameters are written name=value)"));
     }
   }
-  if (dst.mode == Job::Mode::Process) {
+  if (dst.mode == Job::Mode::Process || dst.mode == Job::Mode::Job) {
     if (dst.input.empty()) return Status::bad_param("no input file given (see celfx --help)");
     if (dst.output.empty()) return Status::bad_param("no output given: add -o OUTPUT");
   }
+  if (dst.mode == Job::Mode::Job && dst.openjd_dir.empty())
+    return Status::bad_param("celfx job expects --openjd DIR (the job bundle's folder)");
+  if (dst.mode != Job::Mode::Job && (!dst.openjd_dir.empty() || dst.chunk_size != 0))
+    return Status::bad_param("--openjd and --chunk-size belong to 'celfx job' (celfx job --openjd DIR ...)");
   return Status::ok();
 }
 

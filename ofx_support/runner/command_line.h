@@ -7,6 +7,7 @@
 //         [--fx ...] -o OUTPUT [--preview [LAYER=]PNG] [--threads N] [-v] ...
 //   celfx list
 //   celfx info ID
+//   celfx job --openjd DIR [--chunk-size N] INPUT ... -o OUTPUT   (a farm job bundle)
 
 #include <string>
 #include <vector>
@@ -33,7 +34,7 @@ struct PreviewSpec {
 };
 
 struct Job {
-  enum class Mode { Process, List, Info, Help, Version };
+  enum class Mode { Process, List, Info, Help, Version, Job };
   Mode mode = Mode::Process;
   std::string info_id;
 
@@ -51,6 +52,12 @@ struct Job {
   bool verbose = false;
   bool gpu = false;
   bool progress = true;
+  bool progress_lines = false;  ///< one line per frame even on a TTY (render managers parse them)
+  bool skip_existing = false;   ///< leave frames whose output exists and reads back whole
+
+  // celfx job: write an Open Job Description bundle instead of rendering.
+  std::string openjd_dir;
+  int chunk_size = 0;  ///< frames per task; 0: sized from a timed first frame
 };
 
 /// Parses `args` (without the program name). Errors name the argument.

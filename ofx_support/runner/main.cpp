@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -18,12 +19,15 @@
 
 #include "core/effect/effect.h"
 #include "core/io/sequence.h"
+#include "core/io/temp_file.h"
 #include "ofx_support/host/host.h"
 #include "ofx_support/runner/command_line.h"
 #include "ofx_support/runner/inputs.h"
+#include "ofx_support/runner/openjd_bundle.h"
 #include "ofx_support/runner/output.h"
 #include "ofx_support/runner/param_text.h"
 #include "ofx_support/runner/pipeline.h"
+#include "ofx_support/runner/resume.h"
 #include "ofx_support/runner/timings.h"
 
 namespace fs = std::filesystem;
@@ -124,21 +128,33 @@ int cmd_info(host::PluginCache& cache, const std::string& id) {
   return 0;
 }
 
-class ProgressBar {
+// Progress: a bar on a terminal; else (or with --progress-lines) one line per
+// frame, the form render managers parse ("celfx: frame N done (k/n)").
+class Progress {
  public:
-  ProgressBar(bool enabled, size_t total) : enabled_(enabled && isatty(STDERR_FILENO)), total_(total) {}
-  void update(size_t done, int frame) {
-    if (!enabled_) return;
+  Progress(const Job& job, size_t total)
+      : lines_(job.progress && (job.progress_lines || !isatty(STDERR_FILENO))),
+        bar_(job.progress && !lines_ && !job.verbose),
+        total_(total) {}
+  void start(size_t done, int frame) {
+    if (!bar_) return;
     const int width = 30, filled = int(double(done) / double(total_) * width);
     std::cerr << "\r[" << std::string(size_t(filled), '#') << std::string(size_t(width - filled), ' ') << "] "
               << done << "/" << total_ << " frame " << frame << std::flush;
   }
-  ~ProgressBar() {
-    if (enabled_) std::cerr << "\n";
+  void finished(size_t done, int frame, bool skipped) {
+    if (lines_)
+      std::cerr << "celfx: frame " << frame << (skipped ? " skipped, already written (" : " done (") << done << "/"
+                << total_ << ")" << std::endl;
+    else
+      start(done, frame);
+  }
+  ~Progress() {
+    if (bar_) std::cerr << "\n";
   }
 
  private:
-  bool enabled_;
+  bool lines_, bar_;
   size_t total_;
 };
 
@@ -182,41 +198,48 @@ LayerSet to_layer_set(const Stack& stack, double scale, bool keep_inputs) {
   return out;
 }
 
-int cmd_process(const Job& job) {
-  using clock = std::chrono::steady_clock;
-  const auto t_start = clock::now();
+// What a render needs before its first frame, checked: the input, the frames,
+// the output patterns and the node chain.
+struct Render {
+  std::shared_ptr<FrameReader> input;
+  std::vector<int> frames;
+  FramePattern out_pattern;
+  std::vector<FramePattern> preview_patterns;
+  host::PluginCache cache;  // outlives the pipeline (declared first)
+  std::unique_ptr<Pipeline> pipeline;
+};
+
+// Sets `r` up for `job`; returns the exit status of a failure, or -1.
+int prepare(Render& r, const Job& job) {
   std::unique_ptr<FrameReader> reader;
   if (Status s = FrameReader::open(reader, job.input, job.input_colorspace); !s) return fail(s.message());
-  std::shared_ptr<FrameReader> input(std::move(reader));
+  r.input = std::move(reader);
 
-  std::vector<int> frames;
   if (!job.frames.empty()) {
-    if (Status s = parse_frame_range(frames, job.frames); !s) return fail(s.message(), 2);
-  } else if (input->is_sequence()) {
-    frames = input->frames_on_disk();
+    if (Status s = parse_frame_range(r.frames, job.frames); !s) return fail(s.message(), 2);
+  } else if (r.input->is_sequence()) {
+    r.frames = r.input->frames_on_disk();
   } else {
-    frames = {1};
+    r.frames = {1};
   }
-  FramePattern out_pattern;
-  if (Status s = FramePattern::parse(out_pattern, job.output); !s) return fail("-o " + s.message(), 2);
-  if (frames.size() > 1 && !out_pattern.is_sequence())
+  const std::vector<int>& frames = r.frames;
+  if (Status s = FramePattern::parse(r.out_pattern, job.output); !s) return fail("-o " + s.message(), 2);
+  if (frames.size() > 1 && !r.out_pattern.is_sequence())
     return fail("-o " + job.output + " names one file but " + std::to_string(frames.size()) +
                     " frames are rendered: use a pattern such as out.####.exr",
                 2);
-  std::vector<FramePattern> preview_patterns(job.previews.size());
+  r.preview_patterns.resize(job.previews.size());
   for (size_t i = 0; i < job.previews.size(); ++i) {
-    if (Status s = FramePattern::parse(preview_patterns[i], job.previews[i].path); !s)
+    if (Status s = FramePattern::parse(r.preview_patterns[i], job.previews[i].path); !s)
       return fail("--preview " + s.message(), 2);
-    if (frames.size() > 1 && !preview_patterns[i].is_sequence())
+    if (frames.size() > 1 && !r.preview_patterns[i].is_sequence())
       return fail("--preview " + job.previews[i].path + " names one file for " + std::to_string(frames.size()) +
                       " frames: use a pattern",
                   2);
   }
 
-  host::PluginCache cache;
-  std::unique_ptr<Pipeline> pipeline;
   if (!job.fx.empty()) {
-    scan_plugins(cache, job);
+    scan_plugins(r.cache, job);
     Pipeline::Options opt;
     opt.scale = job.scale;
     opt.threads = job.threads;
@@ -225,59 +248,104 @@ int cmd_process(const Job& job) {
     if (!job.node_data_type.empty())
       opt.node_storage = job.node_data_type == "half" ? StorageType::Half : StorageType::Float;
     opt.log = [](const std::string& line) { std::cerr << "celfx: " << line << "\n"; };
-    const auto range = input->frame_range({frames.front(), frames.back()});
-    if (Status s = Pipeline::create(pipeline, job, cache, input, {std::min(range.first, frames.front()),
-                                                                  std::max(range.second, frames.back())},
+    const auto range = r.input->frame_range({frames.front(), frames.back()});
+    if (Status s = Pipeline::create(r.pipeline, job, r.cache, r.input,
+                                    {std::min(range.first, frames.front()), std::max(range.second, frames.back())},
                                     opt);
         !s)
       return fail(s.message(), s.code() == StatusCode::BadParam ? 2 : 1);
   }
+  return -1;
+}
+
+// A failure of `frame`, named so (render managers show a task's last line).
+Status at_frame(int frame, const Status& s) {
+  const std::string tag = "frame " + std::to_string(frame);
+  if (s.message().compare(0, tag.size(), tag) == 0) return s;
+  return Status::error(tag + ": " + s.message(), s.code());
+}
+
+// Renders `frame` into `result` (and its main layer's name).
+Status render_frame(Render& r, const Job& job, int frame, LayerSet& result, std::string& main_layer) {
+  main_layer = kMainLayer;
+  if (r.pipeline) {
+    std::shared_ptr<const Stack> stack;
+    if (Status s = r.pipeline->evaluate(stack, frame); !s) return at_frame(frame, s);
+    if (!stack->has_input)
+      std::cerr << "celfx: warning: frame " << frame << ": no input file " << r.input->path(frame)
+                << " (the nodes rendered without it)\n";
+    result = to_layer_set(*stack, job.scale, job.proxy_layers);
+    main_layer = stack->current;
+    r.pipeline->forget_far_from(frame);
+  } else {
+    std::shared_ptr<const LayerSet> set;
+    if (Status s = r.input->read(set, frame); !s) return at_frame(frame, s);
+    if (!set) return Status::bad_input("frame " + std::to_string(frame) + ": no file " + r.input->path(frame));
+    result = *set;
+  }
+  if (result.layers.empty())
+    return Status::bad_input("frame " + std::to_string(frame) + ": nothing to write (no input file " +
+                             r.input->path(frame) + " and no node output)");
+  return Status::ok();
+}
+
+// With --skip-existing: true when every file `frame` writes is already there,
+// whole. Temporaries left by a killed render of the frame are deleted first.
+bool already_written(const Render& r, const Job& job, int frame) {
+  if (!job.skip_existing) return false;
+  std::vector<std::string> paths{r.out_pattern.path(frame)};
+  for (const auto& p : r.preview_patterns) paths.push_back(p.path(frame));
+  bool whole = true;
+  for (const std::string& p : paths) {
+    remove_stale_temporaries(p);
+    whole = whole && written_whole(p);
+  }
+  return whole;
+}
+
+int cmd_process(const Job& job) {
+  using clock = std::chrono::steady_clock;
+  const auto t_start = clock::now();
+  install_stop_handler();
+  Render r;
+  if (int code = prepare(r, job); code >= 0) return code;
+  const std::vector<int>& frames = r.frames;
 
   OutputOptions out_opt{job.compression, job.data_type};
-  ProgressBar bar(job.progress && !job.verbose, frames.size());
-  size_t done = 0;
+  Progress progress(job, frames.size());
+  size_t done = 0, skipped = 0;
   for (int frame : frames) {
-    bar.update(done, frame);
+    set_stop_frame(frame);
+    if (already_written(r, job, frame)) {
+      ++skipped;
+      progress.finished(++done, frame, true);
+      continue;
+    }
+    progress.start(done, frame);
     const auto t0 = clock::now();
     LayerSet result;
-    std::string main_layer = kMainLayer;
-    if (pipeline) {
-      std::shared_ptr<const Stack> stack;
-      if (Status s = pipeline->evaluate(stack, frame); !s) return fail(s.message());
-      if (!stack->has_input)
-        std::cerr << "celfx: warning: frame " << frame << ": no input file " << input->path(frame)
-                  << " (the nodes rendered without it)\n";
-      result = to_layer_set(*stack, job.scale, job.proxy_layers);
-      main_layer = stack->current;
-      pipeline->forget_far_from(frame);
-    } else {
-      std::shared_ptr<const LayerSet> set;
-      if (Status s = input->read(set, frame); !s) return fail(s.message());
-      if (!set) return fail("frame " + std::to_string(frame) + ": no file " + input->path(frame));
-      result = *set;
-    }
-    if (result.layers.empty())
-      return fail("frame " + std::to_string(frame) + ": nothing to write (no input file " + input->path(frame) +
-                  " and no node output)");
-    const std::string path = out_pattern.path(frame);
+    std::string main_layer;
+    if (Status s = render_frame(r, job, frame, result, main_layer); !s) return fail(s.message());
+    const std::string path = r.out_pattern.path(frame);
     {
       PhaseTimer timer(Phase::Write);
-      if (Status s = write_frame(path, result, main_layer, out_opt); !s) return fail(s.message());
+      if (Status s = write_frame(path, result, main_layer, out_opt); !s) return fail(at_frame(frame, s).message());
     }
     for (size_t i = 0; i < job.previews.size(); ++i) {
       const std::string layer = job.previews[i].layer.empty() ? main_layer : job.previews[i].layer;
-      if (Status s = write_preview(preview_patterns[i].path(frame), result, layer); !s) return fail(s.message());
+      if (Status s = write_preview(r.preview_patterns[i].path(frame), result, layer); !s)
+        return fail(at_frame(frame, s).message());
     }
-    ++done;
+    progress.finished(++done, frame, false);
     if (job.verbose)
       std::cerr << "celfx: frame " << frame << " -> " << path << " ("
                 << std::chrono::duration<double, std::milli>(clock::now() - t0).count() << " ms)\n";
   }
-  bar.update(done, frames.back());
   const double secs = std::chrono::duration<double>(clock::now() - t_start).count();
-  std::cout << "celfx: wrote " << frames.size() << " frame" << (frames.size() > 1 ? "s" : "") << " to "
-            << job.output;
+  std::cout << "celfx: wrote " << frames.size() - skipped << " frame" << (frames.size() - skipped != 1 ? "s" : "")
+            << " to " << job.output;
   for (const auto& p : job.previews) std::cout << ", preview " << p.path;
+  if (skipped) std::cout << " (" << skipped << " already written, skipped)";
   std::cout << " in " << std::fixed << std::setprecision(2) << secs << " s\n";
   if (job.verbose) {
     // Per frame, summed over threads (bench/ parses this line).
@@ -288,6 +356,82 @@ int cmd_process(const Job& job) {
               << " ms, write " << ms(phase_ns(Phase::Write).load()) << " ms, total " << secs * 1000.0 / double(frames.size())
               << " ms\n";
   }
+  return 0;
+}
+
+// A single file the job reads must exist now: the bundle would fail on every
+// task otherwise. (Sequences were checked when opened.)
+int check_exists(const std::string& what, const std::string& path) {
+  FramePattern p;
+  std::error_code ec;
+  if (FramePattern::parse(p, path).is_ok() && !p.is_sequence() && !fs::is_regular_file(path, ec))
+    return fail(what + " " + path + " does not exist");
+  return -1;
+}
+
+// The plugin folders a task searches, as the bundle's parameters: --plugin-path,
+// $OFX_PLUGIN_PATH and the bundles beside this executable, as found here.
+std::vector<std::string> plugin_dirs(const Job& job) {
+  std::vector<std::string> dirs;
+  if (job.fx.empty()) return dirs;
+  auto add = [&](const std::string& d) {
+    std::error_code ec;
+    if (d.empty() || !fs::is_directory(d, ec)) return;
+    const std::string abs = fs::absolute(d).lexically_normal().string();
+    if (std::find(dirs.begin(), dirs.end(), abs) == dirs.end()) dirs.push_back(abs);
+  };
+  for (const auto& d : job.plugin_paths) add(d);
+  if (const char* env = std::getenv("OFX_PLUGIN_PATH")) {
+    std::stringstream ss(env);
+    for (std::string d; std::getline(ss, d, ':');) add(d);
+  }
+  add(bundles_beside_executable());
+  return dirs;
+}
+
+// celfx job: checks the command line as a render would, times its first
+// frame (for the chunk size) and writes the job bundle.
+int cmd_job(const Job& job) {
+  if (int code = check_exists("input", job.input); code >= 0) return code;
+  for (const FxSpec& fx : job.fx)
+    for (const ClipSpec& c : fx.clips)
+      if (int code = check_exists("--clip " + c.clip, c.path); code >= 0) return code;
+  std::error_code ec;
+  const fs::path out_dir = fs::absolute(job.output).parent_path();
+  if (!fs::is_directory(out_dir, ec))
+    return fail("-o " + job.output + ": the folder " + out_dir.string() + " does not exist");
+  Render r;
+  if (int code = prepare(r, job); code >= 0) return code;
+
+  BundleSpec spec;
+  spec.frames = r.frames;
+  std::sort(spec.frames.begin(), spec.frames.end());
+  spec.frames.erase(std::unique(spec.frames.begin(), spec.frames.end()), spec.frames.end());
+  spec.celfx = fs::read_symlink("/proc/self/exe", ec).string();
+  if (ec) return fail("cannot find this celfx's own path (/proc/self/exe): " + ec.message());
+  spec.plugin_dirs = plugin_dirs(job);
+  double frame_seconds = 0;
+  spec.chunk_size = job.chunk_size;
+  if (spec.chunk_size == 0) {
+    // About a minute per task at the speed of the first frame here.
+    const auto t0 = std::chrono::steady_clock::now();
+    LayerSet result;
+    std::string main_layer;
+    if (Status s = render_frame(r, job, spec.frames.front(), result, main_layer); !s) return fail(s.message());
+    frame_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double per_task = double(spec.task_seconds) / std::max(frame_seconds, 1e-3);
+    spec.chunk_size = int(std::clamp(per_task, 1.0, double(spec.frames.size())));
+  }
+  if (Status s = write_openjd_bundle(job, spec); !s)
+    return fail(s.message(), s.code() == StatusCode::BadParam ? 2 : 1);
+  const fs::path dir = fs::absolute(job.openjd_dir).lexically_normal();
+  std::cout << "celfx: wrote the job bundle " << dir.string() << ": " << spec.frames.size() << " frame"
+            << (spec.frames.size() > 1 ? "s" : "") << " in tasks of " << spec.chunk_size;
+  if (frame_seconds > 0)
+    std::cout << " (" << std::fixed << std::setprecision(2) << frame_seconds << " s for frame " << spec.frames.front()
+              << " here)";
+  std::cout << "\ncelfx: run it here with: openjd run " << (dir / "template.yaml").string() << " -p file://"
+            << (dir / "run_parameters.yaml").string() << "\n";
   return 0;
 }
 
@@ -308,6 +452,7 @@ int main(int argc, char** argv) {
         return job.mode == Job::Mode::List ? cmd_list(cache) : cmd_info(cache, job.info_id);
       }
       case Job::Mode::Process: return cmd_process(job);
+      case Job::Mode::Job: return cmd_job(job);
     }
   } catch (const std::exception& e) {
     return fail(std::string("internal error: ") + e.what());
