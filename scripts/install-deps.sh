@@ -14,7 +14,7 @@ packages=(
   libgtest-dev libgmock-dev googletest
   libcli11-dev libfmt-dev nlohmann-json3-dev libpugixml-dev
   libclang-rt-14-dev clang-14
-  python3 python3-numpy python3-openimageio
+  python3 python3-numpy python3-openimageio python3-venv
   librsvg2-dev libcairo2-dev
 )
 
@@ -34,6 +34,23 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# Open Job Description's CLI (openjd check / openjd run), for the farm tests
+# (tests/farm) and for running `celfx job` bundles here: a pinned version in a
+# project-local virtual environment (git-ignored), which CMake finds
+# (CELFX_OPENJD). Re-running keeps it when that version is already there.
+openjd_version="0.8.0"
+openjd_venv="$here/.venv-openjd"
+openjd_cli() {
+  if [ "$("$openjd_venv/bin/python" -m pip show openjd-cli 2>/dev/null | sed -n 's/^Version: //p')" = "$openjd_version" ]; then
+    echo "install-deps: openjd-cli $openjd_version present ($openjd_venv)"
+    return
+  fi
+  echo "install-deps: installing openjd-cli $openjd_version into $openjd_venv"
+  /usr/bin/python3 -m venv "$openjd_venv" &&
+    "$openjd_venv/bin/python" -m pip install -q "openjd-cli==$openjd_version" ||
+    echo "install-deps: openjd-cli not installed; the farm tests that run openjd will be skipped"
+}
+
 natron_runtime() {
   if [ -x "$natron/install-runtime.sh" ]; then
     bash "$natron/install-runtime.sh" || echo "install-deps: Natron runtime incomplete; natron.* tests will fail"
@@ -43,6 +60,7 @@ natron_runtime() {
 if [ "${#missing[@]}" -eq 0 ]; then
   echo "install-deps: all packages present"
   natron_runtime
+  openjd_cli
   exit 0
 fi
 
@@ -53,3 +71,4 @@ export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 natron_runtime
+openjd_cli
