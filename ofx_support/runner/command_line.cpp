@@ -77,9 +77,9 @@ Options:
   --threads N          threads per node (default: all cores)
   --gpu                use the GPU path of nodes that have one
   --plugin-path DIR    search DIR for .ofx.bundle before OFX_PLUGIN_PATH
-  --no-progress        no progress bar, no progress lines
+  --no-progress        no progress bar (nor lines, unless --progress-lines)
   --progress-lines     one line per frame, 'celfx: frame N done (k/n)' (the
-                       default when stderr is not a terminal)
+                       default, instead of the bar, when stderr is not a terminal)
   --skip-existing      do not render a frame whose output exists and reads back
                        whole (resuming a stopped render)
   --openjd DIR         (celfx job) the bundle's folder, created if needed

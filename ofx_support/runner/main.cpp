@@ -133,7 +133,7 @@ int cmd_info(host::PluginCache& cache, const std::string& id) {
 class Progress {
  public:
   Progress(const Job& job, size_t total)
-      : lines_(job.progress && (job.progress_lines || !isatty(STDERR_FILENO))),
+      : lines_(job.progress_lines || (job.progress && !isatty(STDERR_FILENO))),
         bar_(job.progress && !lines_ && !job.verbose),
         total_(total) {}
   void start(size_t done, int frame) {

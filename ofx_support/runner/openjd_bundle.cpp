@@ -134,7 +134,7 @@ Status build(TemplateBuilder& b, const Job& job, const BundleSpec& spec) {
     b.expression("--plugin-path");
     b.expression("{{Param." + name + "}}");
   }
-  b.expression(b.path("Input", job.input, "IN", "the input " + job.input));
+  b.expression(b.path("Input", job.input, "IN", "the input"));
   b.expression("--frames");
   b.expression("{{Task.Param.Frame}}");
   b.expression("--skip-existing");
@@ -167,19 +167,19 @@ Status build(TemplateBuilder& b, const Job& job, const BundleSpec& spec) {
         return Status::bad_param("--clip " + c.clip + ": '{{' cannot be written into a job template");
       const std::string base = "Node" + std::to_string(n + 1) + identifier(c.clip);
       const std::string where = b.path(base, c.path, "IN", "clip " + c.clip + " of node " + std::to_string(n + 1) +
-                                                               " (" + fx.plugin_id + "): " + c.path);
+                                                               " (" + fx.plugin_id + ")");
       b.expression("--clip");
       b.expression(c.clip + "=" + where + (c.layer.empty() ? "" : ":" + c.layer));
     }
   }
   b.expression("-o");
-  b.expression(b.path("Output", job.output, "OUT", "the output " + job.output));
+  b.expression(b.path("Output", job.output, "OUT", "the output"));
   for (size_t i = 0; i < job.previews.size(); ++i) {
     const PreviewSpec& p = job.previews[i];
     if (p.layer.find("{{") != std::string::npos)
       return Status::bad_param("--preview " + p.layer + ": '{{' cannot be written into a job template");
     const std::string where =
-        b.path("Preview" + std::to_string(i + 1), p.path, "OUT", "the preview " + p.path);
+        b.path("Preview" + std::to_string(i + 1), p.path, "OUT", "preview " + std::to_string(i + 1));
     b.expression("--preview");
     b.expression(p.layer.empty() ? where : p.layer + "=" + where);
   }
