@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "ofx_support/runner/openjd_bundle.h"
 #include "tests/harness/celfx_cli.h"
 
 namespace fs = std::filesystem;
@@ -331,4 +332,12 @@ TEST(Farm, JobRefusesPathsThatDoNotExist) {
   EXPECT_TRUE(contains(no_out_dir.output, "the folder " + (dir / "no").string() + " does not exist"))
       << no_out_dir.output;
   EXPECT_FALSE(fs::exists(dir / "bundle"));
+}
+
+TEST(Farm, OpenjdRangeJoinsRunsOfFrames) {
+  using celfx::runner::openjd_range;
+  EXPECT_EQ(openjd_range({1, 2, 3, 4}), "1-4");
+  EXPECT_EQ(openjd_range({1, 2, 3, 5, 7, 8}), "1-3,5,7-8");
+  EXPECT_EQ(openjd_range({7}), "7");
+  EXPECT_EQ(openjd_range({-2, -1, 0, 1}), "-2-1");
 }

@@ -64,3 +64,32 @@ TEST(OutputLayers, ParsesTheAdapterSpec) {
   EXPECT_EQ(l[0].name, "shadow");
   EXPECT_EQ(l[1].channels, (std::vector<std::string>{"X", "Y", "Z"}));
 }
+
+TEST(CommandLine, JobTakesTheUsualArgumentsAndItsOwn) {
+  Job j;
+  ASSERT_TRUE(parse_command_line(j, {"--no-progress", "job", "--openjd", "bundle", "--chunk-size", "8", "in.####.exr",
+                                     "--fx", "org.celfx.A", "a=1", "-o", "out.####.exr"})
+                  .is_ok());
+  EXPECT_EQ(j.mode, Job::Mode::Job);
+  EXPECT_EQ(j.openjd_dir, "bundle");
+  EXPECT_EQ(j.chunk_size, 8);
+  EXPECT_EQ(j.input, "in.####.exr");
+  ASSERT_EQ(j.fx.size(), 1u);
+  EXPECT_EQ(j.fx[0].assignments, (std::vector<std::string>{"a=1"}));
+  ASSERT_TRUE(parse_command_line(j, {"in.####.exr", "--skip-existing", "--progress-lines", "-o", "o.####.exr"}).is_ok());
+  EXPECT_TRUE(j.skip_existing);
+  EXPECT_TRUE(j.progress_lines);
+  EXPECT_EQ(j.chunk_size, 0) << "0: sized from a timed frame";
+}
+
+TEST(CommandLine, JobErrorsNameTheArgument) {
+  Job j;
+  auto msg = [&](std::vector<std::string> a) { return parse_command_line(j, a).message(); };
+  EXPECT_NE(msg({"job", "in.exr", "-o", "x.exr"}).find("--openjd DIR"), std::string::npos);
+  EXPECT_NE(msg({"job", "--openjd", "b", "--chunk-size", "0", "in.exr", "-o", "x.exr"}).find("got '0'"),
+            std::string::npos);
+  EXPECT_NE(msg({"job", "--openjd", "b", "--chunk-size", "-3", "in.exr", "-o", "x.exr"}).find("--chunk-size"),
+            std::string::npos);
+  EXPECT_NE(msg({"in.exr", "--openjd", "b", "-o", "x.exr"}).find("belong to 'celfx job'"), std::string::npos);
+  EXPECT_NE(msg({"job", "--openjd", "b", "in.exr"}).find("-o"), std::string::npos);
+}
