@@ -157,6 +157,13 @@ inline constexpr const char* kClipColourLayer = "";
 /// Name of the boolean parameter of nodes that have a GPU path; `celfx --gpu`
 /// turns it on for every node that declares it.
 inline constexpr const char* kUseGpuParam = "useGPU";
+/// Name of the secret string parameter of a node with work shared by many
+/// frames (a simulation cache): its default says what that work is. Such a
+/// node does the work in begin_sequence() (OFX Begin Sequence Render) over
+/// the frames given and keeps it where its frames find it (a cache file).
+/// `celfx job` then gives the farm job a SharedWork step, run once, that the
+/// Render step depends on (celfx --shared-work-only runs it).
+inline constexpr const char* kSharedWorkParam = "celfxSharedWork";
 
 /// Parameter values evaluated at one time, spatial ones already scaled.
 class ParamValues {

@@ -82,6 +82,8 @@ Options:
                        default, instead of the bar, when stderr is not a terminal)
   --skip-existing      do not render a frame whose output exists and reads back
                        whole (resuming a stopped render)
+  --shared-work-only   only the work the nodes share between the frames (a
+                       simulation cache), once for all of them; writes no frame
   --openjd DIR         (celfx job) the bundle's folder, created if needed
   --chunk-size N       (celfx job) frames per task (default: about a minute's
                        worth, from a timed render of the first frame)
@@ -123,6 +125,8 @@ Status parse_command_line(Job& dst, const std::vector<std::string>& args) {
       dst.progress_lines = true;
     } else if (a == "--skip-existing") {
       dst.skip_existing = true;
+    } else if (a == "--shared-work-only") {
+      dst.shared_work_only = true;
     } else if (a == "-o" || a == "--frames" || a == "--fx" || a == "--clip" || a == "--preview" ||
                a == "--colorspace" || a == "--compression" || a == "-d" || a == "--node-type" || a == "--scale" || a == "--threads" ||
                a == "--plugin-path" || a == "--openjd" || a == "--chunk-size") {

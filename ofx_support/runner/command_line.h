@@ -54,6 +54,7 @@ struct Job {
   bool progress = true;
   bool progress_lines = false;  ///< one line per frame even on a TTY (render managers parse them)
   bool skip_existing = false;   ///< leave frames whose output exists and reads back whole
+  bool shared_work_only = false;  ///< only the nodes' work shared by every frame (a farm job's first step)
 
   // celfx job: write an Open Job Description bundle instead of rendering.
   std::string openjd_dir;

@@ -310,6 +310,16 @@ int cmd_process(const Job& job) {
   Render r;
   if (int code = prepare(r, job); code >= 0) return code;
   const std::vector<int>& frames = r.frames;
+  if (job.shared_work_only) {
+    const auto [first, last] = std::minmax_element(frames.begin(), frames.end());
+    const std::vector<std::string> work = r.pipeline ? r.pipeline->shared_work() : std::vector<std::string>();
+    if (!work.empty())
+      if (Status s = r.pipeline->compute_shared_work(*first, *last); !s) return fail(s.message());
+    std::cout << "celfx: shared work of frames " << *first << "-" << *last << ": "
+              << (work.empty() ? "none (no node declares any)" : "done") << "\n";
+    for (const std::string& w : work) std::cout << "celfx:   " << w << "\n";
+    return 0;
+  }
 
   OutputOptions out_opt{job.compression, job.data_type};
   Progress progress(job, frames.size());
@@ -410,6 +420,7 @@ int cmd_job(const Job& job) {
   spec.celfx = fs::read_symlink("/proc/self/exe", ec).string();
   if (ec) return fail("cannot find this celfx's own path (/proc/self/exe): " + ec.message());
   spec.plugin_dirs = plugin_dirs(job);
+  if (r.pipeline) spec.shared_work = r.pipeline->shared_work();
   double frame_seconds = 0;
   spec.chunk_size = job.chunk_size;
   if (spec.chunk_size == 0) {

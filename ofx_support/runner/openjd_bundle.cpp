@@ -186,7 +186,25 @@ Status build(TemplateBuilder& b, const Job& job, const BundleSpec& spec) {
   return Status::ok();
 }
 
-std::string template_text(const Job& job, const TemplateBuilder& b) {
+// The SharedWork step's arguments: the Render task's, run directly (not
+// through the progress script), over every frame, doing the shared work only.
+std::vector<std::string> shared_work_args(const std::vector<std::string>& render_args) {
+  std::vector<std::string> out;
+  for (size_t i = 2; i < render_args.size(); ++i) {  // [0]: the task script, [1]: celfx, the command
+    const std::string& a = render_args[i];
+    if (a == "--skip-existing" || a == "--progress-lines") continue;
+    out.push_back(a == "{{Task.Param.Frame}}" ? "{{Param.Frames}}" : a);
+    if (a == "{{Task.Param.Frame}}") out.push_back("--shared-work-only");
+  }
+  return out;
+}
+
+void write_args(std::ostream& y, const std::vector<std::string>& args) {
+  y << "        args:\n";
+  for (const std::string& a : args) y << "        - " << quoted(a) << "\n";
+}
+
+std::string template_text(const Job& job, const BundleSpec& spec, const TemplateBuilder& b) {
   std::ostringstream y;
   y << "# Written by `celfx job`. Run it here with\n"
     << "#   openjd run template.yaml -p file://run_parameters.yaml\n"
@@ -205,9 +223,21 @@ std::string template_text(const Job& job, const TemplateBuilder& b) {
     if (p.type == "STRING") y << "  default: " << quoted(p.value) << "\n";
     y << "  description: " << quoted(p.description) << "\n";
   }
-  y << "steps:\n"
-    << "- name: Render\n"
-    << "  parameterSpace:\n"
+  y << "steps:\n";
+  if (!spec.shared_work.empty()) {
+    std::string what;
+    for (const std::string& w : spec.shared_work) what += (what.empty() ? "" : "; ") + w;
+    y << "- name: SharedWork\n"
+      << "  description: " << quoted("work shared by every frame, done once: " + what) << "\n"
+      << "  script:\n"
+      << "    actions:\n"
+      << "      onRun:\n"
+      << "        command: \"{{Param.Celfx}}\"\n";
+    write_args(y, shared_work_args(b.args()));
+  }
+  y << "- name: Render\n";
+  if (!spec.shared_work.empty()) y << "  dependencies:\n  - dependsOn: SharedWork\n";
+  y << "  parameterSpace:\n"
     << "    taskParameterDefinitions:\n"
     << "    - name: Frame\n"
     << "      type: CHUNK[INT]\n"
@@ -225,9 +255,8 @@ std::string template_text(const Job& job, const TemplateBuilder& b) {
   for (std::string line; std::getline(script, line);) y << (line.empty() ? "" : "        " + line) << "\n";
   y << "    actions:\n"
     << "      onRun:\n"
-    << "        command: bash\n"
-    << "        args:\n";
-  for (const std::string& a : b.args()) y << "        - " << quoted(a) << "\n";
+    << "        command: bash\n";
+  write_args(y, b.args());
   // SIGTERM first: celfx deletes the frame it was writing; then SIGKILL.
   y << "        cancelation:\n"
     << "          mode: NOTIFY_THEN_TERMINATE\n"
@@ -272,7 +301,7 @@ Status write_openjd_bundle(const Job& job, const BundleSpec& spec) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) return Status::error("--openjd " + job.openjd_dir + ": cannot create the folder: " + ec.message());
-  if (Status s = write_file(dir / "template.yaml", template_text(job, b)); !s) return s;
+  if (Status s = write_file(dir / "template.yaml", template_text(job, spec, b)); !s) return s;
   if (Status s = write_file(dir / "parameter_values.yaml", values); !s) return s;
   return write_file(dir / "run_parameters.yaml", run_values);
 }

@@ -4,10 +4,14 @@
 // bundle (jobtemplate-2023-09) a render manager schedules, or `openjd run`
 // runs locally:
 //
-//   DIR/template.yaml          one step, Render, whose tasks are chunks of
+//   DIR/template.yaml          a step Render, whose tasks are chunks of
 //                              frames (CHUNK[INT], TASK_CHUNKING extension);
 //                              each task runs this celfx with
-//                              --frames <chunk> --skip-existing --progress-lines
+//                              --frames <chunk> --skip-existing --progress-lines;
+//                              before it, when a node has work shared by many
+//                              frames, a step SharedWork (one task:
+//                              --shared-work-only over every frame) that
+//                              Render depends on
 //   DIR/parameter_values.yaml  the values of this command line, in the job
 //                              bundle layout (parameterValues: [{name, value}])
 //   DIR/run_parameters.yaml    the same values as a plain mapping, the form
@@ -33,6 +37,9 @@ struct BundleSpec {
   int task_seconds = 60;                 ///< target task length, for render managers that adapt chunks
   std::string celfx;                     ///< absolute path of the celfx the tasks run
   std::vector<std::string> plugin_dirs;  ///< folders searched for bundles, absolute
+  /// Work the nodes share between frames (Pipeline::shared_work()); when
+  /// there is some, a SharedWork step does it once before Render.
+  std::vector<std::string> shared_work;
 };
 
 /// The frames as an OpenJD integer range expression: runs of consecutive

@@ -100,6 +100,7 @@ struct Pipeline::Node {
   std::vector<OutputLayer> outputs;
   size_t default_output = 0;
   bool has_layer_choice = false;
+  std::string shared_work;  ///< what the node declares under kSharedWorkParam; empty: nothing
   /// Multi-planar in this host: every output layer in one render action.
   bool planes = false;
   // Selecting the output layer and rendering it are one step.
@@ -209,6 +210,8 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
       if (Status s = parse_assignment(a, text, desc, fx.plugin_id); !s) return s;
       if (Status s = apply_assignment(fxi, a); !s) return s;
     }
+    if (const host::ParamInfo* shared = desc.find_param(kSharedWorkParam); shared && shared->is_string())
+      node->shared_work = shared->default_string.empty() ? "work shared by every frame" : shared->default_string;
     if (options.gpu && desc.find_param(kUseGpuParam))
       if (Status s = fxi.set_value(kUseGpuParam, true); !s) return s;
 
@@ -469,6 +472,25 @@ void Pipeline::forget_far_from(int frame) {
     else
       ++it;
   }
+}
+
+std::vector<std::string> Pipeline::shared_work() const {
+  std::vector<std::string> out;
+  for (const auto& n : nodes_)
+    if (!n->shared_work.empty()) out.push_back(n->plugin_id + ": " + n->shared_work);
+  return out;
+}
+
+Status Pipeline::compute_shared_work(int first, int last) {
+  for (const auto& n : nodes_) {
+    if (n->shared_work.empty()) continue;
+    const std::string where = "node " + std::to_string(n->index + 1) + " (" + n->plugin_id + "): " + n->shared_work;
+    if (auto r = n->instance->begin_sequence(first, last, 1.0, options_.scale); !r)
+      return Status::error(where + ": " + r.status().message(), r.status().code());
+    if (auto r = n->instance->end_sequence(first, last, 1.0, options_.scale); !r)
+      return Status::error(where + ": " + r.status().message(), r.status().code());
+  }
+  return Status::ok();
 }
 
 }  // namespace celfx::runner

@@ -72,6 +72,13 @@ class Pipeline {
   /// Forgets built stacks of frames farther than a few frames from `frame`.
   void forget_far_from(int frame);
 
+  /// Work shared by many frames, as the nodes that have some declare it
+  /// (kSharedWorkParam): "plugin id: what it is", one per node; empty: none.
+  std::vector<std::string> shared_work() const;
+  /// Does that work once for frames first..last: OFX Begin then End
+  /// Sequence Render on those nodes.
+  Status compute_shared_work(int first, int last);
+
  private:
   struct Node;
   Pipeline() = default;

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "ofx_support/runner/command_line.h"
 #include "ofx_support/runner/openjd_bundle.h"
 #include "tests/harness/celfx_cli.h"
 
@@ -340,4 +341,45 @@ TEST(Farm, OpenjdRangeJoinsRunsOfFrames) {
   EXPECT_EQ(openjd_range({1, 2, 3, 5, 7, 8}), "1-3,5,7-8");
   EXPECT_EQ(openjd_range({7}), "7");
   EXPECT_EQ(openjd_range({-2, -1, 0, 1}), "-2-1");
+}
+
+// A node with work shared by many frames (kSharedWorkParam; none of the
+// suite's today) gets a SharedWork step, run once before Render. The bundle
+// is written here as `celfx job` writes it for such a node.
+TEST(Farm, SharedWorkIsAStepRenderDependsOn) {
+  const fs::path dir = fresh("shared_work");
+  celfx::runner::Job job;
+  ASSERT_TRUE(celfx::runner::parse_command_line(job, {"job", "--openjd", (dir / "bundle").string(),
+                                                      sequence(dir).string(), "-o", (dir / "out.####.exr").string()})
+                  .is_ok());
+  celfx::runner::BundleSpec spec;
+  for (int f = 1; f <= kFrames; ++f) spec.frames.push_back(f);
+  spec.chunk_size = 8;
+  spec.celfx = std::string(CELFX_BIN_DIR) + "/celfx";
+  spec.shared_work = {"org.example.Sim: simulation cache"};
+  ASSERT_TRUE(celfx::runner::write_openjd_bundle(job, spec).is_ok());
+  const std::string t = slurp(dir / "bundle/template.yaml");
+  for (const char* s : {"- name: SharedWork\n", "simulation cache", "  dependencies:\n  - dependsOn: SharedWork\n",
+                        "\"--shared-work-only\"", "\"{{Param.Frames}}\""})
+    EXPECT_TRUE(contains(t, s)) << s << "\n" << t;
+  EXPECT_LT(t.find("- name: SharedWork"), t.find("- name: Render")) << t;
+
+  if (!have_openjd()) GTEST_SKIP() << "openjd not found (scripts/install-deps.sh installs it)";
+  const std::string tpl = q((dir / "bundle/template.yaml").string());
+  CliRun check = run_shell(q(kOpenjd) + " check " + tpl);
+  ASSERT_EQ(check.code, 0) << check.output;
+  CliRun shared = run_shell(q(kOpenjd) + " run " + tpl + " --step SharedWork -p file://" +
+                            q((dir / "bundle/run_parameters.yaml").string()));
+  ASSERT_EQ(shared.code, 0) << shared.output;
+  EXPECT_TRUE(contains(shared.output, "celfx: shared work of frames 1-16: none")) << shared.output;
+  EXPECT_FALSE(fs::exists(dir / frame_name("out", 1, "exr"))) << "the shared step writes no frame";
+  // Render with its dependencies: SharedWork first, then the frames.
+  CliRun all = run_shell(q(kOpenjd) + " run " + tpl + " --step Render --run-dependencies -p file://" +
+                         q((dir / "bundle/run_parameters.yaml").string()) + " -p TaskSeconds=0");
+  ASSERT_EQ(all.code, 0) << all.output;
+  const auto shared_at = all.output.find("celfx: shared work of frames"), frame_at = all.output.find("celfx: frame 1 done");
+  ASSERT_NE(shared_at, std::string::npos) << all.output;
+  ASSERT_NE(frame_at, std::string::npos) << all.output;
+  EXPECT_LT(shared_at, frame_at) << all.output;
+  EXPECT_TRUE(fs::exists(dir / frame_name("out", kFrames, "exr")));
 }
