@@ -5,6 +5,7 @@ add_library(celfx_hair STATIC
   convergence.cpp
   interval.cpp
   interval_cache.cpp
+  interval_file.cpp
   feature_frames.cpp
 )
 celfx_warnings(celfx_hair)

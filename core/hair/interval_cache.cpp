@@ -125,6 +125,19 @@ Status IntervalCache::get(std::shared_ptr<const IntervalResult>& out, const Lock
   return o.first;
 }
 
+void IntervalCache::insert(const std::string& key, std::shared_ptr<const IntervalResult> result) {
+  std::promise<Outcome> promise;
+  promise.set_value(Outcome(Status::ok(), std::move(result)));
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (entries_.count(key)) return;
+  lru_.push_front(key);
+  entries_.emplace(key, Entry{promise.get_future().share(), lru_.begin(), 0});
+  while (entries_.size() > capacity_) {
+    entries_.erase(lru_.back());
+    lru_.pop_back();
+  }
+}
+
 size_t IntervalCache::size() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return entries_.size();

@@ -37,6 +37,11 @@ class IntervalCache {
   /// of them and not kept.
   Status get(std::shared_ptr<const IntervalResult>& out, const LockKeys& keys, const IntervalParams& params);
 
+  /// Keeps `result` as the simulation whose interval_cache_key is `key`
+  /// (one read from a file: HairInbetween's simulationCache), unless the
+  /// cache has that key already. Not counted as a computation.
+  void insert(const std::string& key, std::shared_ptr<const IntervalResult> result);
+
   size_t size() const;
   /// How many simulations this cache has run (for tests and statistics).
   size_t computations() const;

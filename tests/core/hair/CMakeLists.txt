@@ -3,6 +3,7 @@ celfx_add_gtest(test_core_hair
   SOURCES
     test_convergence.cpp
     test_interval_cache.cpp
+    test_interval_file.cpp
     test_feature_frames.cpp
     test_pipeline.cpp
     test_moving_head.cpp
