@@ -164,6 +164,11 @@ inline constexpr const char* kUseGpuParam = "useGPU";
 /// `celfx job` then gives the farm job a SharedWork step, run once, that the
 /// Render step depends on (celfx --shared-work-only runs it).
 inline constexpr const char* kSharedWorkParam = "celfxSharedWork";
+/// Optional beside it: a secret string parameter whose default names the
+/// (string) parameter that switches the shared work on; the node then has
+/// shared work only where that parameter is not empty (HairInbetween:
+/// "simulationCache"), so a job without a cache gets no SharedWork step.
+inline constexpr const char* kSharedWorkSwitchParam = "celfxSharedWorkSwitch";
 
 /// Parameter values evaluated at one time, spatial ones already scaled.
 class ParamValues {

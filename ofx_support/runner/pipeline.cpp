@@ -196,8 +196,14 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
       if (Status s = parse_assignment(a, text, desc, fx.plugin_id); !s) return s;
       if (Status s = apply_assignment(fxi, a); !s) return s;
     }
-    if (const host::ParamInfo* shared = desc.find_param(kSharedWorkParam); shared && shared->is_string())
+    if (const host::ParamInfo* shared = desc.find_param(kSharedWorkParam); shared && shared->is_string()) {
       node->shared_work = shared->default_string.empty() ? "work shared by every frame" : shared->default_string;
+      // Switched by another parameter: none while that one is empty.
+      if (const host::ParamInfo* sw = desc.find_param(kSharedWorkSwitchParam); sw && sw->is_string()) {
+        auto v = fxi.value(sw->default_string, double(range.first));
+        if (!v || v->s.empty()) node->shared_work.clear();
+      }
+    }
     if (options.gpu && desc.find_param(kUseGpuParam))
       if (Status s = fxi.set_value(kUseGpuParam, true); !s) return s;
 
@@ -509,6 +515,13 @@ Status Pipeline::compute_shared_work(int first, int last) {
     const std::string where = "node " + std::to_string(n->index + 1) + " (" + n->plugin_id + "): " + n->shared_work;
     if (auto r = n->instance->begin_sequence(first, last, 1.0, options_.scale); !r)
       return Status::error(where + ": " + r.status().message(), r.status().code());
+    // The first frame is rendered (and dropped): OFX lets a node fetch its
+    // inputs only in the render action (Natron recurses otherwise; our
+    // strict host refuses), so a node told the range in Begin Sequence
+    // Render does the work over all of it in its first render.
+    std::shared_ptr<const Stack> dropped;
+    if (Status s = stack_before(dropped, n->index + 1, double(first)); !s)
+      return Status::error(where + ": frame " + std::to_string(first) + ": " + s.message(), s.code());
     if (auto r = n->instance->end_sequence(first, last, 1.0, options_.scale); !r)
       return Status::error(where + ": " + r.status().message(), r.status().code());
   }

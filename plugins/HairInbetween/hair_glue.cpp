@@ -490,6 +490,8 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     std::shared_ptr<const hair::IntervalResult> sim;
     if (Status s = cache.get(sim, keys, ip); !s)
       return Status::error(lock_name(la[i], i, frame_a) + " to key frame " + frame_name(frame_b) + ": " + s.message(), s.code());
+    lock->simulation = sim;
+    lock->simulation_key = hair::interval_cache_key(keys, ip);
     if (k > 1) {
       auto picked = std::make_shared<hair::IntervalResult>();
       std::vector<int> idx;

@@ -49,6 +49,7 @@ struct HairParams {
   std::vector<Vec2> head_path;
   std::vector<LockRoot> roots;  ///< lockRoots
   std::string contour_export;   ///< contourExport: a path pattern, empty for none
+  std::string simulation_cache;  ///< simulationCache: a path (pattern), empty for none
   int joint_count = 8;
   double mesh_spacing = 4;    ///< render-scaled pixels
   int arap_iterations = 8;
@@ -107,6 +108,10 @@ struct IntervalPlan {
     std::shared_ptr<const KeyLock> key;  ///< key A's lock
     deform::ArapDeformer arap;           ///< A's mesh, joints as handles
     std::shared_ptr<const hair::IntervalResult> motion;  ///< full-resolution joints
+    /// The simulation as run (every oversampled frame; `motion` picks from
+    /// it) and its hair::interval_cache_key: what simulationCache stores.
+    std::shared_ptr<const hair::IntervalResult> simulation;
+    std::string simulation_key;
     std::vector<Vec2> key_a_joints, key_b_joints;        ///< render-scaled
     std::string id;  ///< its name (layer, SVG id), or "1", "2", ...: key A's regions in reading order
     /// The keys' own outlines (alpha > 0 dilated by one, resampled every

@@ -17,6 +17,7 @@
 #include <tuple>
 #include <utility>
 
+#include "core/hair/interval_file.h"
 #include "ofx_support/plugin/bundle.h"
 #include "plugins/HairInbetween/hair_glue.h"
 #include "plugins/HairInbetween/schema.h"
@@ -126,7 +127,27 @@ class HairInbetweenEffect final : public Effect {
   }
 
   void render(const RenderContext& ctx, const std::string& layer, ImageView dst) override {
+    simulate_sequence(ctx);
     render_layer(ctx, layer, dst, true);
+  }
+
+  // simulationCache and the farm's shared work. OFX lets a node fetch its
+  // inputs only in the render action (Natron asks for the region of
+  // definition again and recurses; our strict host refuses), so Begin
+  // Sequence Render cannot simulate: it only notes the range, and the
+  // sequence's first render simulates every interval the range touches
+  // (fetching their keys there) and writes their files. `celfx
+  // --shared-work-only` (a farm job's SharedWork step) begins the sequence
+  // and renders its first frame for that; a Render task then finds every
+  // interval on disk. Without a Begin Sequence (celfx's plain renders) each
+  // interval is read or simulated and written when a frame first needs it.
+  void begin_sequence(double first, double last) override {
+    std::lock_guard<std::mutex> lock(sequence_mutex_);
+    sequence_ = std::make_pair(first, last);
+  }
+  void end_sequence() override {
+    std::lock_guard<std::mutex> lock(sequence_mutex_);
+    sequence_.reset();
   }
 
   // Every layer of a frame at once: the hair is rendered once (hairMatte is
@@ -135,6 +156,7 @@ class HairInbetweenEffect final : public Effect {
     const ImageView* hair = nullptr;
     for (const auto& [name, dst] : layers)
       if (name == kHairLayer && dst.nchannels() == 4) hair = &dst;
+    simulate_sequence(ctx);
     bool exported = false;
     if (hair) {
       render_layer(ctx, kHairLayer, *hair, true);
@@ -158,11 +180,38 @@ class HairInbetweenEffect final : public Effect {
   }
 
  private:
-  void render_layer(const RenderContext& ctx, const std::string& layer, ImageView dst, bool export_contours) {
+  // The intervals of the range Begin Sequence Render gave (once: the
+  // first render of the sequence takes it): one pixel of a frame of each,
+  // which builds (and with simulationCache reads or writes) its plan.
+  void simulate_sequence(const RenderContext& ctx) {
+    if (ctx.params->string(kSimulationCache).empty()) return;
+    std::optional<std::pair<double, double>> range;
+    {
+      std::lock_guard<std::mutex> lock(sequence_mutex_);
+      range.swap(sequence_);
+    }
+    if (!range) return;
+    Image scratch(Roi{0, 0, 1, 1}, 4);
+    for (double t = std::ceil(range->first); t <= range->second;) {
+      if (ctx.aborted()) return;
+      const ParamValues values = ctx.values_at(t);
+      RenderContext at = ctx;
+      at.time = t;
+      at.params = &values;
+      at.window = scratch.bounds();
+      std::pair<double, double> interval{t, t};
+      render_layer(at, kHairLayer, scratch.view(), false, &interval);
+      if (interval.second <= t) break;  // the last interval
+      t = interval.second;
+    }
+  }
+
+  void render_layer(const RenderContext& ctx, const std::string& layer, ImageView dst, bool export_contours,
+                    std::pair<double, double>* interval = nullptr) {
     HairParams params = hair_params(*ctx.params, ctx.render_scale_x);
     params.threads = ctx.nthreads > 0 ? ctx.nthreads : int(std::max(1u, std::thread::hardware_concurrency()));
     if (!export_contours) params.contour_export.clear();
-    if (!params.key_svg.empty()) return render_svg(ctx, layer, dst, params);
+    if (!params.key_svg.empty()) return render_svg(ctx, layer, dst, params, interval);
     // Multi-layer keys: every non-RGBA layer of the keys is one lock
     // (fetched here, in the render action only: Natron recurses otherwise).
     const std::vector<std::string> lock_layers = lock_layer_names(ctx.inputs->layers(kSource));
@@ -214,6 +263,7 @@ class HairInbetweenEffect final : public Effect {
                              "): in-betweens need a key on each side (a sequence with files at the key "
                              "frames, or Key Frames)"));
     const auto [a, b] = interval_around(keys, ctx.time);
+    if (interval) *interval = {a, b};
     const InputImage* ka = fetch(a);
     const InputImage* kb = fetch(b);
     if (!ka) fail(Status::bad_input("key frame " + frame_name(a) + ": Keys has no image there"));
@@ -225,7 +275,7 @@ class HairInbetweenEffect final : public Effect {
 
     // The plan validates the interval even at its keys, so that bad keys
     // fail every frame alike and nothing is half-written.
-    std::shared_ptr<const IntervalPlan> plan = plan_for(ka->view, kb->view, a, b, params);
+    std::shared_ptr<const IntervalPlan> plan = plan_for(ctx, ka->view, kb->view, a, b, params);
     if (ctx.aborted()) return;
     write_contours(ctx, params, *plan);
 
@@ -321,7 +371,7 @@ class HairInbetweenEffect final : public Effect {
     put(key, ka.view.bounds());
     for (const auto* locks : {&la, &lb})
       for (const KeyLock& l : *locks) key += l.name + '\0', put(key, hash_pixels(l.pixels.cview(), 1469598103934665603ull));
-    std::shared_ptr<const IntervalPlan> plan = cached_plan(key, a, b, params, [&](IntervalPlan& p) {
+    std::shared_ptr<const IntervalPlan> plan = cached_plan(ctx, key, a, b, params, [&](IntervalPlan& p) {
       return build_interval_plan_from_locks(p, la, lb, b_of_a, a, b, params, cache_);
     });
     write_contours(ctx, params, *plan);
@@ -335,7 +385,8 @@ class HairInbetweenEffect final : public Effect {
     if (layer == kMatteLayer) to_matte(dst);
   }
 
-  void render_svg(const RenderContext& ctx, const std::string& layer, ImageView dst, HairParams params) {
+  void render_svg(const RenderContext& ctx, const std::string& layer, ImageView dst, HairParams params,
+                  std::pair<double, double>* interval) {
     std::vector<std::pair<double, std::string>> svgs;
     if (Status s = parse_key_svg(svgs, params.key_svg); !s) fail(s);
     if (svgs.size() < 2)
@@ -344,6 +395,7 @@ class HairInbetweenEffect final : public Effect {
     std::vector<double> keys;
     for (const auto& k : svgs) keys.push_back(k.first);
     const auto [a, b] = interval_around(keys, ctx.time);
+    if (interval) *interval = {a, b};
     read_head_path(ctx, params, a, b);
     const std::string& path_a = std::find_if(svgs.begin(), svgs.end(), [&](const auto& k) { return k.first == a; })->second;
     const std::string& path_b = std::find_if(svgs.begin(), svgs.end(), [&](const auto& k) { return k.first == b; })->second;
@@ -360,7 +412,7 @@ class HairInbetweenEffect final : public Effect {
     put(key, frame);
     for (const auto* locks : {&la, &lb})
       for (const KeyLock& l : *locks) key += l.name + '\0', put(key, hash_pixels(l.pixels.cview(), 1469598103934665603ull));
-    std::shared_ptr<const IntervalPlan> plan = cached_plan(key, a, b, params, [&](IntervalPlan& p) {
+    std::shared_ptr<const IntervalPlan> plan = cached_plan(ctx, key, a, b, params, [&](IntervalPlan& p) {
       return build_interval_plan_from_locks(p, la, lb, b_of_a, a, b, params, cache_);
     });
     write_contours(ctx, params, *plan);
@@ -395,12 +447,12 @@ class HairInbetweenEffect final : public Effect {
     return {keys[i], keys[i + 1]};
   }
 
-  std::shared_ptr<const IntervalPlan> plan_for(ConstImageView ka, ConstImageView kb, double a, double b,
-                                               const HairParams& p) {
+  std::shared_ptr<const IntervalPlan> plan_for(const RenderContext& ctx, ConstImageView ka, ConstImageView kb,
+                                               double a, double b, const HairParams& p) {
     std::string key = "raster";
     put(key, hash_pixels(ka, 1469598103934665603ull));
     put(key, hash_pixels(kb, 1469598103934665603ull));
-    return cached_plan(key, a, b, p, [&](IntervalPlan& plan) {
+    return cached_plan(ctx, key, a, b, p, [&](IntervalPlan& plan) {
       return build_interval_plan(plan, ka, kb, a, b, p, cache_);
     });
   }
@@ -408,8 +460,8 @@ class HairInbetweenEffect final : public Effect {
   // The plan for `inputs` (the keys' identity) and the parameters, built
   // once by `build` and kept (the 8 most recent).
   template <typename Build>
-  std::shared_ptr<const IntervalPlan> cached_plan(std::string key, double a, double b, const HairParams& p,
-                                                  Build&& build) {
+  std::shared_ptr<const IntervalPlan> cached_plan(const RenderContext& ctx, std::string key, double a, double b,
+                                                  const HairParams& p, Build&& build) {
     put(key, a), put(key, b), put(key, p.render_scale), put(key, p.auto_anchor), put(key, p.anchor.x()),
         put(key, p.anchor.y()), put(key, p.joint_count), put(key, p.mesh_spacing), put(key, p.arap_iterations),
         put(key, p.feature_oversample);
@@ -426,13 +478,54 @@ class HairInbetweenEffect final : public Effect {
         plans_.splice(plans_.begin(), plans_, it);
         return plans_.front().second;
       }
+    // simulationCache: what the file holds goes into the simulation cache
+    // first (used only where its keys are exactly these simulations'), and
+    // the file is (re)written unless it held all of them.
+    std::string path;
+    std::vector<hair::StoredInterval> stored;
+    if (!p.simulation_cache.empty()) {
+      path = simulation_cache_path(p.simulation_cache, a);
+      bool found = false;
+      if (Status s = hair::read_interval_file(stored, found, path); !s)
+        ctx.warn("simulationCache: " + s.message() + ": simulating again and rewriting it");
+      for (const hair::StoredInterval& e : stored) cache_.insert(e.key, e.result);
+    }
+    const size_t before = cache_.computations();
     auto plan = std::make_shared<IntervalPlan>();
     if (Status s = build(*plan); !s) fail(s);
+    if (!path.empty()) {
+      const size_t run = cache_.computations() - before;
+      bool complete = stored.size() == plan->locks.size();
+      for (const auto& l : plan->locks) {
+        bool held = false;
+        for (const hair::StoredInterval& e : stored) held = held || e.key == l->simulation_key;
+        complete = complete && held;
+      }
+      if (!complete) {
+        std::vector<hair::StoredInterval> out;
+        for (const auto& l : plan->locks) out.push_back({l->simulation_key, l->simulation});
+        if (Status s = hair::write_interval_file(path, out); !s) fail(Status::bad_input("simulationCache: " + s.message()));
+      }
+      ctx.log("simulationCache: key frames " + frame_name(a) + "-" + frame_name(b) + ": " + std::to_string(run) +
+              " of " + std::to_string(plan->locks.size()) + " simulations run, " +
+              (complete ? "read from '" : "written to '") + path + "'");
+    }
     plans_.emplace_front(key, plan);
     while (plans_.size() > 8) plans_.pop_back();
     return plan;
   }
 
+  // The file of the interval starting at key frame `a`: the pattern's frame
+  // token replaced by it, or ".<a>" appended when it has none.
+  static std::string simulation_cache_path(const std::string& pattern, double a) {
+    if (pattern.find_first_of("#@%") == std::string::npos) return pattern + "." + frame_name(a);
+    std::string out;
+    if (Status s = frame_path(out, pattern, std::lround(a), kSimulationCache); !s) fail(s);
+    return out;
+  }
+
+  std::mutex sequence_mutex_;
+  std::optional<std::pair<double, double>> sequence_;  ///< Begin Sequence Render's range, until a render takes it
   std::mutex mutex_;
   std::list<std::pair<std::string, std::shared_ptr<const IntervalPlan>>> plans_;  // most recent first
   hair::IntervalCache cache_;

@@ -164,6 +164,19 @@ EffectDesc describe() {
                              "lock's layer or SVG id, or 1, 2, ... for alpha regions) and <pattern>.json (the same "
                              "points), in full-resolution pixels with the origin at the top left, y down. At a "
                              "key the key's own outlines, in between key A's outlines deformed. Empty: none."));
+  p.push_back(ParamDesc::string(kSimulationCache, "Simulation Cache", "").on_page(kPageKeys).not_animated()
+                  .with_hint("A file keeping each key interval's simulation, so that renders (farm tasks, frames "
+                             "in any order, later runs) share one: a path with a frame token ('sim/hair.####.hsim': "
+                             "key A's frame) or without ('sim/hair.hsim': '.<key A>' is appended), one file per "
+                             "interval. A render reads it when it holds this interval's simulation of these keys "
+                             "and parameters, and otherwise simulates and (re)writes it; the pixels are the same "
+                             "either way. `celfx job` runs the simulations once, in a SharedWork step. Empty: off."));
+  // The farm's shared work (core/effect/effect.h): declared for celfx, on
+  // only with a simulationCache.
+  p.push_back(ParamDesc::string(kSharedWorkParam, "Shared Work",
+                                "simulate key intervals once into simulationCache")
+                  .not_animated().hidden());
+  p.push_back(ParamDesc::string(kSharedWorkSwitchParam, "Shared Work Switch", kSimulationCache).not_animated().hidden());
   p.push_back(ParamDesc::integer(kJointCount, "Joints", 8).range(2, 40).display(3, 20).on_page(kPageKeys)
                   .with_hint("Joints of each lock's linkage, root and tip included (DCE of the trunk)."));
   p.push_back(ParamDesc::real(kMeshSpacing, "Mesh Spacing", 4).range(1, 64).display(2, 16).spatial()
@@ -233,6 +246,7 @@ HairParams hair_params(const ParamValues& v, double render_scale) {
   h.anchor = Vec2(v.real(kAnchor, 0), v.real(kAnchor, 1));
   h.roots = parse_lock_roots(v.string(kLockRoots), render_scale);
   h.contour_export = v.string(kContourExport);
+  h.simulation_cache = v.string(kSimulationCache);
   h.joint_count = v.integer(kJointCount);
   h.mesh_spacing = std::max(1.0, v.real(kMeshSpacing));
   h.arap_iterations = v.integer(kArapIterations);

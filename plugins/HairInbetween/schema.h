@@ -26,6 +26,7 @@ inline constexpr const char* kAutoAnchor = "autoAnchor";
 inline constexpr const char* kAnchor = "anchor";
 inline constexpr const char* kLockRoots = "lockRoots";
 inline constexpr const char* kContourExport = "contourExport";
+inline constexpr const char* kSimulationCache = "simulationCache";
 inline constexpr const char* kJointCount = "jointCount";
 inline constexpr const char* kMeshSpacing = "meshSpacing";
 inline constexpr const char* kArapIterations = "arapIterations";
