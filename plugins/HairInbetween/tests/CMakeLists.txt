@@ -3,6 +3,6 @@
 # on drawn keys (no host), and the bundle driven through our host (bad
 # input, any order / tiles / threads, render scale, keyFrames) and celfx.
 celfx_add_gtest(test_hair_inbetween_node
-  SOURCES test_hair_glue.cpp test_hair_inbetween_node.cpp test_svg_keys.cpp
+  SOURCES test_hair_glue.cpp test_hair_inbetween_node.cpp test_svg_keys.cpp test_simulation_cache.cpp
   LIBRARIES celfx_ofx_host celfx_hair_inbetween celfx_io)
 add_dependencies(test_hair_inbetween_node celfx_plugin_HairInbetween celfx)
