@@ -12,12 +12,14 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "core/io/exr_io.h"
 #include "ofx_support/runner/command_line.h"
 #include "ofx_support/runner/openjd_bundle.h"
 #include "tests/harness/celfx_cli.h"
@@ -343,8 +345,8 @@ TEST(Farm, OpenjdRangeJoinsRunsOfFrames) {
   EXPECT_EQ(openjd_range({-2, -1, 0, 1}), "-2-1");
 }
 
-// A node with work shared by many frames (kSharedWorkParam; none of the
-// suite's today) gets a SharedWork step, run once before Render. The bundle
+// A node with work shared by many frames (kSharedWorkParam; HairInbetween
+// with a simulationCache, below) gets a SharedWork step, run once before Render. The bundle
 // is written here as `celfx job` writes it for such a node.
 TEST(Farm, SharedWorkIsAStepRenderDependsOn) {
   const fs::path dir = fresh("shared_work");
@@ -382,4 +384,69 @@ TEST(Farm, SharedWorkIsAStepRenderDependsOn) {
   ASSERT_NE(frame_at, std::string::npos) << all.output;
   EXPECT_LT(shared_at, frame_at) << all.output;
   EXPECT_TRUE(fs::exists(dir / frame_name("out", kFrames, "exr")));
+}
+
+// HairInbetween with a simulationCache declares shared work: `celfx job`
+// gives the job a SharedWork step that simulates both key intervals once
+// and writes their files; the Render tasks (chunks of 3 frames) read them
+// and rewrite none; the frames have the pixels of a straight render, bit
+// for bit (HairInbetween's EXR keys give the outputs a capture date, so
+// the files' bytes differ by it).
+TEST(Farm, HairInbetweenSimulatesOnceInSharedWork) {
+  const fs::path dir = fresh("hair_shared");
+  fs::copy_file(kData + "/hair/keys.0001.exr", dir / "k.0001.exr");
+  fs::copy_file(kData + "/hair/keys.0013.exr", dir / "k.0005.exr");
+  fs::copy_file(kData + "/hair/keys.0001.exr", dir / "k.0009.exr");
+  const std::string args = q((dir / "k.####.exr").string()) + " --frames 1-9 --fx org.celfx.HairInbetween " +
+                           q("simulationCache=" + (dir / "sim.####.hsim").string());
+  const fs::path bundle = dir / "bundle";
+  CliRun job = run_celfx("job --openjd " + q(bundle.string()) + " " + args + " -o " + q((dir / "out.####.exr").string()));
+  ASSERT_EQ(job.code, 0) << job.output;
+  const std::string t = slurp(bundle / "template.yaml");
+  EXPECT_TRUE(contains(t, "- name: SharedWork\n")) << t;
+  EXPECT_TRUE(contains(t, "org.celfx.HairInbetween: simulate key intervals once into simulationCache")) << t;
+  EXPECT_TRUE(contains(t, "  dependencies:\n  - dependsOn: SharedWork\n")) << t;
+
+  if (!have_openjd()) GTEST_SKIP() << "openjd not found (scripts/install-deps.sh installs it)";
+  const std::string tpl = q((bundle / "template.yaml").string());
+  const std::string params = " -p file://" + q((bundle / "run_parameters.yaml").string());
+  CliRun shared = run_shell(q(kOpenjd) + " run " + tpl + " --step SharedWork" + params);
+  ASSERT_EQ(shared.code, 0) << shared.output;
+  EXPECT_TRUE(contains(shared.output, "celfx: shared work of frames 1-9: done")) << shared.output;
+  ASSERT_TRUE(fs::exists(dir / "sim.0001.hsim")) << shared.output;
+  ASSERT_TRUE(fs::exists(dir / "sim.0005.hsim")) << shared.output;
+  EXPECT_FALSE(fs::exists(dir / frame_name("out", 1, "exr"))) << "the shared step writes no frame";
+  const auto written_1 = fs::last_write_time(dir / "sim.0001.hsim"), written_5 = fs::last_write_time(dir / "sim.0005.hsim");
+  const std::string bytes_1 = slurp(dir / "sim.0001.hsim"), bytes_5 = slurp(dir / "sim.0005.hsim");
+
+  CliRun render = run_shell(q(kOpenjd) + " run " + tpl + " --step Render" + params + " -p ChunkSize=3 -p TaskSeconds=0");
+  ASSERT_EQ(render.code, 0) << render.output;
+  EXPECT_TRUE(contains(render.output, "celfx: frame 9 done")) << render.output;
+  // Read, not simulated again: a task that simulates rewrites the file.
+  EXPECT_TRUE(fs::last_write_time(dir / "sim.0001.hsim") == written_1);
+  EXPECT_TRUE(fs::last_write_time(dir / "sim.0005.hsim") == written_5);
+  EXPECT_EQ(slurp(dir / "sim.0001.hsim"), bytes_1);
+  EXPECT_EQ(slurp(dir / "sim.0005.hsim"), bytes_5);
+
+  const std::string plain = q((dir / "k.####.exr").string()) + " --frames 1-9 --fx org.celfx.HairInbetween";
+  CliRun straight = run_celfx(plain + " -o " + q((dir / "ref.####.exr").string()));
+  ASSERT_EQ(straight.code, 0) << straight.output;
+  for (int f = 1; f <= 9; ++f) {
+    celfx::LayerSet a, b;
+    ASSERT_TRUE(celfx::read_layers(a, (dir / frame_name("out", f, "exr")).string())) << f;
+    ASSERT_TRUE(celfx::read_layers(b, (dir / frame_name("ref", f, "exr")).string())) << f;
+    ASSERT_EQ(a.layers.size(), b.layers.size()) << f;
+    for (const celfx::Layer& l : a.layers) {
+      const celfx::Layer* m = b.find(l.name);
+      ASSERT_TRUE(m) << l.name;
+      const celfx::Roi& r = l.image.bounds();
+      ASSERT_EQ(r, m->image.bounds());
+      ASSERT_EQ(l.image.nchannels(), m->image.nchannels());
+      for (int y = r.y1; y < r.y2; ++y)
+        ASSERT_EQ(std::memcmp(l.image.pixel(r.x1, y), m->image.pixel(r.x1, y),
+                              sizeof(float) * size_t(r.width()) * size_t(l.image.nchannels())),
+                  0)
+            << "frame " << f << " layer " << l.name << " row " << y;
+    }
+  }
 }
