@@ -159,10 +159,13 @@ inline constexpr const char* kClipColourLayer = "";
 inline constexpr const char* kUseGpuParam = "useGPU";
 /// Name of the secret string parameter of a node with work shared by many
 /// frames (a simulation cache): its default says what that work is. Such a
-/// node does the work in begin_sequence() (OFX Begin Sequence Render) over
-/// the frames given and keeps it where its frames find it (a cache file).
-/// `celfx job` then gives the farm job a SharedWork step, run once, that the
-/// Render step depends on (celfx --shared-work-only runs it).
+/// node notes the frames begin_sequence() (OFX Begin Sequence Render) gives
+/// and does the work over all of them in the sequence's first render (OFX
+/// lets it fetch its inputs only there; Natron recurses otherwise), keeping
+/// it where its frames find it (a cache file). `celfx job` then gives the
+/// farm job a SharedWork step, run once, that the Render step depends on
+/// (celfx --shared-work-only runs it: Begin Sequence Render, a render of
+/// the first frame, dropped, End Sequence Render).
 inline constexpr const char* kSharedWorkParam = "celfxSharedWork";
 /// Optional beside it: a secret string parameter whose default names the
 /// (string) parameter that switches the shared work on; the node then has

@@ -4,6 +4,7 @@
 // from a plan built once per interval and kept (hair_glue.h). No algorithm
 // lives here.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -518,7 +519,15 @@ class HairInbetweenEffect final : public Effect {
   // The file of the interval starting at key frame `a`: the pattern's frame
   // token replaced by it, or ".<a>" appended when it has none.
   static std::string simulation_cache_path(const std::string& pattern, double a) {
-    if (pattern.find_first_of("#@%") == std::string::npos) return pattern + "." + frame_name(a);
+    // A token as frame_path (contourExport's) takes it: a run of '#' or '@',
+    // "%d" or "%0Nd" (a lone '%' is not one).
+    bool token = pattern.find_first_of("#@") != std::string::npos;
+    for (size_t at = pattern.find('%'); !token && at != std::string::npos; at = pattern.find('%', at + 1)) {
+      size_t i = at + 1;
+      while (i < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[i]))) ++i;
+      token = i < pattern.size() && pattern[i] == 'd';
+    }
+    if (!token) return pattern + "." + frame_name(a);
     std::string out;
     if (Status s = frame_path(out, pattern, std::lround(a), kSimulationCache); !s) fail(s);
     return out;
