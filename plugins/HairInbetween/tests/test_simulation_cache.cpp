@@ -34,9 +34,9 @@ std::string slurp(const fs::path& p) {
 }
 
 // Runs celfx -v with `args`; its exit status, the output in `log`.
-int run_celfx(const fs::path& dir, const std::string& args, std::string& log) {
+int run_celfx(const fs::path& dir, const std::string& args, std::string& log, const std::string& env = "") {
   const fs::path out = dir / "run.log";
-  const std::string cmd = std::string(CELFX_BIN_DIR) + "/celfx --no-progress -v --plugin-path " + CELFX_BUNDLE_DIR +
+  const std::string cmd = env + " " + std::string(CELFX_BIN_DIR) + "/celfx --no-progress -v --plugin-path " + CELFX_BUNDLE_DIR +
                           " " + args + " > '" + out.string() + "' 2>&1";
   const int rc = std::system(cmd.c_str());
   log = slurp(out);
@@ -121,10 +121,14 @@ TEST(HairInbetweenCli, SimulationCacheSamePixelsNoSimulationAgain) {
   EXPECT_EQ(slurp(dir / "sim.0001.hsim"), bytes);
   for (int f = 1; f <= 9; ++f) EXPECT_TRUE(same_pixels(dir / name4("cut", f, "exr"), dir / name4("plain", f, "exr"))) << f;
 
-  // The farm's SharedWork step: every interval of the range, no frame.
+  // The farm's SharedWork step: every interval of the range, no frame; in
+  // the host's strict mode, which refuses a fetch outside the render action
+  // (as Natron cannot take one), so Begin Sequence Render fetches nothing.
   fs::remove(dir / "sim.0001.hsim");
   fs::remove(dir / "sim.0005.hsim");
-  ASSERT_EQ(run_celfx(dir, "--shared-work-only " + in + cache + out("shared"), log), 0) << log;
+  const std::string strict = "CELFX_HOST_STRICT=1";
+  ASSERT_EQ(run_celfx(dir, "--shared-work-only " + in + cache + out("shared"), log, strict), 0) << log;
+  EXPECT_EQ(log.find("only the render action may fetch"), std::string::npos) << log;
   EXPECT_NE(log.find("celfx: shared work of frames 1-9: done"), std::string::npos) << log;
   EXPECT_EQ(count(log, "2 of 2 simulations run, written to"), 2u) << log;
   EXPECT_TRUE(fs::exists(dir / "sim.0001.hsim"));
@@ -133,11 +137,12 @@ TEST(HairInbetweenCli, SimulationCacheSamePixelsNoSimulationAgain) {
   // A chunk of the second interval after it: read, not simulated.
   ASSERT_EQ(run_celfx(dir, "'" + (dir / "k.####.exr").string() + "' --frames 6-8 --fx org.celfx.HairInbetween" + cache +
                            out("chunk"),
-                  log),
+                  log, strict),
             0)
       << log;
   EXPECT_EQ(count(log, "simulations run, read from"), 1u) << log;
   EXPECT_EQ(count(log, "written to"), 0u) << log;
+  EXPECT_EQ(log.find("only the render action may fetch"), std::string::npos) << log;
   for (int f = 6; f <= 8; ++f) EXPECT_TRUE(same_pixels(dir / name4("chunk", f, "exr"), dir / name4("plain", f, "exr"))) << f;
   // Without simulationCache there is no shared work.
   ASSERT_EQ(run_celfx(dir, "--shared-work-only " + in + out("none"), log), 0) << log;
