@@ -124,7 +124,7 @@ Status decode_interval_file(std::vector<StoredInterval>& out, std::string_view b
     std::uint32_t key_len = 0, poses = 0, joints = 0, na = 0, narr = 0;
     if (!r.count(key_len, kMaxIntervalKeyBytes, 1) || !r.bytes(s.key, key_len)) return bad("entry key");
     if (!r.count(poses, kMaxIntervalPoses, 0) || !r.count(joints, kMaxIntervalJoints, 0) ||
-        size_t(poses) * joints * 16 > r.left())
+        size_t(poses) * joints * 16 > r.left() || (joints == 0 && poses != 0))  // empty poses would cost memory for no bytes
       return bad("pose sizes");
     res->joints.assign(poses, std::vector<Vec2>(joints));
     for (auto& pose : res->joints)

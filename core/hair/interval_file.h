@@ -13,8 +13,9 @@
 //     f64 final_angle_error, f64 final_position_error
 //   u64 FNV-1a of everything before it.
 // Every count is bounded (kMax*) and checked against the bytes left before
-// anything is allocated, so a corrupt or hostile file costs at most its own
-// size. Doubles are stored bit for bit: a result read back is the one
+// anything is allocated, so a corrupt or hostile file costs at most a small
+// multiple of its own size (the fuzz-style tests mutate a file and fix its
+// checksum, to reach these checks). Doubles are stored bit for bit: a result read back is the one
 // written, exactly.
 //
 // A file is a cache, never an authority: its entries are used only where

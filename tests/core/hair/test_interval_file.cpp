@@ -147,3 +147,58 @@ TEST(IntervalFile, HugeCountsAreRefusedBeforeAllocating) {
   EXPECT_FALSE(s);
   EXPECT_NE(s.message().find("entry count"), std::string::npos) << s.message();
 }
+
+// Past the checksum: bytes changed at random and the checksum made right
+// again reach the parser's bounds checks; every such file decodes or is
+// refused, and nothing decoded is larger than the file allows.
+TEST(IntervalFile, MutatedBytesWithAValidChecksumNeverCrash) {
+  IntervalParams p;
+  p.frames = 4;
+  const std::string good = encode_interval_file({simulated(2, p), simulated(-1, p)});
+  std::uint64_t rng = 12345;
+  auto next = [&rng] { return rng = rng * 6364136223846793005ull + 1442695040888963407ull; };
+  size_t refused = 0;
+  for (int i = 0; i < 3000; ++i) {
+    std::string b = good.substr(0, good.size() - 8);
+    const int edits = 1 + int(next() % 4);
+    for (int e = 0; e < edits; ++e) {
+      const size_t at = 12 + size_t(next() % (b.size() - 12));  // after magic and version
+      b[at] = char(next() >> 56);
+    }
+    if (next() % 4 == 0) b.resize(12 + size_t(next() % (b.size() - 12)));
+    std::uint64_t h = 1469598103934665603ull;
+    for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
+    b.append(reinterpret_cast<const char*>(&h), 8);
+    std::vector<StoredInterval> out;
+    if (!decode_interval_file(out, b)) {
+      ++refused;
+      EXPECT_TRUE(out.empty());
+      continue;
+    }
+    size_t doubles = 0;
+    for (const StoredInterval& s : out) {
+      for (const auto& pose : s.result->joints) doubles += 2 * pose.size();
+      for (const auto& a : s.result->angles) doubles += size_t(a.size());
+      doubles += s.result->arrival.size();
+    }
+    EXPECT_LE(doubles * 8, b.size());
+  }
+  EXPECT_GT(refused, 0u);
+}
+
+// Poses of no joints take no bytes: a million of them is refused, not
+// allocated.
+TEST(IntervalFile, PosesWithoutJointsAreRefused) {
+  auto r = std::make_shared<IntervalResult>();
+  std::string b = encode_interval_file({StoredInterval{"k", r}});
+  b.resize(b.size() - 8);
+  const std::uint32_t many = 1u << 20;
+  std::memcpy(&b[16 + 4 + 1], &many, 4);  // header, key length, key: the pose count
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
+  b.append(reinterpret_cast<const char*>(&h), 8);
+  std::vector<StoredInterval> out;
+  const Status s = decode_interval_file(out, b);
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.message().find("pose sizes"), std::string::npos) << s.message();
+}
