@@ -125,6 +125,20 @@ class HairInbetweenEffect final : public Effect {
     const auto [a, b] = interval_around(keys, ctx.time);
     f.push_back({a, a});
     if (b != a) f.push_back({b, b});
+    // The sequence's first render fetches the keys of every interval of the
+    // range Begin Sequence Render gave (simulate_sequence): declared too.
+    if (ctx.params->string(kSimulationCache).empty()) return;
+    std::optional<std::pair<double, double>> range;
+    {
+      std::lock_guard<std::mutex> lock(sequence_mutex_);
+      range = sequence_;
+    }
+    if (!range) return;
+    for (size_t i = 0; i < keys.size(); ++i) {
+      const bool touches = (i + 1 < keys.size() && keys[i + 1] >= range->first && keys[i] <= range->second) ||
+                           (i > 0 && keys[i - 1] <= range->second && keys[i] >= range->first);
+      if (touches && keys[i] != a && keys[i] != b) f.push_back({keys[i], keys[i]});
+    }
   }
 
   void render(const RenderContext& ctx, const std::string& layer, ImageView dst) override {
@@ -533,7 +547,7 @@ class HairInbetweenEffect final : public Effect {
     return out;
   }
 
-  std::mutex sequence_mutex_;
+  mutable std::mutex sequence_mutex_;
   std::optional<std::pair<double, double>> sequence_;  ///< Begin Sequence Render's range, until a render takes it
   std::mutex mutex_;
   std::list<std::pair<std::string, std::shared_ptr<const IntervalPlan>>> plans_;  // most recent first
