@@ -362,7 +362,14 @@ int cmd_process(const Job& job) {
     const auto t0 = clock::now();
     auto result = std::make_shared<LayerSet>();
     std::string main_layer;
-    if (Status s = render_frame(r, job, frame, *result, main_layer); !s) return fail(s.message());
+    if (Status s = render_frame(r, job, frame, *result, main_layer); !s) {
+      // The earlier frames still being written first (their 'done' lines,
+      // or a failure of theirs, which then is the one reported): the last
+      // line names the frame that failed (Farm.FailedTaskNamesTheFrameOnItsLastLine
+      // raced on this).
+      if (Status w = writer.finish(); !w) return fail(w.message());
+      return fail(s.message());
+    }
     const std::string path = r.out_pattern.path(frame);
     auto write = [&, result, main_layer, path, frame, t0]() -> Status {
       {
