@@ -12,6 +12,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(CELFX_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(CELFX_BUILD_TESTS "Build the test suite" ON)
 option(CELFX_ENABLE_GPU "Build the EGL/OpenGL ES paths" ON)
+# A clang tree of the fuzz targets only (tests/fuzz, scripts/fuzz.sh): every
+# library is built with ASan + UBSan and libFuzzer's coverage instrumentation,
+# and only the libraries the targets link, so CI can afford it.
+option(CELFX_FUZZ "Build only the libFuzzer targets (clang)" OFF)
 
 # Build types: Debug, Release, RelWithDebInfo, and Sanitize (ASan + UBSan).
 set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined")
@@ -21,6 +25,18 @@ set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
 set(CMAKE_MODULE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(CELFX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CELFX_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  set(CELFX_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+  set(CELFX_ENABLE_GPU OFF CACHE BOOL "" FORCE)
+  set(celfx_fuzz_flags "-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g")
+  string(APPEND CMAKE_CXX_FLAGS " ${celfx_fuzz_flags}")
+  string(APPEND CMAKE_C_FLAGS " ${celfx_fuzz_flags}")
+  string(APPEND CMAKE_EXE_LINKER_FLAGS " -fsanitize=address,undefined")
 endif()
 
 include(GNUInstallDirs)
@@ -53,6 +69,16 @@ endif()
 # they are installed, so tests run the same bundles a user installs.
 set(CELFX_BUNDLE_DIR "${CMAKE_BINARY_DIR}/OFX/Plugins")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+if(CELFX_FUZZ)
+  # What the fuzz targets link, and nothing else.
+  foreach(dir core/image core/io core/color core/effect ofx_support/abi ofx_support/host ofx_support/runner)
+    add_subdirectory(${dir})
+  endforeach()
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(core)
 add_subdirectory(ofx_support)

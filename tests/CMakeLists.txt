@@ -19,10 +19,10 @@ endfunction()
 
 # Every tests/core/<module>/ mirrors core/<module>/; GPU modules skip
 # themselves when the GPU paths are off. The OFX, harness, golden and runner
-# trees come after the core ones.
+# trees come after the core ones, then the fuzz targets' regression runs.
 file(GLOB celfx_core_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*")
 list(SORT celfx_core_test_dirs)
-foreach(dir IN LISTS celfx_core_test_dirs ITEMS ofx harness golden runner)
+foreach(dir IN LISTS celfx_core_test_dirs ITEMS ofx harness golden runner fuzz)
   if(NOT IS_ABSOLUTE "${dir}")
     set(dir "${CMAKE_CURRENT_SOURCE_DIR}/${dir}")
   endif()

@@ -3,6 +3,7 @@
 
 #include <Imath/half.h>
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <cpuid.h>
 #include <immintrin.h>
 #endif
 #include <OpenImageIO/imageio.h>
@@ -148,8 +149,13 @@ inline void store(std::byte* p, T v) {
 // Half <-> float with the F16C instructions where the CPU has them (checked
 // at run time): the bulk of a passthrough's own work. Values are identical
 // to Imath's (round to nearest even, NaN and Inf kept).
+// F16C is read from CPUID itself: clang (14) does not know "f16c" as a
+// __builtin_cpu_supports feature.
 bool have_f16c() {
-  static const bool yes = __builtin_cpu_supports("avx") && __builtin_cpu_supports("f16c");
+  static const bool yes = [] {
+    unsigned a = 0, b = 0, c = 0, d = 0;
+    return __builtin_cpu_supports("avx") && __get_cpuid(1, &a, &b, &c, &d) && (c & bit_F16C) != 0;
+  }();
   return yes;
 }
 

@@ -1,0 +1,42 @@
+# SPDX-License-Identifier: Apache-2.0
+# Fuzz targets (README, Development): one tests/fuzz/fuzz_<name>.cpp per entry
+# point, each exposing LLVMFuzzerTestOneInput.
+#  * clang tree configured with -DCELFX_FUZZ=ON (scripts/fuzz.sh): fuzz_<name>
+#    linked with libFuzzer + ASan + UBSan, for fuzzing campaigns.
+#  * every other tree (gcc Release, Sanitize): fuzz_<name>_replay, the target
+#    with our standalone driver (standalone_main.cpp).
+# Either way ctest runs fuzz_regress.<name>: the target over its seed corpus
+# (corpus/<name>/) and every input a campaign found (regress/<name>/), so a
+# fixed crash stays fixed in both CI builds.
+set(celfx_fuzz_dir "${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_library(celfx_fuzz_support STATIC fuzz_support.cpp)
+celfx_warnings(celfx_fuzz_support)
+
+function(celfx_add_fuzz_target name)
+  cmake_parse_arguments(F "" "" "LIBRARIES" ${ARGN})
+  set(corpus "${celfx_fuzz_dir}/corpus/${name}")
+  set(regress "${celfx_fuzz_dir}/regress/${name}")
+  if(CELFX_FUZZ)
+    set(exe fuzz_${name})
+    add_executable(${exe} fuzz_${name}.cpp)
+    target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
+    # -runs=0: run the files given, fuzz nothing.
+    add_test(NAME fuzz_regress.${name} COMMAND ${exe} -runs=0 ${corpus} ${regress})
+  else()
+    set(exe fuzz_${name}_replay)
+    add_executable(${exe} fuzz_${name}.cpp standalone_main.cpp)
+    add_test(NAME fuzz_regress.${name} COMMAND ${exe} ${corpus} ${regress})
+  endif()
+  celfx_warnings(${exe})
+  target_include_directories(${exe} PRIVATE "${celfx_fuzz_dir}")
+  target_link_libraries(${exe} PRIVATE celfx_fuzz_support ${F_LIBRARIES})
+  set_tests_properties(fuzz_regress.${name} PROPERTIES LABELS fuzz ENVIRONMENT "OCIO=")
+endfunction()
+
+celfx_add_fuzz_target(frame_pattern LIBRARIES celfx_io)
+celfx_add_fuzz_target(layer_names LIBRARIES celfx_io)
+celfx_add_fuzz_target(param_text LIBRARIES celfx_runner)
+celfx_add_fuzz_target(command_line LIBRARIES celfx_runner)
+celfx_add_fuzz_target(image_read LIBRARIES celfx_io)
+celfx_add_fuzz_target(ofx_suites LIBRARIES celfx_ofx_host)
