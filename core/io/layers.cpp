@@ -27,8 +27,10 @@ int Layer::channel_index(const std::string& c) const {
 std::string Layer::exr_channel_name(size_t i) const {
   if (i >= channels.size()) return std::string();
   const std::string& c = channels[i];
-  // Un-prefixed exactly when reading the bare name gives this layer back.
-  if (name.empty() || (c.find('.') == std::string::npos && split_exr_channel_name(c).layer == name)) return c;
+  // Un-prefixed exactly when reading the bare name gives this layer back (a
+  // layer with no name, read from ".R", is written ".R" again: bare "R"
+  // would come back as "rgba").
+  if (c.find('.') == std::string::npos && split_exr_channel_name(c).layer == name) return c;
   return name + "." + c;
 }
 

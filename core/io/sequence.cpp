@@ -38,6 +38,16 @@ bool parse_int(const std::string& text, size_t& pos, int& value) {
   return true;
 }
 
+// The frame number as printf's "%0*d" writes it. Widths stop at 99 (parse
+// refuses more), so 99 digits, a sign and the NUL always fit.
+std::string frame_number(int frame, int width) {
+  char buf[112];
+  std::snprintf(buf, sizeof buf, "%0*d", width, frame);
+  return buf;
+}
+
+constexpr int kMaxWidth = 99;
+
 }  // namespace
 
 Status FramePattern::parse(FramePattern& dst, const std::string& text) {
@@ -48,6 +58,9 @@ Status FramePattern::parse(FramePattern& dst, const std::string& text) {
       size_t j = i;
       while (j < text.size() && (text[j] == '#' || text[j] == '@')) ++j;
       const int n = int(j - i);
+      if (n > kMaxWidth)
+        return Status::bad_param("frame pattern " + in_quotes(text) + ": a run of " + std::to_string(n) +
+                                 " '#'/'@' is too wide (at most " + std::to_string(kMaxWidth) + " digits)");
       tokens.push_back(Token{i, j, n});
       i = j;
     } else if (c == '%') {
@@ -88,9 +101,7 @@ Status FramePattern::parse(FramePattern& dst, const std::string& text) {
 
 std::string FramePattern::path(int frame) const {
   if (!is_sequence()) return pattern_;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%0*d", width_, frame);
-  return prefix_ + buf + suffix_;
+  return prefix_ + frame_number(frame, width_) + suffix_;
 }
 
 std::vector<int> FramePattern::frames_on_disk() const {
@@ -114,9 +125,7 @@ std::vector<int> FramePattern::frames_on_disk() const {
     int frame = 0;
     if (num.empty() || num[0] == '+' || !parse_int(num, pos, frame) || pos != num.size()) continue;
     // Only names this pattern would write: "0007" matches ####, "7" does not.
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%0*d", width_, frame);
-    if (num != buf) continue;
+    if (num != frame_number(frame, width_)) continue;
     std::error_code fec;
     if (it->is_directory(fec)) continue;
     found.insert(frame);

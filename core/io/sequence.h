@@ -25,7 +25,8 @@ class FramePattern {
 
   /// Parses `text` into `dst`. A name without a token is a valid, non-sequence
   /// pattern. Fails (BadParam) on two or more tokens, a '%' conversion
-  /// other than %d / %Nd / %0Nd (such as "%s" or "%x"), or a width over 99.
+  /// other than %d / %Nd / %0Nd (such as "%s" or "%x"), or a width over 99
+  /// (%100d, or a run of more than 99 '#'/'@').
   static Status parse(FramePattern& dst, const std::string& text);
 
   bool is_sequence() const { return width_ >= 0; }

@@ -39,6 +39,18 @@ TEST(Sequence, AtAndPrintfPatterns) {
   EXPECT_EQ(parsed("x_%06d").path(3), "x_000003");
 }
 
+// Found by fuzz_frame_pattern (regress/frame_pattern/printf-width-over-31):
+// widths up to the limit of 99 are written whole, not cut at 31 digits.
+TEST(Sequence, WidePaddingIsWrittenWhole) {
+  EXPECT_EQ(parsed("x.%77d.exr").path(5), "x." + std::string(76, '0') + "5.exr");
+  EXPECT_EQ(parsed("x.%99d").path(-5), "x.-" + std::string(97, '0') + "5");
+  EXPECT_EQ(parsed("x." + std::string(99, '#')).path(1), "x." + std::string(98, '0') + "1");
+  FramePattern p;
+  const Status s = FramePattern::parse(p, "x." + std::string(100, '#') + ".exr");
+  EXPECT_EQ(s.code(), StatusCode::BadParam);
+  EXPECT_NE(s.message().find("too wide"), std::string::npos) << s.message();
+}
+
 TEST(Sequence, PlainFilenames) {
   for (const char* name : {"plate.exr", "/a/b/c.png", "100%.png", "a%.b"}) {
     FramePattern p = parsed(name);
