@@ -1,5 +1,5 @@
 # Owned by the io module. Sources: layers, EXR/PNG read and write, sequences.
-add_library(celfx_io STATIC layers.cpp exr_io.cpp sequence.cpp validate.cpp)
+add_library(celfx_io STATIC layers.cpp exr_io.cpp exr_header.cpp sequence.cpp validate.cpp)
 celfx_warnings(celfx_io)
 target_link_libraries(celfx_io PUBLIC celfx_image OpenImageIO::OpenImageIO)
 if(TARGET Imath::Imath)

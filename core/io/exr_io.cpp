@@ -17,11 +17,14 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <new>
 #include <set>
 #include <utility>
+
+#include "core/io/exr_header.h"
 
 namespace celfx {
 namespace {
@@ -372,6 +375,17 @@ Status read_layers_impl(LayerSet& dst, const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return Status::bad_input(file + ": no such file");
   if (fs::is_directory(path, ec)) return Status::bad_input(file + ": is a directory, not an image file");
+  {
+    // What OpenEXR would allocate for the header (exr_header.h): its first
+    // 64 KB hold any real header but for a large preview or ICC attribute,
+    // whose size is still checked against the file's.
+    std::ifstream probe(path, std::ios::binary);
+    std::string head(64 * 1024, '\0');
+    probe.read(head.data(), std::streamsize(head.size()));
+    head.resize(size_t(probe.gcount()));
+    const uint64_t size = fs::file_size(path, ec);
+    if (Status s = check_exr_header_sizes(head, ec ? head.size() : size, file); !s) return s;
+  }
 
   ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha as stored

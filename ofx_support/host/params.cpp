@@ -57,8 +57,11 @@ ParamValue interpolate(const std::vector<Key>& keys, double time, const ParamTyp
     return r;
   };
   if (keys.empty()) return r;
-  if (time <= keys.front().time) return take(keys.front());
-  if (time >= keys.back().time) return take(keys.back());
+  // Written so that a NaN time takes the first key: the search below must
+  // only run for a time strictly inside the keys (a NaN once indexed past
+  // the end, found by fuzz_ofx_suites).
+  if (!(time > keys.front().time)) return take(keys.front());
+  if (!(time < keys.back().time)) return take(keys.back());
   auto it = std::upper_bound(keys.begin(), keys.end(), time, [](double t, const Key& k) { return t < k.time; });
   const size_t i1 = size_t(it - keys.begin());
   const size_t i0 = i1 - 1;
@@ -366,6 +369,8 @@ OfxStatus set_at(Param* p, std::optional<double> key_time, va_list ap) {
     for (int c = 0; c < p->type->dim; ++c)
       if (!std::isfinite(v.v[size_t(c)])) return kOfxStatErrValue;
   }
+  // Keys stay sorted only with finite times (interpolate relies on it).
+  if (!std::isfinite(key_time ? *key_time : param_time(p))) return kOfxStatErrValue;
   ActionContext* ctx = current_context();
   if (ctx && ctx->rendering && p->props.sink()) {
     p->props.sink()->warn_once("set-in-render:" + p->name,
@@ -542,6 +547,7 @@ OfxStatus paramCopy(OfxParamHandle to_h, OfxParamHandle from_h, OfxTime offset, 
   if (!to || !from) return kOfxStatErrBadHandle;
   if (to == from) return kOfxStatOK;
   if (to->type != from->type) return kOfxStatErrValue;
+  if (!std::isfinite(offset)) return kOfxStatErrValue;
   std::vector<Key> keys;
   std::array<double, 4> value{};
   std::string svalue;
@@ -551,6 +557,8 @@ OfxStatus paramCopy(OfxParamHandle to_h, OfxParamHandle from_h, OfxTime offset, 
     value = from->value;
     svalue = from->svalue;
   }
+  for (const Key& k : keys)
+    if (!std::isfinite(k.time + offset)) return kOfxStatErrValue;  // shifted out of the doubles
   {
     std::lock_guard<std::mutex> lock(to->mutex);
     if (!range) {

@@ -4,7 +4,9 @@
 // Strict: a property the set does not define is kOfxStatErrUnknown, a value
 // of the wrong type kOfxStatErrValue, an index outside a fixed dimension (or
 // outside the values for a get) kOfxStatErrBadIndex. Setting past the end of
-// a variable-dimension property grows it. Strings returned to the plugin are
+// a variable-dimension property grows it, up to kMaxPropDimension values: a
+// plugin setting index 200000000 gets kOfxStatErrBadIndex, not a host that
+// tries to allocate gigabytes (found by fuzz_ofx_suites). Strings returned to the plugin are
 // owned by the set and stay valid until that property changes. Unknown or
 // mistyped sets are also reported once as host warnings to the owner.
 #include <cstring>
@@ -12,6 +14,11 @@
 #include "ofx_support/host/internal.h"
 
 namespace celfx::host::detail {
+
+namespace {
+// Far beyond any real list (choice options, page children, components).
+constexpr int kMaxPropDimension = 1 << 16;
+}  // namespace
 
 const char* prop_type_name(PropType t) {
   switch (t) {
@@ -296,6 +303,14 @@ OfxStatus PropertySet::ofx_set(const char* name, int index, PropType t, const vo
   Property* p = nullptr;
   if (OfxStatus st = check_plugin_access(name, t, p, true); st != kOfxStatOK) return st;
   if (index < 0 || (p->fixed_dim >= 0 && index >= p->fixed_dim)) return kOfxStatErrBadIndex;
+  if (index >= kMaxPropDimension) {
+    if (sink_)
+      sink_->warn_once(std::string("dimension:") + what_ + ":" + name,
+                       "plugin set property '" + std::string(name) + "' of " + what_ + " at index " +
+                           std::to_string(index) + ", beyond the " + std::to_string(kMaxPropDimension) +
+                           " values this host keeps (kOfxStatErrBadIndex)");
+    return kOfxStatErrBadIndex;
+  }
   ensure_index(*p, index);
   store(*p, index, value);
   return kOfxStatOK;
@@ -306,7 +321,8 @@ OfxStatus PropertySet::ofx_set_n(const char* name, int count, PropType t, const 
   std::lock_guard<std::mutex> lock(mutex_);
   Property* p = nullptr;
   if (OfxStatus st = check_plugin_access(name, t, p, true); st != kOfxStatOK) return st;
-  if (count < 0 || (p->fixed_dim >= 0 && count > p->fixed_dim)) return kOfxStatErrBadIndex;
+  if (count < 0 || count > kMaxPropDimension || (p->fixed_dim >= 0 && count > p->fixed_dim))
+    return kOfxStatErrBadIndex;
   if (count > 0 && !values) return kOfxStatErrValue;
   if (p->fixed_dim < 0) p->resize(count);
   const auto* bytes = static_cast<const unsigned char*>(values);

@@ -64,7 +64,8 @@ Status parse_value(host::ParamValue& dst, const std::string& text, const host::P
     double idx = 0;
     int found = -1;
     if (to_number(text, idx) && idx == std::floor(idx)) {
-      found = int(idx);
+      // Compared as a double first: an index such as 1e60 has no int.
+      if (idx >= 0 && idx < double(p.options.size())) found = int(idx);
     } else {
       for (size_t i = 0; i < p.options.size(); ++i)
         if (to_lower(p.options[i]) == to_lower(trim(text))) found = int(i);

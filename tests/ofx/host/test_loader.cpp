@@ -286,6 +286,10 @@ TEST(Host, PropertySuiteIsStrict) {
   EXPECT_EQ(ps->propGetDoubleN(h, "var", 3, got), kOfxStatOK);
   EXPECT_EQ(got[2], 3.0);
   EXPECT_EQ(ps->propGetDoubleN(h, "var", 4, got), kOfxStatErrBadIndex);
+  // ... but not without bound (fuzz_ofx_suites, regress/ofx_suites/prop-index-grows-gigabytes).
+  EXPECT_EQ(ps->propSetDouble(h, "var", 200000000, 1.0), kOfxStatErrBadIndex);
+  EXPECT_EQ(ps->propGetDimension(h, "var", &n), kOfxStatOK);
+  EXPECT_EQ(n, 3);
   // Strings are owned by the set.
   EXPECT_EQ(ps->propGetString(h, "name", 0, &s), kOfxStatOK);
   EXPECT_STREQ(s, "abc");

@@ -2,6 +2,7 @@
 // Parameter values and keyframes: interpolation through the C API the
 // plugin uses, validation of host-side sets, and the parameter suite's key
 // functions.
+#include <cmath>
 #include <cstdarg>
 
 #include "ofx_support/host/internal.h"
@@ -161,6 +162,16 @@ TEST_F(ParamSuite, KeysThroughTheCApi) {
   EXPECT_NEAR(v, 0.5, 1e-6);
   EXPECT_EQ(ps->paramGetIntegral(d, 0.0, 8.0, &v), kOfxStatOK);
   EXPECT_NEAR(v, 4.0 * 2.0 + 4.0 * 3.0, 1e-3);
+  // Times that are not finite (fuzz_ofx_suites,
+  // regress/ofx_suites/key-at-nan-time-reads-past-keys): no key there, and
+  // evaluating there gives the first key's value.
+  EXPECT_EQ(ps->paramSetValueAtTime(d, std::nan(""), 5.0), kOfxStatErrValue);
+  EXPECT_EQ(ps->paramSetValueAtTime(d, HUGE_VAL, 5.0), kOfxStatErrValue);
+  EXPECT_EQ(ps->paramGetNumKeys(d, &n), kOfxStatOK);
+  EXPECT_EQ(n, 3u);
+  EXPECT_EQ(ps->paramGetValueAtTime(d, std::nan(""), &v), kOfxStatOK);
+  EXPECT_DOUBLE_EQ(v, 1.0);
+  EXPECT_EQ(ps->paramCopy(d, define(kOfxParamTypeDouble, "d2"), HUGE_VAL, nullptr), kOfxStatErrValue);
   EXPECT_EQ(ps->paramDeleteKey(d, 4.0), kOfxStatOK);
   EXPECT_EQ(ps->paramDeleteKey(d, 4.0), kOfxStatErrBadIndex);
   EXPECT_EQ(ps->paramGetValueAtTime(d, 4.0, &v), kOfxStatOK);
