@@ -54,16 +54,23 @@ for t in "${targets[@]}"; do
   corpus="build-fuzz/corpus/$t"
   findings="build-fuzz/findings/$t"
   mkdir -p "$corpus" "$findings"
-  args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+  # -malloc_limit_mb: one allocation over 2 GB is a finding (a size taken
+  # from the input unchecked) before it is an out-of-memory kill.
+  args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -print_final_stats=1
         -artifact_prefix="$findings/")
   [[ -f "tests/fuzz/$t.dict" ]] && args+=(-dict="tests/fuzz/$t.dict")
-  # Image decoders ask for what a header claims: cap single allocations so a
-  # huge claimed size is a finding of ours (a missing check), not an OOM kill.
-  [[ "$t" == image_read ]] && args+=(-malloc_limit_mb=1024 -max_len=65536)
+  asan="$ASAN_OPTIONS"
+  if [[ "$t" == image_read ]]; then
+    # Inputs up to 64 KB (the seeds are a few KB). Leaks are reported with
+    # full stacks: OpenImageIO and libpng are built without frame pointers,
+    # and lsan.supp can only match their frames in a full stack.
+    args+=(-max_len=65536)
+    asan="$asan:fast_unwind_on_malloc=0"
+  fi
   echo "== fuzz_$t for ${seconds}s"
   # shellcheck disable=SC2086
-  if ! build-fuzz/bin/fuzz_"$t" "${args[@]}" ${FUZZ_FLAGS:-} "$corpus" "tests/fuzz/corpus/$t" \
-       "tests/fuzz/regress/$t" 2>"build-fuzz/fuzz_$t.log"; then
+  if ! ASAN_OPTIONS="$asan" build-fuzz/bin/fuzz_"$t" "${args[@]}" ${FUZZ_FLAGS:-} "$corpus" \
+       "tests/fuzz/corpus/$t" "tests/fuzz/regress/$t" 2>"build-fuzz/fuzz_$t.log"; then
     echo "fuzz_$t: FINDING (see build-fuzz/fuzz_$t.log and $findings/)" >&2
     tail -n 40 "build-fuzz/fuzz_$t.log" >&2
     status=1

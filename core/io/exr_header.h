@@ -5,8 +5,9 @@
 // OpenEXR (3.1, as Debian 12 ships it) allocates the size an attribute
 // claims before reading its value, so a 1 KB file whose header claims a
 // 1.7 GB attribute makes the reader allocate (and the allocator clear) that
-// much, per file. read_layers asks this check first: every attribute of
-// every header must fit in the bytes the file has. Found by fuzz_image_read.
+// much, per file; and OpenImageIO 2.4 aborts the process on an undefined
+// channel pixel type. read_layers asks this check first. Both found by
+// fuzz_image_read.
 
 #include <cstdint>
 #include <string>
@@ -17,7 +18,11 @@ namespace celfx {
 
 /// Ok when `bytes` (the file's first bytes; `file_size` the whole file's)
 /// does not start with the OpenEXR magic number, or when every header
-/// attribute it walks claims a size from 0 to what is left of the file.
+/// attribute it walks claims a size from 0 to what is left of the file (and
+/// a preview no more pixels than that), and every channel has a pixel type
+/// OpenEXR defines (OpenImageIO 2.4 aborts on any other). The walk steps over each value as
+/// OpenEXR reads it (fixed-size types by their size, channel lists up to
+/// their empty name), so it stays in step with OpenEXR on a lying size.
 /// Stops (ok) where `bytes` ends: OpenEXR then reports truncation itself.
 /// Fails (BadInput) naming the attribute and both sizes; messages start with
 /// `context` (the file name).

@@ -416,6 +416,17 @@ Status read_layers_impl(LayerSet& dst, const std::string& path) {
     if (sp.depth > 1) return Status::bad_input(where + "volume images are not supported");
     if (sp.width <= 0 || sp.height <= 0 || sp.full_width <= 0 || sp.full_height <= 0)
       return Status::bad_input(where + "empty data or display window");
+    // Every part is held as float32 before its pixels are read: a header
+    // claiming more than OpenImageIO's own limit for an uncompressed image
+    // (its "limits:imagesize_MB") is refused before anything is allocated,
+    // as OpenImageIO refuses it in the readers that check it.
+    const double mb = double(sp.width) * double(sp.height) * double(sp.nchannels) * 4.0 / (1024.0 * 1024.0);
+    const int limit_mb = OIIO::get_int_attribute("limits:imagesize_MB", 32768);
+    if (limit_mb > 0 && mb > double(limit_mb))
+      return Status::bad_input(where + std::to_string(sp.width) + " x " + std::to_string(sp.height) + " x " +
+                               std::to_string(sp.nchannels) + " channels is " + std::to_string(int64_t(mb)) +
+                               " MB as float, over the limit of " + std::to_string(limit_mb) +
+                               " MB (OpenImageIO's \"limits:imagesize_MB\"); a corrupt file?");
     specs.push_back(std::move(sp));
     part_names.push_back(std::move(pname));
   }

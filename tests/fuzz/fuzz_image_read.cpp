@@ -15,6 +15,8 @@
 #include <set>
 #include <string>
 
+#include <OpenImageIO/imageio.h>
+
 #include "core/io/exr_io.h"
 #include "fuzz_bytes.h"
 
@@ -35,6 +37,12 @@ void remove_temp_dir() {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  // A few bytes of a compressed format can claim a plausible 12000 x 2500
+  // image: reading it is then a fine 400 MB of zeros per input, which only
+  // slows the search. OpenImageIO refuses files over this limit (of its own:
+  // the default is 32 GB) before they are decoded, as it would any larger
+  // corrupt file.
+  OIIO::attribute("limits:imagesize_MB", 64);
   std::error_code ec;
   std::string tmpl = (fs::temp_directory_path(ec) / "celfx-fuzz-image-XXXXXX").string();
   if (!mkdtemp(tmpl.data())) std::abort();
