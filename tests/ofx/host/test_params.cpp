@@ -171,7 +171,7 @@ TEST_F(ParamSuite, KeysThroughTheCApi) {
   EXPECT_EQ(n, 3u);
   EXPECT_EQ(ps->paramGetValueAtTime(d, std::nan(""), &v), kOfxStatOK);
   EXPECT_DOUBLE_EQ(v, 1.0);
-  EXPECT_EQ(ps->paramCopy(d, define(kOfxParamTypeDouble, "d2"), HUGE_VAL, nullptr), kOfxStatErrValue);
+  EXPECT_EQ(ps->paramCopy(d, define(kOfxParamTypeDouble, "copy_source"), HUGE_VAL, nullptr), kOfxStatErrValue);
   EXPECT_EQ(ps->paramDeleteKey(d, 4.0), kOfxStatOK);
   EXPECT_EQ(ps->paramDeleteKey(d, 4.0), kOfxStatErrBadIndex);
   EXPECT_EQ(ps->paramGetValueAtTime(d, 4.0, &v), kOfxStatOK);
