@@ -14,7 +14,7 @@
 # can follow in FUZZ_FLAGS. Exits 77 when clang-14 or libFuzzer is missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-targets=(frame_pattern layer_names param_text command_line image_read ofx_suites)
+targets=(frame_pattern layer_names param_text command_line image_read ofx_suites svg_keys)
 which="${1:-all}"
 seconds="${2:-60}"
 if [[ "$which" != all ]]; then
@@ -60,10 +60,11 @@ for t in "${targets[@]}"; do
         -artifact_prefix="$findings/")
   [[ -f "tests/fuzz/$t.dict" ]] && args+=(-dict="tests/fuzz/$t.dict")
   asan="$ASAN_OPTIONS"
-  if [[ "$t" == image_read ]]; then
+  if [[ "$t" == image_read || "$t" == svg_keys ]]; then
     # Inputs up to 64 KB (the seeds are a few KB). Leaks are reported with
-    # full stacks: OpenImageIO and libpng are built without frame pointers,
-    # and lsan.supp can only match their frames in a full stack.
+    # full stacks: OpenImageIO, libpng, librsvg and GLib are built without
+    # frame pointers, and lsan.supp can only match their frames in a full
+    # stack.
     args+=(-max_len=65536)
     asan="$asan:fast_unwind_on_malloc=0"
   fi

@@ -21,4 +21,7 @@ if(CELFX_RSVG_FOUND)
 else()
   message(STATUS "HairInbetween: librsvg-2.0 / cairo not found: SVG keys (keySVG) disabled")
 endif()
-celfx_add_plugin(HairInbetween SOURCES hair_inbetween_node.cpp LIBRARIES celfx_hair_inbetween)
+# The fuzz tree (CELFX_FUZZ) needs only the library, for its SVG key target.
+if(NOT CELFX_FUZZ)
+  celfx_add_plugin(HairInbetween SOURCES hair_inbetween_node.cpp LIBRARIES celfx_hair_inbetween)
+endif()
