@@ -31,7 +31,11 @@ function(celfx_add_fuzz_target name)
   celfx_warnings(${exe})
   target_include_directories(${exe} PRIVATE "${celfx_fuzz_dir}")
   target_link_libraries(${exe} PRIVATE celfx_fuzz_support ${F_LIBRARIES})
-  set_tests_properties(fuzz_regress.${name} PROPERTIES LABELS fuzz ENVIRONMENT "OCIO=")
+  # Sanitizer options as scripts/fuzz.sh sets them: leaks are reported with
+  # full stacks so that lsan.supp matches the frames of libraries built
+  # without frame pointers (OpenImageIO, libpng, librsvg).
+  set_tests_properties(fuzz_regress.${name} PROPERTIES LABELS fuzz ENVIRONMENT
+    "OCIO=;ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endfunction()
 
 celfx_add_fuzz_target(frame_pattern LIBRARIES celfx_io)
