@@ -93,6 +93,11 @@ Status rasterise_svg_locks(std::vector<KeyLock>& locks, const std::string& path,
     if (id.empty())
       return Status::bad_input(where + ": a <" + std::string(n.name()) +
                                "> under the root has no id (each lock needs one, the same in every key)");
+    // Locks are matched between keys by id: a repeated one would make two
+    // locks of one name (found by fuzz_svg_keys).
+    if (std::find(ids.begin(), ids.end(), id) != ids.end())
+      return Status::bad_input(where + ": two elements under the root have the id '" + id +
+                               "' (each lock needs its own)");
     ids.push_back(id);
   }
   if (ids.empty()) return Status::bad_input(where + ": no lock (no path or group with an id under the root)");

@@ -26,7 +26,8 @@ bool svg_supported();
 /// The locks of the SVG key `path` for frame `key_frame`, rasterised over
 /// `frame` (render-scaled pixels: the SVG's viewport is scaled to it),
 /// premultiplied. Fails naming the file and the key frame on a missing or
-/// malformed file, an element without an id, or no lock at all.
+/// malformed file, an element without an id, an id used twice, or no lock
+/// at all.
 Status rasterise_svg_locks(std::vector<KeyLock>& locks, const std::string& path, const Roi& frame,
                            double key_frame);
 

@@ -77,6 +77,14 @@ TEST(SvgKeys, BadFilesNameTheKey) {
                           Roi(0, 0, 50, 50), 1);
   ASSERT_FALSE(s);
   EXPECT_NE(s.message().find("has no id"), std::string::npos) << s.message();
+  // One id per lock (fuzz_svg_keys, regress/svg_keys/repeated-id-makes-two-locks).
+  s = rasterise_svg_locks(locks,
+                          write("twice.svg", "<svg xmlns='http://www.w3.org/2000/svg'><circle id='c' cx='9' cy='9' r='4'/>"
+                                             "<circle id='c' cx='30' cy='9' r='4'/></svg>")
+                              .string(),
+                          Roi(0, 0, 50, 50), 1);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("two elements under the root have the id 'c'"), std::string::npos) << s.message();
   // The same ids are needed in both keys.
   std::vector<KeyLock> a, b;
   ASSERT_TRUE(rasterise_svg_locks(a, write("two.svg", kTwoLocks).string(), Roi(0, 0, 100, 80), 1));
