@@ -19,10 +19,11 @@ endfunction()
 
 # Every tests/core/<module>/ mirrors core/<module>/; GPU modules skip
 # themselves when the GPU paths are off. The OFX, harness, golden and runner
-# trees come after the core ones, then the farm tests.
+# trees come after the core ones, then the farm tests and the fuzz targets'
+# regression runs.
 file(GLOB celfx_core_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*")
 list(SORT celfx_core_test_dirs)
-foreach(dir IN LISTS celfx_core_test_dirs ITEMS ofx harness golden runner farm)
+foreach(dir IN LISTS celfx_core_test_dirs ITEMS ofx harness golden runner farm fuzz)
   if(NOT IS_ABSOLUTE "${dir}")
     set(dir "${CMAKE_CURRENT_SOURCE_DIR}/${dir}")
   endif()

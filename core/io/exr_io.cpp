@@ -3,6 +3,7 @@
 
 #include <Imath/half.h>
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <cpuid.h>
 #include <immintrin.h>
 #endif
 #include <OpenImageIO/imageio.h>
@@ -16,12 +17,14 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <new>
 #include <set>
 #include <utility>
 
+#include "core/io/exr_header.h"
 #include "core/io/temp_file.h"
 
 namespace celfx {
@@ -150,8 +153,13 @@ inline void store(std::byte* p, T v) {
 // Half <-> float with the F16C instructions where the CPU has them (checked
 // at run time): the bulk of a passthrough's own work. Values are identical
 // to Imath's (round to nearest even, NaN and Inf kept).
+// F16C is read from CPUID itself: clang (14) does not know "f16c" as a
+// __builtin_cpu_supports feature.
 bool have_f16c() {
-  static const bool yes = __builtin_cpu_supports("avx") && __builtin_cpu_supports("f16c");
+  static const bool yes = [] {
+    unsigned a = 0, b = 0, c = 0, d = 0;
+    return __builtin_cpu_supports("avx") && __get_cpuid(1, &a, &b, &c, &d) && (c & bit_F16C) != 0;
+  }();
   return yes;
 }
 
@@ -368,6 +376,17 @@ Status read_layers_impl(LayerSet& dst, const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return Status::bad_input(file + ": no such file");
   if (fs::is_directory(path, ec)) return Status::bad_input(file + ": is a directory, not an image file");
+  {
+    // What OpenEXR would allocate for the header (exr_header.h): its first
+    // 64 KB hold any real header but for a large preview or ICC attribute,
+    // whose size is still checked against the file's.
+    std::ifstream probe(path, std::ios::binary);
+    std::string head(64 * 1024, '\0');
+    probe.read(head.data(), std::streamsize(head.size()));
+    head.resize(size_t(probe.gcount()));
+    const uint64_t size = fs::file_size(path, ec);
+    if (Status s = check_exr_header_sizes(head, ec ? head.size() : size, file); !s) return s;
+  }
 
   ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha as stored
@@ -398,6 +417,17 @@ Status read_layers_impl(LayerSet& dst, const std::string& path) {
     if (sp.depth > 1) return Status::bad_input(where + "volume images are not supported");
     if (sp.width <= 0 || sp.height <= 0 || sp.full_width <= 0 || sp.full_height <= 0)
       return Status::bad_input(where + "empty data or display window");
+    // Every part is held as float32 before its pixels are read: a header
+    // claiming more than OpenImageIO's own limit for an uncompressed image
+    // (its "limits:imagesize_MB") is refused before anything is allocated,
+    // as OpenImageIO refuses it in the readers that check it.
+    const double mb = double(sp.width) * double(sp.height) * double(sp.nchannels) * 4.0 / (1024.0 * 1024.0);
+    const int limit_mb = OIIO::get_int_attribute("limits:imagesize_MB", 32768);
+    if (limit_mb > 0 && mb > double(limit_mb))
+      return Status::bad_input(where + std::to_string(sp.width) + " x " + std::to_string(sp.height) + " x " +
+                               std::to_string(sp.nchannels) + " channels is " + std::to_string(int64_t(mb)) +
+                               " MB as float, over the limit of " + std::to_string(limit_mb) +
+                               " MB (OpenImageIO's \"limits:imagesize_MB\"); a corrupt file?");
     specs.push_back(std::move(sp));
     part_names.push_back(std::move(pname));
   }
