@@ -14,7 +14,9 @@
 # can follow in FUZZ_FLAGS. Exits 77 when clang-14 or libFuzzer is missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-targets=(frame_pattern layer_names param_text command_line image_read ofx_suites svg_keys)
+# Every tests/fuzz/fuzz_<target>.cpp is a target (found, not listed).
+targets=()
+for f in tests/fuzz/fuzz_*.cpp; do t="${f##*/fuzz_}"; targets+=("${t%.cpp}"); done
 which="${1:-all}"
 seconds="${2:-60}"
 if [[ "$which" != all ]]; then
@@ -68,10 +70,12 @@ for t in "${targets[@]}"; do
     args+=(-max_len=65536)
     asan="$asan:fast_unwind_on_malloc=0"
   fi
+  inputs=("$corpus" "tests/fuzz/corpus/$t")
+  [[ -d "tests/fuzz/regress/$t" ]] && inputs+=("tests/fuzz/regress/$t")
   echo "== fuzz_$t for ${seconds}s"
   # shellcheck disable=SC2086
-  if ! ASAN_OPTIONS="$asan" build-fuzz/bin/fuzz_"$t" "${args[@]}" ${FUZZ_FLAGS:-} "$corpus" \
-       "tests/fuzz/corpus/$t" "tests/fuzz/regress/$t" 2>"build-fuzz/fuzz_$t.log"; then
+  if ! ASAN_OPTIONS="$asan" build-fuzz/bin/fuzz_"$t" "${args[@]}" ${FUZZ_FLAGS:-} "${inputs[@]}" \
+       2>"build-fuzz/fuzz_$t.log"; then
     echo "fuzz_$t: FINDING (see build-fuzz/fuzz_$t.log and $findings/)" >&2
     tail -n 40 "build-fuzz/fuzz_$t.log" >&2
     status=1

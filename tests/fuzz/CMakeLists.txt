@@ -17,6 +17,9 @@ function(celfx_add_fuzz_target name)
   cmake_parse_arguments(F "" "" "LIBRARIES" ${ARGN})
   set(corpus "${celfx_fuzz_dir}/corpus/${name}")
   set(regress "${celfx_fuzz_dir}/regress/${name}")
+  if(NOT IS_DIRECTORY "${regress}")
+    set(regress "")  # nothing found yet
+  endif()
   if(CELFX_FUZZ)
     set(exe fuzz_${name})
     add_executable(${exe} fuzz_${name}.cpp)
@@ -47,4 +50,8 @@ celfx_add_fuzz_target(ofx_suites LIBRARIES celfx_ofx_host)
 # HairInbetween's SVG keys, where that node's library is part of the tree.
 if(TARGET celfx_hair_inbetween)
   celfx_add_fuzz_target(svg_keys LIBRARIES celfx_hair_inbetween)
+endif()
+# HairInbetween's simulation cache files (core/hair).
+if(TARGET celfx_hair)
+  celfx_add_fuzz_target(interval_file LIBRARIES celfx_hair)
 endif()
