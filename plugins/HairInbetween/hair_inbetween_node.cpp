@@ -382,8 +382,17 @@ class HairInbetweenEffect final : public Effect {
     std::vector<int> b_of_a;
     if (Status s = match_locks_by_name(b_of_a, la, lb, a, b); !s) fail(s);
     if (ctx.aborted()) return;
-    std::string key = "layers";
-    put(key, ka.view.bounds());
+    render_named_locks(ctx, layer, dst, params, "layers", ka.view.bounds(), la, lb, b_of_a, a, b);
+  }
+
+  // Locks found by name in both keys (layers or SVG ids): the interval's
+  // plan, cached by the locks' pixels (`kind` and `frame` keep the two
+  // sources apart), then the key itself or the in-between at ctx.time.
+  void render_named_locks(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params,
+                          const char* kind, const Roi& frame, const std::vector<KeyLock>& la,
+                          const std::vector<KeyLock>& lb, const std::vector<int>& b_of_a, double a, double b) {
+    std::string key = kind;
+    put(key, frame);
     for (const auto* locks : {&la, &lb})
       for (const KeyLock& l : *locks) key += l.name + '\0', put(key, hash_pixels(l.pixels.cview(), 1469598103934665603ull));
     std::shared_ptr<const IntervalPlan> plan = cached_plan(ctx, key, a, b, params, [&](IntervalPlan& p) {
@@ -422,23 +431,7 @@ class HairInbetweenEffect final : public Effect {
     std::vector<int> b_of_a;
     if (Status s = match_locks_by_name(b_of_a, la, lb, a, b); !s) fail(s);
     if (ctx.aborted()) return;
-
-    std::string key = "svg";
-    put(key, frame);
-    for (const auto* locks : {&la, &lb})
-      for (const KeyLock& l : *locks) key += l.name + '\0', put(key, hash_pixels(l.pixels.cview(), 1469598103934665603ull));
-    std::shared_ptr<const IntervalPlan> plan = cached_plan(ctx, key, a, b, params, [&](IntervalPlan& p) {
-      return build_interval_plan_from_locks(p, la, lb, b_of_a, a, b, params, cache_);
-    });
-    write_contours(ctx, params, *plan);
-    const double t = ctx.time;
-    if (t <= a || t >= b || std::round(t) == a || std::round(t) == b) {
-      composite_locks((t <= a || std::round(t) == a) ? la : lb, dst);
-    } else if (Status s = render_interval_frame(*plan, int(std::lround(t - a)), dst, ctx.aborted); !s) {
-      if (s.code() == StatusCode::Aborted) return;
-      fail(s);
-    }
-    if (layer == kMatteLayer) to_matte(dst);
+    render_named_locks(ctx, layer, dst, params, "svg", frame, la, lb, b_of_a, a, b);
   }
 
   // hairMatte: the hair's alpha in every channel (a grey matte in RGB, as

@@ -28,6 +28,7 @@ namespace fs = std::filesystem;
 using celfx::test::CliRun;
 using celfx::test::contains;
 using celfx::test::run_celfx;
+using celfx::test::run_shell;
 
 namespace {
 
@@ -95,17 +96,6 @@ std::string last_line(const std::string& text) {
 
 bool have_openjd() { return !kOpenjd.empty() && ::access(kOpenjd.c_str(), X_OK) == 0; }
 
-CliRun run_shell(const std::string& cmd) {
-  CliRun r;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 // Writes the bundle for `args` (the usual celfx arguments) in dir/bundle,
 // checks it with `openjd check`, runs it with `openjd run` in chunks of 5

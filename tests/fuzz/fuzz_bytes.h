@@ -76,6 +76,11 @@ inline std::vector<std::string> split_bytes(const std::string& text, char sep) {
 /// Aborts (a finding, for libFuzzer and the standalone driver alike) when a
 /// property the target checks does not hold. `what` says which.
 [[noreturn]] void property_failed(const char* what, const std::string& detail);
+
+/// A folder of this process's own under the system's temporary folder
+/// (created by the first call, removed at exit): targets that must hand a
+/// library a file write it there, never anywhere else.
+const std::string& private_temp_dir(const char* tag);
 #define CELFX_FUZZ_CHECK(cond, detail) \
   do {                                 \
     if (!(cond)) ::celfx::fuzz::property_failed(#cond, (detail)); \

@@ -24,15 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path& temp_dir() {
-  static fs::path dir;
-  return dir;
-}
-
-void remove_temp_dir() {
-  std::error_code ec;
-  if (!temp_dir().empty()) fs::remove_all(temp_dir(), ec);
-}
+fs::path temp_dir() { return celfx::fuzz::private_temp_dir("image"); }
 
 }  // namespace
 
@@ -43,11 +35,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   // the default is 32 GB) before they are decoded, as it would any larger
   // corrupt file.
   OIIO::attribute("limits:imagesize_MB", 64);
-  std::error_code ec;
-  std::string tmpl = (fs::temp_directory_path(ec) / "celfx-fuzz-image-XXXXXX").string();
-  if (!mkdtemp(tmpl.data())) std::abort();
-  temp_dir() = tmpl;
-  std::atexit(remove_temp_dir);
+  (void)temp_dir();  // made now, before any input
   return 0;
 }
 

@@ -26,24 +26,12 @@ namespace {
 namespace fs = std::filesystem;
 namespace hi = celfx::hair_inbetween;
 
-fs::path& temp_dir() {
-  static fs::path dir;
-  return dir;
-}
-
-void remove_temp_dir() {
-  std::error_code ec;
-  if (!temp_dir().empty()) fs::remove_all(temp_dir(), ec);
-}
+fs::path temp_dir() { return celfx::fuzz::private_temp_dir("svg"); }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  std::error_code ec;
-  std::string tmpl = (fs::temp_directory_path(ec) / "celfx-fuzz-svg-XXXXXX").string();
-  if (!mkdtemp(tmpl.data())) std::abort();
-  temp_dir() = tmpl;
-  std::atexit(remove_temp_dir);
+  (void)temp_dir();  // made now, before any input
   return 0;
 }
 

@@ -18,13 +18,10 @@ struct CliRun {
   std::string output;  ///< stdout and stderr together
 };
 
-/// Runs `celfx <args>` through the shell (args are quoted by the caller);
-/// `env` is prepended as shell assignments ("NAME=value ...").
-inline CliRun run_celfx(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + " OFX_PLUGIN_PATH='" + std::string(CELFX_BUNDLE_DIR) + "' OCIO= '" +
-                          std::string(CELFX_BIN_DIR) + "/celfx' --no-progress " + args + " 2>&1";
+/// Runs `cmd` through the shell, stdout and stderr together.
+inline CliRun run_shell(const std::string& cmd) {
   CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
   if (!p) return r;
   char buf[4096];
   size_t n;
@@ -33,6 +30,13 @@ inline CliRun run_celfx(const std::string& args, const std::string& env = "") {
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
   return r;
+}
+
+/// Runs `celfx <args>` through the shell (args are quoted by the caller);
+/// `env` is prepended as shell assignments ("NAME=value ...").
+inline CliRun run_celfx(const std::string& args, const std::string& env = "") {
+  return run_shell(env + " OFX_PLUGIN_PATH='" + std::string(CELFX_BUNDLE_DIR) + "' OCIO= '" +
+                   std::string(CELFX_BIN_DIR) + "/celfx' --no-progress " + args);
 }
 
 inline bool contains(const std::string& hay, const std::string& needle) {
