@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -107,7 +108,13 @@ FrameOutcome run_actions(Instance& fx, int t, const Roi& frame) {
 class EveryBundle : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryBundle, ActionsFromSeveralThreadsAnswerAsFromOne) {
-  PluginCache cache;
+  // Kept loaded for the process's life, as hosts keep plugins: unloading
+  // a bundle also unloads the libraries it brought (librsvg's stack), whose
+  // load-time allocations then look leaked to LeakSanitizer.
+  static auto* caches = new std::map<std::string, std::unique_ptr<PluginCache>>();
+  auto& slot = (*caches)[GetParam()];
+  if (!slot) slot = std::make_unique<PluginCache>();
+  PluginCache& cache = *slot;
   cache.add_bundle(GetParam());
   ASSERT_FALSE(cache.plugins().empty()) << GetParam() << " holds no plugin";
   const Roi frame(0, 0, 96, 72);
