@@ -7,8 +7,8 @@
 
 namespace celfx::runner {
 
-FrameWriter::FrameWriter(bool overlap, Done done, size_t max_waiting)
-    : overlap_(overlap), done_(std::move(done)), max_waiting_(std::max<size_t>(1, max_waiting)) {
+FrameWriter::FrameWriter(bool overlap, size_t max_waiting)
+    : overlap_(overlap), max_waiting_(std::max<size_t>(1, max_waiting)) {
   if (overlap_) thread_ = std::thread([this] { run(); });
 }
 
@@ -29,7 +29,6 @@ Status FrameWriter::write_now(int frame, const Write& write) {
   } catch (const std::exception& e) {  // a write must not take the thread, and the run, down
     s = Status::error("frame " + std::to_string(frame) + ": " + e.what());
   }
-  if (s && done_) done_(frame);
   return s;
 }
 

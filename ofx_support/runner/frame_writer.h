@@ -20,15 +20,14 @@ namespace celfx::runner {
 
 class FrameWriter {
  public:
-  /// One frame's writes (its EXR and its previews); the status names the file.
+  /// One frame's writes (its EXR and its previews, then whatever reports it
+  /// done: progress); the status names the file.
   using Write = std::function<Status()>;
-  /// Called on the writer thread after frame `frame` is written whole.
-  using Done = std::function<void(int frame)>;
 
   /// `overlap` false writes each frame in submit() itself (one thread in all).
   /// At most `max_waiting` frames wait behind the one being written, which
   /// bounds the memory held to (max_waiting + 1) frames.
-  explicit FrameWriter(bool overlap, Done done = {}, size_t max_waiting = 1);
+  explicit FrameWriter(bool overlap, size_t max_waiting = 1);
   /// Waits for the frames already given (a caller that stops early on an
   /// error of its own still gets every earlier frame written).
   ~FrameWriter();
@@ -47,7 +46,6 @@ class FrameWriter {
   Status write_now(int frame, const Write& write);
 
   const bool overlap_;
-  const Done done_;
   const size_t max_waiting_;
   std::mutex mutex_;
   std::condition_variable changed_;

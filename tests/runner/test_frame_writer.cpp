@@ -17,7 +17,7 @@ namespace {
 
 struct Log {
   std::mutex mutex;
-  std::vector<int> written, done;
+  std::vector<int> written;
   std::vector<std::thread::id> threads;
 };
 
@@ -35,17 +35,16 @@ FrameWriter::Write writes(Log& log, int frame, bool fails = false) {
 
 class FrameWriterModes : public ::testing::TestWithParam<bool> {};
 
-TEST_P(FrameWriterModes, WritesInOrderAndReportsEachFrameDone) {
+TEST_P(FrameWriterModes, WritesInOrder) {
   Log log;
   {
-    FrameWriter w(GetParam(), [&](int f) { std::lock_guard<std::mutex> l(log.mutex); log.done.push_back(f); });
+    FrameWriter w(GetParam());
     for (int f = 1; f <= 20; ++f) ASSERT_TRUE(w.submit(f, writes(log, f))) << f;
     ASSERT_TRUE(w.finish());
   }
   std::vector<int> all;
   for (int f = 1; f <= 20; ++f) all.push_back(f);
   EXPECT_EQ(log.written, all);
-  EXPECT_EQ(log.done, all);
   for (std::thread::id t : log.threads)
     EXPECT_EQ(t == std::this_thread::get_id(), !GetParam()) << "overlap writes on a thread of its own, else in submit";
 }
@@ -69,7 +68,7 @@ TEST_P(FrameWriterModes, FirstFailureStopsTheRunAndNamesTheFrame) {
 TEST(FrameWriter, DestructionWaitsForEveryFrameGiven) {
   Log log;
   {
-    FrameWriter w(true, {}, 4);
+    FrameWriter w(true, 4);
     for (int f = 1; f <= 6; ++f) ASSERT_TRUE(w.submit(f, writes(log, f)));
   }  // a caller stopping on an error of its own: no finish()
   EXPECT_EQ(log.written, (std::vector<int>{1, 2, 3, 4, 5, 6}));
