@@ -14,9 +14,13 @@
 # can follow in FUZZ_FLAGS. Exits 77 when clang-14 or libFuzzer is missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# Every tests/fuzz/fuzz_<target>.cpp is a target (found, not listed).
+# Every tests/fuzz/fuzz_<target>.cpp that defines LLVMFuzzerTestOneInput is a
+# target (found, not listed; fuzz_support.cpp is not one).
 targets=()
-for f in tests/fuzz/fuzz_*.cpp; do t="${f##*/fuzz_}"; targets+=("${t%.cpp}"); done
+for f in $(grep -l '^extern "C" int LLVMFuzzerTestOneInput' tests/fuzz/fuzz_*.cpp); do
+  t="${f##*/fuzz_}"
+  targets+=("${t%.cpp}")
+done
 which="${1:-all}"
 seconds="${2:-60}"
 if [[ "$which" != all ]]; then
