@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "core/hair/interval_cache.h"
 
+#include "core/hair/byte_writer.h"
+
 #include <cstring>
 #include <exception>
 #include <new>
@@ -16,29 +18,10 @@ static_assert(sizeof(linkage::JointParams) == 9 * 8, "JointParams changed: updat
 static_assert(sizeof(linkage::WindParams) == 7 * 8, "WindParams changed: update interval_cache_key");
 static_assert(sizeof(ConvergenceParams) == 7 * 8, "ConvergenceParams changed: update interval_cache_key");
 
-class KeyWriter {
- public:
-  template <typename T>
-  void put(const T& v) {
-    static_assert(std::is_arithmetic_v<T>, "scalars only");
-    char b[sizeof(T)];
-    std::memcpy(b, &v, sizeof(T));
-    s_.append(b, sizeof(T));
-  }
-  void put(const Vec2& v) {
-    put(v.x());
-    put(v.y());
-  }
-  std::string take() { return std::move(s_); }
-
- private:
-  std::string s_;
-};
-
 }  // namespace
 
 std::string interval_cache_key(const LockKeys& keys, const IntervalParams& p) {
-  KeyWriter w;
+  ByteWriter w;
   for (char c : std::string("celfx.hair.interval.1")) w.put(c);
   for (const auto* key : {&keys.key_a, &keys.key_b}) {
     w.put(std::uint64_t(key->size()));

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "core/hair/interval_file.h"
 
+#include "core/hair/byte_writer.h"
+
 #include <unistd.h>
 
 #include <atomic>
@@ -23,23 +25,6 @@ std::uint64_t fnv1a(std::string_view s) {
   for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
   return h;
 }
-
-class Writer {
- public:
-  template <typename T>
-  void put(const T& v) {
-    static_assert(std::is_arithmetic_v<T>, "scalars only");
-    char b[sizeof(T)];
-    std::memcpy(b, &v, sizeof(T));
-    s_.append(b, sizeof(T));
-  }
-  void u32(size_t n) { put(std::uint32_t(n)); }
-  void bytes(std::string_view b) { s_.append(b.data(), b.size()); }
-  std::string& str() { return s_; }
-
- private:
-  std::string s_;
-};
 
 // Reads from the bytes, every count checked against its bound and against
 // the bytes left before the caller allocates for it.
@@ -73,7 +58,7 @@ class Reader {
 }  // namespace
 
 std::string encode_interval_file(const std::vector<StoredInterval>& entries) {
-  Writer w;
+  ByteWriter w;
   w.bytes(std::string_view(kMagic, sizeof kMagic));
   w.put(kIntervalFileVersion);
   w.u32(entries.size());

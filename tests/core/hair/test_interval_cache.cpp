@@ -8,17 +8,13 @@
 #include <vector>
 
 #include "core/hair/interval_cache.h"
+#include "tests/core/hair/interval_keys.h"
 
 using namespace celfx;
 using namespace celfx::hair;
 
 namespace {
-LockKeys keys_for(double bend) {
-  LockKeys k;
-  k.key_a = {Vec2(0, 0), Vec2(0, -10), Vec2(0, -20), Vec2(0, -30)};
-  k.key_b = {Vec2(0, 0), Vec2(bend, -10), Vec2(2 * bend, -19), Vec2(3 * bend, -28)};
-  return k;
-}
+using test::keys_for;
 }  // namespace
 
 TEST(IntervalCache, ConcurrentRequestsComputeOnce) {

@@ -12,18 +12,14 @@
 #include <fstream>
 
 #include "core/hair/interval_cache.h"
+#include "tests/core/hair/interval_keys.h"
 #include "core/hair/interval_file.h"
 
 using namespace celfx;
 using namespace celfx::hair;
 
 namespace {
-LockKeys keys_for(double bend) {
-  LockKeys k;
-  k.key_a = {Vec2(0, 0), Vec2(0, -10), Vec2(0, -20), Vec2(0, -30)};
-  k.key_b = {Vec2(0, 0), Vec2(bend, -10), Vec2(2 * bend, -19), Vec2(3 * bend, -28)};
-  return k;
-}
+using test::keys_for;
 
 StoredInterval simulated(double bend, const IntervalParams& p) {
   auto r = std::make_shared<IntervalResult>();
