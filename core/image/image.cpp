@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "core/image/image.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace celfx {
@@ -11,6 +12,63 @@ Image image_copy(ConstImageView src) {
   for (int y = src.bounds().y1; y < src.bounds().y2; ++y)
     std::memcpy(dst.pixel(src.bounds().x1, y), src.pixel(src.bounds().x1, y), row);
   return dst;
+}
+
+void Image::crop(const Roi& r) {
+  const Roi keep = roi_intersection(bounds_, r);
+  if (keep == bounds_) return;
+  if (keep.empty()) {
+    *this = Image();
+    return;
+  }
+  // Destination row k starts at k * new_row <= the source row's offset, and
+  // rows go in increasing order, so each move reads ahead of what it writes.
+  const size_t row = size_t(keep.width()) * size_t(nchannels_);
+  float* dst = pixels_.data();
+  for (int y = keep.y1; y < keep.y2; ++y, dst += row) std::memmove(dst, pixel(keep.x1, y), row * sizeof(float));
+  pixels_.resize(size_t(keep.npixels()) * size_t(nchannels_));
+  bounds_ = keep;
+}
+
+namespace {
+
+// Index of the first pixel in [x0, x1) of row y with a channel != 0, or x1.
+int first_nonzero(ConstImageView v, int y, int x0, int x1) {
+  const int nc = v.nchannels();
+  const float* p = v.pixel(x0, y);
+  for (int x = x0; x < x1; ++x, p += nc)
+    for (int c = 0; c < nc; ++c)
+      if (p[c] != 0.0f) return x;
+  return x1;
+}
+
+// Index of the last pixel in [x0, x1) of row y with a channel != 0, or x0 - 1.
+int last_nonzero(ConstImageView v, int y, int x0, int x1) {
+  const int nc = v.nchannels();
+  for (int x = x1 - 1; x >= x0; --x) {
+    const float* p = v.pixel(x, y);
+    for (int c = 0; c < nc; ++c)
+      if (p[c] != 0.0f) return x;
+  }
+  return x0 - 1;
+}
+
+}  // namespace
+
+Roi nonzero_bounds(ConstImageView src) {
+  if (!src.valid()) return Roi();
+  const Roi& b = src.bounds();
+  int y1 = b.y1;
+  while (y1 < b.y2 && first_nonzero(src, y1, b.x1, b.x2) == b.x2) ++y1;
+  if (y1 == b.y2) return Roi();
+  int y2 = b.y2;
+  while (first_nonzero(src, y2 - 1, b.x1, b.x2) == b.x2) --y2;
+  int x1 = b.x2, x2 = b.x1;  // the columns known to hold a value: [x1, x2)
+  for (int y = y1; y < y2; ++y) {
+    x1 = first_nonzero(src, y, b.x1, x1);     // x1 when none
+    x2 = last_nonzero(src, y, x2, b.x2) + 1;  // x2 when none
+  }
+  return Roi(x1, y1, x2, y2);
 }
 
 }  // namespace celfx

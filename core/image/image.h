@@ -103,6 +103,11 @@ class Image {
   ConstImageView view() const { return ConstImageView(pixels_.data(), bounds_, nchannels_, row_bytes()); }
   ConstImageView cview() const { return view(); }
 
+  /// Shrinks the image to `r` intersected with its bounds, keeping those
+  /// pixels where they are in the canonical frame; rows are moved down in
+  /// place (no new allocation). An empty intersection leaves an empty Image.
+  void crop(const Roi& r);
+
   float* pixel(int x, int y) { return view().pixel(x, y); }
   const float* pixel(int x, int y) const { return view().pixel(x, y); }
 
@@ -114,5 +119,14 @@ class Image {
 
 /// Copies `src` into a new Image with the same bounds and channels.
 Image image_copy(ConstImageView src);
+
+/// The smallest region holding every pixel of `src` with a channel that is
+/// not 0 (NaN and Inf count as not 0; -0 counts as 0); empty when there is
+/// none. It reads the zero borders and little more: rows from the bottom and
+/// the top until one is not all zero, then each remaining row from its ends
+/// inwards up to the columns already known to hold a value. Used to write a
+/// node's output over what it covers rather than over its region of
+/// definition, which is a bound computed before any pixel exists.
+Roi nonzero_bounds(ConstImageView src);
 
 }  // namespace celfx

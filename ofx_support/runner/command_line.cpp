@@ -74,6 +74,9 @@ Options:
   --scale S            render scale (proxy), e.g. 0.5: node outputs and the input's
                        layers, resampled (OpenImageIO), as a full render writes them
   --no-proxy-layers    with --scale: node outputs only
+  --keep-data-window   write node outputs over their whole region of definition
+                       (default: over the pixels they cover, zero borders
+                       trimmed; EXR reads zero outside the data window)
   --threads N          threads per node and for file compression (default: all cores)
   --gpu                use the GPU path of nodes that have one
   --plugin-path DIR    search DIR for .ofx.bundle before OFX_PLUGIN_PATH
@@ -119,6 +122,8 @@ Status parse_command_line(Job& dst, const std::vector<std::string>& args) {
       dst.proxy_layers = true;  // the default; kept for scripts that say it
     } else if (a == "--no-proxy-layers") {
       dst.proxy_layers = false;
+    } else if (a == "--keep-data-window") {
+      dst.keep_data_window = true;
     } else if (a == "--no-progress") {
       dst.progress = false;
     } else if (a == "--progress-lines") {

@@ -48,6 +48,7 @@ struct Job {
   std::string node_data_type;             ///< "half", "float" or "": node outputs only
   double scale = 1.0;                     ///< render scale (proxy)
   bool proxy_layers = true;               ///< at scale < 1, write the input layers resampled
+  bool keep_data_window = false;          ///< node outputs over their whole region of definition
   int threads = 0;
   bool verbose = false;
   bool gpu = false;

@@ -255,6 +255,7 @@ int prepare(Render& r, const Job& job) {
     opt.threads = job.threads;
     opt.gpu = job.gpu;
     opt.verbose = job.verbose;
+    opt.keep_data_window = job.keep_data_window;
     if (!job.node_data_type.empty())
       opt.node_storage = job.node_data_type == "half" ? StorageType::Half : StorageType::Float;
     opt.log = [](const std::string& line) { std::cerr << "celfx: " << line << "\n"; };

@@ -447,6 +447,17 @@ Status Pipeline::render_node(Stack& out, Node& node, double time) {
     layer->name = o.name;
     layer->channels = o.channels;
     layer->storage = options_.node_storage.value_or(o.storage);
+    // The region of definition is a bound the node gave before rendering
+    // (ShadowCaster's holds any shadow of any alpha in its Source bounds):
+    // what it covers is often a fraction of it. Zero borders cost a writer
+    // compression time for nothing, and a reader reads zero outside the data
+    // window anyway, so they go; a layer with nothing keeps one pixel, as an
+    // EXR data window cannot be empty.
+    if (!options_.keep_data_window) {
+      const Roi covered = nonzero_bounds(image.cview());
+      const Roi& b = image.bounds();
+      image.crop(covered.empty() ? Roi(b.x1, b.y1, b.x1 + 1, b.y1 + 1) : covered);
+    }
     layer->image = std::move(image);
     if (std::find(out.node_outputs.begin(), out.node_outputs.end(), o.name) == out.node_outputs.end())
       out.node_outputs.push_back(o.name);

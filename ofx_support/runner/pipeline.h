@@ -58,6 +58,9 @@ class Pipeline {
     bool gpu = false;
     bool verbose = false;
     std::optional<StorageType> node_storage;  ///< instead of what each node declares
+    /// Keep node outputs at their region of definition; otherwise each is
+    /// cropped to its non-zero pixels once rendered (nonzero_bounds).
+    bool keep_data_window = false;
     std::function<void(const std::string&)> log;  ///< verbose lines and plugin messages
   };
 

@@ -221,6 +221,38 @@ TEST(CelfxCli, ACroppedCharacterDoesNotMoveTheCamera) {
   EXPECT_EQ(differ, 0);
 }
 
+TEST(CelfxCli, NodeOutputsAreWrittenOverThePixelsTheyCover) {
+  // ShadowCaster's region of definition bounds any shadow of any alpha in its
+  // Source: far more than one small character's shadow. The layers written
+  // are cropped to what the node drew, without losing a pixel, unless
+  // --keep-data-window asks for the whole region.
+  const std::string in = "'" + kData + "/characters/tux_small/walk-0.png' --fx org.celfx.ShadowCaster --node-type float -o ";
+  const std::string tight = out("dw_tight.exr"), whole = out("dw_whole.exr");
+  ASSERT_EQ(run_celfx(in + "'" + tight + "'").code, 0);
+  ASSERT_EQ(run_celfx(in + "'" + whole + "' --keep-data-window").code, 0);
+  const LayerSet t = read(tight), w = read(whole);
+  for (const char* name : {"shadow", "character", "comp"}) {
+    const Layer* lt = t.find(name);
+    const Layer* lw = w.find(name);
+    ASSERT_TRUE(lt && lw) << name;
+    // The file holds one part: each layer reads back over the union window,
+    // so compare the covered pixels of the whole-window run instead.
+    const Roi covered = nonzero_bounds(lw->image.cview());
+    ASSERT_FALSE(covered.empty()) << name;
+    EXPECT_TRUE(t.data_window().contains(covered)) << name;
+    EXPECT_LT(t.data_window().npixels(), w.data_window().npixels()) << name;
+  }
+  // The input layer (rgba) keeps its file's window, the PNG's whole frame.
+  Roi expected = t.display_window;
+  for (const char* name : {"shadow", "character", "comp"}) expected = roi_union(expected, nonzero_bounds(w.find(name)->image.cview()));
+  EXPECT_EQ(t.data_window(), expected) << "the input's window and what every node layer covers";
+  test::CompareResult cmp;
+  test::CompareThresholds exact;
+  exact.fail = 0;
+  ASSERT_TRUE(test::compare_layer_sets(cmp, t, w, exact).is_ok());
+  EXPECT_TRUE(cmp.pass) << cmp.report();
+}
+
 TEST(CelfxCli, SameOutputOnAnyThreadCount) {
   const std::string a = out("t1.exr"), b = out("t2.exr");
   const std::string in = "'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur size=7,5 -o ";
