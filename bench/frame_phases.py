@@ -9,9 +9,10 @@ Runs, interleaved (median of --runs each):
   celfx today     what celfx did before multi-plane: one render per output
                   layer, float outputs, each frame written before the next
                   renders (CELFX_HOST_NO_MULTIPLANE=1 CELFX_NO_WRITE_OVERLAP=1,
-                  --node-type float)
+                  --node-type float, --keep-data-window: outputs written
+                  over the node's whole region of definition)
   celfx float     one render per frame, float outputs, frame N written while
-                  frame N+1 renders
+                  frame N+1 renders, outputs over the pixels they cover
   celfx default   one render per frame, layers as the node declares (half)
 Prints celfx's per-frame phases (read, colour, host copies, render, write;
 from `celfx -v`), the ratios to oiiotool and the speed-up of the defaults over
@@ -73,7 +74,7 @@ def main():
             "oiiotool": ([args.oiiotool, "--threads", str(args.threads), "--frames", f"1-{last}", p("char.#.exr"),
                           p("plate.#.exr"), "--chappend", "--dup", "--chappend", "--chnames", CHANNELS, "-d",
                           "float", "--compression", "zip", "-o", p("oiio.#.exr")], env),
-            "celfx today": (celfx + ["--node-type", "float", "-o", p("today.####.exr")], legacy),
+            "celfx today": (celfx + ["--node-type", "float", "--keep-data-window", "-o", p("today.####.exr")], legacy),
             "celfx float": (celfx + ["--node-type", "float", "-o", p("float.####.exr")], env),
             "celfx default": (celfx + ["-o", p("default.####.exr")], env),
         }
