@@ -745,9 +745,10 @@ Status write_layers_impl(const std::string& path, const LayerSet& src, const Wri
       }
       OutPart p;
       p.bounds = l.image.bounds();
-      p.spec = make_exr_spec(p.bounds, disp, chans, std::vector<StorageType>(chans.size(), l.storage));
+      const StorageType stored_as = opt.storage.value_or(l.storage);
+      p.spec = make_exr_spec(p.bounds, disp, chans, std::vector<StorageType>(chans.size(), stored_as));
       finish_spec(p.spec, &l);
-      p.runs.push_back(OutRun{l.image.view(), 0, l.storage});
+      p.runs.push_back(OutRun{l.image.view(), 0, stored_as});
       p.where = "part " + std::to_string(i) + " " + in_quotes(l.name) + ": ";
       parts.push_back(std::move(p));
     }
@@ -759,7 +760,8 @@ Status write_layers_impl(const std::string& path, const LayerSet& src, const Wri
     std::map<std::string, std::string> owner;
     for (size_t i = 0; i < src.layers.size(); ++i) {
       const Layer& l = src.layers[i];
-      p.runs.push_back(OutRun{l.image.view(), int(chans.size()), l.storage});
+      const StorageType stored_as = opt.storage.value_or(l.storage);
+      p.runs.push_back(OutRun{l.image.view(), int(chans.size()), stored_as});
       for (size_t c = 0; c < l.channels.size(); ++c) {
         const std::string full = l.exr_channel_name(c);
         auto [it, fresh] = owner.emplace(full, l.name);
@@ -767,7 +769,7 @@ Status write_layers_impl(const std::string& path, const LayerSet& src, const Wri
           return Status::bad_param(file + ": channel " + in_quotes(full) + " comes from both layer " + in_quotes(it->second) +
                                    " and layer " + in_quotes(l.name));
         chans.push_back(full);
-        storage.push_back(l.storage);
+        storage.push_back(stored_as);
       }
     }
     p.spec = make_exr_spec(p.bounds, disp, chans, storage);

@@ -32,6 +32,7 @@
 //    attributes shared by every part go to LayerSet::metadata, the rest to
 //    the Layer::metadata of the layers of their part.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,8 @@ struct WriteOptions {
   /// layer's bounds). Otherwise one part whose data window is the union of the
   /// layers' bounds, layers with smaller bounds padded with zeros.
   bool multipart = false;
+  /// EXR: every channel stored so, whatever each layer's Layer::storage says.
+  std::optional<StorageType> storage;
   /// Non-EXR files: bits per channel, 8 or 16 (JPEG: 8 only).
   int bits = 8;
   /// JPEG quality, 1..100.

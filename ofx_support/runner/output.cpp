@@ -47,10 +47,8 @@ Status write_frame(const std::string& path, const LayerSet& frame, const std::st
   if (!is_exr(path)) return write_preview(path, frame, layer);
   WriteOptions wo;
   wo.compression = options.compression;
-  if (options.data_type.empty()) return write_layers(path, frame, wo);
-  LayerSet typed = frame;
-  for (Layer& l : typed.layers) l.storage = options.data_type == "half" ? StorageType::Half : StorageType::Float;
-  return write_layers(path, typed, wo);
+  if (!options.data_type.empty()) wo.storage = options.data_type == "half" ? StorageType::Half : StorageType::Float;
+  return write_layers(path, frame, wo);
 }
 
 }  // namespace celfx::runner

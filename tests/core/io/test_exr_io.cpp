@@ -121,6 +121,31 @@ TEST(ExrIo, MultiPartRoundTripKeepsEachDataWindow) {
   expect_no_temp_files(dir);
 }
 
+TEST(ExrIo, StorageOptionOverridesEveryLayer) {
+  const std::string dir = fresh_out_dir("storage_option");
+  const LayerSet src = synthetic_frame();  // half and float layers
+  for (StorageType want : {StorageType::Half, StorageType::Float}) {
+    for (bool multipart : {false, true}) {
+      SCOPED_TRACE(std::string(want == StorageType::Half ? "half" : "float") + (multipart ? ", multipart" : ""));
+      const std::string path = dir + "/frame.exr";
+      WriteOptions opt;
+      opt.storage = want;
+      opt.multipart = multipart;
+      ASSERT_TRUE(write_layers(path, src, opt));
+      LayerSet got;
+      ASSERT_TRUE(read_layers(got, path));
+      ASSERT_EQ(got.layers.size(), src.layers.size());
+      for (const Layer& l : got.layers) EXPECT_EQ(l.storage, want) << l.name;
+      // Float keeps every value; half rounds each to the nearest half.
+      for (const Layer& l : src.layers) {
+        Layer stored = l;
+        stored.storage = want;
+        EXPECT_EQ(compare_layer(stored, *got.find(l.name)), 0) << l.name;
+      }
+    }
+  }
+}
+
 TEST(ExrIo, LossyCompressionStillReadsBack) {
   const std::string dir = fresh_out_dir("lossy");
   const LayerSet src = synthetic_frame();
