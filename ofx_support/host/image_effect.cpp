@@ -258,21 +258,37 @@ OfxStatus input_image(ClipHandle* clip, ActionContext* ctx, double time, const O
 
   auto* img = new (std::nothrow) ImageHandle("image of clip '" + clip->name + "'", inst);
   if (!img) return kOfxStatErrMemory;
-  img->storage.reset(new (std::nothrow) float[total]);
-  if (!img->storage) {
-    delete img;
-    return kOfxStatErrMemory;
+  float* origin = nullptr;
+  std::ptrdiff_t row_bytes = 0;
+  // At full scale, with the frame's own layout and channel count, the plugin
+  // reads the frame's pixels where they are: input images are read-only to
+  // plugins (OFX), and a 1080p RGBA copy is ~10 ms a clip a frame. The test
+  // layouts (padding, top-down) and strict mode, which must not show pixels
+  // outside the declared RoI, keep the copy.
+  const bool in_place = sx == 1.0 && sy == 1.0 && !strict && pad == 0 && !layout.top_down &&
+                        nc == pixels->nchannels() && pixels->bounds().contains(bounds);
+  if (in_place) {
+    img->shared = pixels;
+    origin = const_cast<float*>(pixels->pixel(bounds.x1, bounds.y1));
+    row_bytes = pixels->row_bytes();
+  } else {
+    img->storage.reset(new (std::nothrow) float[total]);
+    if (!img->storage) {
+      delete img;
+      return kOfxStatErrMemory;
+    }
+    // Row padding stays NaN, so a plugin that reads it shows.
+    if (pad) std::fill(img->storage.get(), img->storage.get() + total, std::numeric_limits<float>::quiet_NaN());
+    const std::ptrdiff_t rb = std::ptrdiff_t(row_floats * sizeof(float));
+    origin = img->storage.get();
+    row_bytes = rb;
+    if (layout.top_down) {
+      origin += row_floats * size_t(bounds.height() - 1);
+      row_bytes = -rb;
+    }
+    celfx::ImageView view(origin, bounds, nc, row_bytes);
+    resample_into(pixels->cview(), sx, sy, view);
   }
-  std::fill(img->storage.get(), img->storage.get() + total, std::numeric_limits<float>::quiet_NaN());
-  const std::ptrdiff_t rb = std::ptrdiff_t(row_floats * sizeof(float));
-  float* origin = img->storage.get();
-  std::ptrdiff_t row_bytes = rb;
-  if (layout.top_down) {
-    origin += row_floats * size_t(bounds.height() - 1);
-    row_bytes = -rb;
-  }
-  celfx::ImageView view(origin, bounds, nc, row_bytes);
-  resample_into(pixels->cview(), sx, sy, view);
 
   img->set_pointer(kOfxImagePropData, origin);
   set_rect(*img, kOfxImagePropBounds, bounds);

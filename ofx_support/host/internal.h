@@ -444,6 +444,9 @@ class ImageHandle : public PropertySet {
   ~ImageHandle() override;
   static ImageHandle* from(OfxPropertySetHandle h);  ///< nullptr unless a live image
   std::unique_ptr<float[]> storage;  ///< null for the output image (caller's memory)
+  /// An input image handed out without a copy: the frame's own pixels, kept
+  /// alive while the plugin holds the image (storage is then null).
+  std::shared_ptr<const celfx::Image> shared;
   ActionContext* owner = nullptr;
 };
 
