@@ -21,6 +21,7 @@ PropertySet& host_props() {
   static PropertySet* ps = [] {
     auto* p = new PropertySet(SetKind::Host, "host property set");
     define_host_props(*p);
+    p->set_read_only_to_plugin(true);
     return p;
   }();
   return *ps;

@@ -74,6 +74,7 @@ std::unordered_set<const void*>& live_images() {  // image handles
 
 ImageHandle::ImageHandle(std::string what, MessageSink* sink) : PropertySet(SetKind::Image, std::move(what), sink) {
   define_image_props(*this);
+  set_read_only_to_plugin(true);
   std::lock_guard<std::mutex> lock(g_images_mutex);
   live_images().insert(handle());
 }

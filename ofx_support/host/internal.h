@@ -141,6 +141,11 @@ class PropertySet {
   void set_doubles(const std::string& name, const std::vector<double>& values);
   void set_strings(const std::string& name, const std::vector<std::string>& values);
 
+  /// A set the plugin may read but not change (the host's own description,
+  /// images): every propSet and propReset on it is kOfxStatErrValue, warned
+  /// once per property.
+  void set_read_only_to_plugin(bool on) { read_only_to_plugin_ = on; }
+
   // --- the property suite (plugin side)
   OfxStatus ofx_set(const char* name, int index, PropType t, const void* value);
   OfxStatus ofx_set_n(const char* name, int count, PropType t, const void* values);
@@ -163,6 +168,7 @@ class PropertySet {
   SetKind kind_;
   std::string what_;
   MessageSink* sink_;
+  bool read_only_to_plugin_ = false;
   mutable std::mutex mutex_;
   std::map<std::string, Property, std::less<>> props_;
 };

@@ -260,6 +260,13 @@ OfxStatus PropertySet::check_plugin_access(const char* name, PropType t, Propert
     }
     return kOfxStatErrValue;
   }
+  if (setting && read_only_to_plugin_) {
+    if (sink_)
+      sink_->warn_once(std::string("read-only:") + what_ + ":" + name,
+                       "plugin set property '" + std::string(name) + "' of " + what_ +
+                           ", which plugins may only read (kOfxStatErrValue)");
+    return kOfxStatErrValue;
+  }
   return kOfxStatOK;
 }
 
@@ -358,6 +365,7 @@ OfxStatus PropertySet::ofx_reset(const char* name) {
   std::lock_guard<std::mutex> lock(mutex_);
   Property* p = find_locked(name);
   if (!p) return kOfxStatErrUnknown;
+  if (read_only_to_plugin_) return kOfxStatErrValue;
   if (p->defaults) {
     auto defaults = p->defaults;
     *p = *defaults;

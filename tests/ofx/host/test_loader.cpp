@@ -247,6 +247,16 @@ TEST(Host, PropertySetDescribesTheHost) {
   EXPECT_EQ(n, 2);
   ASSERT_EQ(ps->propGetString(host->host, kOfxImageEffectPropSupportedPixelDepths, 0, &s), kOfxStatOK);
   EXPECT_STREQ(s, kOfxBitDepthFloat);
+  // Plugins read the host's description; they cannot change it for the
+  // plugins loaded after them.
+  EXPECT_EQ(ps->propSetString(host->host, kOfxPropName, 0, "evil"), kOfxStatErrValue);
+  EXPECT_EQ(ps->propSetInt(host->host, kOfxImageEffectPropSupportsTiles, 0, 0), kOfxStatErrValue);
+  const int zeros[2] = {0, 0};
+  EXPECT_EQ(ps->propSetIntN(host->host, kOfxPropAPIVersion, 2, zeros), kOfxStatErrValue);
+  EXPECT_EQ(ps->propReset(host->host, kOfxPropName), kOfxStatErrValue);
+  ASSERT_EQ(ps->propGetString(host->host, kOfxPropName, 0, &s), kOfxStatOK);
+  EXPECT_STREQ(s, "org.celfx.host");
+  EXPECT_EQ(get_int(kOfxImageEffectPropSupportsTiles), 1);
 }
 
 TEST(Host, PropertySuiteIsStrict) {
