@@ -306,12 +306,23 @@ void group_channels(const ImageSpec& spec, int part, bool exr, bool multipart, c
       sc = split_exr_channel_name(full);
       if (multipart && full.find('.') == std::string::npos) sc.layer = part_name;
     }
+    // A channel whose layer already holds one of that name (bare "R" and
+    // "rgba.R" in one file) goes to the first of "<layer>_2", "<layer>_3",
+    // ... that does not, so every channel is kept and the set can be written
+    // back.
     PlanLayer* pl = nullptr;
-    for (size_t i = first; i < out.size(); ++i)
-      if (out[i].name == sc.layer) pl = &out[i];
-    if (!pl) {
-      out.push_back(PlanLayer{sc.layer, part, {}, {}});
-      pl = &out.back();
+    for (int n = 1; !pl; ++n) {
+      const std::string name = n == 1 ? sc.layer : sc.layer + "_" + std::to_string(n);
+      for (size_t i = first; i < out.size() && !pl; ++i)
+        if (out[i].name == name) pl = &out[i];
+      if (pl && std::find(pl->short_names.begin(), pl->short_names.end(), sc.channel) != pl->short_names.end()) {
+        pl = nullptr;
+        continue;
+      }
+      if (!pl) {
+        out.push_back(PlanLayer{name, part, {}, {}});
+        pl = &out.back();
+      }
     }
     pl->file_channels.push_back(c);
     pl->short_names.push_back(sc.channel);
@@ -697,7 +708,10 @@ Status write_layers_impl(const std::string& path, const LayerSet& src, const Wri
   if (src.layers.empty()) return Status::bad_param(file + ": no layers to write");
   for (size_t i = 0; i < src.layers.size(); ++i) {
     const Layer& l = src.layers[i];
-    if (l.name.empty()) return Status::bad_param(file + ": layer #" + std::to_string(i) + " has no name");
+    // A layer with no name (read from a channel ".R") is written ".R" again;
+    // a part needs a name.
+    if (l.name.empty() && opt.multipart)
+      return Status::bad_param(file + ": layer #" + std::to_string(i) + " has no name (a part needs one)");
     if (l.image.empty()) return Status::bad_param(file + ": " + layer_label(l, i) + " has no pixels");
     if (l.channels.size() != size_t(l.image.nchannels()))
       return Status::bad_param(file + ": " + layer_label(l, i) + " names " + std::to_string(l.channels.size()) +

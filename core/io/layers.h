@@ -19,7 +19,10 @@
 //    un-prefixed channel forms its own layer named after the channel,
 //    lower-cased ("Y" -> layer "y").
 //  * Channels that map to the same layer name join that layer, in file order;
-//    layers are listed in the order their first channel appears.
+//    layers are listed in the order their first channel appears. A channel
+//    whose layer already holds one of that name (bare "R" beside "rgba.R")
+//    goes to "<layer>_2" ("_3", ...), so every channel is kept.
+//  * ".R" (an empty prefix) forms a layer with no name, written ".R" again.
 //  * Multi-part files: a part's channels are named as above, except that the
 //    part's un-prefixed channels (R, G, B, A, Z, ...) form one layer named
 //    after the part. When the same layer name comes out of several parts (the

@@ -146,6 +146,52 @@ TEST(ExrIo, StorageOptionOverridesEveryLayer) {
   }
 }
 
+TEST(ExrIo, ClashingAndUnnamedChannelsReadAndWriteBack) {
+  // Bare R/G/B/A beside rgba.R/G/B/A, and ".Y" (no layer name): every
+  // channel is read, and what is read writes back to the same layers.
+  const std::string dir = fresh_out_dir("clashing_names");
+  const std::string path = dir + "/clash.exr", again = dir + "/again.exr";
+  const std::vector<std::string> names = {"R", "G", "B", "A", "rgba.R", "rgba.G", "rgba.B", "rgba.A", ".Y"};
+  {
+    OIIO::ImageSpec spec(4, 3, int(names.size()), OIIO::TypeFloat);
+    spec.channelnames = names;
+    spec.alpha_channel = 3;
+    std::vector<float> px(size_t(4 * 3) * names.size());
+    for (size_t i = 0; i < px.size(); ++i) px[i] = float(i % names.size()) + 0.5f;  // channel k holds k + 0.5
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out && out->open(path, spec));
+    ASSERT_TRUE(out->write_image(OIIO::TypeFloat, px.data()));
+    ASSERT_TRUE(out->close());
+  }
+  LayerSet got;
+  ASSERT_TRUE(read_layers(got, path));
+  const Layer* main = got.find("rgba");
+  const Layer* second = got.find("rgba_2");
+  const Layer* unnamed = got.find("");
+  ASSERT_TRUE(main && second && unnamed);
+  EXPECT_EQ(got.layers.size(), 3u);
+  EXPECT_EQ(main->channels, (std::vector<std::string>{"R", "G", "B", "A"}));
+  EXPECT_EQ(second->channels, (std::vector<std::string>{"R", "G", "B", "A"}));
+  EXPECT_EQ(unnamed->channels, (std::vector<std::string>{"Y"}));
+  EXPECT_EQ(main->image.pixel(1, 1)[0], 0.5f);     // bare R
+  EXPECT_EQ(second->image.pixel(1, 1)[0], 4.5f);   // rgba.R
+  EXPECT_EQ(unnamed->image.pixel(1, 1)[0], 8.5f);  // .Y
+  ASSERT_TRUE(write_layers(again, got));
+  LayerSet back;
+  ASSERT_TRUE(read_layers(back, again));
+  ASSERT_EQ(back.layers.size(), got.layers.size());
+  for (const Layer& l : got.layers) {
+    const Layer* b = back.find(l.name);
+    ASSERT_NE(b, nullptr) << l.name;
+    EXPECT_EQ(compare_layer(l, *b), 0) << l.name;
+  }
+  WriteOptions parts;
+  parts.multipart = true;
+  const Status st = write_layers(dir + "/parts.exr", got, parts);
+  EXPECT_FALSE(st);
+  EXPECT_NE(st.message().find("has no name"), std::string::npos) << st.message();
+}
+
 TEST(ExrIo, LossyCompressionStillReadsBack) {
   const std::string dir = fresh_out_dir("lossy");
   const LayerSet src = synthetic_frame();
