@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "core/skeleton/distance_transform.h"
 #include "core/skeleton/skeleton_graph.h"
@@ -166,7 +167,80 @@ double mean_radius(const std::vector<double>& r, size_t from, size_t to) {
   return to > from ? s / double(to - from) : 0.0;
 }
 
+// The trunk re-rooted at `root`: cut at its point nearest the root (the
+// first of equals), the root joined to it by a straight run of points about
+// a pixel apart (a root within half a pixel of it replaces it).
+int reroot_trunk(Polyline& trunk, std::vector<double>& radius, const Vec2& root) {
+  if (trunk.empty()) return 0;
+  size_t k = 0;
+  for (size_t i = 1; i < trunk.size(); ++i)
+    if ((trunk[i] - root).squaredNorm() < (trunk[k] - root).squaredNorm()) k = i;
+  const double off = (trunk[k] - root).norm();
+  // A root off the trunk (a corner of a cut end) joins it as far along as
+  // it is off it: the first link leans into the lock instead of standing
+  // across it as a short stub.
+  if (off >= 0.5)
+    for (double along = 0; k + 2 < trunk.size() && along < off; ++k) along += (trunk[k + 1] - trunk[k]).norm();
+  const int joins = int(k);
+  const double gap = (trunk[k] - root).norm();
+  Polyline t;
+  std::vector<double> r;
+  const double rk = k < radius.size() ? radius[k] : 0.0;
+  if (gap < 0.5) {
+    t.push_back(root);
+    r.push_back(rk);
+    ++k;
+  } else {
+    const int steps = std::max(1, int(std::lround(gap)));
+    for (int s = 0; s < steps; ++s) {
+      t.push_back(root + (double(s) / steps) * (trunk[k] - root));
+      r.push_back(rk);
+    }
+  }
+  t.insert(t.end(), trunk.begin() + std::ptrdiff_t(k), trunk.end());
+  if (k <= radius.size()) r.insert(r.end(), radius.begin() + std::ptrdiff_t(std::min(k, radius.size())), radius.end());
+  trunk = std::move(t);
+  radius = std::move(r);
+  return joins;
+}
+
+// The unit direction of `p` at index i (towards its end), over a few points.
+Vec2 direction_at(const Polyline& p, size_t i) {
+  if (p.size() < 2) return Vec2(0, -1);
+  const size_t a = i >= 2 ? i - 2 : 0, b = std::min(p.size() - 1, i + 3);
+  Vec2 d = p[b] - p[a];
+  if (d.norm() < 1e-9) d = p.back() - p.front();
+  return d.norm() < 1e-9 ? Vec2(0, -1) : Vec2(d.normalized());
+}
+
+// Index and point at arclength fraction f of p.
+std::pair<size_t, Vec2> at_fraction(const Polyline& p, double f) {
+  const double total = polyline_length(p);
+  double walked = 0;
+  for (size_t i = 1; i < p.size(); ++i) {
+    const double l = (p[i] - p[i - 1]).norm();
+    if (walked + l >= f * total && l > 0) return {i - 1, p[i - 1] + ((f * total - walked) / l) * (p[i] - p[i - 1])};
+    walked += l;
+  }
+  return {p.empty() ? 0 : p.size() - 1, p.empty() ? Vec2(0, 0) : p.back()};
+}
+
 }  // namespace
+
+Vec2 corresponding_root(const Skeleton& a, const Skeleton& b) {
+  const Polyline& ta = a.grown_trunk.empty() ? a.trunk : a.grown_trunk;
+  if (ta.empty() || b.trunk.empty()) return b.trunk.empty() ? a.root : b.trunk.front();
+  const size_t ja = std::min(size_t(std::max(0, a.root_joins)), ta.size() - 1);
+  double along = 0;
+  for (size_t i = 1; i <= ja; ++i) along += (ta[i] - ta[i - 1]).norm();
+  const double total = polyline_length(ta);
+  const double f = total > 0 ? along / total : 0.0;
+  const Vec2 ua = direction_at(ta, ja), na(-ua.y(), ua.x());
+  const Vec2 off = a.root - ta[ja];
+  const auto [jb, pb] = at_fraction(b.trunk, f);
+  const Vec2 ub = direction_at(b.trunk, jb), nb(-ub.y(), ub.x());
+  return pb + off.dot(ua) * ub + off.dot(na) * nb;
+}
 
 Status extract_skeleton(Skeleton& out, ConstImageView mask, int channel, const SkeletonParams& params) {
   MaskGrid grid;
@@ -237,8 +311,16 @@ Status extract_skeleton(Skeleton& out, const MaskGrid& grid, const SkeletonParam
   }
   auto centre = [&](int c) { return shape.centre(c % w, c / w); };
   bool flip = false;
-  if (params.root_hint) {
-    flip = (centre(path.back()) - *params.root_hint).norm() < (centre(path.front()) - *params.root_hint).norm();
+  std::optional<Vec2> root = params.root;
+  if (root && params.root_on_contour && !out.contour.empty()) {
+    size_t best = 0;
+    for (size_t i = 1; i < out.contour.size(); ++i)
+      if ((out.contour[i] - *root).squaredNorm() < (out.contour[best] - *root).squaredNorm()) best = i;
+    root = out.contour[best];
+  }
+  const std::optional<Vec2> hint = root ? root : params.root_hint;
+  if (hint) {
+    flip = (centre(path.back()) - *hint).norm() < (centre(path.front()) - *hint).norm();
   } else {
     std::vector<double> r;
     for (int c : path) r.push_back(radius[size_t(c)]);
@@ -257,6 +339,11 @@ Status extract_skeleton(Skeleton& out, const MaskGrid& grid, const SkeletonParam
     std::reverse(out.trunk_radius.begin(), out.trunk_radius.end());
   }
   smooth_polyline(out.trunk);
+  if (root) {
+    out.grown_trunk = out.trunk;
+    out.root_joins = reroot_trunk(out.trunk, out.trunk_radius, *root);
+  }
+  out.root = out.trunk.front();
 
   // 7. The joints: DCE of the open trunk.
   DceParams jp;

@@ -61,6 +61,17 @@ struct SkeletonParams {
   /// first. Without one, the thicker end (larger mean EDT radius over its
   /// first tenth) is the root: locks taper to their tips.
   std::optional<Vec2> root_hint;
+  /// The lock's root, where it hangs from the head: the trunk then starts
+  /// exactly there, so the first joint is this point. The trunk's end
+  /// nearer it comes first (as root_hint, which it replaces), the trunk is
+  /// cut at its point nearest the root, and a straight run of about one
+  /// point per pixel joins the root to that point. Meant for a point in the
+  /// lock (a cell of the mask); see root_on_contour.
+  std::optional<Vec2> root;
+  /// With root: the root is the contour point (boundary cell centre)
+  /// nearest to `root` instead of `root` itself (HairInbetween's automatic
+  /// root: the contour point nearest the head anchor).
+  bool root_on_contour = false;
 };
 
 struct Skeleton {
@@ -69,11 +80,24 @@ struct Skeleton {
   std::vector<Polyline> branches;     ///< the pruned skeleton, node to node
   Polyline trunk;                     ///< root to tip, about one point per pixel, smoothed
   std::vector<double> trunk_radius;   ///< EDT radius at each trunk point's cell (pixels)
+  Vec2 root{0, 0};                    ///< trunk.front(): params.root where one was given
+  /// With params.root: the trunk as grown, before re-rooting, and the index
+  /// into it where the root's run joins it (what corresponding_root maps).
+  Polyline grown_trunk;
+  int root_joins = 0;
   Polyline joints;                    ///< DCE of the trunk, root first; joint_count
                                       ///< of them (fewer only when the trunk has fewer points)
   std::vector<int> joint_trunk_index; ///< index into trunk of each joint
   DseReport pruning;                  ///< what DSE removed
 };
+
+/// The point of another drawing of the same lock (`b`, its skeleton grown
+/// without a root) that corresponds to `a`'s root: `a`'s root in the frame
+/// of its grown trunk where the root's run joins it (the arclength fraction
+/// there, and the offset along and across the trunk's direction), placed at
+/// the same fraction of `b`'s trunk in `b`'s frame. Two keys of a lock then
+/// hang from the same place on it. `a` must have been grown with a root.
+Vec2 corresponding_root(const Skeleton& a, const Skeleton& b);
 
 /// The skeleton of the pixels of `mask` whose channel `channel` is > 0.5.
 /// Fails on an empty mask, a bad channel or bad parameters.

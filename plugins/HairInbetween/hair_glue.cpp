@@ -434,10 +434,31 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
                                  ") of lock '" + r->lock +
                                  "' is outside the lock in key frame " + frame_name(fr) + " (" +
                                  lock_name(*lock, key, fr) + ", first pixel at " + at(lock->top_left) + ")");
-    sp.root_hint = ra ? ra->at : anchor_a;
+    // The root, where the lock hangs from the head: the trunk, and so the
+    // linkage, starts there. Key A's is the given point (the contour point
+    // nearest it when it lies just off the lock) or the contour point
+    // nearest the anchor; key B's the given point, or else the place of B's
+    // lock that corresponds to A's root (skeleton::corresponding_root), so
+    // that both keys hang from the same place on the lock.
+    auto set_root = [&sp](const Vec2& root, bool exact, const KeyLock& lock) {
+      const float* m = lock.mask.cview().pixel_checked(int(std::floor(root.x())), int(std::floor(root.y())));
+      sp.root = root;
+      sp.root_on_contour = !(exact && m && m[0] > 0.5f);
+    };
+    set_root(ra ? ra->at : anchor_a, ra != nullptr, la[i]);
     if (Status s = skeleton::extract_skeleton(sa, la[i].mask.cview(), 0, sp); !s)
       return Status::bad_input(lock_name(la[i], i, frame_a) + ": skeleton: " + s.message());
-    sp.root_hint = rb ? rb->at : anchor_b;
+    if (rb) {
+      set_root(rb->at, true, lb[j]);
+    } else {
+      skeleton::SkeletonParams grown = sp;
+      grown.root.reset();
+      grown.root_hint = anchor_b;
+      skeleton::Skeleton gb;
+      if (Status s = skeleton::extract_skeleton(gb, lb[j].mask.cview(), 0, grown); !s)
+        return Status::bad_input(lock_name(lb[j], j, frame_b) + ": skeleton: " + s.message());
+      set_root(skeleton::corresponding_root(sa, gb), ra != nullptr, lb[j]);
+    }
     if (Status s = skeleton::extract_skeleton(sb, lb[j].mask.cview(), 0, sp); !s)
       return Status::bad_input(lock_name(lb[j], j, frame_b) + ": skeleton: " + s.message());
     if (sa.joints.size() < 2 || sb.trunk.size() < 2)

@@ -29,8 +29,9 @@ struct ImpulseSpec {
   Vec2 impulse{0, 0};
 };
 
-/// A lock's root given by the user (lockRoots): the lock's trunk end
-/// nearer `at` is its root, instead of the end nearer the head anchor.
+/// A lock's root given by the user (lockRoots): the lock's trunk, and so
+/// its linkage, starts at `at` (the contour point nearest it when `at` lies
+/// just off the lock), instead of the contour point nearest the anchor.
 struct LockRoot {
   std::string lock;   ///< a layer or SVG id, or "1", "2", ... for key A's alpha regions in reading order
   double key = 0;     ///< the key frame it applies to

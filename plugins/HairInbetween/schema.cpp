@@ -147,7 +147,8 @@ EffectDesc describe() {
                              "Keys then only sets the format."));
   p.push_back(ParamDesc::boolean(kAutoAnchor, "Auto Anchor", true).on_page(kPageKeys)
                   .with_hint("The head anchor is the top centre of the union of the locks of each key. Off: "
-                             "the Anchor below. A lock's root is its skeleton end nearer the anchor."));
+                             "the Anchor below. A lock's root (where its linkage starts) is its contour point nearest the "
+                             "anchor in key A, and the same place on the lock in key B."));
   p.push_back(ParamDesc::real2d(kAnchor, "Anchor", 0, 0).spatial(Spatial::Position).on_page(kPageKeys)
                   .with_hint("The head, in pixels, when Auto Anchor is off. Animate it to move the head: it is "
                              "read at every simulated frame of the interval, and the roots follow it (moving "
@@ -156,8 +157,10 @@ EffectDesc describe() {
                   .with_hint("Roots given per lock, instead of the anchor: 'lock=x,y' entries separated by ';' "
                              "(pixels as Anchor: origin bottom left, y up), 'lock@frame=x,y' for one key only. A "
                              "lock is named by its layer or SVG id, or by its number (1, 2, ...: key A's alpha "
-                             "regions in reading order). The lock's skeleton end nearer the point is its root; "
-                             "the point must lie on the lock."));
+                             "regions in reading order). The lock's linkage starts at the point (its first joint "
+                             "stays there while the head is still); the point must lie on the lock (within 2 px; "
+                             "just off it, the nearest contour point). A lock given a root for one key only takes, "
+                             "in the other key, the same place on its lock."));
   p.push_back(ParamDesc::string(kContourExport, "Contour Export", "").on_page(kPageKeys).not_animated()
                   .with_hint("For vector pipelines: a path pattern with a frame token, e.g. 'out/contours.####'; "
                              "each rendered frame also writes <pattern>.svg (one closed path per lock, id = the "

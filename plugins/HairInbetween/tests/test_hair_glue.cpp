@@ -11,6 +11,7 @@
 #include <iterator>
 
 #include "core/io/exr_io.h"
+#include "core/skeleton/skeleton.h"
 #include "plugins/HairInbetween/hair_glue.h"
 #include "plugins/HairInbetween/tests/keys.h"
 
@@ -184,9 +185,9 @@ TEST(HairGlue, DataKeysSkeletonsAndFrames) {
   out << "]}\n";
 }
 
-// Roots: the trunk end nearer the head anchor, by default the top centre
-// of the locks (the roots at the top); an anchor below the locks roots
-// them at their tips instead.
+// Roots: the contour point nearest the head anchor, by default the top
+// centre of the locks (the roots at the top); an anchor below the locks
+// roots them at their tips instead.
 TEST(HairGlue, RootsFollowTheAnchor) {
   auto a = draw_keys(hair_test::hanging()), b = draw_keys(hair_test::blown());
   hair::IntervalCache cache;
@@ -258,8 +259,9 @@ TEST(HairGlue, EachLayerIsOneLock) {
   EXPECT_NE(two.message().find("2 channels"), std::string::npos) << two.message();
 }
 
-// lockRoots: a root given per lock (and key) picks the skeleton end nearer
-// it; one off the lock, or for a lock that is not there, is a clear error.
+// lockRoots: a root given per lock (and key) is where its trunk starts
+// (here at the tips); one off the lock, or for a lock that is not there, is
+// a clear error.
 TEST(HairGlue, GivenRootsPickTheEnd) {
   auto a = draw_keys(hair_test::hanging()), b = draw_keys(hair_test::blown());
   hair::IntervalCache cache;
@@ -400,4 +402,48 @@ TEST(HairGlue, ContoursForVectorPipelines) {
   const Status bad = write_file_atomically(dir + "/no/such/c.json", json);
   ASSERT_FALSE(bad);
   EXPECT_NE(bad.message().find("cannot write '" + dir + "/no/such/c.json'"), std::string::npos) << bad.message();
+}
+// Roots as the animator draws them: a root given at a point pins the
+// lock's first joint there at every in-between (the lock hangs from where
+// it attaches to the head), and the automatic root is the contour point of
+// the lock nearest the anchor (key B's the same place on B's lock).
+TEST(HairGlue, RootsPinTheFirstJoint) {
+  auto a = draw_keys(hair_test::hanging()), b = draw_keys(hair_test::blown());
+  hair::IntervalCache cache;
+  HairParams p;
+  const Vec2 pin(58.5, 128.5);  // inside lock 1 near its top in both keys
+  p.roots = {{"1", 0, true, pin}};
+  IntervalPlan plan;
+  ASSERT_TRUE(build_interval_plan(plan, a->cview(), b->cview(), 1, 13, p, cache));
+  const auto& lock = *plan.locks[0];
+  EXPECT_LT((lock.key_a_joints.front() - pin).norm(), 1e-9);
+  EXPECT_LT((lock.key_b_joints.front() - pin).norm(), 1e-9);
+  for (int f = 0; f <= plan.frames; ++f) {
+    EXPECT_LT((lock.motion->joints[size_t(f)].front() - pin).norm(), 1.0) << "frame " << f;
+    std::vector<Vec2> c;
+    ASSERT_TRUE(deformed_contour(c, plan, 0, f));
+    EXPECT_TRUE(simple(c)) << "frame " << f;
+  }
+
+  // Automatic: the contour point nearest the anchor.
+  HairParams q;
+  q.auto_anchor = false;
+  q.anchor = Vec2(40, 150);  // up and left of both locks
+  IntervalPlan autop;
+  ASSERT_TRUE(build_interval_plan(autop, a->cview(), b->cview(), 1, 13, q, cache));
+  std::vector<KeyLock> locks;
+  ASSERT_TRUE(split_locks(locks, a->cview(), 1));
+  ASSERT_EQ(locks.size(), 2u);
+  for (size_t l = 0; l < 2; ++l) {
+    skeleton::Skeleton s;
+    ASSERT_TRUE(skeleton::extract_skeleton(s, locks[l].mask.cview(), 0));
+    double best = 1e9;
+    for (const Vec2& c : s.contour) best = std::min(best, (c - q.anchor).norm());
+    EXPECT_NEAR((autop.locks[l]->key_a_joints.front() - q.anchor).norm(), best, 1e-9) << l;
+    for (int f = 0; f <= autop.frames; ++f) {
+      std::vector<Vec2> c;
+      ASSERT_TRUE(deformed_contour(c, autop, l, f));
+      EXPECT_TRUE(simple(c)) << "lock " << l << " frame " << f;
+    }
+  }
 }

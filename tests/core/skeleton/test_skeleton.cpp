@@ -130,6 +130,46 @@ TEST(Skeleton, TaperedLockIsRootedAtItsThickEnd) {
   EXPECT_GT(s.trunk.back().x(), 112.0);
 }
 
+// A root (where the lock hangs from the head) starts the trunk: given
+// inside the lock it is the first trunk point and joint exactly, the trunk
+// reaching it by a run of about a pixel a step; with root_on_contour it is
+// the contour point nearest the point given. corresponding_root finds the
+// same place on another drawing of the lock (here the lock moved).
+TEST(Skeleton, RootStartsTheTrunk) {
+  const Image m = mask_of(Roi(0, 0, 120, 40), [](double x, double y) { return in_rect(x, y, 10, 10, 110, 30); });
+  SkeletonParams p;
+  p.root = Vec2(12.5, 26.5);  // inside, near the left end's upper corner
+  Skeleton s;
+  ASSERT_TRUE(extract_skeleton(s, m.cview(), 0, p));
+  EXPECT_EQ(s.trunk.front(), *p.root);
+  EXPECT_EQ(s.joints.front(), *p.root);
+  EXPECT_EQ(s.root, *p.root);
+  EXPECT_GT(s.trunk.back().x(), 90);  // rooted at the left end
+  for (size_t k = 1; k < s.trunk.size(); ++k) EXPECT_LT((s.trunk[k] - s.trunk[k - 1]).norm(), 1.6) << k;
+  ASSERT_EQ(s.joints.size(), 8u);
+
+  p.root = Vec2(0, 50);  // up and left of the lock
+  p.root_on_contour = true;
+  Skeleton c;
+  ASSERT_TRUE(extract_skeleton(c, m.cview(), 0, p));
+  double best = 1e9;
+  for (const Vec2& q : c.contour) best = std::min(best, (q - *p.root).norm());
+  EXPECT_NEAR((c.trunk.front() - *p.root).norm(), best, 1e-9);
+  EXPECT_NEAR(c.trunk.front().x(), 10.5, 1e-9);  // the upper left corner's cell
+  EXPECT_NEAR(c.trunk.front().y(), 29.5, 1e-9);
+  EXPECT_EQ(c.joints.front(), c.trunk.front());
+
+  // The lock 20 px right and 3 px up: its root moves with it.
+  const Image moved = mask_of(Roi(0, 0, 140, 40), [](double x, double y) { return in_rect(x, y, 30, 13, 130, 33); });
+  SkeletonParams g;
+  g.root_hint = Vec2(20, 50);
+  Skeleton b;
+  ASSERT_TRUE(extract_skeleton(b, moved.cview(), 0, g));
+  const Vec2 rb = corresponding_root(c, b);
+  EXPECT_NEAR(rb.x(), 30.5, 1.0) << rb.transpose();
+  EXPECT_NEAR(rb.y(), 32.5, 1.0) << rb.transpose();
+}
+
 // The same rectangle as a polygon (edges between pixel centres' rows) and
 // as a mask: the same trunk.
 TEST(Skeleton, PolygonAndMaskAgree) {
