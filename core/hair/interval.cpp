@@ -51,6 +51,24 @@ HeadOffset head_offset(const std::vector<Vec2>& head, double frame_time, double 
   return o;
 }
 
+Forcing forcing_at(const std::vector<Forcing>& forcing, double frame_time, double t) {
+  if (forcing.empty()) return Forcing{};
+  const int last = int(forcing.size()) - 1;
+  if (last == 0 || !(frame_time > 0)) return forcing.front();
+  const double u = std::clamp(t / frame_time, 0.0, double(last));
+  const int i = std::min(last - 1, int(std::floor(u)));
+  const double x = u - i;
+  const Forcing& a = forcing[size_t(i)];
+  const Forcing& b = forcing[size_t(i + 1)];
+  // a + x (b - a): a value that does not change stays exactly itself.
+  Forcing f;
+  f.gravity = a.gravity + x * (b.gravity - a.gravity);
+  f.wind_direction = a.wind_direction + x * (b.wind_direction - a.wind_direction);
+  f.wind_speed = a.wind_speed + x * (b.wind_speed - a.wind_speed);
+  f.gust_amplitude = a.gust_amplitude + x * (b.gust_amplitude - a.gust_amplitude);
+  return f;
+}
+
 Status simulate_interval(IntervalResult& out, const LockKeys& keys, const IntervalParams& params) {
   out = IntervalResult{};
   if (keys.key_a.size() < 2 || keys.key_a.size() != keys.key_b.size())
@@ -63,6 +81,9 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
   if (!params.head.empty() && params.head.size() != size_t(params.frames) + 1)
     return Status::bad_param("simulate_interval: the head has " + std::to_string(params.head.size()) +
                              " points for " + std::to_string(params.frames + 1) + " frames");
+  if (!params.forcing.empty() && params.forcing.size() != size_t(params.frames) + 1)
+    return Status::bad_param("simulate_interval: the forcing has " + std::to_string(params.forcing.size()) +
+                             " frames for " + std::to_string(params.frames + 1));
 
   linkage::SerialChain chain_a, chain_b;
   Eigen::VectorXd qa, qb;
@@ -101,8 +122,25 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
     return b;
   };
 
+  // Gravity and wind now: sim.gravity and sim.wind, or the forcing's
+  // frames at the step's time (set before every step).
+  Vec2 gravity = params.sim.gravity;
+  linkage::WindParams wind = params.sim.wind;
+  auto set_forcing = [&](double t) {
+    if (params.forcing.empty()) return;
+    const Forcing f = forcing_at(params.forcing, frame_time, t);
+    gravity = f.gravity;
+    wind.direction = f.wind_direction;
+    wind.speed = f.wind_speed;
+    wind.gust_amplitude = f.gust_amplitude;
+  };
+  set_forcing(0.0);
+  linkage::SimulationParams sp = params.sim;
+  sp.gravity = gravity;
+  sp.wind = wind;
+
   linkage::LinkageSimulator sim;
-  if (Status s = sim.reset(chain_a.length, qa, qa, params.sim, base); !s) return s;
+  if (Status s = sim.reset(chain_a.length, qa, qa, sp, base); !s) return s;
   for (const linkage::Impulse& im : params.impulses)
     if (Status s = sim.add_impulse(im); !s) return s;
 
@@ -126,7 +164,7 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
         held[size_t(i)] = 1;
       }
     }
-    const Eigen::VectorXd holding = holding_torque(sim.chain(), target, params.sim.gravity, params.sim.wind, t);
+    const Eigen::VectorXd holding = holding_torque(sim.chain(), target, gravity, wind, t);
     add_convergence_torque(springs, cp, frequency, s, target, inertia, holding);
   });
 
@@ -148,6 +186,10 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
       if (Status st = sim.set_link_lengths(lengths); !st) return st;
       if (Status st = sim.set_rest_angles(qa + s * (target - qa)); !st) return st;
       inertia = outboard_inertia(sim.chain());
+      if (!params.forcing.empty()) {
+        set_forcing(sim.time());
+        sim.set_environment(gravity, wind);
+      }
       sim.step();
     }
     if (f == params.frames) {

@@ -34,6 +34,20 @@ struct LockKeys {
   std::vector<Vec2> key_a, key_b;
 };
 
+/// Gravity and the wind at one frame of the interval (animated
+/// parameters): what IntervalParams::forcing holds per frame.
+struct Forcing {
+  Vec2 gravity{0.0, -980.0};  ///< px / s^2
+  double wind_direction = 0;  ///< radians (linkage::WindParams::direction)
+  double wind_speed = 0;      ///< px / s
+  double gust_amplitude = 0;
+  bool operator==(const Forcing& o) const {
+    return gravity == o.gravity && wind_direction == o.wind_direction && wind_speed == o.wind_speed &&
+           gust_amplitude == o.gust_amplitude;
+  }
+  bool operator!=(const Forcing& o) const { return !(*this == o); }
+};
+
 struct IntervalParams {
   int frames = 12;    ///< frames from key A (0) to key B (frames), >= 1
   double fps = 24.0;  ///< > 0
@@ -46,7 +60,17 @@ struct IntervalParams {
   /// A's root, plus the eased share of what is left to B's root, so it is
   /// A's root at key A and B's at key B (head_offset).
   std::vector<Vec2> head;
+  /// Gravity and wind that change over the interval: their values at every
+  /// frame 0..frames (frames + 1 of them), joined linearly in time between
+  /// frames, so any step sees the same values whatever frame is rendered;
+  /// or empty for sim.gravity and sim.wind throughout. The wind's other
+  /// fields (air density, width, gust period and seed) are sim.wind's.
+  std::vector<Forcing> forcing;
 };
+
+/// The forcing at time t (seconds from key A) of frames `forcing` spaced
+/// frame_time apart: linear between frames, clamped at the ends.
+Forcing forcing_at(const std::vector<Forcing>& forcing, double frame_time, double t);
 
 /// Where the base is at time t (seconds from key A) of an interval of
 /// `span` seconds: still, or following `head` (params.head) through a

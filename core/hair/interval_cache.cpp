@@ -22,7 +22,7 @@ static_assert(sizeof(ConvergenceParams) == 7 * 8, "ConvergenceParams changed: up
 
 std::string interval_cache_key(const LockKeys& keys, const IntervalParams& p) {
   ByteWriter w;
-  for (char c : std::string("celfx.hair.interval.1")) w.put(c);
+  for (char c : std::string("celfx.hair.interval.2")) w.put(c);
   for (const auto* key : {&keys.key_a, &keys.key_b}) {
     w.put(std::uint64_t(key->size()));
     for (const Vec2& v : *key) w.put(v);
@@ -53,6 +53,13 @@ std::string interval_cache_key(const LockKeys& keys, const IntervalParams& p) {
   }
   w.put(std::uint64_t(p.head.size()));
   for (const Vec2& v : p.head) w.put(v);
+  w.put(std::uint64_t(p.forcing.size()));
+  for (const Forcing& f : p.forcing) {
+    w.put(f.gravity);
+    w.put(f.wind_direction);
+    w.put(f.wind_speed);
+    w.put(f.gust_amplitude);
+  }
   return w.take();
 }
 

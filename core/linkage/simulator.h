@@ -76,6 +76,11 @@ class LinkageSimulator {
   /// Changes the rest angles of eq. 3-16's springs (and of the limits).
   Status set_rest_angles(const Eigen::VectorXd& q_rest);
   Status add_impulse(const Impulse& impulse);
+  /// Changes gravity and the wind from the next step on (animated ones).
+  void set_environment(const Vec2& gravity, const WindParams& wind) {
+    params_.gravity = gravity;
+    params_.wind = wind;
+  }
   /// Overrides the state (q, qd of chain size).
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
     q_ = q;

@@ -285,7 +285,7 @@ class HairInbetweenEffect final : public Effect {
     if (!kb) fail(Status::bad_input("key frame " + frame_name(b) + ": Keys has no image there"));
     if (ka->view.nchannels() != 4 || kb->view.nchannels() != 4)
       fail(Status::bad_input("the keys must be RGBA (key frames " + frame_name(a) + ", " + frame_name(b) + ")"));
-    read_head_path(ctx, params, a, b);
+    read_paths(ctx, params, a, b);
     if (!lock_layers.empty()) return render_layered(ctx, layer, dst, params, lock_layers, *ka, *kb, a, b, fetch_layer);
 
     // The plan validates the interval even at its keys, so that bad keys
@@ -346,17 +346,30 @@ class HairInbetweenEffect final : public Effect {
       fail(Status::bad_input("contourExport: " + s.message()));
   }
 
-  // The anchor (when not automatic) at every simulated frame of the
-  // interval a..b: an animated anchor moves the head (moving base).
-  static void read_head_path(const RenderContext& ctx, HairParams& p, double a, double b) {
+  // The animatable parameters at every simulated frame of the interval
+  // a..b (values_at interpolates within a frame when featureOversample
+  // asks for more than one a frame): the anchor (when not automatic), whose
+  // animation moves the head (moving base), and gravity and the wind. Those
+  // are key A's value when they do not change over the interval, or their
+  // path (hair::IntervalParams::forcing) when they do; either way every
+  // frame of the interval, rendered alone or in any order, simulates the
+  // same interval (the values at the rendered frame do not enter it).
+  static void read_paths(const RenderContext& ctx, HairParams& p, double a, double b) {
     p.head_path.clear();
-    if (p.auto_anchor || b - a != std::round(b - a) || b - a < 1) return;
+    p.interval.forcing.clear();
+    if (b - a != std::round(b - a) || b - a < 1) return;
     const int k = std::max(1, p.feature_oversample);
     const int n = int(std::lround(b - a)) * k;
+    std::vector<hair::Forcing> forcing;
+    bool varies = false;
     for (int i = 0; i <= n; ++i) {
       const ParamValues v = ctx.values_at(a + double(i) / double(k));
-      p.head_path.emplace_back(v.real(kAnchor, 0), v.real(kAnchor, 1));
+      if (!p.auto_anchor) p.head_path.emplace_back(v.real(kAnchor, 0), v.real(kAnchor, 1));
+      forcing.push_back(forcing_of(v));
+      varies = varies || forcing.back() != forcing.front();
     }
+    set_forcing(p.interval, forcing.front());
+    if (varies) p.interval.forcing = std::move(forcing);
   }
 
   // Keys with lock layers: one lock per layer, matched by name; at a key
@@ -420,7 +433,7 @@ class HairInbetweenEffect final : public Effect {
     for (const auto& k : svgs) keys.push_back(k.first);
     const auto [a, b] = interval_around(keys, ctx.time);
     if (interval) *interval = {a, b};
-    read_head_path(ctx, params, a, b);
+    read_paths(ctx, params, a, b);
     const std::string& path_a = std::find_if(svgs.begin(), svgs.end(), [&](const auto& k) { return k.first == a; })->second;
     const std::string& path_b = std::find_if(svgs.begin(), svgs.end(), [&](const auto& k) { return k.first == b; })->second;
     const Roi frame = ctx.inputs->region_of_definition(kSource, ctx.time);

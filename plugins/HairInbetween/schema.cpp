@@ -145,7 +145,7 @@ EffectDesc describe() {
                              "e.g. '1:keyA.svg;13:keyB.svg'. One closed path or group per lock directly under the "
                              "root <svg>, with the same id in every key (document order is the stacking order). "
                              "Keys then only sets the format."));
-  p.push_back(ParamDesc::boolean(kAutoAnchor, "Auto Anchor", true).on_page(kPageKeys)
+  p.push_back(ParamDesc::boolean(kAutoAnchor, "Auto Anchor", true).on_page(kPageKeys).not_animated()
                   .with_hint("The head anchor is the top centre of the union of the locks of each key. Off: "
                              "the Anchor below. A lock's root (where its linkage starts) is its contour point nearest the "
                              "anchor in key A, and the same place on the lock in key B."));
@@ -180,15 +180,15 @@ EffectDesc describe() {
                                 "simulate key intervals once into simulationCache")
                   .not_animated().hidden());
   p.push_back(ParamDesc::string(kSharedWorkSwitchParam, "Shared Work Switch", kSimulationCache).not_animated().hidden());
-  p.push_back(ParamDesc::integer(kJointCount, "Joints", 8).range(2, 40).display(3, 20).on_page(kPageKeys)
+  p.push_back(ParamDesc::integer(kJointCount, "Joints", 8).range(2, 40).display(3, 20).on_page(kPageKeys).not_animated()
                   .with_hint("Joints of each lock's linkage, root and tip included (DCE of the trunk)."));
   p.push_back(ParamDesc::real(kMeshSpacing, "Mesh Spacing", 4).range(1, 64).display(2, 16).spatial()
-                  .on_page(kPageKeys)
+                  .on_page(kPageKeys).not_animated()
                   .with_hint("Spacing of the lock mesh's interior grid and contour points, in pixels."));
   p.push_back(ParamDesc::integer(kArapIterations, "ARAP Iterations", 8).range(1, 100).display(1, 30)
-                  .on_page(kPageKeys).with_hint("Local/global iterations of the as-rigid-as-possible solve per frame."));
+                  .on_page(kPageKeys).not_animated().with_hint("Local/global iterations of the as-rigid-as-possible solve per frame."));
   p.push_back(ParamDesc::integer(kFeatureOversample, "Feature Oversample", 1).range(1, 16).display(1, 8)
-                  .on_page(kPageKeys)
+                  .on_page(kPageKeys).not_animated()
                   .with_hint("1: the in-betweens are evenly timed simulation frames. k > 1: the interval is "
                              "simulated with k times the frames and the in-betweens are the feature frames "
                              "(Motion Belts, section 3.2.34) among them."));
@@ -196,49 +196,69 @@ EffectDesc describe() {
   p.push_back(ParamDesc::real(kFps, "Frame Rate", 24).range(1, 240).display(12, 60).on_page(kPageDynamics)
                   .not_animated().with_hint("Frames per second of the timing sheet (sets the interval's duration)."));
   p.push_back(ParamDesc::real(kGravity, "Gravity", 980).range(0, 1e5).display(0, 3000).on_page(kPageDynamics)
-                  .with_hint("Downward acceleration in full-resolution pixels per second squared."));
+                  .with_hint("Downward acceleration in full-resolution pixels per second squared."
+                             " Animatable: read at every simulated frame of the interval."));
   p.push_back(ParamDesc::real(kLinkRadius, "Link Radius", 2).range(0.1, 100).display(0.5, 10)
-                  .on_page(kPageDynamics).with_hint("Radius of each link's cylinder (eq. 3-13), pixels."));
-  p.push_back(ParamDesc::real(kDensity, "Density", 1).range(1e-3, 1e3).display(0.1, 10).on_page(kPageDynamics)
+                  .on_page(kPageDynamics).not_animated().with_hint("Radius of each link's cylinder (eq. 3-13), pixels."));
+  p.push_back(ParamDesc::real(kDensity, "Density", 1).range(1e-3, 1e3).display(0.1, 10).on_page(kPageDynamics).not_animated()
                   .with_hint("Mass per cubic pixel of the links (eq. 3-13)."));
   p.push_back(ParamDesc::real(kStiffness, "Stiffness", 1500).range(0, 1e6).display(0, 10000)
-                  .on_page(kPageDynamics).with_hint("K_s of eq. 3-14, per cubic pixel of link length."));
-  p.push_back(ParamDesc::real(kDamping, "Damping", 15).range(0, 1e4).display(0, 100).on_page(kPageDynamics)
+                  .on_page(kPageDynamics).not_animated().with_hint("K_s of eq. 3-14, per cubic pixel of link length."));
+  p.push_back(ParamDesc::real(kDamping, "Damping", 15).range(0, 1e4).display(0, 100).on_page(kPageDynamics).not_animated()
                   .with_hint("K_d of eq. 3-15, per cubic pixel of link length."));
   p.push_back(ParamDesc::real(kRootGain, "Root Stiffness Gain", 1).range(0, 100).display(0, 4)
-                  .on_page(kPageDynamics).with_hint("Spring and damper gain of the root third of the joints (eq. 3-16)."));
+                  .on_page(kPageDynamics).not_animated().with_hint("Spring and damper gain of the root third of the joints (eq. 3-16)."));
   p.push_back(ParamDesc::real(kMiddleGain, "Middle Stiffness Gain", 1).range(0, 100).display(0, 4)
-                  .on_page(kPageDynamics).with_hint("Gain of the middle third."));
+                  .on_page(kPageDynamics).not_animated().with_hint("Gain of the middle third."));
   p.push_back(ParamDesc::real(kTipGain, "Tip Stiffness Gain", 1).range(0, 100).display(0, 4)
-                  .on_page(kPageDynamics).with_hint("Gain of the tip third."));
-  p.push_back(ParamDesc::real(kLimit, "Joint Limit", 85.94366926962348).range(1, 180).display(10, 180).on_page(kPageDynamics)
+                  .on_page(kPageDynamics).not_animated().with_hint("Gain of the tip third."));
+  p.push_back(ParamDesc::real(kLimit, "Joint Limit", 85.94366926962348).range(1, 180).display(10, 180).on_page(kPageDynamics).not_animated()
                   .with_hint("Degrees each joint may turn from its rest angle before the soft limit (eq. 3-18) acts."));
   p.push_back(ParamDesc::string(kImpulses, "Impulses", "").on_page(kPageDynamics).not_animated()
                   .with_hint("Impulses 'link frame ix iy' separated by ';': (ix, iy) in pixel-mass per second at "
                              "the middle of link `link` (0 at the root) at `frame` frames after key A."));
 
   p.push_back(ParamDesc::real(kWindDirection, "Wind Direction", 0).range(-360, 360).display(-180, 180)
-                  .on_page(kPageWind).with_hint("Degrees: the way the wind blows, 0 towards +x (right), 90 up."));
+                  .on_page(kPageWind).with_hint("Degrees: the way the wind blows, 0 towards +x (right), 90 up."
+                                                 " Animatable: read at every simulated frame of the interval."));
   p.push_back(ParamDesc::real(kWindSpeed, "Wind Speed", 0).range(0, 1e5).display(0, 1000).on_page(kPageWind)
-                  .with_hint("V of eq. 3-17, full-resolution pixels per second; 0 is no wind."));
+                  .with_hint("V of eq. 3-17, full-resolution pixels per second; 0 is no wind."
+                             " Animatable: read at every simulated frame of the interval."));
   p.push_back(ParamDesc::real(kGustAmplitude, "Gust Amplitude", 0).range(0, 10).display(0, 2).on_page(kPageWind)
-                  .with_hint("The speed varies as speed * max(0, 1 + amplitude * noise(t))."));
-  p.push_back(ParamDesc::real(kGustPeriod, "Gust Period", 0.5).range(0.01, 100).display(0.1, 4).on_page(kPageWind)
+                  .with_hint("The speed varies as speed * max(0, 1 + amplitude * noise(t))."
+                             " Animatable: read at every simulated frame of the interval."));
+  p.push_back(ParamDesc::real(kGustPeriod, "Gust Period", 0.5).range(0.01, 100).display(0.1, 4).on_page(kPageWind).not_animated()
                   .with_hint("Seconds between the gust noise's knots."));
-  p.push_back(ParamDesc::integer(kGustSeed, "Gust Seed", 1).range(0, 1000000).on_page(kPageWind)
+  p.push_back(ParamDesc::integer(kGustSeed, "Gust Seed", 1).range(0, 1000000).on_page(kPageWind).not_animated()
                   .with_hint("Seed of the gust noise (the same gusts on every platform)."));
 
   p.push_back(ParamDesc::real(kConvergenceCycles, "Convergence Cycles", 8).range(0.1, 100).display(1, 20)
-                  .on_page(kPageConvergence)
+                  .on_page(kPageConvergence).not_animated()
                   .with_hint("f_c T of eq. 3-19's gain: cycles of the full-gain pull over the interval."));
   p.push_back(ParamDesc::real(kConvergenceMinFrequency, "Convergence Min Frequency", 10).range(0.1, 200)
-                  .display(1, 40).on_page(kPageConvergence).with_hint("Floor of f_c, Hz."));
+                  .display(1, 40).on_page(kPageConvergence).not_animated().with_hint("Floor of f_c, Hz."));
   p.push_back(ParamDesc::real(kConvergenceExponent, "Convergence Exponent", 2).range(0.1, 10).display(0.5, 6)
-                  .on_page(kPageConvergence)
+                  .on_page(kPageConvergence).not_animated()
                   .with_hint("p of the gain schedule g(s) = s^p: higher leaves the early motion to the dynamics."));
-  p.push_back(ParamDesc::real(kArriveAfter, "Arrive After", 0.5).range(0, 1).on_page(kPageConvergence)
+  p.push_back(ParamDesc::real(kArriveAfter, "Arrive After", 0.5).range(0, 1).on_page(kPageConvergence).not_animated()
                   .with_hint("Fraction of the interval from which a joint that reaches the target is held there."));
   return d;
+}
+
+hair::Forcing forcing_of(const ParamValues& v) {
+  hair::Forcing f;
+  f.gravity = Vec2(0, -v.real(kGravity));
+  f.wind_direction = v.real(kWindDirection) * 3.14159265358979323846 / 180.0;
+  f.wind_speed = v.real(kWindSpeed);
+  f.gust_amplitude = v.real(kGustAmplitude);
+  return f;
+}
+
+void set_forcing(hair::IntervalParams& ip, const hair::Forcing& f) {
+  ip.sim.gravity = f.gravity;
+  ip.sim.wind.direction = f.wind_direction;
+  ip.sim.wind.speed = f.wind_speed;
+  ip.sim.wind.gust_amplitude = f.gust_amplitude;
 }
 
 HairParams hair_params(const ParamValues& v, double render_scale) {
@@ -258,7 +278,6 @@ HairParams hair_params(const ParamValues& v, double render_scale) {
 
   hair::IntervalParams& ip = h.interval;
   ip.fps = v.real(kFps);
-  ip.sim.gravity = Vec2(0, -v.real(kGravity));
   ip.sim.radius = v.real(kLinkRadius);
   ip.sim.density = v.real(kDensity);
   ip.sim.joints.ks = v.real(kStiffness);
@@ -267,9 +286,7 @@ HairParams hair_params(const ParamValues& v, double render_scale) {
   const double limit = v.real(kLimit) * 3.14159265358979323846 / 180.0;
   ip.sim.joints.limit_low = -limit;
   ip.sim.joints.limit_high = limit;
-  ip.sim.wind.direction = v.real(kWindDirection) * 3.14159265358979323846 / 180.0;
-  ip.sim.wind.speed = v.real(kWindSpeed);
-  ip.sim.wind.gust_amplitude = v.real(kGustAmplitude);
+  set_forcing(ip, forcing_of(v));
   ip.sim.wind.gust_period = v.real(kGustPeriod);
   ip.sim.wind.gust_seed = std::uint64_t(std::max(0, v.integer(kGustSeed)));
   ip.convergence.cycles = v.real(kConvergenceCycles);

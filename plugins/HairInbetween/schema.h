@@ -58,6 +58,12 @@ EffectDesc describe();
 /// Error naming a malformed keyFrames or impulses string.
 HairParams hair_params(const ParamValues& v, double render_scale);
 
+/// The animatable dynamics at one time: gravity, wind direction, speed and
+/// gust amplitude (the node reads them at every simulated frame).
+hair::Forcing forcing_of(const ParamValues& v);
+/// Sets those of `ip.sim` to `f`.
+void set_forcing(hair::IntervalParams& ip, const hair::Forcing& f);
+
 /// "lock1=120,40;fringe.left@13=200,38;2=80,130" -> roots in
 /// full-resolution pixels times `render_scale`. Throws Error naming the bad
 /// entry.

@@ -322,6 +322,46 @@ TEST(HairInbetweenNode, AnimatedAnchorMovesTheHead) {
   EXPECT_TRUE(same(n.render(5), key_fixed));
 }
 
+// Animated dynamics are read at every simulated frame: a wind that rises
+// over the interval (and turns) gives the same pixels whether the frames
+// render in order, reversed, or each alone in a fresh instance; and it is
+// not the wind of any one frame (the in-between differs from a constant
+// wind at that frame's value).
+TEST(HairInbetweenNode, AnimatedWindIsTheSameInAnyFrameOrder) {
+  auto animate = [](Node& n) {
+    return n.fx->set_key("windSpeed", 1, 0.0).is_ok() && n.fx->set_key("windSpeed", 5, 800.0).is_ok() &&
+           n.fx->set_key("windDirection", 1, 0.0).is_ok() && n.fx->set_key("windDirection", 5, 30.0).is_ok() &&
+           n.fx->set_key("gravity", 1, 980.0).is_ok() && n.fx->set_key("gravity", 5, 600.0).is_ok();
+  };
+  Node forward(interval()), backward(interval(), true, 2);
+  ASSERT_TRUE(forward.fx && backward.fx);
+  ASSERT_TRUE(animate(forward) && animate(backward));
+  std::vector<Image> in_order, reversed(5);
+  for (int t = 1; t <= 5; ++t) in_order.push_back(forward.render(t));
+  for (int t = 5; t >= 1; --t) reversed[size_t(t - 1)] = backward.render(t);
+  for (int t = 1; t <= 5; ++t) {
+    Node alone(interval());
+    ASSERT_TRUE(alone.fx && animate(alone));
+    const Image one = alone.render(t);
+    ASSERT_TRUE(one.view().valid() && in_order[size_t(t - 1)].view().valid() && reversed[size_t(t - 1)].view().valid());
+    EXPECT_TRUE(same(in_order[size_t(t - 1)], reversed[size_t(t - 1)])) << "frame " << t;
+    EXPECT_TRUE(same(in_order[size_t(t - 1)], one)) << "frame " << t;
+  }
+  Node constant(interval());
+  ASSERT_TRUE(constant.fx);
+  ASSERT_TRUE(constant.fx->set_value("windSpeed", 400.0).is_ok());
+  ASSERT_TRUE(constant.fx->set_value("windDirection", 15.0).is_ok());
+  ASSERT_TRUE(constant.fx->set_value("gravity", 790.0).is_ok());
+  EXPECT_FALSE(same(constant.render(3), in_order[2]));
+  // The non-animatable dynamics say so.
+  for (const auto& d : celfx::hair_inbetween::describe().params) {
+    const bool keyable = d.name == "anchor" || d.name == "gravity" || d.name == "windDirection" ||
+                         d.name == "windSpeed" || d.name == "gustAmplitude";
+    if (d.type == ParamType::String || d.secret) continue;
+    EXPECT_EQ(d.animates, keyable) << d.name;
+  }
+}
+
 // contourExport through celfx: a folder that is not there (or a pattern
 // without a frame token) fails naming it, with a non-zero exit and no frame
 // written.

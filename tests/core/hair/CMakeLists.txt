@@ -7,4 +7,5 @@ celfx_add_gtest(test_core_hair
     test_feature_frames.cpp
     test_pipeline.cpp
     test_moving_head.cpp
+    test_forcing.cpp
   LIBRARIES celfx_hair celfx_skeleton celfx_deform)
