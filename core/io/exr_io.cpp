@@ -794,6 +794,37 @@ Status read_layers(LayerSet& dst, const std::string& path) {
   return guarded(path, [&] { return read_layers_impl(dst, path); });
 }
 
+Status read_layer_headers(std::vector<LayerHeader>& dst, const std::string& path) {
+  dst.clear();
+  return guarded(path, [&]() -> Status {
+    const std::string file = in_quotes(path);
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) return Status::bad_input(file + ": no such file");
+    ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    std::unique_ptr<ImageInput> in = ImageInput::open(path, &config);
+    if (!in) return Status::bad_input(file + ": cannot open: " + trimmed(OIIO::geterror()));
+    const bool exr = std::string(in->format_name()) == "openexr";
+    const int nparts = exr ? std::max(1, in->spec().get_int_attribute("oiio:subimages", 1)) : 1;
+    std::vector<PlanLayer> plan;
+    std::vector<std::string> part_names;
+    for (int s = 0; s < nparts; ++s) {
+      const ImageSpec sp = in->spec(s, 0);
+      if (sp.undefined() || sp.nchannels <= 0) return Status::bad_input(file + ": cannot read header");
+      std::string pname = sp.get_string_attribute("oiio:subimagename");
+      if (pname.empty()) pname = sp.get_string_attribute("name");
+      if (pname.empty()) pname = "part" + std::to_string(s);
+      group_channels(sp, s, exr, nparts > 1, pname, plan);
+      part_names.push_back(std::move(pname));
+    }
+    if (nparts > 1) resolve_layer_names(plan, part_names);
+    in->close();
+    (void)in->geterror();
+    for (const PlanLayer& pl : plan) dst.push_back({pl.name, pl.short_names});
+    return Status::ok();
+  });
+}
+
 Status write_layers(const std::string& path, const LayerSet& src, const WriteOptions& opt) {
   return guarded(path, [&] { return write_layers_impl(path, src, opt); });
 }

@@ -54,6 +54,16 @@ namespace celfx {
 /// files.
 Status read_layers(LayerSet& dst, const std::string& path);
 
+/// One layer as a file's header describes it.
+struct LayerHeader {
+  std::string name;                   ///< as read_layers names it
+  std::vector<std::string> channels;  ///< short names, as read_layers gives them
+};
+
+/// The layers read_layers would give for `path`, from its header alone (no
+/// pixels are read): what a runner offers of a frame it has not read yet.
+Status read_layer_headers(std::vector<LayerHeader>& dst, const std::string& path);
+
 struct WriteOptions {
   /// EXR compression: "none", "rle", "zip", "zips", "piz", "pxr24", "b44",
   /// "b44a", "dwaa", "dwab"; a ":level" suffix ("dwaa:45", "zip:6") sets the

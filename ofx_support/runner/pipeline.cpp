@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/effect/effect.h"
+#include "core/io/exr_io.h"
 #include "ofx_support/runner/param_text.h"
 #include "ofx_support/runner/timings.h"
 
@@ -140,6 +141,23 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
     p->input_planes_ = infos(planes_of(first->layers, [&first](const Layer& l) {
       return std::shared_ptr<const Layer>(first, &l);
     }));
+    // A sequence's later frames may hold layers the first has not (key
+    // drawings: a lock drawn only in a later key), and a clip offers one
+    // list of planes for all its frames: the union over the frames on disk
+    // in the range, from their headers (pixels are read when fetched; a
+    // frame without a plane answers "no such plane at this time").
+    if (p->input_->is_sequence())
+      for (int f : p->input_->frames_on_disk()) {
+        if (f <= range.first || f > range.second) continue;
+        std::vector<LayerHeader> headers;
+        if (!read_layer_headers(headers, p->input_->path(f))) continue;  // reading the frame reports it
+        for (const LayerHeader& h : headers) {
+          if (h.channels.empty() || h.channels.size() > 4) continue;
+          bool dup = false;
+          for (const auto& pl : p->input_planes_) dup = dup || pl.name == h.name;
+          if (!dup) p->input_planes_.push_back({h.name, h.channels});
+        }
+      }
   }
   Pipeline* self = p.get();
   for (size_t k = 0; k < job.fx.size(); ++k) {

@@ -91,7 +91,7 @@ class Pipeline {
   std::vector<std::unique_ptr<Node>> nodes_;
   std::vector<std::unique_ptr<FrameReader>> attached_;
   Roi display_window_;  ///< of the first input frame: every frame must match
-  std::vector<host::PlaneInfo> input_planes_;  ///< the first input frame's layers of 1-4 channels
+  std::vector<host::PlaneInfo> input_planes_;  ///< the input's layers of 1-4 channels: the first frame's, then any later frame's
 
   std::mutex mutex_;
   using StackFuture = std::shared_future<std::pair<Status, std::shared_ptr<const Stack>>>;

@@ -383,11 +383,19 @@ class HairInbetweenEffect final : public Effect {
                                         std::tuple<std::vector<KeyLock>*, const InputImage*, double>{&lb, &kb, b}})
       for (const std::string& name : names) {
         const InputImage* img = fetch_layer(t, name);
-        if (!img || !layer_has_ink(img->view))
-          fail(Status::bad_input("key frame " + frame_name(t) + " has no lock '" + name + "' (its layer '" + name +
+        if (!img || !layer_has_ink(img->view)) {
+          // Name the key that has it too (the lock may be drawn only in a
+          // later key: the layers are those of every key).
+          std::string has;
+          for (double o : {a, b})
+            if (o != t && has.empty())
+              if (const InputImage* other = fetch_layer(o, name); other && layer_has_ink(other->view))
+                has = "lock '" + name + "' is in key frame " + frame_name(o) + " but not key frame " + frame_name(t) + ": ";
+          fail(Status::bad_input(has + "key frame " + frame_name(t) + " has no lock '" + name + "' (its layer '" + name +
                                  "' is missing or empty there): each non-RGBA layer of the keys is one lock, and "
                                  "every key needs every lock (key frames " + frame_name(a) + " and " + frame_name(b) +
                                  ")"));
+        }
         KeyLock l;
         if (Status s = layer_lock(l, name, img->view, key->view, t); !s) fail(s);
         locks->push_back(std::move(l));

@@ -264,9 +264,25 @@ TEST(HairInbetweenCli, LayeredKeysOneLockPerLayer) {
     const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("key frame 13 has no lock 'fringe.left'"), std::string::npos) << text;
   }
+  // A lock drawn only in the later key: celfx offers the layers of every
+  // key (not only the first frame's), so the node sees it and names both.
+  fs::create_directories(dir / "late");
+  fs::copy_file(fs::path(data) / "hair/layered/missing.0013.exr", dir / "late/k.0001.exr");  // lock1 only
+  fs::copy_file(fs::path(data) / "hair/layered/keys.0013.exr", dir / "late/k.0013.exr");     // lock1, fringe.left
+  const std::string late = celfx + (dir / "late/k.####.exr").string() + " --frames 1-13 --fx org.celfx.HairInbetween -o " +
+                           (dir / "late.####.exr").string() + " > " + (dir / "late.log").string() + " 2>&1";
+  EXPECT_NE(std::system(late.c_str()), 0);
+  {
+    std::ifstream log(dir / "late.log");
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("lock 'fringe.left' is in key frame 13 but not key frame 1"), std::string::npos) << text;
+    EXPECT_NE(text.find("key frame 1 has no lock 'fringe.left'"), std::string::npos) << text;
+  }
   for (int f = 1; f <= 13; ++f) {
     char name[32];
     std::snprintf(name, sizeof name, "missing.%04d.exr", f);
+    EXPECT_FALSE(fs::exists(dir / name)) << name;
+    std::snprintf(name, sizeof name, "late.%04d.exr", f);
     EXPECT_FALSE(fs::exists(dir / name)) << name;
   }
   const std::string layered = celfx + data + "/hair/layered/keys.####.exr --frames 1-13 --fx org.celfx.HairInbetween -o " +

@@ -121,6 +121,30 @@ TEST(ExrIo, MultiPartRoundTripKeepsEachDataWindow) {
   expect_no_temp_files(dir);
 }
 
+// read_layer_headers names the layers and channels read_layers gives,
+// single- and multi-part, from the header alone.
+TEST(ExrIo, LayerHeadersAreWhatReadLayersGives) {
+  const std::string dir = fresh_out_dir("layer_headers");
+  const LayerSet src = synthetic_frame();
+  for (bool multipart : {false, true}) {
+    const std::string path = dir + (multipart ? "/multi.exr" : "/single.exr");
+    WriteOptions opt;
+    opt.multipart = multipart;
+    ASSERT_TRUE(write_layers(path, src, opt));
+    LayerSet got;
+    ASSERT_TRUE(read_layers(got, path));
+    std::vector<LayerHeader> headers;
+    ASSERT_TRUE(read_layer_headers(headers, path));
+    ASSERT_EQ(headers.size(), got.layers.size()) << multipart;
+    for (size_t i = 0; i < headers.size(); ++i) {
+      EXPECT_EQ(headers[i].name, got.layers[i].name) << multipart;
+      EXPECT_EQ(headers[i].channels, got.layers[i].channels) << got.layers[i].name;
+    }
+  }
+  std::vector<LayerHeader> none;
+  EXPECT_FALSE(read_layer_headers(none, dir + "/absent.exr"));
+}
+
 TEST(ExrIo, LossyCompressionStillReadsBack) {
   const std::string dir = fresh_out_dir("lossy");
   const LayerSet src = synthetic_frame();
