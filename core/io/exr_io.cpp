@@ -94,6 +94,15 @@ void add_content_attributes(ImageSpec& spec, const OIIO::ParamValueList& md) {
     if (!is_structural(p.name().string())) spec.extra_attribs.add_or_replace(p);
 }
 
+// OpenImageIO dates an EXR (its capDate) or a TIFF it writes with the
+// time of writing unless the image carries a DateTime: the same pixels
+// then give different bytes on every run. A frame's own DateTime (its
+// input's, kept as metadata) is written as it is; otherwise an empty one
+// (an empty capDate in an EXR, no tag in a TIFF), never the clock.
+void no_write_time(ImageSpec& spec) {
+  if (!spec.find_attribute("DateTime")) spec.attribute("DateTime", "");
+}
+
 // Scanlines per OpenEXR chunk; strips are a multiple so no chunk is split.
 int exr_chunk_lines(const std::string& compression) {
   const std::string c = lowered(compression.substr(0, compression.find(':')));
@@ -624,7 +633,10 @@ Status write_exr_parts(const std::string& path, std::vector<OutPart>& parts, con
   TempFile tmp(path);
   {
     std::vector<ImageSpec> specs;
-    for (const OutPart& p : parts) specs.push_back(p.spec);
+    for (const OutPart& p : parts) {
+      specs.push_back(p.spec);
+      no_write_time(specs.back());
+    }
     const bool ok = parts.size() == 1 ? out->open(tmp.path(), specs[0], ImageOutput::Create)
                                       : out->open(tmp.path(), int(specs.size()), specs.data());
     if (!ok) return Status::error(file + ": cannot create file: " + trimmed(out->geterror()));
@@ -672,6 +684,7 @@ Status write_preview(const std::string& path, ConstImageView view, const std::ve
   for (size_t i = 0; i < names.size(); ++i)
     if (names[i] == "A") spec.alpha_channel = int(i);
   if (md) add_content_attributes(spec, *md);
+  no_write_time(spec);
   if (jpeg) spec.attribute("compression", "jpeg:" + std::to_string(opt.jpeg_quality));
 
   TempFile tmp(path);

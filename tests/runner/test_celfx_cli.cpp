@@ -5,11 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <ostream>
+#include <thread>
 #include <sys/wait.h>
 
 #include <OpenImageIO/imagebuf.h>
@@ -231,6 +234,25 @@ TEST(CelfxCli, SameOutputOnAnyThreadCount) {
   exact.fail = 0;
   ASSERT_TRUE(test::compare_layer_sets(cmp, read(a), read(b), exact).is_ok());
   EXPECT_TRUE(cmp.pass) << cmp.report();
+}
+
+// The same run twice gives byte-identical files: the writer never stamps
+// the time of writing (OpenImageIO's automatic EXR capDate / DateTime), so
+// renders can be compared, cached and deduplicated by their bytes. The
+// input (a PNG) has no date of its own; the runs are over a second apart.
+TEST(CelfxCli, TwoRunsWriteTheSameBytes) {
+  const std::string a = out("bytes1.exr"), b = out("bytes2.exr");
+  const std::string in = "'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur size=3,3 -o ";
+  ASSERT_EQ(run_celfx(in + "'" + a + "'").code, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  ASSERT_EQ(run_celfx(in + "'" + b + "'").code, 0);
+  auto bytes = [](const std::string& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  };
+  const std::string ba = bytes(a), bb = bytes(b);
+  ASSERT_FALSE(ba.empty());
+  EXPECT_TRUE(ba == bb) << "the two files differ";
 }
 
 TEST(CelfxCli, ChainsAThirdPartyPlugin) {
