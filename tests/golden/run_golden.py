@@ -216,6 +216,34 @@ def frame_pattern(path):
     return None
 
 
+def frame_path(pattern, frame):
+    """`pattern` (celfx's frame tokens) with its token replaced by `frame`."""
+    def one(m):
+        t = m.group()
+        if t[0] == "%":
+            return t % frame
+        return str(frame).zfill(len(t))
+    return re.sub(r"#+|%0?\d*d|@+", one, pattern, count=1)
+
+
+def frames_on_disk(pattern, first, last):
+    """The frames of first..last whose file of the sequence `pattern` exists."""
+    return [f for f in range(first, last + 1) if os.path.exists(frame_path(pattern, f))]
+
+
+def exr_layers(path):
+    """The layer names of an EXR in file order ("rgba" for R, G, B, A), from oiiotool."""
+    info = subprocess.run(["oiiotool", "--info", "-v", path], capture_output=True, text=True).stdout
+    m = re.search(r"channel list: (.*)", info)
+    layers = []
+    for ch in (m.group(1).split(",") if m else []):
+        ch = ch.strip().split(" ")[0]
+        layer = ch.rsplit(".", 1)[0] if "." in ch else "rgba"
+        if layer not in layers:
+            layers.append(layer)
+    return layers
+
+
 def json_value(text):
     parts = text.split(",")
     try:
@@ -286,15 +314,20 @@ def run_in_natron(args, case):
 
     def to_exr(path, name):
         """Converts one input (still or sequence) to linear EXR with celfx; a
-        one-frame sequence becomes a still (Natron reads a lone file as one)."""
+        one-frame sequence becomes a still (Natron reads a lone file as one).
+        A sequence with gaps (key drawings) converts the frames it has, and
+        keeps its gaps (celfx stops at a missing file of its input)."""
         pattern = frame_pattern(path) if first != last else None
         if frame_pattern(path) and first == last:
-            path_frame = re.sub(r"#+|%0?\d*d|@+", lambda m: str(first).zfill(len(m.group())) if m.group()[0] == "#"
-                                else (m.group() % first if m.group()[0] == "%" else str(first).zfill(len(m.group()))),
-                                path, count=1)
-            path = path_frame
+            path = frame_path(path, first)
         out = os.path.join(args.out, name + (".####.exr" if pattern else ".exr"))
-        cmd = [args.celfx, path] + (["--frames", f"{first}-{last}"] if pattern else []) + ["-o", out]
+        frames_arg = []
+        if pattern:
+            have = frames_on_disk(path, first, last)
+            if not have:
+                raise RuntimeError("no file of " + path + " in frames " + f"{first}-{last}")
+            frames_arg = ["--frames", f"{first}-{last}" if len(have) == last - first + 1 else ",".join(map(str, have))]
+        cmd = [args.celfx, path] + frames_arg + ["-o", out]
         if subprocess.run(cmd, env=env).returncode != 0:
             raise RuntimeError("celfx could not convert " + path)
         return out
@@ -319,9 +352,30 @@ def run_in_natron(args, case):
         the pixels of a Read -> Write round trip and both hosts feed the node
         the same values."""
         out = path.replace(".exr", ".natron_read.exr")
-        cmd = [render] + ([] if frame_pattern(path) is None else fr) + [path, out]
+        seq = frame_pattern(path) is not None
+        cmd = [render] + (fr if seq else []) + [path, out]
         if not run_natron(cmd, natron_env)[0]:
             raise RuntimeError("Natron could not read " + path)
+        # Natron's Write takes one plane: every other layer of the input
+        # goes through its own Read -> Write (--read-layer) and is put back
+        # beside the colour, so celfx gets every layer Natron's Read offers.
+        frames = frames_on_disk(path, first, last) if seq else [None]
+        first_file = frame_path(path, frames[0]) if seq else path
+        for layer in [l for l in exr_layers(first_file) if l != "rgba"]:
+            lout = path.replace(".exr", ".natron_read_" + re.sub(r"[^\w]", "_", layer) + ".exr")
+            # Natron offers an RGBA layer as "<layer>.RGBA" (a dotted name
+            # such as fringe.left is not found by its first part alone).
+            if not run_natron([render] + (fr if seq else []) + ["--read-layer", layer + ".RGBA", path, lout],
+                              natron_env)[0]:
+                raise RuntimeError("Natron could not read layer " + layer + " of " + path)
+            for f in frames:
+                main, lf = (frame_path(out, f), frame_path(lout, f)) if seq else (out, lout)
+                if not os.path.exists(lf):
+                    continue  # a later frame without the layer
+                names = ",".join(f"{layer}.{c}" for c in "RGBA")
+                merge = ["oiiotool", main, lf, "--ch", "R,G,B,A", "--chnames", names, "--chappend", "-o", main]
+                if subprocess.run(merge).returncode != 0:
+                    raise RuntimeError("oiiotool could not merge layer " + layer + " into " + main)
         return out
 
     cmd = [args.celfx, "--node-type", "float", as_natron_reads(source)] + ([] if still else fr) + ["--fx", job["plugin"]] + job["params"]
