@@ -152,7 +152,8 @@ EffectDesc describe() {
   p.push_back(ParamDesc::real2d(kAnchor, "Anchor", 0, 0).spatial(Spatial::Position).on_page(kPageKeys)
                   .with_hint("The head, in pixels, when Auto Anchor is off. Animate it to move the head: it is "
                              "read at every simulated frame of the interval, and the roots follow it (moving "
-                             "base); at each key its value there picks the roots."));
+                             "base). Its value at key A picks the roots (each lock's contour point nearest it); key B's are "
+                             "the same places on B's locks."));
   p.push_back(ParamDesc::string(kLockRoots, "Lock Roots", "").on_page(kPageKeys).not_animated()
                   .with_hint("Roots given per lock, instead of the anchor: 'lock=x,y' entries separated by ';' "
                              "(pixels as Anchor: origin bottom left, y up), 'lock@frame=x,y' for one key only. A "
