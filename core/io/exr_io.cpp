@@ -94,6 +94,15 @@ void add_content_attributes(ImageSpec& spec, const OIIO::ParamValueList& md) {
     if (!is_structural(p.name().string())) spec.extra_attribs.add_or_replace(p);
 }
 
+// OpenImageIO dates an EXR (its capDate) or a TIFF it writes with the
+// time of writing unless the image carries a DateTime: the same pixels
+// then give different bytes on every run. A frame's own DateTime (its
+// input's, kept as metadata) is written as it is; otherwise an empty one
+// (an empty capDate in an EXR, no tag in a TIFF), never the clock.
+void no_write_time(ImageSpec& spec) {
+  if (!spec.find_attribute("DateTime")) spec.attribute("DateTime", "");
+}
+
 // Scanlines per OpenEXR chunk; strips are a multiple so no chunk is split.
 int exr_chunk_lines(const std::string& compression) {
   const std::string c = lowered(compression.substr(0, compression.find(':')));
@@ -635,7 +644,10 @@ Status write_exr_parts(const std::string& path, std::vector<OutPart>& parts, con
   TempFile tmp(path);
   {
     std::vector<ImageSpec> specs;
-    for (const OutPart& p : parts) specs.push_back(p.spec);
+    for (const OutPart& p : parts) {
+      specs.push_back(p.spec);
+      no_write_time(specs.back());
+    }
     const bool ok = parts.size() == 1 ? out->open(tmp.path(), specs[0], ImageOutput::Create)
                                       : out->open(tmp.path(), int(specs.size()), specs.data());
     if (!ok) return Status::error(file + ": cannot create file: " + trimmed(out->geterror()));
@@ -683,6 +695,7 @@ Status write_preview(const std::string& path, ConstImageView view, const std::ve
   for (size_t i = 0; i < names.size(); ++i)
     if (names[i] == "A") spec.alpha_channel = int(i);
   if (md) add_content_attributes(spec, *md);
+  no_write_time(spec);
   if (jpeg) spec.attribute("compression", "jpeg:" + std::to_string(opt.jpeg_quality));
 
   TempFile tmp(path);
@@ -808,6 +821,37 @@ Status guarded(const std::string& path, F&& f) {
 
 Status read_layers(LayerSet& dst, const std::string& path) {
   return guarded(path, [&] { return read_layers_impl(dst, path); });
+}
+
+Status read_layer_headers(std::vector<LayerHeader>& dst, const std::string& path) {
+  dst.clear();
+  return guarded(path, [&]() -> Status {
+    const std::string file = in_quotes(path);
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) return Status::bad_input(file + ": no such file");
+    ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    std::unique_ptr<ImageInput> in = ImageInput::open(path, &config);
+    if (!in) return Status::bad_input(file + ": cannot open: " + trimmed(OIIO::geterror()));
+    const bool exr = std::string(in->format_name()) == "openexr";
+    const int nparts = exr ? std::max(1, in->spec().get_int_attribute("oiio:subimages", 1)) : 1;
+    std::vector<PlanLayer> plan;
+    std::vector<std::string> part_names;
+    for (int s = 0; s < nparts; ++s) {
+      const ImageSpec sp = in->spec(s, 0);
+      if (sp.undefined() || sp.nchannels <= 0) return Status::bad_input(file + ": cannot read header");
+      std::string pname = sp.get_string_attribute("oiio:subimagename");
+      if (pname.empty()) pname = sp.get_string_attribute("name");
+      if (pname.empty()) pname = "part" + std::to_string(s);
+      group_channels(sp, s, exr, nparts > 1, pname, plan);
+      part_names.push_back(std::move(pname));
+    }
+    if (nparts > 1) resolve_layer_names(plan, part_names);
+    in->close();
+    (void)in->geterror();
+    for (const PlanLayer& pl : plan) dst.push_back({pl.name, pl.short_names});
+    return Status::ok();
+  });
 }
 
 Status write_layers(const std::string& path, const LayerSet& src, const WriteOptions& opt) {

@@ -264,9 +264,25 @@ TEST(HairInbetweenCli, LayeredKeysOneLockPerLayer) {
     const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("key frame 13 has no lock 'fringe.left'"), std::string::npos) << text;
   }
+  // A lock drawn only in the later key: celfx offers the layers of every
+  // key (not only the first frame's), so the node sees it and names both.
+  fs::create_directories(dir / "late");
+  fs::copy_file(fs::path(data) / "hair/layered/missing.0013.exr", dir / "late/k.0001.exr");  // lock1 only
+  fs::copy_file(fs::path(data) / "hair/layered/keys.0013.exr", dir / "late/k.0013.exr");     // lock1, fringe.left
+  const std::string late = celfx + (dir / "late/k.####.exr").string() + " --frames 1-13 --fx org.celfx.HairInbetween -o " +
+                           (dir / "late.####.exr").string() + " > " + (dir / "late.log").string() + " 2>&1";
+  EXPECT_NE(std::system(late.c_str()), 0);
+  {
+    std::ifstream log(dir / "late.log");
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("lock 'fringe.left' is in key frame 13 but not key frame 1"), std::string::npos) << text;
+    EXPECT_NE(text.find("key frame 1 has no lock 'fringe.left'"), std::string::npos) << text;
+  }
   for (int f = 1; f <= 13; ++f) {
     char name[32];
     std::snprintf(name, sizeof name, "missing.%04d.exr", f);
+    EXPECT_FALSE(fs::exists(dir / name)) << name;
+    std::snprintf(name, sizeof name, "late.%04d.exr", f);
     EXPECT_FALSE(fs::exists(dir / name)) << name;
   }
   const std::string layered = celfx + data + "/hair/layered/keys.####.exr --frames 1-13 --fx org.celfx.HairInbetween -o " +
@@ -320,6 +336,46 @@ TEST(HairInbetweenNode, AnimatedAnchorMovesTheHead) {
   ASSERT_TRUE(n.fx->set_key("anchor", 3, {111.0, 140.0}).is_ok());
   ASSERT_TRUE(n.fx->set_key("anchor", 5, {81.0, 140.0}).is_ok());
   EXPECT_TRUE(same(n.render(5), key_fixed));
+}
+
+// Animated dynamics are read at every simulated frame: a wind that rises
+// over the interval (and turns) gives the same pixels whether the frames
+// render in order, reversed, or each alone in a fresh instance; and it is
+// not the wind of any one frame (the in-between differs from a constant
+// wind at that frame's value).
+TEST(HairInbetweenNode, AnimatedWindIsTheSameInAnyFrameOrder) {
+  auto animate = [](Node& n) {
+    return n.fx->set_key("windSpeed", 1, 0.0).is_ok() && n.fx->set_key("windSpeed", 5, 800.0).is_ok() &&
+           n.fx->set_key("windDirection", 1, 0.0).is_ok() && n.fx->set_key("windDirection", 5, 30.0).is_ok() &&
+           n.fx->set_key("gravity", 1, 980.0).is_ok() && n.fx->set_key("gravity", 5, 600.0).is_ok();
+  };
+  Node forward(interval()), backward(interval(), true, 2);
+  ASSERT_TRUE(forward.fx && backward.fx);
+  ASSERT_TRUE(animate(forward) && animate(backward));
+  std::vector<Image> in_order, reversed(5);
+  for (int t = 1; t <= 5; ++t) in_order.push_back(forward.render(t));
+  for (int t = 5; t >= 1; --t) reversed[size_t(t - 1)] = backward.render(t);
+  for (int t = 1; t <= 5; ++t) {
+    Node alone(interval());
+    ASSERT_TRUE(alone.fx && animate(alone));
+    const Image one = alone.render(t);
+    ASSERT_TRUE(one.view().valid() && in_order[size_t(t - 1)].view().valid() && reversed[size_t(t - 1)].view().valid());
+    EXPECT_TRUE(same(in_order[size_t(t - 1)], reversed[size_t(t - 1)])) << "frame " << t;
+    EXPECT_TRUE(same(in_order[size_t(t - 1)], one)) << "frame " << t;
+  }
+  Node constant(interval());
+  ASSERT_TRUE(constant.fx);
+  ASSERT_TRUE(constant.fx->set_value("windSpeed", 400.0).is_ok());
+  ASSERT_TRUE(constant.fx->set_value("windDirection", 15.0).is_ok());
+  ASSERT_TRUE(constant.fx->set_value("gravity", 790.0).is_ok());
+  EXPECT_FALSE(same(constant.render(3), in_order[2]));
+  // The non-animatable dynamics say so.
+  for (const auto& d : celfx::hair_inbetween::describe().params) {
+    const bool keyable = d.name == "anchor" || d.name == "gravity" || d.name == "windDirection" ||
+                         d.name == "windSpeed" || d.name == "gustAmplitude";
+    if (d.type == ParamType::String || d.secret) continue;
+    EXPECT_EQ(d.animates, keyable) << d.name;
+  }
 }
 
 // contourExport through celfx: a folder that is not there (or a pattern
