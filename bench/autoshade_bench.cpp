@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // AutoShade core benchmark, run on demand:
 //   cmake --build build --target autoshade_bench && build/bin/autoshade_bench [--quick] [flats.png lines.png]
+//   build/bin/autoshade_bench --frame [--runs N] [--threads T] [--fidelity F]: the frame only (best of N
+//   runs, default 3; T threads only, default 1 and 2; fidelity F, default the node's 20), wall and
+//   process CPU time
 //
 // For a square region of 512^2, 1024^2 and 2048^2 pixels (initial vectors on
 // its boundary ring, pointing out, and on a diagonal interior stroke), on 1
@@ -25,8 +28,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <functional>
 #include <string>
 #include <vector>
@@ -50,6 +55,27 @@ double seconds(const std::function<void()>& f, int runs = 1) {
   }
   std::sort(t.begin(), t.end());
   return t[t.size() / 2];
+}
+
+// Wall and process CPU time of f (the CPU time counts every thread; on a
+// loaded machine it is the steadier number), the smallest of `runs` runs.
+struct Timing {
+  double wall = 0, cpu = 0;
+};
+Timing timed(const std::function<void()>& f, int runs) {
+  Timing best{1e30, 1e30};
+  for (int i = 0; i < runs; ++i) {
+    timespec c0{}, c1{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
+    const auto a = std::chrono::steady_clock::now();
+    f();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
+    const double cpu = double(c1.tv_sec - c0.tv_sec) + 1e-9 * double(c1.tv_nsec - c0.tv_nsec);
+    best.wall = std::min(best.wall, wall);
+    best.cpu = std::min(best.cpu, cpu);
+  }
+  return best;
 }
 
 InpaintProblem square_problem(int n, float fidelity) {
@@ -142,12 +168,24 @@ bool read_rgba(Image& out, const std::string& path) {
 
 int main(int argc, char** argv) {
   bool quick = false, frame_only = false;
+  int frame_runs = 3;
+  // The frame is timed with the node's default fidelity (plugins/AutoShade/
+  // schema.cpp: 20; the core's default, used by the square problems, is 4):
+  // the frame is the node's work.
+  float frame_fidelity = 20.0f;
+  std::vector<int> frame_threads{1, 2};
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0)
       quick = true;
     else if (std::strcmp(argv[i], "--frame") == 0)
       frame_only = true;
+    else if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc)
+      frame_runs = std::max(1, std::atoi(argv[++i]));
+    else if (std::strcmp(argv[i], "--fidelity") == 0 && i + 1 < argc)
+      frame_fidelity = float(std::atof(argv[++i]));
+    else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc)
+      frame_threads = {std::max(1, std::atoi(argv[++i]))};
     else
       files.push_back(argv[i]);
   }
@@ -205,14 +243,16 @@ int main(int argc, char** argv) {
 
   Image flats, lines;
   if (read_rgba(flats, files[0]) && read_rgba(lines, files[1])) {
-    for (int threads : {1, 2}) {
+    for (int threads : frame_threads) {
       AutoShadeGeometry g;
       AutoShadeGeometryParams params;
+      params.fidelity = frame_fidelity;
       Status st;
-      const double t = seconds([&] { st = estimate_surface(g, flats.cview(), lines.cview(), {}, params, threads); }, 3);
-      std::printf("frame %dx%d, %d thread(s): %.3f s  (%s; %d regions, %d strokes, %d T-junctions, %lld constrained px, "
+      const Timing t =
+          timed([&] { st = estimate_surface(g, flats.cview(), lines.cview(), {}, params, threads); }, frame_runs);
+      std::printf("frame %dx%d, fidelity %g, %d thread(s): %.3f s, cpu %.3f s  (%s; %d regions, %d strokes, %d T-junctions, %lld constrained px, "
                   "eq4.2 %d outer / %d linear it, residual %.1e, energy %.2f)\n",
-                  flats.width(), flats.height(), threads, t, st ? "ok" : st.message().c_str(), g.stats.regions,
+                  flats.width(), flats.height(), double(frame_fidelity), threads, t.wall, t.cpu, st ? "ok" : st.message().c_str(), g.stats.regions,
                   g.stats.strokes, g.stats.t_junctions, (long long)g.stats.constrained_pixels, g.stats.iterations,
                   g.stats.linear_iterations, g.stats.residual, g.stats.energy);
     }

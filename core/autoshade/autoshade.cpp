@@ -4,9 +4,11 @@
 #include "core/autoshade/autoshade.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
+#include "core/algo/parallel.h"
 #include "core/autoshade/colour_wheel.h"
 #include "core/autoshade/hair_strokes.h"
 #include "core/autoshade/initial_vectors.h"
@@ -39,56 +41,156 @@ Status check_input(ConstImageView v, const Roi& frame, const char* name, int min
   return check_finite(v, name);
 }
 
-// The smallest block of the grid holding every region pixel.
-struct Crop {
-  int x0 = 0, y0 = 0;
-  GridShape shape;
+// One region's problem on its bounding box: its pixels keep their label,
+// every other pixel is outside (kNoRegion) with no initial vector.
+struct RegionBox {
+  int32_t label = kNoRegion;
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // inclusive
+  int64_t pixels = 0;
 };
 
-Crop regions_bounding_box(GridShape s, const std::vector<int32_t>& labels) {
-  int x0 = s.width, y0 = s.height, x1 = -1, y1 = -1;
+std::vector<RegionBox> region_boxes(GridShape s, const std::vector<int32_t>& labels, int count) {
+  std::vector<RegionBox> boxes(size_t(std::max(count, 0)));
+  for (int r = 0; r < count; ++r) {
+    boxes[size_t(r)].label = r;
+    boxes[size_t(r)].x0 = s.width;
+    boxes[size_t(r)].y0 = s.height;
+  }
   for (int y = 0; y < s.height; ++y)
-    for (int x = 0; x < s.width; ++x)
-      if (labels[s.index(x, y)] != kNoRegion) {
-        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
-      }
-  if (x1 < 0) return Crop{0, 0, GridShape{1, 1}};
-  return Crop{x0, y0, GridShape{x1 - x0 + 1, y1 - y0 + 1}};
+    for (int x = 0; x < s.width; ++x) {
+      const int32_t l = labels[s.index(x, y)];
+      if (l == kNoRegion) continue;
+      RegionBox& b = boxes[size_t(l)];
+      b.x0 = std::min(b.x0, x), b.x1 = std::max(b.x1, x), b.y0 = std::min(b.y0, y), b.y1 = std::max(b.y1, y);
+      ++b.pixels;
+    }
+  return boxes;
 }
 
-template <typename T>
-std::vector<T> crop_array(const std::vector<T>& a, GridShape s, const Crop& c) {
-  std::vector<T> out(c.shape.size());
-  for (int y = 0; y < c.shape.height; ++y)
-    for (int x = 0; x < c.shape.width; ++x) {
-      const size_t i = s.index(c.x0 + x, c.y0 + y);
-      out[c.shape.index(x, y)] = i < a.size() ? a[i] : T{};
+InpaintProblem region_problem(const InpaintProblem& p, const RegionBox& b) {
+  InpaintProblem out;
+  out.shape = GridShape{b.x1 - b.x0 + 1, b.y1 - b.y0 + 1};
+  const size_t n = out.shape.size();
+  out.labels.assign(n, kNoRegion);
+  out.weight.assign(n, 0.0f);
+  out.n1.assign(n, 0.0f);
+  out.n2.assign(n, 0.0f);
+  for (int y = 0; y < out.shape.height; ++y)
+    for (int x = 0; x < out.shape.width; ++x) {
+      const size_t i = p.shape.index(b.x0 + x, b.y0 + y), j = out.shape.index(x, y);
+      if (p.labels[i] != b.label) continue;
+      out.labels[j] = b.label;
+      out.weight[j] = p.weight[i];
+      out.n1[j] = p.n1[i];
+      out.n2[j] = p.n2[i];
     }
   return out;
 }
 
-InpaintProblem crop_problem(const InpaintProblem& p, const Crop& c) {
-  InpaintProblem out{c.shape, crop_array(p.labels, p.shape, c), crop_array(p.weight, p.shape, c),
-                     crop_array(p.n1, p.shape, c), crop_array(p.n2, p.shape, c)};
-  if (p.shape.size() == 0 || (c.shape.size() == 1 && p.labels[p.shape.index(c.x0, c.y0)] == kNoRegion))
-    out.labels.assign(1, kNoRegion);
-  return out;
+// Step 3 (and, for eq. 4.1, the potential of step 4), region by region.
+// Regions never interact (inpaint.h), so each is solved alone on its
+// bounding box: no sweep visits another region's pixels or the background,
+// and the regions are spread over the threads. Every region's result is
+// that of its own solve, whose bits do not depend on its thread count
+// (multigrid.h), so the frame's bits do not depend on the schedule. A
+// solve's cost is about its bounding box's area; a region costing more than
+// 1/nthreads of the total is solved first, on every thread (one after
+// another); the rest, costliest first, one region per thread at a time.
+struct FieldResult {
+  std::vector<double> n1, n2, phi;  // whole grid
+  AutoShadeStats stats;             // iterations .. energy
+};
+
+Status solve_regions(FieldResult& out, const InpaintProblem& p, int count, const AutoShadeGeometryParams& params,
+                     const InpaintOptions& opt, int nthreads, const std::function<bool()>& aborted) {
+  const GridShape s = p.shape;
+  out.n1.assign(s.size(), 0.0);
+  out.n2.assign(s.size(), 0.0);
+  out.phi.assign(s.size(), 0.0);
+  std::vector<RegionBox> boxes = region_boxes(s, p.labels, count);
+  // A solve's cost is about its bounding box's area (every sweep visits it).
+  auto cost = [&](size_t r) { return int64_t(boxes[r].x1 - boxes[r].x0 + 1) * int64_t(boxes[r].y1 - boxes[r].y0 + 1); };
+  std::vector<size_t> order;
+  int64_t total = 0;
+  for (size_t r = 0; r < boxes.size(); ++r)
+    if (boxes[r].pixels > 0) order.push_back(r), total += cost(r);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cost(a) > cost(b); });
+  struct RegionOut {
+    InpaintResult field;
+    SolveReport surface;
+    Status status = Status::ok();
+  };
+  std::vector<RegionOut> results(boxes.size());
+  auto solve_one = [&](size_t r, int threads) {
+    RegionOut& ro = results[r];
+    const RegionBox& b = boxes[r];
+    const InpaintProblem rp = region_problem(p, b);
+    ro.status = params.model == InpaintModel::H1 ? inpaint_h1(ro.field, rp, opt, threads, aborted)
+                                                 : inpaint_divergence_free(ro.field, rp, opt, threads, aborted);
+    if (!ro.status) return;
+    if (ro.field.phi.empty()) {
+      const Multigrid laplacian(region_laplacian(rp.shape, rp.labels));
+      ro.surface = fit_potential(ro.field.phi, laplacian, rp.labels, ro.field.n1, ro.field.n2, params.tolerance,
+                                 params.max_iterations, threads, aborted);
+      if (aborted && aborted()) {
+        ro.status = Status::aborted();
+        return;
+      }
+    }
+    // Back on the whole grid: only this region's pixels (disjoint from
+    // every other region's, so regions may be written concurrently).
+    for (int y = 0; y < rp.shape.height; ++y)
+      for (int x = 0; x < rp.shape.width; ++x) {
+        const size_t j = rp.shape.index(x, y);
+        if (rp.labels[j] == kNoRegion) continue;
+        const size_t i = s.index(b.x0 + x, b.y0 + y);
+        out.n1[i] = ro.field.n1[j];
+        out.n2[i] = ro.field.n2[j];
+        out.phi[i] = ro.field.phi[j];
+      }
+    ro.field.n1 = {};
+    ro.field.n2 = {};
+    ro.field.phi = {};
+  };
+  const int nt = std::max(1, resolve_threads(nthreads));
+  size_t first_small = 0;
+  while (first_small < order.size() && nt > 1 && cost(order[first_small]) * nt > total)
+    solve_one(order[first_small++], nt);
+  std::atomic<size_t> next{first_small};
+  parallel_for(0, nt, nt, [&](int, int) {
+    for (size_t k; (k = next.fetch_add(1)) < order.size();) {
+      if (aborted && aborted()) return;
+      solve_one(order[k], 1);
+    }
+  });
+  if (aborted && aborted()) return Status::aborted();
+  AutoShadeStats& st = out.stats;
+  st.converged = true;
+  for (size_t r : order) {
+    const RegionOut& ro = results[r];
+    if (!ro.status) return ro.status;
+    st.iterations = std::max(st.iterations, ro.field.iterations);
+    st.linear_iterations += ro.field.linear_iterations + ro.surface.iterations;
+    st.residual = std::max(st.residual, ro.field.residual);
+    st.surface_residual = std::max(st.surface_residual, ro.surface.relative_residual);
+    st.energy += ro.field.energy;
+    st.converged = st.converged && ro.field.converged;
+  }
+  return Status::ok();
 }
 
-// A cropped array back on the whole grid, 0 outside the crop.
-void uncrop(std::vector<double>& a, const Crop& c, GridShape s) {
-  std::vector<double> out(s.size(), 0.0);
-  if (a.size() == c.shape.size())
-    for (int y = 0; y < c.shape.height; ++y)
-      for (int x = 0; x < c.shape.width; ++x) out[s.index(c.x0 + x, c.y0 + y)] = a[c.shape.index(x, y)];
-  a.swap(out);
-}
-
-void write_channels(Image& img, const Roi& frame, int nch, const std::function<void(size_t, float*)>& fill) {
+// img = an nch-channel image on frame, fill(i, pixel) per grid index; rows
+// in parallel (each pixel is written from its own index only).
+template <typename Fill>
+void write_channels(Image& img, const Roi& frame, int nch, int nthreads, const Fill& fill) {
   img = Image(frame, nch);
   const GridShape s{frame.width(), frame.height()};
-  for (int y = 0; y < s.height; ++y)
-    for (int x = 0; x < s.width; ++x) fill(s.index(x, y), img.pixel(frame.x1 + x, frame.y1 + y));
+  parallel_for(0, s.height, threads_for(s.size(), nthreads), [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      float* px = img.pixel(frame.x1, frame.y1 + y);
+      for (size_t i = s.index(0, y), e = s.index(0, y + 1); i < e; ++i, px += nch) fill(i, px);
+    }
+  });
 }
 
 }  // namespace
@@ -158,60 +260,45 @@ Status estimate_surface(AutoShadeGeometry& out, ConstImageView flats, ConstImage
   InitialVectors iv = assign_initial_vectors(regions, strokes, hair_lines, optional.guides, params);
   stats.constrained_pixels = iv.count;
 
-  // 3. Dense vectors, on the bounding box of the regions only (a character
-  // often covers a small part of the frame).
+  // 3. Dense vectors, per region (solve_regions).
   InpaintProblem problem{s, regions.labels, std::move(iv.weight), std::move(iv.n1), std::move(iv.n2)};
-  const Crop crop = regions_bounding_box(s, regions.labels);
-  const InpaintProblem cropped = crop_problem(problem, crop);
   InpaintOptions opt;
   opt.tolerance = params.tolerance;
   opt.max_iterations = params.max_iterations;
   opt.constraint_tolerance = params.constraint_tolerance;
   opt.max_outer = params.max_outer_iterations;
-  InpaintResult field;
-  Status st = params.model == InpaintModel::H1 ? inpaint_h1(field, cropped, opt, nthreads, aborted)
-                                               : inpaint_divergence_free(field, cropped, opt, nthreads, aborted);
-  if (!st) return st;
-  stats.iterations = field.iterations;
-  stats.linear_iterations = field.linear_iterations;
-  stats.residual = field.residual;
-  stats.converged = field.converged;
-  stats.energy = field.energy;
+  FieldResult field;
+  if (Status st = solve_regions(field, problem, regions.count, params, opt, nthreads, aborted); !st) return st;
+  stats.iterations = field.stats.iterations;
+  stats.linear_iterations = field.stats.linear_iterations;
+  stats.residual = field.stats.residual;
+  stats.surface_residual = field.stats.surface_residual;
+  stats.converged = field.stats.converged;
+  stats.energy = field.stats.energy;
 
-  // 4. Surface: eq. 4.2 has its potential already; eq. 4.1's field is fitted.
-  if (field.phi.empty()) {
-    const Multigrid laplacian(region_laplacian(cropped.shape, cropped.labels));
-    const SolveReport r = fit_potential(field.phi, laplacian, cropped.labels, field.n1, field.n2, params.tolerance,
-                                        params.max_iterations, nthreads, aborted);
-    if (stop()) return Status::aborted();
-    stats.surface_residual = r.relative_residual;
-    stats.linear_iterations += r.iterations;
-  }
-  uncrop(field.n1, crop, s);
-  uncrop(field.n2, crop, s);
-  uncrop(field.phi, crop, s);
+  // 4. Surface: from each region's potential (eq. 4.2's own, eq. 4.1's fitted).
   std::vector<float> height, normals;
   surface_from_potential(height, normals, s, regions.labels, regions.count, field.phi, params.height_scale, nthreads);
 
   // Outputs.
-  write_channels(out.normals, frame, 3, [&](size_t i, float* px) {
+  write_channels(out.normals, frame, 3, nthreads, [&](size_t i, float* px) {
     for (int c = 0; c < 3; ++c) px[c] = normals[3 * i + size_t(c)];
   });
-  write_channels(out.height, frame, 1, [&](size_t i, float* px) { px[0] = height[i]; });
+  write_channels(out.height, frame, 1, nthreads, [&](size_t i, float* px) { px[0] = height[i]; });
   const float ref = params.magnitude > 0 ? params.magnitude : 1.0f;
-  write_channels(out.vectors, frame, 3, [&](size_t i, float* px) {
+  write_channels(out.vectors, frame, 3, nthreads, [&](size_t i, float* px) {
     if (regions.labels[i] == kNoRegion) {
       px[0] = px[1] = px[2] = 1.0f;
       return;
     }
     colour_wheel_rgb(float(field.n1[i]), float(field.n2[i]), ref, px);
   });
-  write_channels(out.initial_vectors, frame, 3, [&](size_t i, float* px) {
+  write_channels(out.initial_vectors, frame, 3, nthreads, [&](size_t i, float* px) {
     if (problem.weight[i] > 0) colour_wheel_rgb(problem.n1[i], problem.n2[i], ref, px);
   });
-  write_channels(out.region_ids, frame, 1, [&](size_t i, float* px) { px[0] = float(regions.labels[i] + 1); });
-  write_channels(out.line_mask, frame, 1, [&](size_t i, float* px) { px[0] = line[i] ? 1.0f : 0.0f; });
-  write_channels(out.field, frame, 2, [&](size_t i, float* px) {
+  write_channels(out.region_ids, frame, 1, nthreads, [&](size_t i, float* px) { px[0] = float(regions.labels[i] + 1); });
+  write_channels(out.line_mask, frame, 1, nthreads, [&](size_t i, float* px) { px[0] = line[i] ? 1.0f : 0.0f; });
+  write_channels(out.field, frame, 2, nthreads, [&](size_t i, float* px) {
     px[0] = float(field.n1[i]);
     px[1] = float(field.n2[i]);
   });

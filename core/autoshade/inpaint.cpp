@@ -2,6 +2,7 @@
 #include "core/autoshade/inpaint.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/algo/parallel.h"
@@ -10,22 +11,6 @@
 
 namespace celfx::autoshade {
 namespace {
-
-// Sum of squares of (a - b) over the region pixels, and of b.
-struct Norms {
-  double diff = 0, ref = 0;
-};
-Norms norms(const std::vector<int32_t>& labels, const std::vector<double>& a1, const std::vector<double>& a2,
-            const std::vector<double>& b1, const std::vector<double>& b2) {
-  Norms n;
-  for (size_t i = 0; i < labels.size(); ++i) {
-    if (labels[i] == kNoRegion) continue;
-    const double d1 = a1[i] - b1[i], d2 = a2[i] - b2[i];
-    n.diff += d1 * d1 + d2 * d2;
-    n.ref += b1[i] * b1[i] + b2[i] * b2[i];
-  }
-  return n;
-}
 
 // The problem on a grid of 2x2 cells: the majority region of the children
 // (ties to the smaller label), fidelity weights of that region's children
@@ -82,9 +67,15 @@ InpaintProblem restrict_problem(const InpaintProblem& f) {
   return c;
 }
 
-// Values of a coarse array on the fine grid: from the parent cell when it
-// holds the fine pixel's region, else from the first of its 8 neighbours
-// that does, else 0; times `scale` (a potential in pixel units doubles).
+// Values of a coarse array on the fine grid, times `scale` (a potential in
+// pixel units doubles). Bilinear: a fine pixel's centre lies a quarter cell
+// from its parent's centre, so it takes 9/16 of its parent, 3/16 of each of
+// the two coarse cells beside it towards it and 1/16 of the diagonal one,
+// counting only cells of the fine pixel's region (weights renormalised), so
+// no value crosses a region edge. A pixel with none of those cells in its
+// region takes the first of its parent's 8 neighbours that is, else 0.
+// (Piecewise-constant prolongation turned a smooth coarse potential into
+// steps whose gradient the finest level then spent its iterations undoing.)
 void prolong(std::vector<double>& fine, const InpaintProblem& f, const std::vector<double>& coarse,
              const InpaintProblem& c, double scale) {
   const GridShape fs = f.shape, cs = c.shape;
@@ -95,8 +86,20 @@ void prolong(std::vector<double>& fine, const InpaintProblem& f, const std::vect
       const int32_t r = f.labels[i];
       if (r == kNoRegion) continue;
       const int X = x / 2, Y = y / 2;
-      if (c.labels[cs.index(X, Y)] == r) {
-        fine[i] = scale * coarse[cs.index(X, Y)];
+      const int sx = (x & 1) ? 1 : -1, sy = (y & 1) ? 1 : -1;
+      double acc = 0, wsum = 0;
+      const int ox[4] = {0, sx, 0, sx}, oy[4] = {0, 0, sy, sy};
+      const double wt[4] = {9, 3, 3, 1};
+      for (int k = 0; k < 4; ++k) {
+        const int nx = X + ox[k], ny = Y + oy[k];
+        if (!cs.contains(nx, ny)) continue;
+        const size_t ci = cs.index(nx, ny);
+        if (c.labels[ci] != r) continue;
+        acc += wt[k] * coarse[ci];
+        wsum += wt[k];
+      }
+      if (wsum > 0) {
+        fine[i] = scale * acc / wsum;
         continue;
       }
       for (int k = 0; k < 8; ++k) {
@@ -114,9 +117,31 @@ struct LevelState {
   std::vector<double> n1, n2, phi, u1, u2;
 };
 
-// Runs the augmented Lagrangian iteration on one level from `st`.
-Status alm_level(LevelState& st, const InpaintProblem& p, const InpaintOptions& opt, int max_outer, int nthreads,
-                 const std::function<bool()>& aborted, InpaintResult& out) {
+// Sums of K terms per fixed block of kReductionRows rows, blocks added in
+// order: the same bits for any split of the rows over threads. `body(i0,
+// i1, y0, y1, acc)` handles rows [y0, y1) (pixels [i0, i1)), adding into acc.
+template <int K, typename Body>
+std::array<double, K> block_sums(GridShape s, int nthreads, const Body& body) {
+  const int nblocks = (s.height + kReductionRows - 1) / kReductionRows;
+  std::vector<std::array<double, K>> partial{size_t(nblocks)};
+  parallel_for(0, nblocks, threads_for(s.size(), nthreads), [&](int b0, int b1) {
+    for (int b = b0; b < b1; ++b) {
+      const int y0 = b * kReductionRows, y1 = std::min(s.height, y0 + kReductionRows);
+      std::array<double, K>& acc = partial[size_t(b)];
+      acc.fill(0.0);
+      body(s.index(0, y0), s.index(0, y1), y0, y1, acc);
+    }
+  });
+  std::array<double, K> total{};
+  for (const auto& p : partial)
+    for (int k = 0; k < K; ++k) total[size_t(k)] += p[size_t(k)];
+  return total;
+}
+
+// Runs the augmented Lagrangian iteration on one level from `st`; `refit`:
+// first fit phi to the prolonged n + u (the prolonged phi only starts it).
+Status alm_level(LevelState& st, const InpaintProblem& p, const InpaintOptions& opt, int max_outer, bool refit,
+                 int nthreads, const std::function<bool()>& aborted, InpaintResult& out) {
   const GridShape s = p.shape;
   const Multigrid laplacian(region_laplacian(s, p.labels));
   LinkOperator op_n = region_laplacian(s, p.labels);
@@ -124,15 +149,24 @@ Status alm_level(LevelState& st, const InpaintProblem& p, const InpaintOptions& 
   for (size_t i = 0; i < s.size(); ++i)
     if (p.labels[i] != kNoRegion) op_n.shift[i] = float(p.weight[i] + rho);
   const Multigrid smoother(std::move(op_n), Multigrid::Options{1, 1 << 30, 0});
+  const int nt = threads_for(s.size(), nthreads);
 
-  std::vector<double> g1, g2, prev1, prev2, m1(s.size()), m2(s.size()), b1(s.size()), b2(s.size());
+  // Every array of the iteration is allocated once per level.
+  std::vector<double> g1, g2, b1(s.size()), b2(s.size()), rhs(s.size());
+  // phi-step: project n + u onto gradients, warm-started from the last phi.
+  auto phi_step = [&] {
+    potential_rhs_sum(rhs, s, p.labels, st.n1, st.u1, st.n2, st.u2, nthreads);
+    out.linear_iterations +=
+        laplacian.solve(st.phi, rhs, opt.tolerance, opt.projection_iterations, nthreads, aborted).iterations;
+  };
+  if (refit) phi_step();
   potential_gradient(g1, g2, s, p.labels, st.phi, nthreads);
   out.iterations = 0;
   out.converged = false;
   for (int it = 1; it <= max_outer; ++it) {
     if (aborted && aborted()) return Status::aborted();
     // n-step: (L + w + rho) n = w n* + rho (grad phi - u).
-    parallel_for(0, s.height, threads_for(s.size(), nthreads), [&](int y0, int y1) {
+    parallel_for(0, s.height, nt, [&](int y0, int y1) {
       for (size_t i = s.index(0, y0), e = s.index(0, y1); i < e; ++i) {
         if (p.labels[i] == kNoRegion) {
           b1[i] = b2[i] = 0;
@@ -148,29 +182,32 @@ Status alm_level(LevelState& st, const InpaintProblem& p, const InpaintOptions& 
     // iteration needs.
     smoother.relax(st.n1, b1, opt.n_sweeps, nthreads);
     smoother.relax(st.n2, b2, opt.n_sweeps, nthreads);
-    // phi-step: project n + u onto gradients.
-    for (size_t i = 0; i < s.size(); ++i) {
-      m1[i] = st.n1[i] + st.u1[i];
-      m2[i] = st.n2[i] + st.u2[i];
-    }
-    const SolveReport rp = fit_potential(st.phi, laplacian, p.labels, m1, m2, opt.tolerance,
-                                         opt.projection_iterations, nthreads, aborted);
-    out.linear_iterations += rp.iterations;
-    prev1.swap(g1);
-    prev2.swap(g2);
-    potential_gradient(g1, g2, s, p.labels, st.phi, nthreads);
-    // Multiplier update and stopping rule.
-    for (size_t i = 0; i < s.size(); ++i) {
-      if (p.labels[i] == kNoRegion) continue;
-      st.u1[i] += st.n1[i] - g1[i];
-      st.u2[i] += st.n2[i] - g2[i];
-    }
-    const Norms primal = norms(p.labels, st.n1, st.n2, g1, g2);
-    const Norms change = norms(p.labels, g1, g2, prev1, prev2);
-    const double scale = std::max(primal.ref, 1e-30);
+    phi_step();
+    // In one pass: the new grad phi, the multiplier update u += n - grad phi
+    // and the sums of the stopping rule (|n - grad phi|^2, |grad phi|^2,
+    // |grad phi - previous grad phi|^2).
+    const std::array<double, 3> sums = block_sums<3>(s, nthreads, [&](size_t, size_t, int y0, int y1, auto& acc) {
+      for (int y = y0; y < y1; ++y)
+        for (int x = 0; x < s.width; ++x) {
+          const size_t i = s.index(x, y);
+          if (p.labels[i] == kNoRegion) continue;
+          double q1, q2;
+          gradient_at(q1, q2, s, p.labels, st.phi, x, y, i);
+          const double d1 = st.n1[i] - q1, d2 = st.n2[i] - q2;
+          const double c1 = q1 - g1[i], c2 = q2 - g2[i];
+          st.u1[i] += d1;
+          st.u2[i] += d2;
+          g1[i] = q1;
+          g2[i] = q2;
+          acc[0] += d1 * d1 + d2 * d2;
+          acc[1] += q1 * q1 + q2 * q2;
+          acc[2] += c1 * c1 + c2 * c2;
+        }
+    });
+    const double scale = std::max(sums[1], 1e-30);
     out.iterations = it;
-    out.residual = std::sqrt(primal.diff / scale);
-    if (out.residual <= opt.constraint_tolerance && std::sqrt(change.diff / scale) <= opt.constraint_tolerance) {
+    out.residual = std::sqrt(sums[0] / scale);
+    if (out.residual <= opt.constraint_tolerance && std::sqrt(sums[2] / scale) <= opt.constraint_tolerance) {
       out.converged = true;
       break;
     }
@@ -259,8 +296,9 @@ Status inpaint_divergence_free(InpaintResult& out, const InpaintProblem& p, cons
     // smooth part; the finest level iterates to the stopping rule.
     // The coarsest level, a few cells across, converges fully for little.
     const bool coarsest = k + 1 == levels.size();
-    const int max_outer = k == 0 ? opt.max_outer : coarsest ? 10 * opt.max_outer_coarse : opt.max_outer_coarse;
-    const Status status = alm_level(st, lv, opt, max_outer, nthreads, aborted, level_out);
+    const int max_outer = coarsest ? std::max(opt.max_outer, 10 * opt.max_outer_coarse)
+                          : k == 0 ? opt.max_outer : opt.max_outer_coarse;
+    const Status status = alm_level(st, lv, opt, max_outer, !coarsest, nthreads, aborted, level_out);
     if (!status) return status;
     out.linear_iterations += level_out.linear_iterations;
     if (k == 0) {

@@ -63,7 +63,7 @@ struct InpaintOptions {
   int max_iterations = 200;            ///< per inner solve
   double constraint_tolerance = 2e-3;  ///< eq. 4.2: outer stopping rule
   int max_outer = 12;                  ///< eq. 4.2: outer iterations on the finest level
-  int max_outer_coarse = 8;            ///< eq. 4.2: outer iterations on each coarser level
+  int max_outer_coarse = 20;           ///< eq. 4.2: outer iterations on each coarser level
   double penalty = 2.0;                ///< eq. 4.2: rho
   int n_sweeps = 1;                    ///< eq. 4.2: symmetric Gauss-Seidel sweeps of each n-step
   int projection_iterations = 2;       ///< eq. 4.2: MG-PCG iterations (at most) of each warm-started phi-step

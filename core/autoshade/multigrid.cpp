@@ -39,13 +39,24 @@ double dot(const GridShape& s, const std::vector<double>& a, const std::vector<d
 
 // out = f - A u over rows [y0, y1), or out = A u when `fv` is null; the
 // interior of a row (both neighbours in the grid) without bounds tests.
+// Only the row's active span [xb, xe) is computed (spans.h of Level);
+// outside it A u = 0 (no link, no shift), so out = f there, or 0.
 template <typename T, typename R>
-void residual_rows(const LinkOperator& a, const std::vector<T>& uv, const std::vector<T>* fv, std::vector<R>& outv,
-                   int y0, int y1) {
-  const int w = a.shape.width, h = a.shape.height;
+void residual_rows(const LinkOperator& a, const RowSpans& spans, const std::vector<T>& uv,
+                   const std::vector<T>* fv, std::vector<R>& outv, int y0, int y1) {
+  const int h = a.shape.height;
   const T* u = uv.data();
   for (int y = y0; y < y1; ++y) {
     const size_t row = a.shape.index(0, y);
+    const int xb = spans.begin[size_t(y)], xe = spans.end[size_t(y)];
+    {
+      R* o = outv.data() + row;
+      const T* fr = fv ? fv->data() + row : nullptr;
+      for (int x = 0; x < xb; ++x) o[x] = fr ? R(fr[x]) : R(0);
+      for (int x = std::max(xb, xe); x < a.shape.width; ++x) o[x] = fr ? R(fr[x]) : R(0);
+    }
+    if (xe <= xb) continue;
+    const int w = a.shape.width;
     const bool up = y + 1 < h, down = y > 0;
     const float* east = a.east.data() + row;
     const float* north = a.north.data() + row;
@@ -66,28 +77,33 @@ void residual_rows(const LinkOperator& a, const std::vector<T>& uv, const std::v
       out[x] = f ? R(f[x] - acc) : R(acc);
     };
     if (!up || !down || w < 3) {
-      for (int x = 0; x < w; ++x) pixel(x);
+      for (int x = xb; x < xe; ++x) pixel(x);
       continue;
     }
-    pixel(0);
-    for (int x = 1; x < w - 1; ++x) {
+    int x = xb;
+    if (x == 0) pixel(x++);
+    const int xi = std::min(xe, w - 1);
+    for (; x < xi; ++x) {
       const T ui = ur[x];
       const T acc = shift[x] * ui + east[x] * (ui - ur[x + 1]) + east[x - 1] * (ui - ur[x - 1]) +
                     north[x] * (ui - un[x]) + south[x] * (ui - us[x]);
       out[x] = f ? R(f[x] - acc) : R(acc);
     }
-    pixel(w - 1);
+    if (x < xe) pixel(x);
   }
 }
 
 // One red-black half sweep over rows [y0, y1): pixels with (x + y) % 2 ==
 // colour, each set from its neighbours, which are all of the other colour.
+// Only the row's active span is visited (an inactive pixel stays 0).
 template <typename T>
-void smooth_rows(const LinkOperator& a, const std::vector<float>& inv_diag, std::vector<T>& uv,
-                 const std::vector<T>& fv, int colour, int y0, int y1) {
+void smooth_rows(const LinkOperator& a, const RowSpans& spans, const std::vector<float>& inv_diag,
+                 std::vector<T>& uv, const std::vector<T>& fv, int colour, int y0, int y1) {
   const int w = a.shape.width, h = a.shape.height;
   T* u = uv.data();
   for (int y = y0; y < y1; ++y) {
+    const int xb = spans.begin[size_t(y)], xe = spans.end[size_t(y)];
+    if (xe <= xb) continue;
     const size_t row = a.shape.index(0, y);
     const bool up = y + 1 < h, down = y > 0;
     const float* east = a.east.data() + row;
@@ -107,9 +123,10 @@ void smooth_rows(const LinkOperator& a, const std::vector<float>& inv_diag, std:
       if (down) acc += south[x] * us[x];
       ur[x] = acc * inv[x];
     };
-    const int first = (y + colour) & 1;
+    // The first pixel of the span with (x + y) % 2 == colour.
+    const int first = xb + ((xb ^ (y + colour)) & 1);
     if (!up || !down || w < 3) {
-      for (int x = first; x < w; x += 2) pixel(x);
+      for (int x = first; x < xe; x += 2) pixel(x);
       continue;
     }
     int x = first;
@@ -119,13 +136,32 @@ void smooth_rows(const LinkOperator& a, const std::vector<float>& inv_diag, std:
     }
     // Inactive pixels have inv = 0 and all their links 0: the product
     // leaves them at 0 with no test.
-    for (; x < w - 1; x += 2)
+    const int xi = std::min(xe, w - 1);
+    for (; x < xi; x += 2)
       ur[x] = (f[x] + east[x] * ur[x + 1] + east[x - 1] * ur[x - 1] + north[x] * un[x] + south[x] * us[x]) * inv[x];
-    if (x == w - 1) pixel(x);
+    if (x < xe) pixel(x);
   }
 }
 
 }  // namespace
+
+RowSpans row_spans(const LinkOperator& a) {
+  const GridShape s = a.shape;
+  RowSpans sp;
+  sp.begin.assign(size_t(s.height), 0);
+  sp.end.assign(size_t(s.height), 0);
+  for (int y = 0; y < s.height; ++y) {
+    int xb = s.width, xe = 0;
+    for (int x = 0; x < s.width; ++x) {
+      const size_t i = s.index(x, y);
+      const bool active = a.shift[i] > 0 || a.east[i] > 0 || a.north[i] > 0 || (x > 0 && a.east[i - 1] > 0) ||
+                          (y > 0 && a.north[i - size_t(s.width)] > 0);
+      if (active) xb = std::min(xb, x), xe = x + 1;
+    }
+    if (xe > xb) sp.begin[size_t(y)] = xb, sp.end[size_t(y)] = xe;
+  }
+  return sp;
+}
 
 LinkOperator region_laplacian(GridShape shape, const std::vector<int32_t>& labels) {
   LinkOperator op(shape);
@@ -142,11 +178,12 @@ LinkOperator region_laplacian(GridShape shape, const std::vector<int32_t>& label
 
 void apply_operator(const LinkOperator& a, const std::vector<double>& u, std::vector<double>& out, int nthreads) {
   out.resize(a.shape.size());
-  for_rows(a.shape, nthreads, [&](int y0, int y1) { residual_rows<double, double>(a, u, nullptr, out, y0, y1); });
+  const RowSpans spans = row_spans(a);
+  for_rows(a.shape, nthreads, [&](int y0, int y1) { residual_rows<double, double>(a, spans, u, nullptr, out, y0, y1); });
 }
 
 Multigrid::Multigrid(LinkOperator fine, Options options) : options_(options) {
-  levels_.push_back(Level{std::move(fine), {}, {}, {}, {}});
+  levels_.push_back(Level{std::move(fine), {}, {}, {}, {}, {}});
   // Coarsen until both sides are small; each coarse cell aggregates the 2x2
   // (or 2x1, 1x2 at an odd edge or a side of 1) fine cells under it.
   while (true) {
@@ -175,7 +212,7 @@ Multigrid::Multigrid(LinkOperator fine, Options options) : options_(options) {
         c.east[ci] = 0.5f * east;
         c.north[ci] = 0.5f * north;
       }
-    levels_.push_back(Level{std::move(c), {}, {}, {}, {}});
+    levels_.push_back(Level{std::move(c), {}, {}, {}, {}, {}});
   }
   for (Level& lv : levels_) {
     const GridShape s = lv.op.shape;
@@ -188,6 +225,7 @@ Multigrid::Multigrid(LinkOperator fine, Options options) : options_(options) {
         if (y > 0) d += lv.op.north[i - size_t(s.width)];
         lv.inv_diag[i] = d > 0 ? 1.0f / d : 0.0f;
       }
+    lv.spans = row_spans(lv.op);
     lv.u.assign(s.size(), 0.0f);
     lv.f.assign(s.size(), 0.0f);
     lv.r.assign(s.size(), 0.0f);
@@ -196,7 +234,7 @@ Multigrid::Multigrid(LinkOperator fine, Options options) : options_(options) {
 
 void Multigrid::smooth(const Level& lv, std::vector<float>& u, const std::vector<float>& f, int colour,
                        int nthreads) const {
-  for_rows(lv.op.shape, nthreads, [&](int y0, int y1) { smooth_rows(lv.op, lv.inv_diag, u, f, colour, y0, y1); });
+  for_rows(lv.op.shape, nthreads, [&](int y0, int y1) { smooth_rows(lv.op, lv.spans, lv.inv_diag, u, f, colour, y0, y1); });
 }
 
 // V-cycle on level `l` for levels_[l].f, from the guess in levels_[l].u.
@@ -205,7 +243,9 @@ void Multigrid::cycle(size_t l, int nthreads) const {
   if (l + 1 == levels_.size()) {
     for (int s = 0; s < options_.coarsest_sweeps; ++s) {
       smooth(lv, lv.u, lv.f, 0, 1);
-      smooth(lv, lv.u, lv.f, 1, 1);
+      // Red, black, red: the symmetric sweep red-black-black-red with its
+      // second black half dropped, which would only repeat the first (a
+      // black pixel depends on red ones only) - the same bits.
       smooth(lv, lv.u, lv.f, 1, 1);
       smooth(lv, lv.u, lv.f, 0, 1);
     }
@@ -216,7 +256,7 @@ void Multigrid::cycle(size_t l, int nthreads) const {
     smooth(lv, lv.u, lv.f, 1, nthreads);
   }
   const GridShape fs = lv.op.shape;
-  for_rows(fs, nthreads, [&](int y0, int y1) { residual_rows(lv.op, lv.u, &lv.f, lv.r, y0, y1); });
+  for_rows(fs, nthreads, [&](int y0, int y1) { residual_rows(lv.op, lv.spans, lv.u, &lv.f, lv.r, y0, y1); });
   // Restriction R = P^T: a coarse residual is the sum of its children's.
   const Level& cv = levels_[l + 1];
   const GridShape cs = cv.op.shape;
@@ -254,12 +294,11 @@ void Multigrid::relax(std::vector<double>& u, const std::vector<double>& f, int 
   const Level& top = levels_.front();
   if (u.size() != top.op.shape.size()) u.assign(top.op.shape.size(), 0.0);
   auto half = [&](int colour) {
-    for_rows(top.op.shape, nthreads, [&](int y0, int y1) { smooth_rows(top.op, top.inv_diag, u, f, colour, y0, y1); });
+    for_rows(top.op.shape, nthreads, [&](int y0, int y1) { smooth_rows(top.op, top.spans, top.inv_diag, u, f, colour, y0, y1); });
   };
   for (int k = 0; k < sweeps; ++k) {
     half(0);
-    half(1);
-    half(1);
+    half(1);  // red-black-black-red less its repeated black half (the same bits)
     half(0);
   }
 }
@@ -280,11 +319,33 @@ void Multigrid::vcycle(std::vector<double>& z, const std::vector<double>& r, int
   });
 }
 
+double Multigrid::precondition(std::vector<double>& z, const std::vector<double>& r, int nthreads) const {
+  const Level& top = levels_.front();
+  const GridShape s = top.op.shape;
+  for_rows(s, nthreads, [&](int y0, int y1) {
+    for (size_t i = s.index(0, y0), e = s.index(0, y1); i < e; ++i) {
+      top.f[i] = top.inv_diag[i] == 0.0f ? 0.0f : float(r[i]);
+      top.u[i] = 0.0f;
+    }
+  });
+  cycle(0, nthreads);
+  z.resize(s.size());
+  return grid_sum(s, nthreads, [&](size_t i0, size_t i1) {
+    double acc = 0;
+    for (size_t i = i0; i < i1; ++i) {
+      z[i] = double(top.u[i]);
+      acc += r[i] * z[i];
+    }
+    return acc;
+  });
+}
+
 SolveReport Multigrid::solve(std::vector<double>& u, const std::vector<double>& f, double tolerance,
                              int max_iterations, int nthreads, const std::function<bool()>& aborted) const {
   SolveReport rep;
   if (levels_.empty()) return rep;
   const LinkOperator& a = fine();
+  const Level& top = levels_.front();
   const GridShape s = a.shape;
   if (u.size() != s.size()) u.assign(s.size(), 0.0);
   const double fnorm = std::sqrt(dot(s, f, f, nthreads));
@@ -293,47 +354,71 @@ SolveReport Multigrid::solve(std::vector<double>& u, const std::vector<double>& 
     rep.converged = true;
     return rep;
   }
-  std::vector<double> r(s.size()), z, p, q(s.size());
-  for_rows(s, nthreads, [&](int y0, int y1) { residual_rows(a, u, &f, r, y0, y1); });
-  double rnorm = std::sqrt(dot(s, r, r, nthreads));
+  std::vector<double>& r = r_;
+  std::vector<double>& z = z_;
+  std::vector<double>& p = p_;
+  std::vector<double>& q = q_;
+  r.resize(s.size());
+  q.resize(s.size());
+  // r = f - A u and |r|^2 in one pass (per reduction block: deterministic).
+  double rnorm = std::sqrt(grid_sum(s, nthreads, [&](size_t i0, size_t i1) {
+    residual_rows(a, top.spans, u, &f, r, int(i0 / size_t(s.width)), int(i1 / size_t(s.width)));
+    double acc = 0;
+    for (size_t i = i0; i < i1; ++i) acc += r[i] * r[i];
+    return acc;
+  }));
   rep.relative_residual = rnorm / fnorm;
   if (rep.relative_residual <= tolerance) {
     rep.converged = true;
     return rep;
   }
-  vcycle(z, r, nthreads);
-  p = z;
-  double rz = dot(s, r, z, nthreads);
+  double rz = precondition(z, r, nthreads);
+  p.resize(s.size());
+  for_rows(s, nthreads, [&](int y0, int y1) {
+    std::copy(z.begin() + std::ptrdiff_t(s.index(0, y0)), z.begin() + std::ptrdiff_t(s.index(0, y1)),
+              p.begin() + std::ptrdiff_t(s.index(0, y0)));
+  });
   for (int it = 1; it <= max_iterations; ++it) {
     if (aborted && aborted()) return rep;
-    apply_operator(a, p, q, nthreads);
-    const double pq = dot(s, p, q, nthreads);
+    // q = A p and p.q in one pass (per reduction block, so deterministic).
+    const double pq = grid_sum(s, nthreads, [&](size_t i0, size_t i1) {
+      const int y0 = int(i0 / size_t(s.width)), y1 = int(i1 / size_t(s.width));
+      residual_rows<double, double>(a, top.spans, p, nullptr, q, y0, y1);
+      double acc = 0;
+      for (size_t i = i0; i < i1; ++i) acc += p[i] * q[i];
+      return acc;
+    });
     if (!(pq > 0)) break;  // p in the null space: nothing left to reduce
     const double alpha = rz / pq;
-    for_rows(s, nthreads, [&](int y0, int y1) {
-      for (size_t i = s.index(0, y0), e = s.index(0, y1); i < e; ++i) {
+    rnorm = std::sqrt(grid_sum(s, nthreads, [&](size_t i0, size_t i1) {
+      double acc = 0;
+      for (size_t i = i0; i < i1; ++i) {
         u[i] += alpha * p[i];
         r[i] -= alpha * q[i];
+        acc += r[i] * r[i];
       }
-    });
+      return acc;
+    }));
     rep.iterations = it;
-    rnorm = std::sqrt(dot(s, r, r, nthreads));
     rep.relative_residual = rnorm / fnorm;
     if (rep.relative_residual <= tolerance) {
       rep.converged = true;
       break;
     }
     if (it == max_iterations) break;  // no use preconditioning a direction never taken
-    vcycle(z, r, nthreads);
-    const double rz_next = dot(s, r, z, nthreads);
+    const double rz_next = precondition(z, r, nthreads);
     const double beta = rz_next / rz;
     rz = rz_next;
     for_rows(s, nthreads, [&](int y0, int y1) {
       for (size_t i = s.index(0, y0), e = s.index(0, y1); i < e; ++i) p[i] = z[i] + beta * p[i];
     });
   }
-  // The recursive residual drifts from the true one: report the true one.
-  for_rows(s, nthreads, [&](int y0, int y1) { residual_rows(a, u, &f, r, y0, y1); });
+  // The recursive residual drifts from the true one: a solve that claims
+  // convergence reports the true one. One stopped by its iteration limit
+  // (an inexact inner solve, as eq. 4.2's projections are) reports the
+  // recursive one and no convergence, sparing a pass over the grid.
+  if (!rep.converged && rep.iterations == max_iterations) return rep;
+  for_rows(s, nthreads, [&](int y0, int y1) { residual_rows(a, top.spans, u, &f, r, y0, y1); });
   rep.relative_residual = std::sqrt(dot(s, r, r, nthreads)) / fnorm;
   rep.converged = rep.relative_residual <= tolerance * 1.5;
   return rep;
@@ -353,7 +438,7 @@ SolveReport Multigrid::solve_vcycles(std::vector<double>& u, const std::vector<d
   // Correction form: u += V(f - A u), the residual in double.
   std::vector<double> r(s.size()), z;
   for (int it = 0; it <= max_iterations; ++it) {
-    for_rows(s, nthreads, [&](int y0, int y1) { residual_rows(fine(), u, &f, r, y0, y1); });
+    for_rows(s, nthreads, [&](int y0, int y1) { residual_rows(fine(), levels_.front().spans, u, &f, r, y0, y1); });
     rep.relative_residual = std::sqrt(dot(s, r, r, nthreads)) / fnorm;
     rep.iterations = it;
     if (rep.relative_residual <= tolerance) {

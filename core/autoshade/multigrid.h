@@ -43,6 +43,9 @@
 //    Inner products are summed per fixed block of rows (deterministic).
 //  - Stopping rule: relative residual ||f - A u||_2 / ||f||_2 <= tolerance,
 //    or the iteration limit.
+//  - Work arrays (the V-cycle's and CG's) belong to the Multigrid and are
+//    reused by every solve: one Multigrid is used by one thread at a time
+//    (its solves are parallel inside, over rows).
 
 #include <functional>
 #include <vector>
@@ -61,6 +64,14 @@ struct LinkOperator {
   explicit LinkOperator(GridShape s = {})
       : shape(s), east(s.size(), 0.0f), north(s.size(), 0.0f), shift(s.size(), 0.0f) {}
 };
+
+/// Per row y, the active pixels (a link or a shift) lie in [begin[y], end[y])
+/// (begin = end when none): the stencil loops visit only that span, so a
+/// region's bounding box costs about its area within its rows' extents.
+struct RowSpans {
+  std::vector<int> begin, end;
+};
+RowSpans row_spans(const LinkOperator& a);
 
 /// The Neumann Laplacian of the regions in `labels` (kNoRegion outside any):
 /// links of weight 1 between 4-neighbours of the same region, shift 0.
@@ -117,13 +128,20 @@ class Multigrid {
   struct Level {
     LinkOperator op;
     std::vector<float> inv_diag;  ///< 1 / (shift + sum of links), 0 when inactive
+    RowSpans spans;               ///< active span of each row
     mutable std::vector<float> u, f, r;  ///< the V-cycle's work (float: it is a preconditioner)
   };
+  /// vcycle, returning r.z (summed per reduction block) from the same pass.
+  double precondition(std::vector<double>& z, const std::vector<double>& r, int nthreads) const;
   void cycle(size_t level, int nthreads) const;
   void smooth(const Level& lv, std::vector<float>& u, const std::vector<float>& f, int colour, int nthreads) const;
 
   std::vector<Level> levels_;
   Options options_;
+  /// CG's vectors (residual, preconditioned residual, direction, A p), kept
+  /// between solves: an outer iteration calls solve many times on one
+  /// operator, and fresh vectors cost a page fault and a memset per page.
+  mutable std::vector<double> r_, z_, p_, q_;
 };
 
 }  // namespace celfx::autoshade

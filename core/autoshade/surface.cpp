@@ -9,42 +9,57 @@
 
 namespace celfx::autoshade {
 
-void potential_rhs(std::vector<double>& b, GridShape s, const std::vector<int32_t>& labels,
-                   const std::vector<double>& m1, const std::vector<double>& m2, int nthreads) {
-  b.assign(s.size(), 0.0);
+namespace {
+
+// potential_rhs of the field (m1(i), m2(i)); every element of b written.
+template <typename M1, typename M2>
+void rhs_of(std::vector<double>& b, GridShape s, const std::vector<int32_t>& labels, const M1& m1, const M2& m2,
+            int nthreads) {
+  b.resize(s.size());
   const size_t w = size_t(s.width);
   parallel_for(0, s.height, threads_for(s.size(), nthreads), [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y)
       for (int x = 0; x < s.width; ++x) {
         const size_t i = s.index(x, y);
         const int32_t r = labels[i];
-        if (r == kNoRegion) continue;
         double acc = 0;
-        // In-links (west, south) add their value, out-links (east, north) subtract it.
-        if (x > 0 && labels[i - 1] == r) acc += 0.5 * (m1[i - 1] + m1[i]);
-        if (x + 1 < s.width && labels[i + 1] == r) acc -= 0.5 * (m1[i] + m1[i + 1]);
-        if (y > 0 && labels[i - w] == r) acc += 0.5 * (m2[i - w] + m2[i]);
-        if (y + 1 < s.height && labels[i + w] == r) acc -= 0.5 * (m2[i] + m2[i + w]);
+        if (r != kNoRegion) {
+          // In-links (west, south) add their value, out-links (east, north) subtract it.
+          if (x > 0 && labels[i - 1] == r) acc += 0.5 * (m1(i - 1) + m1(i));
+          if (x + 1 < s.width && labels[i + 1] == r) acc -= 0.5 * (m1(i) + m1(i + 1));
+          if (y > 0 && labels[i - w] == r) acc += 0.5 * (m2(i - w) + m2(i));
+          if (y + 1 < s.height && labels[i + w] == r) acc -= 0.5 * (m2(i) + m2(i + w));
+        }
         b[i] = acc;
       }
   });
 }
 
+}  // namespace
+
+void potential_rhs(std::vector<double>& b, GridShape s, const std::vector<int32_t>& labels,
+                   const std::vector<double>& m1, const std::vector<double>& m2, int nthreads) {
+  rhs_of(b, s, labels, [&](size_t i) { return m1[i]; }, [&](size_t i) { return m2[i]; }, nthreads);
+}
+
+void potential_rhs_sum(std::vector<double>& b, GridShape s, const std::vector<int32_t>& labels,
+                       const std::vector<double>& n1, const std::vector<double>& u1, const std::vector<double>& n2,
+                       const std::vector<double>& u2, int nthreads) {
+  rhs_of(b, s, labels, [&](size_t i) { return n1[i] + u1[i]; }, [&](size_t i) { return n2[i] + u2[i]; }, nthreads);
+}
+
 void potential_gradient(std::vector<double>& p1, std::vector<double>& p2, GridShape s,
                         const std::vector<int32_t>& labels, const std::vector<double>& phi, int nthreads) {
-  p1.assign(s.size(), 0.0);
-  p2.assign(s.size(), 0.0);
-  const size_t w = size_t(s.width);
+  p1.resize(s.size());
+  p2.resize(s.size());
   parallel_for(0, s.height, threads_for(s.size(), nthreads), [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y)
       for (int x = 0; x < s.width; ++x) {
         const size_t i = s.index(x, y);
-        const int32_t r = labels[i];
-        if (r == kNoRegion) continue;
-        const bool e = x + 1 < s.width && labels[i + 1] == r, wl = x > 0 && labels[i - 1] == r;
-        const bool n = y + 1 < s.height && labels[i + w] == r, sl = y > 0 && labels[i - w] == r;
-        p1[i] = e && wl ? 0.5 * (phi[i + 1] - phi[i - 1]) : e ? phi[i + 1] - phi[i] : wl ? phi[i] - phi[i - 1] : 0.0;
-        p2[i] = n && sl ? 0.5 * (phi[i + w] - phi[i - w]) : n ? phi[i + w] - phi[i] : sl ? phi[i] - phi[i - w] : 0.0;
+        if (labels[i] == kNoRegion)
+          p1[i] = p2[i] = 0.0;
+        else
+          gradient_at(p1[i], p2[i], s, labels, phi, x, y, i);
       }
   });
 }

@@ -32,6 +32,25 @@ namespace celfx::autoshade {
 void potential_rhs(std::vector<double>& b, GridShape s, const std::vector<int32_t>& labels,
                    const std::vector<double>& m1, const std::vector<double>& m2, int nthreads);
 
+/// b = right-hand side of L phi = b for the field (n1 + u1, n2 + u2): the
+/// phi-step of eq. 4.2 (inpaint.h) without forming the sum. Same bits as
+/// potential_rhs of the summed field.
+void potential_rhs_sum(std::vector<double>& b, GridShape s, const std::vector<int32_t>& labels,
+                       const std::vector<double>& n1, const std::vector<double>& u1, const std::vector<double>& n2,
+                       const std::vector<double>& u2, int nthreads);
+
+/// The gradient of phi at pixel (x, y) = i of region labels[i] != kNoRegion
+/// (the definition potential_gradient applies to every pixel).
+inline void gradient_at(double& p1, double& p2, GridShape s, const std::vector<int32_t>& labels,
+                        const std::vector<double>& phi, int x, int y, size_t i) {
+  const size_t w = size_t(s.width);
+  const int32_t r = labels[i];
+  const bool e = x + 1 < s.width && labels[i + 1] == r, wl = x > 0 && labels[i - 1] == r;
+  const bool n = y + 1 < s.height && labels[i + w] == r, sl = y > 0 && labels[i - w] == r;
+  p1 = e && wl ? 0.5 * (phi[i + 1] - phi[i - 1]) : e ? phi[i + 1] - phi[i] : wl ? phi[i] - phi[i - 1] : 0.0;
+  p2 = n && sl ? 0.5 * (phi[i + w] - phi[i - w]) : n ? phi[i + w] - phi[i] : sl ? phi[i] - phi[i - w] : 0.0;
+}
+
 /// (p1, p2) = gradient of phi on pixels within each region, as above.
 void potential_gradient(std::vector<double>& p1, std::vector<double>& p2, GridShape s,
                         const std::vector<int32_t>& labels, const std::vector<double>& phi, int nthreads);
