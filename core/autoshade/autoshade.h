@@ -18,7 +18,9 @@
 //                    hair_strokes.h, with core/skeleton's extract_skeleton).
 //  3. inpaint.h      dense vectors n by eq. 4.1 (H1) or eq. 4.2 (H1 with the
 //                    divergence-free constraint on t = (n2, -n1)), per
-//                    region, with multigrid.h.
+//                    region, with multigrid.h: each region is solved alone
+//                    on its bounding box, regions spread over the threads
+//                    (the bits never depend on the thread count).
 //  4. surface.h      the height whose gradient best fits n, and normals.
 //
 // Conventions (all images in the canonical frame, core/image/roi.h):
@@ -126,10 +128,12 @@ struct AutoShadeStats {
   int t_junctions = 0;
   int hair_locks = 0;          ///< hair locks whose skeleton set vectors
   int64_t constrained_pixels = 0;  ///< pixels holding an initial vector
-  int iterations = 0;          ///< eq. 4.2: outer (augmented Lagrangian) iterations on the finest grid; eq. 4.1: CG iterations
-  int linear_iterations = 0;   ///< CG iterations of every linear solve, all levels
-  double residual = 0.0;       ///< eq. 4.2: relative constraint residual |n - grad phi| / |n|; eq. 4.1: relative residual
-  double surface_residual = 0.0;  ///< relative residual of the height's Poisson solve (eq. 4.1)
+  // The dense vectors are solved region by region (inpaint.h); the
+  // figures below are the worst region's, counts summed, energy summed.
+  int iterations = 0;          ///< eq. 4.2: outer (augmented Lagrangian) iterations on a region's finest grid, the most of any region; eq. 4.1: CG iterations
+  int linear_iterations = 0;   ///< CG iterations of every linear solve, all levels and regions
+  double residual = 0.0;       ///< eq. 4.2: relative constraint residual |n - grad phi| / |n|; eq. 4.1: relative residual; the worst region's
+  double surface_residual = 0.0;  ///< relative residual of the height's Poisson solve (eq. 4.1), the worst region's
   double energy = 0.0;         ///< the discrete energy of eqs. 4.1/4.2 (inpaint.h) of the dense vectors
   bool converged = false;
 };

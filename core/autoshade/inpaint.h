@@ -33,15 +33,33 @@
 // rho per iteration), so it runs coarse to fine (nested iteration): the
 // problem is restricted to a pyramid of 2x2 cells (region = majority of the
 // children, w summed, n* w-weighted), solved on the coarsest level, and
-// each level's (n, phi, u) is prolonged to the next as its initial guess,
-// where only the modes of that scale are left to converge.
-// Stopping rule per level: primal residual |n - grad phi| / |grad phi| and
-// relative change of grad phi both below `constraint_tolerance`, or
-// `max_outer` iterations on the finest level (`max_outer_coarse` on
-// intermediate levels, which only start the next one; ten times that on
-// the coarsest, a few cells across). The result is reported with its
-// residual and energy; tests bound the energy against the best curl-free
-// competitor (the gradient fitted to eq. 4.1's field).
+// each level's (n, u, phi) is prolonged to the next as its initial guess,
+// where only the modes of that scale are left to converge. Prolongation is
+// bilinear within a region (a fine pixel takes 9/16, 3/16, 3/16, 1/16 of
+// the four nearest coarse cells of its own region, renormalised; phi also
+// doubles, being in pixel units), and each finer level first refits phi to
+// the prolonged n + u, so that grad phi starts smooth: piecewise-constant
+// prolongation turned the coarse potential into steps, whose gradient the
+// finest level then spent its iterations undoing (on the Morevna head at
+// the node's fidelity of 20 the energy at the iteration cap was 3285; the
+// coarse-to-fine start brings it to 2178 for the same CPU time).
+// Inexact inner steps (inexact ALM): each n-step is `n_sweeps` (1)
+// symmetric Gauss-Seidel sweep from the last n and each phi-step
+// `projection_iterations` (1) MG-PCG iteration from the last phi; the outer
+// iteration corrects what they leave (two projection iterations gave the
+// same energy to 1e-4 for 30% more time).
+// Stopping rule, per level: the primal residual |n - grad phi| / |grad phi|
+// and the relative change of grad phi per iteration (the scaled dual
+// residual of ALM) both at most `constraint_tolerance` (2e-3), or the
+// level's cap: `max_outer` on the finest level, `max_outer_coarse` on the
+// coarser ones (cheap: a quarter of the next level's pixels each), and
+// max(max_outer, 10 max_outer_coarse) on the coarsest (a few cells across;
+// a region that small has no other level). Both conditions are needed: a
+// large rho meets the primal one in few iterations at an energy far from
+// the minimum. The result is reported with its residual and energy; tests
+// bound the energy against the best curl-free competitor (the gradient
+// fitted to eq. 4.1's field). estimate_surface (autoshade.h) solves each
+// region alone on its bounding box and reports the worst region's residual.
 
 #include <functional>
 #include <vector>
@@ -66,7 +84,7 @@ struct InpaintOptions {
   int max_outer_coarse = 20;           ///< eq. 4.2: outer iterations on each coarser level
   double penalty = 2.0;                ///< eq. 4.2: rho
   int n_sweeps = 1;                    ///< eq. 4.2: symmetric Gauss-Seidel sweeps of each n-step
-  int projection_iterations = 2;       ///< eq. 4.2: MG-PCG iterations (at most) of each warm-started phi-step
+  int projection_iterations = 1;       ///< eq. 4.2: MG-PCG iterations (at most) of each warm-started phi-step
   int coarsest_size = 12;              ///< eq. 4.2: pyramid stops when both sides are at most this
 };
 
