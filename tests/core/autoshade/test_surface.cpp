@@ -3,6 +3,7 @@
 // curl-free field, a dome.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -198,4 +199,44 @@ TEST(AutoShadeSurface, HairLockSkeletonAddsTangentVectors) {
   const float* f = with.field.pixel(32, 50);
   EXPECT_GT(std::abs(f[1]), 2 * std::abs(f[0]));
   EXPECT_GT(std::abs(f[1]), std::abs(without.field.pixel(32, 50)[1]) + 0.2f);
+}
+
+TEST(AutoShadeSurface, RegionsSolvedApartGiveTheSameBitsOnAnyThreadCount) {
+  // Regions of very different sizes (a large disc, a small disc, a slab), so
+  // that the schedule differs with the thread count: on 2 threads the large
+  // disc costs over half and runs first on both, its rows split between
+  // them (it has more pixels than threads_for's threshold, grid.h); on 3 and
+  // 4 the regions run side by side, one per thread.
+  const int w = 300, h = 230;
+  const float big[3] = {0.9f, 0.7f, 0.6f}, small[3] = {0.3f, 0.5f, 0.9f}, slab[3] = {0.8f, 0.8f, 0.3f};
+  auto in_big = [](float x, float y) { return std::hypot(x - 110, y - 115) <= 105; };
+  auto in_small = [](float x, float y) { return std::hypot(x - 260, y - 170) <= 25; };
+  auto in_slab = [](float x, float y) { return x >= 225 && x <= 290 && y >= 20 && y <= 80; };
+  const Image flats = paint(w, h, [&](float x, float y, float* p) {
+    const float* c = in_big(x, y) ? big : in_small(x, y) ? small : in_slab(x, y) ? slab : nullptr;
+    for (int k = 0; k < 3; ++k) p[k] = c ? c[k] : 0.0f;
+    p[3] = c ? 1.0f : 0.0f;
+  });
+  const Image lines = line_art(w, h, 1.5f, [](float x, float y) {
+    const float slab_d = std::max(std::max(225 - x, x - 290), std::max(20 - y, y - 80));
+    return std::min({std::abs(circle_distance(x, y, 110, 115, 105)), std::abs(circle_distance(x, y, 260, 170, 25)),
+                     std::abs(slab_d)});
+  });
+  AutoShadeGeometryParams p;
+  AutoShadeGeometry one;
+  ASSERT_TRUE(estimate_surface(one, flats.cview(), lines.cview(), {}, p, 1));
+  ASSERT_EQ(one.stats.regions, 3);
+  for (int threads : {2, 3, 4}) {
+    AutoShadeGeometry g;
+    ASSERT_TRUE(estimate_surface(g, flats.cview(), lines.cview(), {}, p, threads));
+    EXPECT_EQ(0, std::memcmp(one.normals.data(), g.normals.data(), one.normals.npixels_bytes())) << threads;
+    EXPECT_EQ(0, std::memcmp(one.height.data(), g.height.data(), one.height.npixels_bytes())) << threads;
+    EXPECT_EQ(0, std::memcmp(one.field.data(), g.field.data(), one.field.npixels_bytes())) << threads;
+    EXPECT_EQ(one.stats.energy, g.stats.energy) << threads;
+    EXPECT_EQ(one.stats.linear_iterations, g.stats.linear_iterations) << threads;
+  }
+  // Each region is a dome of its own: every region has a height above 0.
+  EXPECT_GT(one.height.pixel(110, 115)[0], 1.0f);
+  EXPECT_GT(one.height.pixel(260, 170)[0], 0.5f);
+  EXPECT_GT(one.height.pixel(257, 50)[0], 0.5f);
 }
