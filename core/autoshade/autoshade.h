@@ -104,7 +104,7 @@ struct AutoShadeGeometryParams {
   double tolerance = 1e-4;          ///< relative residual at which each linear (CG) solve stops
   int max_iterations = 200;         ///< per linear solve
   double constraint_tolerance = 2e-3;  ///< eq. 4.2: |n - grad phi| / |n| (and its change) at which the iteration stops
-  int max_outer_iterations = 12;    ///< eq. 4.2: augmented Lagrangian iterations on the finest grid
+  int max_outer_iterations = 24;    ///< eq. 4.2: augmented Lagrangian iterations (at most) on the finest grid
 
   // 4. Surface.
   float height_scale = 1.0f;        ///< multiplies heights; normals tilt with it

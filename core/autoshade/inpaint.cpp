@@ -113,6 +113,9 @@ void prolong(std::vector<double>& fine, const InpaintProblem& f, const std::vect
     }
 }
 
+// Levels of at most this many pixels are "small" (see inpaint_divergence_free).
+constexpr size_t kSmallLevelPixels = 64 * 64;
+
 struct LevelState {
   std::vector<double> n1, n2, phi, u1, u2;
 };
@@ -295,9 +298,14 @@ Status inpaint_divergence_free(InpaintResult& out, const InpaintProblem& p, cons
     // Coarse levels only start the next one: a few iterations carry their
     // smooth part; the finest level iterates to the stopping rule.
     // The coarsest level, a few cells across, converges fully for little.
+    // A small finest level (a region of a few thousand pixels: eyes,
+    // mouths, specks) costs nothing next to a large one and gets the
+    // coarsest level's cap, so it stops by the rule, not the cap.
     const bool coarsest = k + 1 == levels.size();
-    const int max_outer = coarsest ? std::max(opt.max_outer, 10 * opt.max_outer_coarse)
-                          : k == 0 ? opt.max_outer : opt.max_outer_coarse;
+    const bool small_finest = k == 0 && lv.shape.size() <= kSmallLevelPixels;
+    const int max_outer = coarsest || small_finest ? std::max(opt.max_outer, 10 * opt.max_outer_coarse)
+                          : k == 0                 ? opt.max_outer
+                                                   : opt.max_outer_coarse;
     const Status status = alm_level(st, lv, opt, max_outer, !coarsest, nthreads, aborted, level_out);
     if (!status) return status;
     out.linear_iterations += level_out.linear_iterations;

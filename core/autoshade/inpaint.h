@@ -54,7 +54,9 @@
 // level's cap: `max_outer` on the finest level, `max_outer_coarse` on the
 // coarser ones (cheap: a quarter of the next level's pixels each), and
 // max(max_outer, 10 max_outer_coarse) on the coarsest (a few cells across;
-// a region that small has no other level). Both conditions are needed: a
+// a region that small has no other level) and on a finest level of at most
+// 64 x 64 pixels (a small region: its iterations cost nothing next to a
+// large one's). Both conditions are needed: a
 // large rho meets the primal one in few iterations at an energy far from
 // the minimum. The result is reported with its residual and energy; tests
 // bound the energy against the best curl-free competitor (the gradient
@@ -80,7 +82,7 @@ struct InpaintOptions {
   double tolerance = 1e-4;             ///< inner linear solves (relative residual)
   int max_iterations = 200;            ///< per inner solve
   double constraint_tolerance = 2e-3;  ///< eq. 4.2: outer stopping rule
-  int max_outer = 12;                  ///< eq. 4.2: outer iterations on the finest level
+  int max_outer = 24;                  ///< eq. 4.2: outer iterations (at most) on the finest level
   int max_outer_coarse = 20;           ///< eq. 4.2: outer iterations on each coarser level
   double penalty = 2.0;                ///< eq. 4.2: rho
   int n_sweeps = 1;                    ///< eq. 4.2: symmetric Gauss-Seidel sweeps of each n-step
