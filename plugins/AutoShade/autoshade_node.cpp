@@ -98,11 +98,20 @@ class AutoShadeEffect final : public Effect {
   }
 
   void render(const RenderContext& ctx, const std::string& layer, ImageView dst) override {
+    render_layers(ctx, {{layer, dst}});
+  }
+
+  // Every layer of a frame in one go: the clips are fetched, hashed and the
+  // geometry looked up once, and the shaded result and both mattes come
+  // from one toon_shade pass (celfx and multi-plane hosts ask for all
+  // layers at once; a host rendering one layer per call gets the same
+  // pixels).
+  void render_layers(const RenderContext& ctx, const std::vector<std::pair<std::string, ImageView>>& layers) override {
     const toon::ShadeParams p = checked_params(*ctx.params);
     const Roi rod = ctx.inputs->region_of_definition(kSource, ctx.time);
     std::optional<InputImage> flats = rod.empty() ? std::nullopt : ctx.inputs->fetch(kSource, ctx.time, rod);
     if (!flats) {
-      clear(dst, ctx.window);
+      for (const auto& [layer, dst] : layers) clear(dst, ctx.window);
       return;
     }
     if (flats->view.nchannels() != 4) throw Error("AutoShade: the Flats (Source) clip must be RGBA", StatusCode::BadInput);
@@ -149,23 +158,26 @@ class AutoShadeEffect final : public Effect {
 
     std::shared_ptr<const Geometry> geo = geometry(ctx, gin, gp);
     const Roi& w = ctx.window;
-    if (layer == kNormalsLayer) return copy_channels(dst, geo->normals.cview(), w, ctx.nthreads);
-    if (layer == kHeightLayer) return copy_channels(dst, geo->height.cview(), w, ctx.nthreads);
-    if (layer == kVectorsLayer) return copy_channels(dst, geo->vectors.cview(), w, ctx.nthreads);
-
-    toon::ShadeInputs in;
-    in.normals = geo->normals.cview();
-    in.height = geo->height.cview();
-    in.flats = gin.flats;
-    if (ramp) in.ramp = ramp->view;
-    in.lines = geo->lines.cview();
     toon::ShadeOutputs out;
-    if (layer == kShadeLayer) out.shade = dst;
-    else if (layer == kHighlightLayer) out.highlight = dst;
-    else out.shaded = dst;
-    Status s = toon::toon_shade(out, in, p, w, ctx.nthreads, ctx.aborted);
-    if (s.code() == StatusCode::Aborted) throw Error(s);
-    if (!s) throw Error("AutoShade: " + s.message(), s.code());
+    for (const auto& [layer, dst] : layers) {
+      if (layer == kNormalsLayer) copy_channels(dst, geo->normals.cview(), w, ctx.nthreads);
+      else if (layer == kHeightLayer) copy_channels(dst, geo->height.cview(), w, ctx.nthreads);
+      else if (layer == kVectorsLayer) copy_channels(dst, geo->vectors.cview(), w, ctx.nthreads);
+      else if (layer == kShadeLayer) out.shade = dst;
+      else if (layer == kHighlightLayer) out.highlight = dst;
+      else out.shaded = dst;
+    }
+    if (out.shaded.valid() || out.shade.valid() || out.highlight.valid()) {
+      toon::ShadeInputs in;
+      in.normals = geo->normals.cview();
+      in.height = geo->height.cview();
+      in.flats = gin.flats;
+      if (ramp) in.ramp = ramp->view;
+      in.lines = geo->lines.cview();
+      Status s = toon::toon_shade(out, in, p, w, ctx.nthreads, ctx.aborted);
+      if (s.code() == StatusCode::Aborted) throw Error(s);
+      if (!s) throw Error("AutoShade: " + s.message(), s.code());
+    }
     ctx.progress(1.0);
   }
 

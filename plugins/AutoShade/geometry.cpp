@@ -152,14 +152,16 @@ Status solve_surface(Geometry& g, const GeometryInputs& in, const GeometryParams
   // The orientation map of the inpainted vectors, over the character.
   const Roi& b = in.flats.bounds();
   g.vectors = Image(b, 4);
-  for (int y = b.y1; y < b.y2; ++y)
-    for (int x = b.x1; x < b.x2; ++x) {
-      const float a = std::clamp(in.flats.pixel(x, y)[3], 0.0f, 1.0f);
-      const float* c = geo.vectors.pixel(x, y);
-      float* d = g.vectors.pixel(x, y);
-      for (int k = 0; k < 3; ++k) d[k] = c[k] * a;
-      d[3] = a;
-    }
+  parallel_for(b.y1, b.y2, nthreads, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = b.x1; x < b.x2; ++x) {
+        const float a = std::clamp(in.flats.pixel(x, y)[3], 0.0f, 1.0f);
+        const float* c = geo.vectors.pixel(x, y);
+        float* d = g.vectors.pixel(x, y);
+        for (int k = 0; k < 3; ++k) d[k] = c[k] * a;
+        d[3] = a;
+      }
+  });
   return Status::ok();
 #else
   (void)g, (void)in, (void)p, (void)nthreads, (void)aborted;
