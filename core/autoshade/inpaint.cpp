@@ -166,19 +166,21 @@ Status alm_level(LevelState& st, const InpaintProblem& p, const InpaintOptions& 
   potential_gradient(g1, g2, s, p.labels, st.phi, nthreads);
   out.iterations = 0;
   out.converged = false;
+  // The n-step's right-hand side w n* + rho (grad phi - u); after the first
+  // iteration it is formed in the pass that updates grad phi and u.
+  parallel_for(0, s.height, nt, [&](int y0, int y1) {
+    for (size_t i = s.index(0, y0), e = s.index(0, y1); i < e; ++i) {
+      if (p.labels[i] == kNoRegion) {
+        b1[i] = b2[i] = 0;
+        continue;
+      }
+      b1[i] = double(p.weight[i]) * p.n1[i] + rho * (g1[i] - st.u1[i]);
+      b2[i] = double(p.weight[i]) * p.n2[i] + rho * (g2[i] - st.u2[i]);
+    }
+  });
   for (int it = 1; it <= max_outer; ++it) {
     if (aborted && aborted()) return Status::aborted();
     // n-step: (L + w + rho) n = w n* + rho (grad phi - u).
-    parallel_for(0, s.height, nt, [&](int y0, int y1) {
-      for (size_t i = s.index(0, y0), e = s.index(0, y1); i < e; ++i) {
-        if (p.labels[i] == kNoRegion) {
-          b1[i] = b2[i] = 0;
-          continue;
-        }
-        b1[i] = double(p.weight[i]) * p.n1[i] + rho * (g1[i] - st.u1[i]);
-        b2[i] = double(p.weight[i]) * p.n2[i] + rho * (g2[i] - st.u2[i]);
-      }
-    });
     // The n-step's operator has a shift of at least rho against link
     // weights of 1 (condition number below (8 + w + rho) / rho): a few
     // Gauss-Seidel sweeps from the previous n solve it as far as the outer
@@ -186,9 +188,9 @@ Status alm_level(LevelState& st, const InpaintProblem& p, const InpaintOptions& 
     smoother.relax(st.n1, b1, opt.n_sweeps, nthreads);
     smoother.relax(st.n2, b2, opt.n_sweeps, nthreads);
     phi_step();
-    // In one pass: the new grad phi, the multiplier update u += n - grad phi
-    // and the sums of the stopping rule (|n - grad phi|^2, |grad phi|^2,
-    // |grad phi - previous grad phi|^2).
+    // In one pass: the new grad phi, the multiplier update u += n - grad phi,
+    // the next n-step's right-hand side and the sums of the stopping rule
+    // (|n - grad phi|^2, |grad phi|^2, |grad phi - previous grad phi|^2).
     const std::array<double, 3> sums = block_sums<3>(s, nthreads, [&](size_t, size_t, int y0, int y1, auto& acc) {
       for (int y = y0; y < y1; ++y)
         for (int x = 0; x < s.width; ++x) {
@@ -202,6 +204,8 @@ Status alm_level(LevelState& st, const InpaintProblem& p, const InpaintOptions& 
           st.u2[i] += d2;
           g1[i] = q1;
           g2[i] = q2;
+          b1[i] = double(p.weight[i]) * p.n1[i] + rho * (q1 - st.u1[i]);
+          b2[i] = double(p.weight[i]) * p.n2[i] + rho * (q2 - st.u2[i]);
           acc[0] += d1 * d1 + d2 * d2;
           acc[1] += q1 * q1 + q2 * q2;
           acc[2] += c1 * c1 + c2 * c2;
