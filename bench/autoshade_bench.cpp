@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // AutoShade core benchmark, run on demand:
-//   cmake --build build --target autoshade_bench && build/bin/autoshade_bench [--quick] [flats.png lines.png]
+//   cmake --build build --target autoshade_bench && build/bin/autoshade_bench [--quick] [--no-eigen] [flats.png lines.png]
+//   (--no-eigen: skip the Eigen CG peer, minutes at 1024^2 on a loaded machine; eq. 4.2 is timed as the best
+//   of 3 runs, 2 at 2048^2, and its 2048^2 / 1024^2 ratio is also given in CPU time, steadier under load)
 //   build/bin/autoshade_bench --frame [--runs N] [--threads T] [--fidelity F]: the frame only (best of N
 //   runs, default 3; T threads only, default 1 and 2; fidelity F, default the node's 20), wall and
 //   process CPU time
@@ -167,7 +169,7 @@ bool read_rgba(Image& out, const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, frame_only = false;
+  bool quick = false, frame_only = false, no_eigen = false;
   int frame_runs = 3;
   // The frame is timed with the node's default fidelity (plugins/AutoShade/
   // schema.cpp: 20; the core's default, used by the square problems, is 4):
@@ -178,6 +180,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0)
       quick = true;
+    else if (std::strcmp(argv[i], "--no-eigen") == 0)
+      no_eigen = true;
     else if (std::strcmp(argv[i], "--frame") == 0)
       frame_only = true;
     else if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc)
@@ -199,7 +203,7 @@ int main(int argc, char** argv) {
   std::printf("AutoShade core bench: square regions, linear solves to relative residual %.0e\n", tol);
   std::printf("%6s %3s | %-24s | %-20s | %-28s | %-18s | %8s %8s\n", "n", "thr", "eq4.2 s (outer/lin it)",
               "eq4.1 MG s (it)", "Eigen CG eq4.1 s (it)", "Poisson MG s (it)", "CG/4.2", "4.2/Pois");
-  double t42_1024[3] = {0, 0, 0};
+  double t42_1024[3] = {0, 0, 0}, cpu42_1024[3] = {0, 0, 0};
   for (int n : sizes) {
     const InpaintProblem p = square_problem(n, AutoShadeGeometryParams{}.fidelity);
     // The Poisson peer: the height's solve for the boundary field.
@@ -210,11 +214,12 @@ int main(int argc, char** argv) {
       m2[i] = double(y - n / 2) / n * std::cos(0.01 * x);
     }
     EigenRun eig;
-    if (!quick || n <= 512) eig = eigen_cg_h1(p, tol, n >= 2048 ? 300 : 100000);
+    if (!no_eigen && (!quick || n <= 512)) eig = eigen_cg_h1(p, tol, n >= 2048 ? 300 : 100000);
     for (int threads : {1, 2}) {
       InpaintOptions opt;
       InpaintResult r42, r41;
-      const double t42 = seconds([&] { (void)inpaint_divergence_free(r42, p, opt, threads); });
+      const Timing t42t = timed([&] { (void)inpaint_divergence_free(r42, p, opt, threads); }, n <= 1024 ? 3 : 2);
+      const double t42 = t42t.wall;
       InpaintOptions opt41 = opt;
       opt41.tolerance = tol;
       const double t41 = seconds([&] { (void)inpaint_h1(r41, p, opt41, threads); });
@@ -227,7 +232,7 @@ int main(int argc, char** argv) {
             rp = fit_potential(phi, lap, p.labels, m1, m2, tol, 200, threads);
           },
           3);
-      if (n == 1024) t42_1024[threads] = t42;
+      if (n == 1024) t42_1024[threads] = t42, cpu42_1024[threads] = t42t.cpu;
       char e42[64], e41[64], eg[64], ep[64];
       std::snprintf(e42, sizeof e42, "%.3f (%d/%d) r=%.1e", t42, r42.iterations, r42.linear_iterations, r42.residual);
       std::snprintf(e41, sizeof e41, "%.3f (%d)", t41, r41.iterations);
@@ -236,7 +241,8 @@ int main(int argc, char** argv) {
       std::printf("%6d %3d | %-24s | %-20s | %-28s | %-18s | %8.1f %8.1f\n", n, threads, e42, e41, eg, ep,
                   eig.seconds / t42, t42 / tp);
       if (n == 2048 && t42_1024[threads] > 0)
-        std::printf("           eq4.2 2048^2 / 1024^2 on %d thread(s): %.2f\n", threads, t42 / t42_1024[threads]);
+        std::printf("           eq4.2 2048^2 / 1024^2 on %d thread(s): %.2f (CPU time: %.2f)\n", threads,
+                    t42 / t42_1024[threads], t42t.cpu / cpu42_1024[threads]);
     }
   }
   std::printf("(Eigen CG runs on 1 thread: Eigen parallelises CG only with OpenMP, which this build does not use.)\n");
@@ -251,10 +257,11 @@ int main(int argc, char** argv) {
       const Timing t =
           timed([&] { st = estimate_surface(g, flats.cview(), lines.cview(), {}, params, threads); }, frame_runs);
       std::printf("frame %dx%d, fidelity %g, %d thread(s): %.3f s, cpu %.3f s  (%s; %d regions, %d strokes, %d T-junctions, %lld constrained px, "
-                  "eq4.2 %d outer / %d linear it, residual %.1e, energy %.2f)\n",
+                  "eq4.2 %d outer / %d linear it, residual %.1e%s, energy %.2f)\n",
                   flats.width(), flats.height(), double(frame_fidelity), threads, t.wall, t.cpu, st ? "ok" : st.message().c_str(), g.stats.regions,
                   g.stats.strokes, g.stats.t_junctions, (long long)g.stats.constrained_pixels, g.stats.iterations,
-                  g.stats.linear_iterations, g.stats.residual, g.stats.energy);
+                  g.stats.linear_iterations, g.stats.residual, g.stats.converged ? " (every region by the rule)" : " (a region at its cap)",
+                  g.stats.energy);
     }
   } else {
     std::printf("frame: cannot read %s / %s\n", files[0].c_str(), files[1].c_str());
