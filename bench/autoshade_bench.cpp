@@ -253,6 +253,7 @@ int main(int argc, char** argv) {
       AutoShadeGeometry g;
       AutoShadeGeometryParams params;
       params.fidelity = frame_fidelity;
+      params.inspection_images = false;  // as the node asks
       Status st;
       const Timing t =
           timed([&] { st = estimate_surface(g, flats.cview(), lines.cview(), {}, params, threads); }, frame_runs);

@@ -20,25 +20,35 @@
 namespace celfx::autoshade {
 namespace {
 
-Status check_finite(ConstImageView v, const char* name) {
+// The first non-finite value in row order (rows scanned in parallel, the
+// lowest row with one reported, so the message never depends on threads).
+Status check_finite(ConstImageView v, const char* name, int nthreads) {
   const Roi b = v.bounds();
-  for (int y = b.y1; y < b.y2; ++y) {
-    const float* p = v.pixel(b.x1, y);
-    for (int k = 0, n = b.width() * v.nchannels(); k < n; ++k)
-      if (!std::isfinite(p[k]))
-        return Status::bad_input(std::string(name) + ": non-finite value at pixel (" + std::to_string(b.x1 + k / v.nchannels()) +
-                                 ", " + std::to_string(y) + ")");
-  }
+  std::vector<int> bad(size_t(std::max(b.height(), 0)), -1);
+  parallel_for(b.y1, b.y2, threads_for(size_t(b.npixels()), nthreads), [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* p = v.pixel(b.x1, y);
+      for (int k = 0, n = b.width() * v.nchannels(); k < n; ++k)
+        if (!std::isfinite(p[k])) {
+          bad[size_t(y - b.y1)] = k;
+          break;
+        }
+    }
+  });
+  for (int y = b.y1; y < b.y2; ++y)
+    if (const int k = bad[size_t(y - b.y1)]; k >= 0)
+      return Status::bad_input(std::string(name) + ": non-finite value at pixel (" +
+                               std::to_string(b.x1 + k / v.nchannels()) + ", " + std::to_string(y) + ")");
   return Status::ok();
 }
 
-Status check_input(ConstImageView v, const Roi& frame, const char* name, int min_channels) {
+Status check_input(ConstImageView v, const Roi& frame, const char* name, int min_channels, int nthreads) {
   if (!v.valid()) return Status::bad_input(std::string(name) + ": missing image");
   if (v.bounds() != frame)
     return Status::bad_input(std::string(name) + ": bounds differ from the flats' (every input must have the same size)");
   if (v.nchannels() < min_channels)
     return Status::bad_input(std::string(name) + ": needs at least " + std::to_string(min_channels) + " channels");
-  return check_finite(v, name);
+  return check_finite(v, name, nthreads);
 }
 
 // One region's problem on its bounding box: its pixels keep their label,
@@ -224,12 +234,12 @@ Status estimate_surface(AutoShadeGeometry& out, ConstImageView flats, ConstImage
   if (Status st = validate(params); !st) return st;
   if (!flats.valid()) return Status::bad_input("flats: missing image");
   const Roi frame = flats.bounds();
-  if (Status st = check_input(flats, frame, "flats", 3); !st) return st;
-  if (Status st = check_input(lines, frame, "lines", 1); !st) return st;
+  if (Status st = check_input(flats, frame, "flats", 3, nthreads); !st) return st;
+  if (Status st = check_input(lines, frame, "lines", 1, nthreads); !st) return st;
   if (optional.guides.valid())
-    if (Status st = check_input(optional.guides, frame, "guides", 4); !st) return st;
+    if (Status st = check_input(optional.guides, frame, "guides", 4, nthreads); !st) return st;
   if (optional.hair.valid())
-    if (Status st = check_input(optional.hair, frame, "hair", 1); !st) return st;
+    if (Status st = check_input(optional.hair, frame, "hair", 1, nthreads); !st) return st;
   const GridShape s{frame.width(), frame.height()};
   auto stop = [&] { return aborted && aborted(); };
 
@@ -293,15 +303,17 @@ Status estimate_surface(AutoShadeGeometry& out, ConstImageView flats, ConstImage
     }
     colour_wheel_rgb(float(field.n1[i]), float(field.n2[i]), ref, px);
   });
-  write_channels(out.initial_vectors, frame, 3, nthreads, [&](size_t i, float* px) {
-    if (problem.weight[i] > 0) colour_wheel_rgb(problem.n1[i], problem.n2[i], ref, px);
-  });
-  write_channels(out.region_ids, frame, 1, nthreads, [&](size_t i, float* px) { px[0] = float(regions.labels[i] + 1); });
-  write_channels(out.line_mask, frame, 1, nthreads, [&](size_t i, float* px) { px[0] = line[i] ? 1.0f : 0.0f; });
-  write_channels(out.field, frame, 2, nthreads, [&](size_t i, float* px) {
-    px[0] = float(field.n1[i]);
-    px[1] = float(field.n2[i]);
-  });
+  if (params.inspection_images) {
+    write_channels(out.initial_vectors, frame, 3, nthreads, [&](size_t i, float* px) {
+      if (problem.weight[i] > 0) colour_wheel_rgb(problem.n1[i], problem.n2[i], ref, px);
+    });
+    write_channels(out.region_ids, frame, 1, nthreads, [&](size_t i, float* px) { px[0] = float(regions.labels[i] + 1); });
+    write_channels(out.line_mask, frame, 1, nthreads, [&](size_t i, float* px) { px[0] = line[i] ? 1.0f : 0.0f; });
+    write_channels(out.field, frame, 2, nthreads, [&](size_t i, float* px) {
+      px[0] = float(field.n1[i]);
+      px[1] = float(field.n2[i]);
+    });
+  }
   return Status::ok();
 }
 

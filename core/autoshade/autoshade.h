@@ -108,6 +108,12 @@ struct AutoShadeGeometryParams {
 
   // 4. Surface.
   float height_scale = 1.0f;        ///< multiplies heights; normals tilt with it
+
+  /// Write the inspection images of AutoShadeGeometry (initial_vectors,
+  /// region_ids, line_mask, field) too; false leaves them empty (a node
+  /// that shows only normals, height and vectors spares their 58 MB a
+  /// 1920x1080 frame).
+  bool inspection_images = true;
 };
 
 /// Optional inputs; an invalid (default) view means absent. Same bounds as flats.
@@ -143,6 +149,7 @@ struct AutoShadeGeometry {
   Image normals;         ///< 3 channels: unit N (x right, y up, z to viewer); (0,0,1) outside regions
   Image height;          ///< 1 channel: height (pixels x height_scale), 0 outside regions
   Image vectors;         ///< 3 channels: colour-wheel picture of the dense vectors (white = 0)
+  // Inspection images (empty unless params.inspection_images):
   Image initial_vectors; ///< 3 channels: colour wheel of the initial vectors, black where none
   Image region_ids;      ///< 1 channel: region index 1..regions, 0 outside every region
   Image line_mask;       ///< 1 channel: 1 on line-art pixels, 0 elsewhere

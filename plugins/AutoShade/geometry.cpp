@@ -144,7 +144,8 @@ Status solve_surface(Geometry& g, const GeometryInputs& in, const GeometryParams
   autoshade::AutoShadeOptionalInputs opt;
   opt.guides = in.guides;
   opt.hair = in.hair;
-  const autoshade::AutoShadeGeometryParams cp = core_params(p);
+  autoshade::AutoShadeGeometryParams cp = core_params(p);
+  cp.inspection_images = false;  // the node shows normals, height and vectors only
   if (Status s = autoshade::validate(cp); !s) return Status::bad_param(s.message());
   if (Status s = autoshade::estimate_surface(geo, in.flats, in.lines, opt, cp, nthreads, aborted); !s) return s;
   g.normals = std::move(geo.normals);
