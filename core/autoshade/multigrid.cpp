@@ -348,36 +348,43 @@ SolveReport Multigrid::solve(std::vector<double>& u, const std::vector<double>& 
   const Level& top = levels_.front();
   const GridShape s = a.shape;
   if (u.size() != s.size()) u.assign(s.size(), 0.0);
-  const double fnorm = std::sqrt(dot(s, f, f, nthreads));
-  if (fnorm == 0.0) {
-    std::fill(u.begin(), u.end(), 0.0);
-    rep.converged = true;
-    return rep;
-  }
   std::vector<double>& r = r_;
   std::vector<double>& z = z_;
   std::vector<double>& p = p_;
   std::vector<double>& q = q_;
   r.resize(s.size());
   q.resize(s.size());
-  // r = f - A u and |r|^2 in one pass (per reduction block: deterministic).
-  double rnorm = std::sqrt(grid_sum(s, nthreads, [&](size_t i0, size_t i1) {
-    residual_rows(a, top.spans, u, &f, r, int(i0 / size_t(s.width)), int(i1 / size_t(s.width)));
-    double acc = 0;
-    for (size_t i = i0; i < i1; ++i) acc += r[i] * r[i];
-    return acc;
-  }));
+  // r = f - A u, |f|^2 and |r|^2 in one pass (per reduction block:
+  // deterministic; the same sums as separate passes).
+  const int nblocks = (s.height + kReductionRows - 1) / kReductionRows;
+  std::vector<double> ff(size_t(nblocks), 0.0), rr(size_t(nblocks), 0.0);
+  parallel_for(0, nblocks, threads_for(s.size(), nthreads), [&](int b0, int b1) {
+    for (int b = b0; b < b1; ++b) {
+      const int y0 = b * kReductionRows, y1 = std::min(s.height, y0 + kReductionRows);
+      residual_rows(a, top.spans, u, &f, r, y0, y1);
+      double af = 0, ar = 0;
+      for (size_t i = s.index(0, y0), e = s.index(0, y1); i < e; ++i) af += f[i] * f[i], ar += r[i] * r[i];
+      ff[size_t(b)] = af;
+      rr[size_t(b)] = ar;
+    }
+  });
+  double fsum = 0, rsum = 0;
+  for (int b = 0; b < nblocks; ++b) fsum += ff[size_t(b)], rsum += rr[size_t(b)];
+  const double fnorm = std::sqrt(fsum);
+  if (fnorm == 0.0) {
+    std::fill(u.begin(), u.end(), 0.0);
+    rep.converged = true;
+    return rep;
+  }
+  double rnorm = std::sqrt(rsum);
   rep.relative_residual = rnorm / fnorm;
   if (rep.relative_residual <= tolerance) {
     rep.converged = true;
     return rep;
   }
   double rz = precondition(z, r, nthreads);
-  p.resize(s.size());
-  for_rows(s, nthreads, [&](int y0, int y1) {
-    std::copy(z.begin() + std::ptrdiff_t(s.index(0, y0)), z.begin() + std::ptrdiff_t(s.index(0, y1)),
-              p.begin() + std::ptrdiff_t(s.index(0, y0)));
-  });
+  // p = z: take z's buffer (z is wholly rewritten by its next precondition).
+  p.swap(z);
   for (int it = 1; it <= max_iterations; ++it) {
     if (aborted && aborted()) return rep;
     // q = A p and p.q in one pass (per reduction block, so deterministic).
