@@ -37,6 +37,18 @@ double dot(const GridShape& s, const std::vector<double>& a, const std::vector<d
   });
 }
 
+// body(i0, i1) over each row's active span [i0, i1) in rows [y0, y1).
+// Outside the spans the V-cycle's arrays and CG's z, p, q hold 0 (never
+// written there), so loops that only read or write those skip them with the
+// same bits: a sum only loses terms that are exactly 0.
+template <typename Body>
+void for_spans(const GridShape& s, const RowSpans& sp, int y0, int y1, const Body& body) {
+  for (int y = y0; y < y1; ++y) {
+    const int xb = sp.begin[size_t(y)], xe = sp.end[size_t(y)];
+    if (xe > xb) body(s.index(xb, y), s.index(0, y) + size_t(xe));
+  }
+}
+
 // out = f - A u over rows [y0, y1), or out = A u when `fv` is null; the
 // interior of a row (both neighbours in the grid) without bounds tests.
 // Only the row's active span [xb, xe) is computed (spans.h of Level);
@@ -279,7 +291,7 @@ void Multigrid::cycle(size_t l, int nthreads) const {
   // Piecewise-constant prolongation of the correction.
   for_rows(fs, nthreads, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y)
-      for (int x = 0; x < fs.width; ++x) {
+      for (int x = lv.spans.begin[size_t(y)]; x < lv.spans.end[size_t(y)]; ++x) {
         const size_t i = fs.index(x, y);
         if (lv.inv_diag[i] != 0.0f) lv.u[i] += cv.u[cs.index(x / fx, y / fy)];
       }
@@ -323,19 +335,23 @@ double Multigrid::precondition(std::vector<double>& z, const std::vector<double>
   const Level& top = levels_.front();
   const GridShape s = top.op.shape;
   for_rows(s, nthreads, [&](int y0, int y1) {
-    for (size_t i = s.index(0, y0), e = s.index(0, y1); i < e; ++i) {
-      top.f[i] = top.inv_diag[i] == 0.0f ? 0.0f : float(r[i]);
-      top.u[i] = 0.0f;
-    }
+    for_spans(s, top.spans, y0, y1, [&](size_t i0, size_t i1) {
+      for (size_t i = i0; i < i1; ++i) {
+        top.f[i] = top.inv_diag[i] == 0.0f ? 0.0f : float(r[i]);
+        top.u[i] = 0.0f;
+      }
+    });
   });
   cycle(0, nthreads);
   z.resize(s.size());
   return grid_sum(s, nthreads, [&](size_t i0, size_t i1) {
     double acc = 0;
-    for (size_t i = i0; i < i1; ++i) {
-      z[i] = double(top.u[i]);
-      acc += r[i] * z[i];
-    }
+    for_spans(s, top.spans, int(i0 / size_t(s.width)), int(i1 / size_t(s.width)), [&](size_t j0, size_t j1) {
+      for (size_t i = j0; i < j1; ++i) {
+        z[i] = double(top.u[i]);
+        acc += r[i] * z[i];
+      }
+    });
     return acc;
   });
 }
@@ -392,7 +408,9 @@ SolveReport Multigrid::solve(std::vector<double>& u, const std::vector<double>& 
       const int y0 = int(i0 / size_t(s.width)), y1 = int(i1 / size_t(s.width));
       residual_rows<double, double>(a, top.spans, p, nullptr, q, y0, y1);
       double acc = 0;
-      for (size_t i = i0; i < i1; ++i) acc += p[i] * q[i];
+      for_spans(s, top.spans, y0, y1, [&](size_t j0, size_t j1) {
+        for (size_t i = j0; i < j1; ++i) acc += p[i] * q[i];
+      });
       return acc;
     });
     if (!(pq > 0)) break;  // p in the null space: nothing left to reduce
@@ -417,7 +435,9 @@ SolveReport Multigrid::solve(std::vector<double>& u, const std::vector<double>& 
     const double beta = rz_next / rz;
     rz = rz_next;
     for_rows(s, nthreads, [&](int y0, int y1) {
-      for (size_t i = s.index(0, y0), e = s.index(0, y1); i < e; ++i) p[i] = z[i] + beta * p[i];
+      for_spans(s, top.spans, y0, y1, [&](size_t j0, size_t j1) {
+        for (size_t i = j0; i < j1; ++i) p[i] = z[i] + beta * p[i];
+      });
     });
   }
   // The recursive residual drifts from the true one: a solve that claims
