@@ -18,7 +18,9 @@
 //                    hair_strokes.h, with core/skeleton's extract_skeleton).
 //  3. inpaint.h      dense vectors n by eq. 4.1 (H1) or eq. 4.2 (H1 with the
 //                    divergence-free constraint on t = (n2, -n1)), per
-//                    region, with multigrid.h.
+//                    region, with multigrid.h: each region is solved alone
+//                    on its bounding box, regions spread over the threads
+//                    (the bits never depend on the thread count).
 //  4. surface.h      the height whose gradient best fits n, and normals.
 //
 // Conventions (all images in the canonical frame, core/image/roi.h):
@@ -102,10 +104,16 @@ struct AutoShadeGeometryParams {
   double tolerance = 1e-4;          ///< relative residual at which each linear (CG) solve stops
   int max_iterations = 200;         ///< per linear solve
   double constraint_tolerance = 2e-3;  ///< eq. 4.2: |n - grad phi| / |n| (and its change) at which the iteration stops
-  int max_outer_iterations = 12;    ///< eq. 4.2: augmented Lagrangian iterations on the finest grid
+  int max_outer_iterations = 24;    ///< eq. 4.2: augmented Lagrangian iterations (at most) on the finest grid
 
   // 4. Surface.
   float height_scale = 1.0f;        ///< multiplies heights; normals tilt with it
+
+  /// Write the inspection images of AutoShadeGeometry (initial_vectors,
+  /// region_ids, line_mask, field) too; false leaves them empty (a node
+  /// that shows only normals, height and vectors spares their 58 MB a
+  /// 1920x1080 frame).
+  bool inspection_images = true;
 };
 
 /// Optional inputs; an invalid (default) view means absent. Same bounds as flats.
@@ -126,10 +134,12 @@ struct AutoShadeStats {
   int t_junctions = 0;
   int hair_locks = 0;          ///< hair locks whose skeleton set vectors
   int64_t constrained_pixels = 0;  ///< pixels holding an initial vector
-  int iterations = 0;          ///< eq. 4.2: outer (augmented Lagrangian) iterations on the finest grid; eq. 4.1: CG iterations
-  int linear_iterations = 0;   ///< CG iterations of every linear solve, all levels
-  double residual = 0.0;       ///< eq. 4.2: relative constraint residual |n - grad phi| / |n|; eq. 4.1: relative residual
-  double surface_residual = 0.0;  ///< relative residual of the height's Poisson solve (eq. 4.1)
+  // The dense vectors are solved region by region (inpaint.h); the
+  // figures below are the worst region's, counts summed, energy summed.
+  int iterations = 0;          ///< eq. 4.2: outer (augmented Lagrangian) iterations on a region's finest grid, the most of any region; eq. 4.1: CG iterations
+  int linear_iterations = 0;   ///< CG iterations of every linear solve, all levels and regions
+  double residual = 0.0;       ///< eq. 4.2: relative constraint residual |n - grad phi| / |n|; eq. 4.1: relative residual; the worst region's
+  double surface_residual = 0.0;  ///< relative residual of the height's Poisson solve (eq. 4.1), the worst region's
   double energy = 0.0;         ///< the discrete energy of eqs. 4.1/4.2 (inpaint.h) of the dense vectors
   bool converged = false;
 };
@@ -139,6 +149,7 @@ struct AutoShadeGeometry {
   Image normals;         ///< 3 channels: unit N (x right, y up, z to viewer); (0,0,1) outside regions
   Image height;          ///< 1 channel: height (pixels x height_scale), 0 outside regions
   Image vectors;         ///< 3 channels: colour-wheel picture of the dense vectors (white = 0)
+  // Inspection images (empty unless params.inspection_images):
   Image initial_vectors; ///< 3 channels: colour wheel of the initial vectors, black where none
   Image region_ids;      ///< 1 channel: region index 1..regions, 0 outside every region
   Image line_mask;       ///< 1 channel: 1 on line-art pixels, 0 elsewhere
