@@ -126,3 +126,68 @@ TEST(ReferenceAngles, FromExtractedSkeletons) {
     EXPECT_NEAR(a.angles[1](j), -kPi / 3, 0.05) << j;
   }
 }
+
+// The whole measuring path on drawings: each frame of the simulated lock
+// (8 links of 12 px, gusty wind) drawn as a 9 px wide strip around its
+// joints, skeletonised by core/skeleton (root given, 9 joints), the linkage
+// fitted on frame 0's skeleton: every frame's measured link angles are
+// within 0.1 rad of the simulated lock's chords at the same arc-length
+// fractions (measured 0.077), the tip link's within 0.25 rad (measured 0.18:
+// core/skeleton re-aims the trunk's last stretch straight along the trunk,
+// so a tip that curls is measured straighter), and the torques measured
+// from them drive a clone whose tip follows the reference's tip angle
+// (correlation of the deviations from frame 0 over 1 s above 0.9).
+TEST(ReferenceAngles, FromSkeletonsOfASimulatedSequence) {
+  const test::SimulatedReference r = test::simulate_reference(8, 12, 24, 250);
+  const ReferenceAngles truth = test::measure(r);
+  std::vector<skeleton::Skeleton> sk(r.trunks.size());
+  skeleton::SkeletonParams sp;
+  sp.joint_count = 9;
+  for (size_t f = 0; f < r.trunks.size(); ++f) {
+    const Polyline& j = r.trunks[f];
+    Polyline left, right;
+    for (size_t i = 0; i < j.size(); ++i) {
+      const Vec2 d = (j[std::min(i + 1, j.size() - 1)] - j[i == 0 ? 0 : i - 1]).normalized();
+      const Vec2 nrm(-d.y(), d.x());
+      const Vec2 c = j[i] + Vec2(150, 150);
+      left.push_back(c + 4.5 * nrm);
+      right.push_back(c - 4.5 * nrm);
+    }
+    Polyline poly = left;
+    poly.insert(poly.end(), right.rbegin(), right.rend());
+    sp.root = j[0] + Vec2(150, 150);
+    ASSERT_TRUE(skeleton::extract_skeleton(sk[f], poly, sp)) << f;
+  }
+  std::vector<const skeleton::Skeleton*> ptr;
+  for (const skeleton::Skeleton& s : sk) ptr.push_back(&s);
+  ReferenceAngles a;
+  ASSERT_TRUE(measure_reference_angles(a, ptr));
+  ASSERT_EQ(a.fit.links(), 8);
+  // The skeleton's links are not the simulator's: compare with the chords
+  // of the simulated lock at the same arc-length fractions.
+  std::vector<const Polyline*> sim_trunks;
+  for (const Polyline& p : r.trunks) sim_trunks.push_back(&p);
+  ReferenceAngles chords;
+  ASSERT_TRUE(measure_reference_angles(chords, a.fit, sim_trunks));
+  double worst = 0, worst_tip = 0;
+  for (int f = 0; f < a.frames(); ++f)
+    for (int j = 0; j < 8; ++j) {
+      const double e = std::abs(a.angles[size_t(f)](j) - chords.angles[size_t(f)](j));
+      (j == 7 ? worst_tip : worst) = std::max(j == 7 ? worst_tip : worst, e);
+    }
+  std::printf("skeleton angles: worst %.3f rad (links 0-6), %.3f rad (tip link) from the chords\n", worst, worst_tip);
+  EXPECT_LT(worst, 0.1);
+  EXPECT_LT(worst_tip, 0.25);
+  TorqueTrack t;
+  ASSERT_TRUE(measure_torques(t, a, 24));
+  ClonedMotion m;
+  ASSERT_TRUE(clone_motion(m, t, {a.fit.lengths, a.angles[0]}));
+  double sxy = 0, sxx = 0, syy = 0;
+  for (int f = 0; f < a.frames(); ++f) {
+    const double x = truth.angles[size_t(f)](7) - truth.angles[0](7), y = m.angles[size_t(f)](7) - m.angles[0](7);
+    sxy += x * y, sxx += x * x, syy += y * y;
+  }
+  const double corr = sxy / std::sqrt(sxx * syy);
+  std::printf("skeleton clone: tip correlation %.4f\n", corr);
+  EXPECT_GT(corr, 0.9);
+}
