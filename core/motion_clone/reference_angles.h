@@ -65,7 +65,9 @@ Status measure_reference_angles(ReferenceAngles& out, const ReferenceFit& fit,
                                 const std::vector<const Polyline*>& trunks);
 
 /// Both steps from skeletons (nullptr: the lock is missing on that frame):
-/// the fit on skeletons[0], then the angles on every trunk.
+/// the fit on skeletons[0], then the angles on every trunk. Extract every
+/// frame's skeleton with the same root (SkeletonParams::root, or root_hint)
+/// so that every trunk runs root first.
 Status measure_reference_angles(ReferenceAngles& out, const std::vector<const skeleton::Skeleton*>& skeletons);
 
 }  // namespace celfx::motion_clone

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "core/motion_clone/json_reader.h"
 
 namespace celfx::motion_clone {
@@ -172,7 +174,21 @@ Status decode_torque_track(TorqueTrack& out, std::string_view text, const std::s
 }
 
 Status write_torque_file(const std::string& path, const TorqueTrack& track) {
-  const std::string tmp = path + ".tmp";
+  // Only a track the reader takes back: finite numbers (JSON has no NaN),
+  // one torque per joint.
+  auto finite = [](const std::vector<double>& v) {
+    for (double x : v)
+      if (!std::isfinite(x)) return false;
+    return true;
+  };
+  if (!std::isfinite(track.fps) || !std::isfinite(track.reference_length) || !std::isfinite(track.radius) ||
+      !std::isfinite(track.density) || !finite(track.fraction) || !finite(track.inertia) || !finite(track.rest_angle))
+    return Status::bad_input(path + ": the track holds a number that is not finite; not written");
+  for (int f = 0; f < track.frames(); ++f)
+    if (track.torque[size_t(f)].size() != track.joints() || !track.torque[size_t(f)].allFinite())
+      return Status::bad_input(path + ": torque frame " + std::to_string(f) +
+                               " is not one finite torque per joint; not written");
+  const std::string tmp = path + ".tmp." + std::to_string(long(::getpid()));
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     if (!f) return Status::error(path + ": cannot be written");

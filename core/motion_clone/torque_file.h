@@ -45,7 +45,10 @@ std::string encode_torque_track(const TorqueTrack& track);
 /// `out` is empty after a failure.
 Status decode_torque_track(TorqueTrack& out, std::string_view text, const std::string& name = "torque track");
 
-/// Writes `track` to `path` (through a temporary file and a rename).
+/// Writes `track` to `path` (through a temporary file beside it and a
+/// rename: a reader sees the old file or the new one). Fails, naming the
+/// path, on a track with a non-finite number or a torque row of another
+/// length (what the reader would refuse) and when it cannot write.
 Status write_torque_file(const std::string& path, const TorqueTrack& track);
 /// Reads and decodes `path`.
 Status read_torque_file(TorqueTrack& out, const std::string& path);

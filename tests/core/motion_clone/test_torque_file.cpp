@@ -172,3 +172,19 @@ TEST(TorqueFile, DeepNestingRefused) {
   EXPECT_EQ(v.find("k")->string, "a\n\xc3\xa9\xf0\x9f\x98\x80");
   EXPECT_FALSE(parse_json(v, "{\"k\": \"\\ud83d\"}"));
 }
+
+// The writer refuses what the reader would: a NaN torque, a short row.
+TEST(TorqueFile, WriterRefusesUnreadableTracks) {
+  const std::string path = std::string(CELFX_TEST_OUT) + "/motion_clone_bad.json";
+  TorqueTrack t = measured_track();
+  t.torque[2](1) = std::nan("");
+  Status s = write_torque_file(path, t);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find(path), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("torque frame 2"), std::string::npos) << s.message();
+  t = measured_track();
+  t.torque[1].resize(3);
+  EXPECT_FALSE(write_torque_file(path, t));
+  std::ifstream f(path);
+  EXPECT_FALSE(f.good());  // nothing left behind
+}
