@@ -469,11 +469,13 @@ Status Pipeline::render_node(Stack& out, Node& node, double time) {
     // (ShadowCaster's holds any shadow of any alpha in its Source bounds):
     // what it covers is often a fraction of it. Zero borders cost a writer
     // compression time for nothing, and a reader reads zero outside the data
-    // window anyway, so they go; a layer with nothing keeps one pixel, as an
-    // EXR data window cannot be empty.
+    // window anyway, so they go. A layer with nothing keeps one pixel, as an
+    // EXR data window cannot be empty: inside the frame where it can be, so
+    // that it does not stretch the file's window to a corner of the region.
     if (!options_.keep_data_window) {
       const Roi covered = nonzero_bounds(image.cview());
-      const Roi& b = image.bounds();
+      const Roi in_frame = roi_intersection(image.bounds(), out.display_window);
+      const Roi& b = in_frame.empty() ? image.bounds() : in_frame;
       image.crop(covered.empty() ? Roi(b.x1, b.y1, b.x1 + 1, b.y1 + 1) : covered);
     }
     layer->image = std::move(image);

@@ -256,6 +256,27 @@ TEST(CelfxCli, NodeOutputsAreWrittenOverThePixelsTheyCover) {
   EXPECT_TRUE(cmp.pass) << cmp.report();
 }
 
+TEST(CelfxCli, ANodeLayerWithNothingInItKeepsOnePixelInsideTheFrame) {
+  // A transparent character casts no shadow: every node layer is zero. Each
+  // keeps one pixel (an EXR window cannot be empty) inside the frame, so the
+  // file's window stays the input's instead of reaching a corner of the
+  // region of definition.
+  LayerSet s;
+  s.display_window = Roi(0, 0, 64, 48);
+  Layer l;
+  l.name = "rgba";
+  l.channels = {"R", "G", "B", "A"};
+  l.image = Image(s.display_window, 4);
+  s.layers.push_back(std::move(l));
+  const std::string in = kOut + "/transparent.exr";
+  ASSERT_TRUE(write_layers(in, s).is_ok());
+  const std::string tight = out("empty_tight.exr"), whole = out("empty_whole.exr");
+  ASSERT_EQ(run_celfx("'" + in + "' --fx org.celfx.ShadowCaster -o '" + tight + "'").code, 0);
+  ASSERT_EQ(run_celfx("'" + in + "' --fx org.celfx.ShadowCaster --keep-data-window -o '" + whole + "'").code, 0);
+  EXPECT_EQ(read(tight).data_window(), s.display_window);
+  EXPECT_FALSE(s.display_window.contains(read(whole).data_window())) << "the region of definition reaches beyond the frame";
+}
+
 TEST(CelfxCli, SameOutputOnAnyThreadCount) {
   const std::string a = out("t1.exr"), b = out("t2.exr");
   const std::string in = "'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur size=7,5 -o ";
