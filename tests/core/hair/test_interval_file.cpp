@@ -19,6 +19,15 @@ using namespace celfx;
 using namespace celfx::hair;
 
 namespace {
+
+// Appends the FNV-1a 64 checksum the format ends with (written here from the
+// format's description, not taken from the code under test), so that edited
+// bytes reach the structural checks behind it.
+void append_checksum(std::string& b) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
+  b.append(reinterpret_cast<const char*>(&h), 8);
+}
 using test::keys_for;
 
 StoredInterval simulated(double bend, const IntervalParams& p) {
@@ -135,9 +144,7 @@ TEST(IntervalFile, HugeCountsAreRefusedBeforeAllocating) {
   b.resize(b.size() - 8);
   const std::uint32_t huge = 0xffffffffu;
   std::memcpy(&b[12], &huge, 4);  // entries
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
-  b.append(reinterpret_cast<const char*>(&h), 8);
+  append_checksum(b);
   std::vector<StoredInterval> out;
   const Status s = decode_interval_file(out, b);
   EXPECT_FALSE(s);
@@ -162,9 +169,7 @@ TEST(IntervalFile, MutatedBytesWithAValidChecksumNeverCrash) {
       b[at] = char(next() >> 56);
     }
     if (next() % 4 == 0) b.resize(12 + size_t(next() % (b.size() - 12)));
-    std::uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
-    b.append(reinterpret_cast<const char*>(&h), 8);
+    append_checksum(b);
     std::vector<StoredInterval> out;
     if (!decode_interval_file(out, b)) {
       ++refused;
@@ -190,9 +195,7 @@ TEST(IntervalFile, PosesWithoutJointsAreRefused) {
   b.resize(b.size() - 8);
   const std::uint32_t many = 1u << 20;
   std::memcpy(&b[16 + 4 + 1], &many, 4);  // header, key length, key: the pose count
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
-  b.append(reinterpret_cast<const char*>(&h), 8);
+  append_checksum(b);
   std::vector<StoredInterval> out;
   const Status s = decode_interval_file(out, b);
   EXPECT_FALSE(s);
