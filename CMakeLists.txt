@@ -76,7 +76,7 @@ if(CELFX_FUZZ)
     add_subdirectory(${dir})
   endforeach()
   # HairInbetween's library for the SVG key target (not its .ofx bundle).
-  foreach(dir core/linkage core/hair core/deform core/skeleton)
+  foreach(dir core/linkage core/hair core/deform core/skeleton core/motion_clone)
     add_subdirectory(${dir})
   endforeach()
   add_subdirectory(plugins/HairInbetween)

@@ -239,11 +239,17 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
         // Errors name the clip as well as the file: a chain reads many.
         auto named = [&clip](const Status& s) { return Status::error("clip " + clip.name + ": " + s.message(), s.code()); };
         if (Status s = FrameReader::open(reader, attached->path, ""); !s) return named(s);
+        // A sequence is a clip of its own frames (a reference whose motion
+        // is measured over all of them), a single file of every frame.
+        const std::pair<int, int> own = reader->frame_range(range);
+        src.first_frame = own.first;
+        src.last_frame = own.second;
+        const int probe_frame = reader->is_sequence() ? own.first : range.first;
         std::shared_ptr<const LayerSet> probe;
-        if (Status s = reader->read(probe, range.first); !s) return named(s);
+        if (Status s = reader->read(probe, probe_frame); !s) return named(s);
         if (probe) {
           if (probe->display_window != self->display_window_)
-            return Status::bad_input("clip " + clip.name + " (" + reader->path(range.first) + "): frame size " +
+            return Status::bad_input("clip " + clip.name + " (" + reader->path(probe_frame) + "): frame size " +
                                      dims(probe->display_window) + " differs from the input's " +
                                      dims(self->display_window_));
           const std::string want = attached->layer.empty() ? std::string(kMainLayer) : attached->layer;
@@ -253,7 +259,7 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
           if (!probe->find(want)) {
             std::string have;
             for (const auto& l : probe->layers) have += (have.empty() ? "" : ", ") + l.name;
-            return Status::bad_input("clip " + clip.name + ": " + reader->path(range.first) + " has no layer '" +
+            return Status::bad_input("clip " + clip.name + ": " + reader->path(probe_frame) + " has no layer '" +
                                      want + "' (it has: " + have + ")");
           }
         }

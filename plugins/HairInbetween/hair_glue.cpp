@@ -106,17 +106,6 @@ bool has_interior(const KeyLock& lock) {
   return false;
 }
 
-// Top centre of the union of a key's locks (the default head anchor).
-Vec2 top_centre(const std::vector<KeyLock>& locks) {
-  double x1 = 1e300, x2 = -1e300, y2 = -1e300;
-  for (const KeyLock& l : locks) {
-    const Roi& b = l.pixels.bounds();
-    x1 = std::min(x1, double(b.x1 + kMargin));
-    x2 = std::max(x2, double(b.x2 - kMargin));
-    y2 = std::max(y2, double(b.y2 - kMargin));
-  }
-  return Vec2(0.5 * (x1 + x2), y2);
-}
 
 }  // namespace
 
@@ -354,6 +343,96 @@ Status build_interval_plan(IntervalPlan& plan, ConstImageView key_a, ConstImageV
   return build_interval_plan_from_locks(plan, std::move(la), std::move(lb), b_of_a, frame_a, frame_b, params, cache);
 }
 
+Vec2 top_centre(const std::vector<KeyLock>& locks) {
+  double x1 = 1e300, x2 = -1e300, y2 = -1e300;
+  for (const KeyLock& l : locks) {
+    const Roi& b = l.pixels.bounds();
+    x1 = std::min(x1, double(b.x1 + kMargin));
+    x2 = std::max(x2, double(b.x2 - kMargin));
+    y2 = std::max(y2, double(b.y2 - kMargin));
+  }
+  return Vec2(0.5 * (x1 + x2), y2);
+}
+
+Status check_lock_roots(const std::vector<LockRoot>& roots, const std::vector<std::string>& ids,
+                        const std::string& keys) {
+  for (const LockRoot& r : roots)
+    if (std::find(ids.begin(), ids.end(), r.lock) == ids.end()) {
+      std::string list;
+      for (const std::string& id : ids) list += (list.empty() ? "" : ", ") + id;
+      return Status::bad_param("lockRoots: no lock '" + r.lock + "' in " + keys + " (their locks: " + list + ")");
+    }
+  return Status::ok();
+}
+
+const LockRoot* given_root(const std::vector<LockRoot>& roots, const std::string& id, double frame) {
+  const LockRoot* any = nullptr;
+  for (const LockRoot& r : roots) {
+    if (r.lock != id) continue;
+    if (!r.any_key && r.key == frame) return &r;
+    if (r.any_key && !any) any = &r;
+  }
+  return any;
+}
+
+Status check_lock_interior(const KeyLock& lock, size_t index, double frame) {
+  if (has_interior(lock)) return Status::ok();
+  return Status::bad_input(lock_name(lock, index, frame) + " (first pixel at " + at(lock.top_left) +
+                           ") has no interior: a line or a dot, not a lock with a width");
+}
+
+Status check_root_on_lock(const LockRoot* root, const KeyLock& lock, size_t index, double frame, double scale) {
+  if (!root) return Status::ok();
+  // On the lock: within 2 px of its alpha > 0.5 pixels.
+  const int x = int(std::floor(root->at.x())), y = int(std::floor(root->at.y()));
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx) {
+      const float* m = lock.mask.cview().pixel_checked(x + dx, y + dy);
+      if (m && m[0] > 0.5f) return Status::ok();
+    }
+  return Status::bad_param("lockRoots: root (" + num(root->at.x() / scale) + ", " + num(root->at.y() / scale) +
+                           ") of lock '" + root->lock + "' is outside the lock in key frame " + frame_name(frame) +
+                           " (" + lock_name(lock, index, frame) + ", first pixel at " + at(lock.top_left) + ")");
+}
+
+Status rooted_skeleton(skeleton::Skeleton& out, const KeyLock& lock, const SkeletonRoot& root, int joint_count) {
+  skeleton::SkeletonParams sp;
+  sp.joint_count = joint_count;
+  // A point inside the lock is the root itself when it is exact; otherwise
+  // (or just off the lock) the contour point nearest it.
+  auto set_root = [&sp, &lock](const Vec2& p, bool exact) {
+    const float* m = lock.mask.cview().pixel_checked(int(std::floor(p.x())), int(std::floor(p.y())));
+    sp.root = p;
+    sp.root_on_contour = !(exact && m && m[0] > 0.5f);
+  };
+  if (root.given) {
+    set_root(*root.given, true);
+  } else if (root.follow) {
+    skeleton::SkeletonParams grown = sp;
+    grown.root_hint = root.anchor;
+    skeleton::Skeleton g;
+    if (Status s = skeleton::extract_skeleton(g, lock.mask.cview(), 0, grown); !s) return s;
+    set_root(skeleton::corresponding_root(*root.follow, g), root.follow_exact);
+  } else {
+    set_root(root.anchor, false);
+  }
+  return skeleton::extract_skeleton(out, lock.mask.cview(), 0, sp);
+}
+
+Status init_lock_mesh(IntervalPlan::Lock& lock, const KeyLock& key, double mesh_spacing) {
+  skeleton::Polyline outline;
+  if (Status s = mesh_outline(outline, key); !s) return s;
+  deform::LockMesh mesh;
+  deform::LockMeshParams mp;
+  mp.spacing = mesh_spacing;
+  if (Status s = deform::build_lock_mesh(mesh, outline, lock.key_a_joints, mp); !s)
+    return Status::error("mesh: " + s.message(), s.code());
+  if (Status s = lock.arap.init(mesh); !s) return Status::error("ARAP: " + s.message(), s.code());
+  lock.key_a_contour.clear();
+  for (int c : mesh.contour) lock.key_a_contour.push_back(mesh.vertices[size_t(c)]);
+  return Status::ok();
+}
+
 Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> la, std::vector<KeyLock> lb,
                                       const std::vector<int>& b_of_a, double frame_a, double frame_b,
                                       const HairParams& params, hair::IntervalCache& cache) {
@@ -379,37 +458,12 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
 
   // lockRoots: every entry names a lock of these keys.
   auto lock_id = [&](size_t i) { return la[i].name.empty() ? std::to_string(i + 1) : la[i].name; };
-  for (const LockRoot& r : params.roots) {
-    bool found = false;
-    for (size_t i = 0; i < la.size() && !found; ++i) found = lock_id(i) == r.lock;
-    if (!found) {
-      std::string ids;
-      for (size_t i = 0; i < la.size(); ++i) ids += (i ? ", " : "") + lock_id(i);
-      return Status::bad_param("lockRoots: no lock '" + r.lock + "' in key frames " + frame_name(frame_a) + " and " +
-                               frame_name(frame_b) + " (their locks: " + ids + ")");
-    }
+  {
+    std::vector<std::string> ids;
+    for (size_t i = 0; i < la.size(); ++i) ids.push_back(lock_id(i));
+    if (Status s = check_lock_roots(params.roots, ids, "key frames " + frame_name(frame_a) + " and " + frame_name(frame_b)); !s)
+      return s;
   }
-  // The root given for lock `id` at key `frame` (an entry for that key
-  // first, then one for every key).
-  auto given_root = [&](const std::string& id, double frame) -> const LockRoot* {
-    const LockRoot* any = nullptr;
-    for (const LockRoot& r : params.roots) {
-      if (r.lock != id) continue;
-      if (!r.any_key && r.key == frame) return &r;
-      if (r.any_key && !any) any = &r;
-    }
-    return any;
-  };
-  // A root must lie on its lock: within 2 px of its alpha > 0.5 pixels.
-  auto on_lock = [](const KeyLock& l, const Vec2& p) {
-    const int x = int(std::floor(p.x())), y = int(std::floor(p.y()));
-    for (int dy = -2; dy <= 2; ++dy)
-      for (int dx = -2; dx <= 2; ++dx) {
-        const float* m = l.mask.cview().pixel_checked(x + dx, y + dy);
-        if (m && m[0] > 0.5f) return true;
-      }
-    return false;
-  };
 
   // Each lock on its own (skeletons, mesh, ARAP factorisation, simulation):
   // on up to params.threads threads, the same result on any count.
@@ -417,49 +471,21 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
   std::vector<Status> status(la.size(), Status::ok());
   auto build_lock = [&](size_t i) -> Status {
     const size_t j = size_t(b_of_a[i]);
-    for (const auto& [lock, key, fr] : {std::tuple<const KeyLock*, size_t, double>{&la[i], i, frame_a},
-                                        std::tuple<const KeyLock*, size_t, double>{&lb[j], j, frame_b}})
-      if (!has_interior(*lock))
-        return Status::bad_input(lock_name(*lock, key, fr) + " (first pixel at " + at(lock->top_left) +
-                                 ") has no interior: a line or a dot, not a lock with a width");
-    skeleton::SkeletonParams sp;
-    sp.joint_count = params.joint_count;
+    if (Status s = check_lock_interior(la[i], i, frame_a); !s) return s;
+    if (Status s = check_lock_interior(lb[j], j, frame_b); !s) return s;
     skeleton::Skeleton sa, sb;
-    const LockRoot* ra = given_root(lock_id(i), frame_a);
-    const LockRoot* rb = given_root(lock_id(i), frame_b);
-    for (const auto& [r, lock, key, fr] : {std::tuple<const LockRoot*, const KeyLock*, size_t, double>{ra, &la[i], i, frame_a},
-                                           std::tuple<const LockRoot*, const KeyLock*, size_t, double>{rb, &lb[j], j, frame_b}})
-      if (r && !on_lock(*lock, r->at))
-        return Status::bad_param("lockRoots: root (" + num(r->at.x() / scale) + ", " + num(r->at.y() / scale) +
-                                 ") of lock '" + r->lock +
-                                 "' is outside the lock in key frame " + frame_name(fr) + " (" +
-                                 lock_name(*lock, key, fr) + ", first pixel at " + at(lock->top_left) + ")");
-    // The root, where the lock hangs from the head: the trunk, and so the
-    // linkage, starts there. Key A's is the given point (the contour point
-    // nearest it when it lies just off the lock) or the contour point
-    // nearest the anchor; key B's the given point, or else the place of B's
-    // lock that corresponds to A's root (skeleton::corresponding_root), so
-    // that both keys hang from the same place on the lock.
-    auto set_root = [&sp](const Vec2& root, bool exact, const KeyLock& lock) {
-      const float* m = lock.mask.cview().pixel_checked(int(std::floor(root.x())), int(std::floor(root.y())));
-      sp.root = root;
-      sp.root_on_contour = !(exact && m && m[0] > 0.5f);
-    };
-    set_root(ra ? ra->at : anchor_a, ra != nullptr, la[i]);
-    if (Status s = skeleton::extract_skeleton(sa, la[i].mask.cview(), 0, sp); !s)
+    const LockRoot* ra = given_root(params.roots, lock_id(i), frame_a);
+    const LockRoot* rb = given_root(params.roots, lock_id(i), frame_b);
+    if (Status s = check_root_on_lock(ra, la[i], i, frame_a, scale); !s) return s;
+    if (Status s = check_root_on_lock(rb, lb[j], j, frame_b, scale); !s) return s;
+    // Key A's root: the given point or the contour point nearest the
+    // anchor; key B's the given point, or else the place of B's lock that
+    // corresponds to A's root, so that both keys hang from the same place.
+    SkeletonRoot root_a{ra ? std::optional<Vec2>(ra->at) : std::nullopt, anchor_a, nullptr, false};
+    if (Status s = rooted_skeleton(sa, la[i], root_a, params.joint_count); !s)
       return Status::bad_input(lock_name(la[i], i, frame_a) + ": skeleton: " + s.message());
-    if (rb) {
-      set_root(rb->at, true, lb[j]);
-    } else {
-      skeleton::SkeletonParams grown = sp;
-      grown.root.reset();
-      grown.root_hint = anchor_b;
-      skeleton::Skeleton gb;
-      if (Status s = skeleton::extract_skeleton(gb, lb[j].mask.cview(), 0, grown); !s)
-        return Status::bad_input(lock_name(lb[j], j, frame_b) + ": skeleton: " + s.message());
-      set_root(skeleton::corresponding_root(sa, gb), ra != nullptr, lb[j]);
-    }
-    if (Status s = skeleton::extract_skeleton(sb, lb[j].mask.cview(), 0, sp); !s)
+    SkeletonRoot root_b{rb ? std::optional<Vec2>(rb->at) : std::nullopt, anchor_b, &sa, ra != nullptr};
+    if (Status s = rooted_skeleton(sb, lb[j], root_b, params.joint_count); !s)
       return Status::bad_input(lock_name(lb[j], j, frame_b) + ": skeleton: " + s.message());
     if (sa.joints.size() < 2 || sb.trunk.size() < 2)
       return Status::bad_input((sa.joints.size() < 2 ? lock_name(la[i], i, frame_a) : lock_name(lb[j], j, frame_b)) +
@@ -470,16 +496,9 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     lock->key_a_joints.assign(sa.joints.begin(), sa.joints.end());
     lock->key_b_joints.assign(jb.begin(), jb.end());
 
-    skeleton::Polyline outline;
-    if (Status s = mesh_outline(outline, la[i]); !s) return Status::bad_input(lock_name(la[i], i, frame_a) + ": " + s.message());
-    deform::LockMesh mesh;
-    deform::LockMeshParams mp;
-    mp.spacing = params.mesh_spacing;
-    if (Status s = deform::build_lock_mesh(mesh, outline, lock->key_a_joints, mp); !s)
-      return Status::bad_input(lock_name(la[i], i, frame_a) + ": mesh: " + s.message());
-    if (Status s = lock->arap.init(mesh); !s) return Status::bad_input(lock_name(la[i], i, frame_a) + ": ARAP: " + s.message());
+    if (Status s = init_lock_mesh(*lock, la[i], params.mesh_spacing); !s)
+      return Status::bad_input(lock_name(la[i], i, frame_a) + ": " + s.message());
     lock->id = lock_id(i);
-    for (int c : mesh.contour) lock->key_a_contour.push_back(mesh.vertices[size_t(c)]);
     {
       skeleton::Polyline outline_b;
       if (Status s = mesh_outline(outline_b, lb[j]); !s) return Status::bad_input(lock_name(lb[j], j, frame_b) + ": " + s.message());

@@ -9,6 +9,7 @@
 // masks. Nothing here knows the host.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "core/deform/deform.h"
 #include "core/hair/hair.h"
 #include "core/image/image.h"
+#include "core/skeleton/skeleton.h"
 #include "core/status.h"
 
 namespace celfx::hair_inbetween {
@@ -103,6 +105,38 @@ std::vector<std::string> lock_layer_names(const std::vector<std::string>& layers
 Status layer_lock(KeyLock& lock, const std::string& name, ConstImageView layer, ConstImageView main,
                   double key_frame);
 
+/// The top centre of the union of a key's locks: the automatic head anchor.
+Vec2 top_centre(const std::vector<KeyLock>& locks);
+
+/// Every lockRoots entry names one of `ids` (the locks of `keys`, e.g.
+/// "key frames 1 and 13"); fails naming the entry and the locks there are.
+Status check_lock_roots(const std::vector<LockRoot>& roots, const std::vector<std::string>& ids,
+                        const std::string& keys);
+/// The root given for lock `id` at key `frame`: an entry for that key
+/// first, then one for every key; null when none.
+const LockRoot* given_root(const std::vector<LockRoot>& roots, const std::string& id, double frame);
+/// A given root lies on its lock (within 2 px of its alpha > 0.5); fails
+/// naming the root (in full-resolution pixels: divided by `scale`), the lock
+/// (`index` of the key at `frame`) and the key. A null root passes.
+Status check_root_on_lock(const LockRoot* root, const KeyLock& lock, size_t index, double frame, double scale);
+/// The lock has an interior (a 3x3 block inside it): not a line or a dot.
+Status check_lock_interior(const KeyLock& lock, size_t index, double frame);
+
+/// Where a lock's linkage starts (its trunk's first point).
+struct SkeletonRoot {
+  std::optional<Vec2> given;  ///< pinned here (inside the lock; just off it: the nearest contour point)
+  Vec2 anchor{0, 0};          ///< otherwise the contour point nearest it, or with `follow`...
+  /// ...the place on this lock that corresponds to `follow`'s root (another
+  /// drawing of the same lock, grown with a root: skeleton::corresponding_root;
+  /// this lock is first grown with `anchor` as its root hint).
+  const skeleton::Skeleton* follow = nullptr;
+  bool follow_exact = false;  ///< the corresponding point is the root itself when inside (follow's was given)
+};
+
+/// The lock's skeleton (core/skeleton) with `joint_count` joints, rooted at
+/// `root`. The errors are extract_skeleton's.
+Status rooted_skeleton(skeleton::Skeleton& out, const KeyLock& lock, const SkeletonRoot& root, int joint_count);
+
 /// Everything one key interval needs to render any of its frames.
 struct IntervalPlan {
   struct Lock {
@@ -125,6 +159,11 @@ struct IntervalPlan {
   double scale = 1;
   deform::ArapParams arap;
 };
+
+/// A plan lock's key-A side from its key_a_joints: the mesh over the lock's
+/// outline (alpha > 0 dilated by one) with the joints as handles, its ARAP
+/// factorisation and key_a_contour. Errors start "mesh: " or "ARAP: ".
+Status init_lock_mesh(IntervalPlan::Lock& lock, const KeyLock& key, double mesh_spacing);
 
 /// Builds the plan of the interval from key A (at frame_a) to key B (at
 /// frame_b): the keys are render-scaled images of the same size. Uses

@@ -19,7 +19,9 @@
 #include <utility>
 
 #include "core/hair/interval_file.h"
+#include "core/motion_clone/torque_file.h"
 #include "ofx_support/plugin/bundle.h"
+#include "plugins/HairInbetween/clone_glue.h"
 #include "plugins/HairInbetween/hair_glue.h"
 #include "plugins/HairInbetween/schema.h"
 #include "plugins/HairInbetween/svg_keys.h"
@@ -56,6 +58,11 @@ uint64_t hash_pixels(ConstImageView v, uint64_t h) {
       mix(w);
     }
   }
+  return h;
+}
+
+uint64_t hash_bytes(const std::string& bytes, uint64_t h = 1469598103934665603ull) {
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
   return h;
 }
 
@@ -107,9 +114,33 @@ class HairInbetweenEffect final : public Effect {
   void regions_of_interest(const ActionContext& ctx, const Roi& /*window*/, RoiMap& rois) const override {
     // A lock's pixels may move anywhere in the frame: the whole keys.
     rois[kSource] = region_of_definition(ctx);
+    if (mode_of(*ctx.params) == Mode::CloneMotion && ctx.inputs->connected(kReference)) {
+      const auto range = ctx.inputs->frame_range(kReference);
+      Roi r = ctx.inputs->region_of_definition(kReference, range.first);
+      r = roi_union(r, ctx.inputs->region_of_definition(kReference, range.second));
+      rois[kReference] = roi_union(r, ctx.inputs->region_of_definition(kReference, ctx.time));
+    }
   }
 
   void frames_needed(const ActionContext& ctx, FramesMap& frames) const override {
+    if (mode_of(*ctx.params) == Mode::CloneMotion) {
+      // The whole reference (its motion is measured over every frame) unless
+      // a saved track replaces it, and the first key.
+      if (ctx.params->string(kLoadTorques).empty() && ctx.inputs->connected(kReference)) {
+        const auto range = ctx.inputs->frame_range(kReference);
+        frames[kReference].push_back({range.first, range.second});
+      }
+      const std::vector<double> keys = parse_key_frames(ctx.params->string(kKeyFrames));
+      if (!ctx.params->string(kKeySVG).empty()) {
+        frames[kSource].push_back({ctx.time, ctx.time});
+      } else if (!keys.empty()) {
+        frames[kSource].push_back({keys.front(), keys.front()});
+      } else {
+        const auto range = ctx.inputs->frame_range(kSource);
+        frames[kSource].push_back({range.first, range.second});
+      }
+      return;
+    }
     if (!ctx.params->string(kKeySVG).empty()) {  // Keys only sets the format
       frames[kSource].push_back({ctx.time, ctx.time});
       return;
@@ -199,7 +230,7 @@ class HairInbetweenEffect final : public Effect {
   // first render of the sequence takes it): one pixel of a frame of each,
   // which builds (and with simulationCache reads or writes) its plan.
   void simulate_sequence(const RenderContext& ctx) {
-    if (ctx.params->string(kSimulationCache).empty()) return;
+    if (ctx.params->string(kSimulationCache).empty() || mode_of(*ctx.params) == Mode::CloneMotion) return;
     std::optional<std::pair<double, double>> range;
     {
       std::lock_guard<std::mutex> lock(sequence_mutex_);
@@ -273,6 +304,27 @@ class HairInbetweenEffect final : public Effect {
         fail(Status::bad_input("no key: Keys has no drawing (an image with alpha) in frames " + frame_name(range.first) + "-" +
                                frame_name(range.second)));
     }
+    if (mode_of(*ctx.params) == Mode::CloneMotion) {
+      // The first key's locks: its alpha regions, or its lock layers (those
+      // it has: a lock drawn only in a later key is not cloned).
+      const double k = keys.front();
+      const InputImage* key = fetch(k);
+      if (!key) fail(Status::bad_input("key frame " + frame_name(k) + ": Keys has no image there"));
+      if (key->view.nchannels() != 4) fail(Status::bad_input("the key must be RGBA (key frame " + frame_name(k) + ")"));
+      std::vector<KeyLock> locks;
+      if (lock_layers.empty()) {
+        if (Status s = split_locks(locks, key->view, k); !s) fail(s);
+        return render_clone(ctx, layer, dst, params, "raster", key->view.bounds(), std::move(locks), k, &key->view);
+      }
+      for (const std::string& name : lock_layers) {
+        const InputImage* img = fetch_layer(k, name);
+        if (!img || !layer_has_ink(img->view)) continue;
+        KeyLock l;
+        if (Status s = layer_lock(l, name, img->view, key->view, k); !s) fail(s);
+        locks.push_back(std::move(l));
+      }
+      return render_clone(ctx, layer, dst, params, "layers", key->view.bounds(), std::move(locks), k, nullptr);
+    }
     if (keys.size() < 2)
       fail(Status::bad_input("one key only (frame " + frame_name(keys[0]) +
                              "): in-betweens need a key on each side (a sequence with files at the key "
@@ -295,19 +347,10 @@ class HairInbetweenEffect final : public Effect {
     write_contours(ctx, params, *plan);
 
     const double t = ctx.time;
-    const Roi win = ctx.window;
-    const int nc = dst.nchannels();
     const bool matte = layer == kMatteLayer;
     if (t <= a || t >= b || std::round(t) == a || std::round(t) == b) {
       // At (or beyond) a key: the key itself.
-      const InputImage* k = (t <= a || std::round(t) == a) ? ka : kb;
-      for (int y = win.y1; y < win.y2; ++y) {
-        float* d = dst.pixel(win.x1, y);
-        for (int x = win.x1; x < win.x2; ++x, d += nc) {
-          const float* s = k->view.pixel_checked(x, y);
-          for (int c = 0; c < 4; ++c) d[c] = s ? s[c] : 0.0f;
-        }
-      }
+      copy_key((t <= a || std::round(t) == a) ? ka->view : kb->view, dst);
       if (matte) to_matte(dst);
       return;
     }
@@ -322,7 +365,10 @@ class HairInbetweenEffect final : public Effect {
   // contourExport: the frame's lock outlines as SVG and JSON (a temporary
   // file renamed, so a host rendering a frame twice or in tiles rewrites
   // the same text).
-  static void write_contours(const RenderContext& ctx, const HairParams& p, const IntervalPlan& plan) {
+  // Clone motion (`clone`): only key A is a key; past the plan's last
+  // frame its last pose holds.
+  static void write_contours(const RenderContext& ctx, const HairParams& p, const IntervalPlan& plan,
+                             bool clone = false) {
     if (p.contour_export.empty()) return;
     std::string pattern = p.contour_export;
     for (const char* ext : {".json", ".svg"}) {
@@ -332,7 +378,7 @@ class HairInbetweenEffect final : public Effect {
     }
     const double t = ctx.time;
     const double a = plan.frame_a, b = plan.frame_b;
-    const bool at_key = t <= a || t >= b || std::round(t) == a || std::round(t) == b;
+    const bool at_key = t <= a || std::round(t) == a || (!clone && (t >= b || std::round(t) == b));
     const int f = (t <= a || std::round(t) == a) ? 0 : (t >= b || std::round(t) == b) ? plan.frames : int(std::lround(t - a));
     std::vector<LockContour> contours;
     if (Status s = interval_contours(contours, plan, f); !s) fail(s);
@@ -434,6 +480,14 @@ class HairInbetweenEffect final : public Effect {
                   std::pair<double, double>* interval) {
     std::vector<std::pair<double, std::string>> svgs;
     if (Status s = parse_key_svg(svgs, params.key_svg); !s) fail(s);
+    if (mode_of(*ctx.params) == Mode::CloneMotion && !svgs.empty()) {
+      const auto first = *std::min_element(svgs.begin(), svgs.end());
+      const Roi frame = ctx.inputs->region_of_definition(kSource, ctx.time);
+      if (frame.empty()) fail(Status::bad_input("keySVG: Keys sets the frame's format: connect an image there"));
+      std::vector<KeyLock> locks;
+      if (Status s = rasterise_svg_locks(locks, first.second, frame, first.first); !s) fail(s);
+      return render_clone(ctx, layer, dst, params, "svg", frame, std::move(locks), first.first, nullptr);
+    }
     if (svgs.size() < 2)
       fail(Status::bad_input("keySVG: one key only (frame " + frame_name(svgs.empty() ? ctx.time : svgs[0].first) +
                              "): in-betweens need a key on each side"));
@@ -453,6 +507,156 @@ class HairInbetweenEffect final : public Effect {
     if (Status s = match_locks_by_name(b_of_a, la, lb, a, b); !s) fail(s);
     if (ctx.aborted()) return;
     render_named_locks(ctx, layer, dst, params, "svg", frame, la, lb, b_of_a, a, b);
+  }
+
+  // A key's pixels over dst's bounds (zero outside the key).
+  static void copy_key(ConstImageView key, ImageView dst) {
+    const Roi& win = dst.bounds();
+    const int nc = dst.nchannels();
+    for (int y = win.y1; y < win.y2; ++y) {
+      float* d = dst.pixel(win.x1, y);
+      for (int x = win.x1; x < win.x2; ++x, d += nc) {
+        const float* s = key.pixel_checked(x, y);
+        for (int c = 0; c < std::min(nc, 4); ++c) d[c] = s ? s[c] : 0.0f;
+      }
+    }
+  }
+
+  // Clone motion: the torque tracks (measured on the Reference, or read
+  // from files), the key's locks driven by them (clone_glue.h), and frame
+  // t - key of the cloned motion: at (and before) the key frame the key
+  // itself, after the track's last frame its last pose.
+  void render_clone(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params,
+                    const char* kind, const Roi& frame, std::vector<KeyLock> locks, double key_frame,
+                    const ConstImageView* key_image) {
+    const CloneSettings settings = clone_settings(*ctx.params);
+    const std::shared_ptr<const TrackSet> tracks = torque_tracks(ctx, settings);
+    if (!tracks) return;  // aborted
+    std::string key = std::string("clone/") + kind;
+    put(key, frame);
+    for (const KeyLock& l : locks) key += l.name + '\0', put(key, hash_pixels(l.pixels.cview(), 1469598103934665603ull));
+    put(key, tracks->hash), put(key, settings.clone.stiffness), put(key, settings.clone.restoring),
+        put(key, settings.clone.damping_ratio), put(key, settings.clone.substeps), put(key, settings.reference_lock);
+    HairParams p = params;
+    p.simulation_cache.clear();  // nothing is simulated
+    std::shared_ptr<const IntervalPlan> plan = cached_plan(ctx, key, key_frame, key_frame, p, [&](IntervalPlan& out) {
+      return build_clone_plan(out, locks, key_frame, tracks->tracks, settings, p);
+    });
+    if (ctx.aborted()) return;
+    write_contours(ctx, p, *plan, true);
+    const double t = ctx.time;
+    if (t <= key_frame || std::round(t) == key_frame) {
+      if (key_image)
+        copy_key(*key_image, dst);
+      else
+        composite_locks(locks, dst);
+    } else if (Status s = render_interval_frame(*plan, std::min(plan->frames, int(std::lround(t - key_frame))), dst,
+                                                ctx.aborted);
+               !s) {
+      if (s.code() == StatusCode::Aborted) return;
+      fail(s);
+    }
+    if (layer == kMatteLayer) to_matte(dst);
+  }
+
+  struct TrackSet {
+    std::vector<motion_clone::TorqueTrack> tracks;
+    uint64_t hash = 0;  ///< of the tracks' file text: their identity in the plan cache
+  };
+
+  // The tracks to clone, control points applied: read from loadTorques, or
+  // measured on every frame of the Reference (kept for the 4 most recent
+  // references and settings) and, when measured, written to saveTorques.
+  // Null when aborted.
+  std::shared_ptr<const TrackSet> torque_tracks(const RenderContext& ctx, const CloneSettings& settings) {
+    auto finish = [&settings](std::vector<motion_clone::TorqueTrack> tracks, const std::vector<std::string>& names) {
+      auto set = std::make_shared<TrackSet>();
+      for (size_t i = 0; i < tracks.size(); ++i) {
+        if (Status s = apply_control_settings(tracks[i], settings, names[i]); !s) fail(s);
+        set->hash = hash_bytes(motion_clone::encode_torque_track(tracks[i]), set->hash ^ i);
+      }
+      set->tracks = std::move(tracks);
+      return set;
+    };
+    const std::string load = ctx.params->string(kLoadTorques);
+    if (!load.empty()) {
+      std::vector<motion_clone::TorqueTrack> tracks;
+      std::vector<std::string> names;
+      std::string rest = load;
+      while (!rest.empty()) {
+        const size_t at = rest.find(';');
+        std::string path = rest.substr(0, at);
+        rest = at == std::string::npos ? std::string() : rest.substr(at + 1);
+        path.erase(0, path.find_first_not_of(" \t"));
+        path.erase(path.find_last_not_of(" \t") + 1);
+        if (path.empty()) continue;
+        motion_clone::TorqueTrack t;
+        if (Status s = motion_clone::read_torque_file(t, path); !s) fail(Status::bad_input("loadTorques: " + s.message()));
+        tracks.push_back(std::move(t));
+        names.push_back("torque track '" + path + "'");
+      }
+      if (tracks.empty()) fail(Status::bad_param("loadTorques: '" + load + "' names no file"));
+      return finish(std::move(tracks), names);
+    }
+    if (!ctx.inputs->connected(kReference))
+      fail(Status::bad_input("Clone motion needs a Reference: connect the sequence whose motion is cloned (or set "
+                             "Load Torque Track)"));
+    const auto range = ctx.inputs->frame_range(kReference);
+    const double first = std::ceil(range.first);
+    if (!(range.second - first < double(motion_clone::kMaxTrackFrames)))
+      fail(Status::bad_input("Reference: frames " + frame_name(range.first) + "-" + frame_name(range.second) +
+                             " are too many to measure"));
+    std::vector<std::optional<InputImage>> images;
+    std::string key;
+    const ReferenceParams rp = reference_params(*ctx.params, ctx.render_scale_x);
+    for (double t = first; t <= range.second; t += 1.0) {
+      if (ctx.aborted()) return nullptr;
+      const Roi rod = ctx.inputs->region_of_definition(kReference, t);
+      images.push_back(rod.empty() ? std::nullopt : ctx.inputs->fetch(kReference, t, rod));
+      put(key, images.back() ? hash_pixels(images.back()->view, 1469598103934665603ull) : uint64_t(0));
+    }
+    put(key, first), put(key, rp.joint_count), put(key, rp.auto_anchor), put(key, rp.anchor.x()), put(key, rp.anchor.y()),
+        put(key, rp.render_scale), put(key, rp.fps), put(key, rp.radius), put(key, rp.density),
+        put(key, settings.control_count);
+    for (int j : settings.control_joints) put(key, j);
+    const std::string save = ctx.params->string(kSaveTorques);
+    key += '\0' + save;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (auto it = tracks_.begin(); it != tracks_.end(); ++it)
+        if (it->first == key) {
+          tracks_.splice(tracks_.begin(), tracks_, it);
+          return tracks_.front().second;
+        }
+    }
+    std::vector<const ConstImageView*> views;
+    for (const auto& img : images) views.push_back(img ? &img->view : nullptr);
+    std::vector<motion_clone::TorqueTrack> measured;
+    std::vector<std::string> warnings;
+    if (Status s = measure_reference(measured, warnings, views, first, rp); !s) fail(s);
+    for (const std::string& w : warnings) ctx.warn(w);
+    std::vector<std::string> names;
+    for (size_t i = 0; i < measured.size(); ++i) names.push_back("reference lock " + std::to_string(i + 1));
+    std::shared_ptr<const TrackSet> set = finish(std::move(measured), names);
+    if (!save.empty())
+      for (size_t i = 0; i < set->tracks.size(); ++i) {
+        const std::string path = set->tracks.size() == 1 ? save : numbered_path(save, i + 1);
+        if (Status s = motion_clone::write_torque_file(path, set->tracks[i]); !s)
+          fail(Status::bad_input("saveTorques: " + s.message()));
+        ctx.log("saveTorques: reference lock " + std::to_string(i + 1) + " written to '" + path + "'");
+      }
+    std::lock_guard<std::mutex> lock(mutex_);
+    tracks_.emplace_front(key, set);
+    while (tracks_.size() > 4) tracks_.pop_back();
+    return set;
+  }
+
+  // "motion.json" -> "motion.2.json" (".2" appended without an extension).
+  static std::string numbered_path(const std::string& path, size_t n) {
+    const size_t slash = path.find_last_of('/'), dot = path.find_last_of('.');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash) || dot == slash + 1)
+      return path + "." + std::to_string(n);
+    return path.substr(0, dot) + "." + std::to_string(n) + path.substr(dot);
   }
 
   // hairMatte: the hair's alpha in every channel (a grey matte in RGB, as
@@ -565,6 +769,7 @@ class HairInbetweenEffect final : public Effect {
   std::optional<std::pair<double, double>> sequence_;  ///< Begin Sequence Render's range, until a render takes it
   std::mutex mutex_;
   std::list<std::pair<std::string, std::shared_ptr<const IntervalPlan>>> plans_;  // most recent first
+  std::list<std::pair<std::string, std::shared_ptr<const TrackSet>>> tracks_;     // most recent first
   hair::IntervalCache cache_;
 };
 

@@ -12,6 +12,7 @@ constexpr const char* kPageKeys = "Keys";
 constexpr const char* kPageDynamics = "Dynamics";
 constexpr const char* kPageWind = "Wind";
 constexpr const char* kPageConvergence = "Convergence";
+constexpr const char* kPageClone = "Clone";
 
 std::vector<std::string> split(const std::string& s, const std::string& seps) {
   std::vector<std::string> out;
@@ -127,15 +128,26 @@ EffectDesc describe() {
       "under gravity, wind and impulses with a convergence torque that lands it on the next key; the "
       "key's pixels are carried along by an as-rigid-as-possible mesh with the joints as handles. "
       "Outputs: hair (RGBA, premultiplied) and hairMatte (the hair's alpha in R, G, B and A). At a key "
-      "frame the output is that key.";
+      "frame the output is that key. Mode Clone motion (section 3.1) moves one key's locks as the locks of the "
+      "Reference sequence move: the joint angles measured on the reference become torques per joint and frame, "
+      "re-applied to the key's locks with a stiffness and a restoring force that keeps the hairstyle.";
   d.clips.push_back({kSource, "Keys",
                      "The key drawings: a sequence with frames only at the key frames (or every frame, "
-                     "with Key Frames set).",
+                     "with Key Frames set). Clone motion uses the first key.",
                      false, {Components::RGBA}, /*temporal=*/true, false, /*layers=*/{"*"}});
+  d.clips.push_back({kReference, "Reference",
+                     "Clone motion: a sequence whose locks move as the key's locks should (another character's "
+                     "hair, grass, fire: any matte in alpha). Each connected region of its first frame's alpha is "
+                     "one reference lock, followed through the frames.",
+                     true, {Components::RGBA}, /*temporal=*/true, false, {}});
   d.temporal_access = true;
   d.outputs = {{kHairLayer, {"R", "G", "B", "A"}, "Hair"}, {kMatteLayer, {"R", "G", "B", "A"}, "Hair Matte"}};
 
   auto& p = d.params;
+  p.push_back(ParamDesc::choice(kMode, "Mode", {"In-between", "Clone motion"}, 0).on_page(kPageKeys).not_animated()
+                  .with_hint("In-between: simulated in-betweens between the keys. Clone motion: the first key's "
+                             "locks move as the Reference's locks do (or as a saved torque track says), from the "
+                             "key frame on: frame key + i takes the reference's frame i's motion."));
   p.push_back(ParamDesc::string(kKeyFrames, "Key Frames", "").on_page(kPageKeys).not_animated()
                   .with_hint("Frames of the keys, e.g. '1,13,25'. Empty: the frames where Keys has a drawing (an "
                              "image with some alpha: a sequence with files only at the keys, or blank frames "
@@ -243,7 +255,86 @@ EffectDesc describe() {
                   .with_hint("p of the gain schedule g(s) = s^p: higher leaves the early motion to the dynamics."));
   p.push_back(ParamDesc::real(kArriveAfter, "Arrive After", 0.5).range(0, 1).on_page(kPageConvergence).not_animated()
                   .with_hint("Fraction of the interval from which a joint that reaches the target is held there."));
+
+  p.push_back(ParamDesc::boolean(kReferenceAutoAnchor, "Reference Auto Anchor", true).on_page(kPageClone).not_animated()
+                  .with_hint("The reference locks' root (where their linkage starts) is their contour point nearest "
+                             "the top centre of each frame's locks. Off: nearest Reference Anchor (e.g. the ground, "
+                             "for grass)."));
+  p.push_back(ParamDesc::real2d(kReferenceAnchor, "Reference Anchor", 0, 0).spatial(Spatial::Position)
+                  .on_page(kPageClone).not_animated()
+                  .with_hint("Where the reference locks are rooted, in pixels (origin bottom left, y up), when "
+                             "Reference Auto Anchor is off."));
+  p.push_back(ParamDesc::integer(kReferenceLock, "Reference Lock", 0).range(0, 1000).display(0, 10).on_page(kPageClone)
+                  .not_animated()
+                  .with_hint("Which reference lock drives the key's locks: 0 by order (the key's lock i takes the "
+                             "reference's lock i, the last one for the rest); k >= 1: reference lock k (alpha "
+                             "regions of its first frame in reading order) drives every lock."));
+  p.push_back(ParamDesc::integer(kControlPoints, "Control Points", 0).range(0, 40).display(0, 12).on_page(kPageClone)
+                  .not_animated()
+                  .with_hint("Joints whose measured torque is kept, spread evenly, the root and tip included; the "
+                             "torques between are a spline along the lock (section 3.1.32). 0: every joint. The "
+                             "reference's linkage has Joints - 1 torque joints (one per link)."));
+  p.push_back(ParamDesc::string(kControlJoints, "Control Joints", "").on_page(kPageClone).not_animated()
+                  .with_hint("Explicit control joints instead, e.g. '0 1 2 6' (0 = the root's; the root and the tip "
+                             "are always kept). Dense near the root and sparse near the tip: harder motion; sparse "
+                             "near the root, dense near the tip: softer (Fig. 3-6)."));
+  p.push_back(ParamDesc::real(kCloneStiffness, "Clone Stiffness", 0).range(0, 1000).display(0, 4).on_page(kPageClone)
+                  .not_animated()
+                  .with_hint("L of eq. 3-8: the torques are divided by it; larger is harder (the amplitude goes as "
+                             "1/L). 0: the reference lock's length over the key lock's (a longer lock moves softer)."));
+  p.push_back(ParamDesc::real(kRestoring, "Restoring", 20).range(0, 1e5).display(0, 200).on_page(kPageClone)
+                  .not_animated()
+                  .with_hint("k of eq. 3-9, per second squared: pulls each link back to its angle in the key, so "
+                             "the hairstyle is kept. 0: the reference's motion alone."));
+  p.push_back(ParamDesc::real(kCloneDamping, "Restoring Damping", 1).range(0, 10).display(0, 2).on_page(kPageClone)
+                  .not_animated()
+                  .with_hint("Damping ratio of the restoring spring: 1 settles back without ringing, 0 is eq. 3-9 "
+                             "as printed."));
+  p.push_back(ParamDesc::file(kSaveTorques, "Save Torque Track", "").on_page(kPageClone).not_animated()
+                  .with_hint("Writes the torques measured on the Reference to this JSON file (format "
+                             "celfx.torque_track, version 1; control points applied), for a library of motions. "
+                             "With several reference locks, lock n goes to <name>.<n>.json. Empty: none."));
+  p.push_back(ParamDesc::file(kLoadTorques, "Load Torque Track", "").on_page(kPageClone).not_animated()
+                  .with_hint("Clones a saved torque track instead of measuring the Reference (which is then not "
+                             "read): a file, or several separated by ';' (the key's lock i takes file i, the last one "
+                             "for the rest; Reference Lock k picks file k)."));
   return d;
+}
+
+Mode mode_of(const ParamValues& v) { return v.choice(kMode) == 1 ? Mode::CloneMotion : Mode::Inbetween; }
+
+std::vector<int> parse_control_joints(const std::string& text) {
+  std::vector<int> out;
+  for (const std::string& f : split(text, ", ;\t")) {
+    const double v = number(f, "controlJoints");
+    if (v != std::round(v) || v < 0 || v > 1e6)
+      throw Error("controlJoints: '" + f + "' is not a joint number (0 = the root's)", StatusCode::BadParam);
+    out.push_back(int(v));
+  }
+  return out;
+}
+
+ReferenceParams reference_params(const ParamValues& v, double render_scale) {
+  ReferenceParams r;
+  r.joint_count = v.integer(kJointCount);
+  r.auto_anchor = v.boolean(kReferenceAutoAnchor);
+  r.anchor = Vec2(v.real(kReferenceAnchor, 0), v.real(kReferenceAnchor, 1));
+  r.render_scale = render_scale;
+  r.fps = v.real(kFps);
+  r.radius = v.real(kLinkRadius);
+  r.density = v.real(kDensity);
+  return r;
+}
+
+CloneSettings clone_settings(const ParamValues& v) {
+  CloneSettings c;
+  c.control_count = v.integer(kControlPoints);
+  c.control_joints = parse_control_joints(v.string(kControlJoints));
+  c.clone.stiffness = v.real(kCloneStiffness);
+  c.clone.restoring = v.real(kRestoring);
+  c.clone.damping_ratio = v.real(kCloneDamping);
+  c.reference_lock = v.integer(kReferenceLock);
+  return c;
 }
 
 hair::Forcing forcing_of(const ParamValues& v) {

@@ -8,18 +8,22 @@
 #include <vector>
 
 #include "core/effect/effect.h"
+#include "plugins/HairInbetween/clone_glue.h"
 #include "plugins/HairInbetween/hair_glue.h"
 
 namespace celfx::hair_inbetween {
 
 // Clips.
 inline constexpr const char* kSource = "Source";  // labelled Keys
+inline constexpr const char* kReference = "Reference";  // Clone motion: the sequence whose motion is cloned
 
 // Output layers.
 inline constexpr const char* kHairLayer = "hair";
 inline constexpr const char* kMatteLayer = "hairMatte";
 
 // Parameters.
+inline constexpr const char* kMode = "mode";
+enum class Mode { Inbetween = 0, CloneMotion = 1 };
 inline constexpr const char* kKeyFrames = "keyFrames";
 inline constexpr const char* kKeySVG = "keySVG";
 inline constexpr const char* kAutoAnchor = "autoAnchor";
@@ -51,12 +55,35 @@ inline constexpr const char* kConvergenceMinFrequency = "convergenceMinFrequency
 inline constexpr const char* kConvergenceExponent = "convergenceExponent";
 inline constexpr const char* kArriveAfter = "arriveAfter";
 inline constexpr const char* kFeatureOversample = "featureOversample";
+// Clone motion.
+inline constexpr const char* kReferenceAutoAnchor = "referenceAutoAnchor";
+inline constexpr const char* kReferenceAnchor = "referenceAnchor";
+inline constexpr const char* kReferenceLock = "referenceLock";
+inline constexpr const char* kControlPoints = "controlPoints";
+inline constexpr const char* kControlJoints = "controlJoints";
+inline constexpr const char* kCloneStiffness = "cloneStiffness";
+inline constexpr const char* kRestoring = "restoring";
+inline constexpr const char* kCloneDamping = "cloneDamping";
+inline constexpr const char* kSaveTorques = "saveTorques";
+inline constexpr const char* kLoadTorques = "loadTorques";
 
 EffectDesc describe();
 
 /// The parameters at one time (spatial ones at the render scale). Throws
 /// Error naming a malformed keyFrames or impulses string.
 HairParams hair_params(const ParamValues& v, double render_scale);
+
+Mode mode_of(const ParamValues& v);
+
+/// Clone motion's parameters: how the reference is measured (at the render
+/// scale) and how its torques are re-applied. Throws Error naming a
+/// malformed controlJoints.
+ReferenceParams reference_params(const ParamValues& v, double render_scale);
+CloneSettings clone_settings(const ParamValues& v);
+
+/// "0 3 5" or "0,3,5" -> {0, 3, 5}: whole joint numbers >= 0. Throws Error
+/// naming the bad entry.
+std::vector<int> parse_control_joints(const std::string& text);
 
 /// The animatable dynamics at one time: gravity, wind direction, speed and
 /// gust amplitude (the node reads them at every simulated frame).

@@ -1,0 +1,260 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "plugins/HairInbetween/clone_glue.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <tuple>
+
+#include "core/skeleton/skeleton.h"
+
+namespace celfx::hair_inbetween {
+namespace {
+
+std::string frame_name(double f) {
+  const double r = std::round(f);
+  return r == f ? std::to_string(long(r)) : std::to_string(f);
+}
+
+std::string reference_lock_name(size_t i) { return "Reference lock " + std::to_string(i + 1); }
+
+// Pixels where both masks are set.
+long overlap(const KeyLock& a, const KeyLock& b) {
+  const Roi o = roi_intersection(a.mask.bounds(), b.mask.bounds());
+  long n = 0;
+  for (int y = o.y1; y < o.y2; ++y)
+    for (int x = o.x1; x < o.x2; ++x) n += a.mask.pixel(x, y)[0] > 0.5f && b.mask.pixel(x, y)[0] > 0.5f;
+  return n;
+}
+
+Vec2 box_centre(const KeyLock& l) {
+  const Roi& b = l.mask.bounds();
+  return Vec2(0.5 * (b.x1 + b.x2), 0.5 * (b.y1 + b.y2));
+}
+
+double box_diagonal(const KeyLock& l) {
+  const Roi& b = l.mask.bounds();
+  return std::hypot(double(b.width()), double(b.height()));
+}
+
+// For each tracked lock (its last-seen drawing), the index of its region
+// among `found`, or -1: largest overlap first, each region claimed once;
+// then a lock that overlaps none takes the nearest unclaimed region whose
+// box centre lies within the lock's box diagonal (a thin blade that moved
+// past itself in one frame).
+std::vector<int> follow_locks(const std::vector<const KeyLock*>& tracked, const std::vector<KeyLock>& found) {
+  std::vector<std::tuple<long, size_t, size_t>> pairs;  // (-overlap, lock, region): sorted, ties by order
+  for (size_t i = 0; i < tracked.size(); ++i)
+    for (size_t j = 0; j < found.size(); ++j)
+      if (const long o = overlap(*tracked[i], found[j]); o > 0) pairs.emplace_back(-o, i, j);
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<int> of(tracked.size(), -1);
+  std::vector<char> claimed(found.size(), 0);
+  for (const auto& [o, i, j] : pairs)
+    if (of[i] < 0 && !claimed[j]) of[i] = int(j), claimed[j] = 1;
+  for (size_t i = 0; i < tracked.size(); ++i) {
+    if (of[i] >= 0) continue;
+    double best = box_diagonal(*tracked[i]);
+    for (size_t j = 0; j < found.size(); ++j) {
+      if (claimed[j]) continue;
+      const double d = (box_centre(found[j]) - box_centre(*tracked[i])).norm();
+      if (d < best) best = d, of[i] = int(j);
+    }
+    if (of[i] >= 0) claimed[size_t(of[i])] = 1;
+  }
+  return of;
+}
+
+// "frames 7-9" / "frame 7" of the runs in `held` (sequence indices).
+std::string held_warning(const std::string& lock, const std::vector<int>& held, double first) {
+  std::string runs;
+  size_t n_runs = 0;
+  for (size_t i = 0; i < held.size();) {
+    size_t j = i;
+    while (j + 1 < held.size() && held[j + 1] == held[j] + 1) ++j;
+    runs += std::string(runs.empty() ? "" : ", ") + frame_name(first + held[i]) +
+            (j > i ? "-" + frame_name(first + held[j]) : "");
+    ++n_runs;
+    i = j + 1;
+  }
+  return lock + " is missing on frame" + (held.size() > 1 ? "s " : " ") + runs +
+         ": its angles are held from the frame before" + (n_runs > 1 ? " each run" : "") +
+         " (a jump where it reappears drives the clone as a sudden torque)";
+}
+
+}  // namespace
+
+Status measure_reference(std::vector<motion_clone::TorqueTrack>& tracks, std::vector<std::string>& warnings,
+                         const std::vector<const ConstImageView*>& frames, double first, const ReferenceParams& p) {
+  tracks.clear();
+  warnings.clear();
+  const int F = int(frames.size());
+  if (F < motion_clone::kMinReferenceFrames)
+    return Status::bad_input("Reference: " + std::to_string(F) + " frame" + (F == 1 ? "" : "s") + " (from frame " +
+                             frame_name(first) + "); measuring a motion needs at least " +
+                             std::to_string(motion_clone::kMinReferenceFrames) +
+                             " (the acceleration of eq. 3.5 takes a frame before and after)");
+  if (!frames[0]) return Status::bad_input("Reference: no image at its first frame " + frame_name(first));
+  std::vector<KeyLock> locks0;
+  if (Status s = split_locks(locks0, *frames[0], first); !s) return Status::error("Reference: " + s.message(), s.code());
+  if (locks0.empty())
+    return Status::bad_input("Reference frame " + frame_name(first) +
+                             " has no lock (its alpha is empty): the motion is measured from the first frame's locks");
+  const double scale = p.render_scale > 0 ? p.render_scale : 1.0;
+  const size_t nl = locks0.size();
+  // Per lock and frame its skeleton (null: missing there).
+  std::vector<std::vector<std::unique_ptr<skeleton::Skeleton>>> skel(nl);
+  std::vector<KeyLock> last_seen = locks0;
+  for (size_t l = 0; l < nl; ++l) skel[l].resize(size_t(F));
+  for (int t = 0; t < F; ++t) {
+    const double frame = first + t;
+    std::vector<KeyLock> found;
+    if (frames[size_t(t)])
+      if (Status s = split_locks(found, *frames[size_t(t)], frame); !s)
+        return Status::error("Reference: " + s.message(), s.code());
+    std::vector<int> of(nl);
+    if (t == 0) {
+      for (size_t l = 0; l < nl; ++l) of[l] = int(l);
+    } else {
+      std::vector<const KeyLock*> tracked;
+      for (const KeyLock& l : last_seen) tracked.push_back(&l);
+      of = follow_locks(tracked, found);
+    }
+    const Vec2 anchor = p.auto_anchor ? (found.empty() ? Vec2(0, 0) : top_centre(found)) : p.anchor;
+    for (size_t l = 0; l < nl; ++l) {
+      if (of[l] < 0) continue;
+      KeyLock& lock = found[size_t(of[l])];
+      const std::string name = reference_lock_name(l) + " on frame " + frame_name(frame);
+      if (Status s = check_lock_interior(lock, size_t(of[l]), frame); !s) {
+        if (t == 0) return Status::bad_input("Reference: " + s.message());
+        continue;  // a sliver of the lock: missing here
+      }
+      // Every frame's trunk starts at the same place on the lock: the first
+      // frame's root is the contour point nearest the head, a later
+      // frame's the point that corresponds to it (as key B's root does).
+      SkeletonRoot root{std::nullopt, anchor, t == 0 ? nullptr : skel[l][0].get(), false};
+      auto s_t = std::make_unique<skeleton::Skeleton>();
+      if (Status s = rooted_skeleton(*s_t, lock, root, p.joint_count); !s)
+        return Status::bad_input(name + ": skeleton: " + s.message());
+      if (s_t->trunk.size() < 2 || (t == 0 && s_t->joints.size() < 2))
+        return Status::bad_input(name + " is too small for a linkage (its skeleton has under two points)");
+      skel[l][size_t(t)] = std::move(s_t);
+      last_seen[l] = std::move(lock);
+    }
+  }
+  for (size_t l = 0; l < nl; ++l) {
+    std::vector<const skeleton::Skeleton*> per_frame;
+    for (const auto& s : skel[l]) per_frame.push_back(s.get());
+    motion_clone::ReferenceAngles angles;
+    if (Status s = motion_clone::measure_reference_angles(angles, per_frame); !s)
+      return Status::error(reference_lock_name(l) + ": " + s.message(), s.code());
+    if (!angles.held_frames.empty()) warnings.push_back(held_warning(reference_lock_name(l), angles.held_frames, first));
+    // The inertias and the reference length in full-resolution pixels.
+    for (double& h : angles.fit.lengths) h /= scale;
+    angles.fit.total_length /= scale;
+    motion_clone::TorqueTrack track;
+    if (Status s = motion_clone::measure_torques(track, angles, p.fps, p.radius, p.density); !s)
+      return Status::error(reference_lock_name(l) + ": " + s.message(), s.code());
+    tracks.push_back(std::move(track));
+  }
+  return Status::ok();
+}
+
+Status apply_control_settings(motion_clone::TorqueTrack& track, const CloneSettings& s, const std::string& which) {
+  std::vector<int> control;
+  Status st = Status::ok();
+  if (!s.control_joints.empty())
+    st = motion_clone::control_joints_explicit(control, track.joints(), s.control_joints);
+  else if (s.control_count > 0)
+    st = motion_clone::control_joints_by_count(control, track.joints(), s.control_count);
+  else
+    return Status::ok();  // every joint: the track as measured
+  if (!st) {
+    const char* param = s.control_joints.empty() ? "controlPoints" : "controlJoints";
+    return Status::error(std::string(param) + ": " + which + ": " + st.message() + " (its linkage has " +
+                             std::to_string(track.joints() + 1) + " joints, one track joint per link)",
+                         st.code());
+  }
+  if (Status a = motion_clone::apply_control_points(track, control); !a)
+    return Status::error(which + ": " + a.message(), a.code());
+  return Status::ok();
+}
+
+Status build_clone_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double key_frame,
+                        const std::vector<motion_clone::TorqueTrack>& tracks, const CloneSettings& s,
+                        const HairParams& params) {
+  plan = IntervalPlan();
+  if (locks.empty()) return Status::bad_input("key frame " + frame_name(key_frame) + " has no lock (its alpha is empty)");
+  if (tracks.empty()) return Status::bad_input("no torque track to clone");
+  const int F = tracks[0].frames();
+  for (const auto& t : tracks)
+    if (t.frames() != F) return Status::bad_input("torque tracks of different lengths");
+  if (s.reference_lock > int(tracks.size()))
+    return Status::bad_param("referenceLock: " + std::to_string(s.reference_lock) + ", but the reference has " +
+                             std::to_string(tracks.size()) + " lock" + (tracks.size() == 1 ? "" : "s"));
+  if (s.reference_lock < 0) return Status::bad_param("referenceLock: negative");
+  plan.frame_a = key_frame;
+  plan.frames = F - 1;
+  plan.frame_b = key_frame + plan.frames;
+  plan.scale = params.render_scale > 0 ? params.render_scale : 1.0;
+  plan.arap.iterations = params.arap_iterations;
+  const double scale = plan.scale;
+  const Vec2 anchor = params.auto_anchor ? top_centre(locks) : params.head_path.empty() ? params.anchor
+                                                                                          : params.head_path.front();
+  auto lock_id = [&](size_t i) { return locks[i].name.empty() ? std::to_string(i + 1) : locks[i].name; };
+  {
+    std::vector<std::string> ids;
+    for (size_t i = 0; i < locks.size(); ++i) ids.push_back(lock_id(i));
+    if (Status st = check_lock_roots(params.roots, ids, "key frame " + frame_name(key_frame)); !st) return st;
+  }
+  for (size_t i = 0; i < locks.size(); ++i) {
+    const KeyLock& key = locks[i];
+    const std::string name = key.name.empty() ? "lock " + std::to_string(i + 1) + " of key frame " + frame_name(key_frame)
+                                              : "lock '" + key.name + "' of key frame " + frame_name(key_frame);
+    if (Status st = check_lock_interior(key, i, key_frame); !st) return st;
+    const LockRoot* given = given_root(params.roots, lock_id(i), key_frame);
+    if (Status st = check_root_on_lock(given, key, i, key_frame, scale); !st) return st;
+    skeleton::Skeleton sk;
+    SkeletonRoot root{given ? std::optional<Vec2>(given->at) : std::nullopt, anchor, nullptr, false};
+    if (Status st = rooted_skeleton(sk, key, root, params.joint_count); !st)
+      return Status::bad_input(name + ": skeleton: " + st.message());
+    if (sk.joints.size() < 2) return Status::bad_input(name + " is too small for a linkage (its skeleton has under two points)");
+
+    // The target in full-resolution pixels: link lengths and rest angles.
+    motion_clone::CloneTarget target;
+    const size_t links = sk.joints.size() - 1;
+    target.rest_angle.resize(Eigen::Index(links));
+    for (size_t j = 0; j < links; ++j) {
+      const Vec2 d = (sk.joints[j + 1] - sk.joints[j]) / scale;
+      target.lengths.push_back(d.norm());
+      target.rest_angle(Eigen::Index(j)) = std::atan2(d.y(), d.x());
+    }
+    const size_t which = s.reference_lock > 0 ? size_t(s.reference_lock - 1) : std::min(i, tracks.size() - 1);
+    motion_clone::ClonedMotion cloned;
+    if (Status st = motion_clone::clone_motion(cloned, tracks[which], target, s.clone); !st)
+      return Status::error(name + ": " + st.message(), st.code());
+
+    auto lock = std::make_unique<IntervalPlan::Lock>();
+    lock->key_a_joints.assign(sk.joints.begin(), sk.joints.end());
+    if (Status st = init_lock_mesh(*lock, key, params.mesh_spacing); !st)
+      return Status::bad_input(name + ": " + st.message());
+    lock->id = lock_id(i);
+    auto motion = std::make_shared<hair::IntervalResult>();
+    const Eigen::Vector2d root_px = sk.joints.front() / scale;
+    for (const Eigen::VectorXd& a : cloned.angles) {
+      motion->joints.push_back(motion_clone::chain_points(root_px, target.lengths, a));
+      motion->angles.push_back(a);
+    }
+    for (const Vec2& q : motion->joints.back()) lock->key_b_joints.push_back(q * scale);
+    lock->motion = motion;
+    lock->key = std::make_shared<const KeyLock>(std::move(locks[i]));
+    plan.locks.push_back(std::move(lock));
+  }
+  // The last frame's outlines are the deformed ones (there is no key B).
+  for (size_t l = 0; l < plan.locks.size(); ++l)
+    if (Status st = deformed_contour(plan.locks[l]->key_b_contour, plan, l, plan.frames); !st) return st;
+  return Status::ok();
+}
+
+}  // namespace celfx::hair_inbetween
