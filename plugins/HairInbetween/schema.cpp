@@ -282,7 +282,7 @@ EffectDesc describe() {
                   .not_animated()
                   .with_hint("L of eq. 3-8: the torques are divided by it; larger is harder (the amplitude goes as "
                              "1/L). 0: the reference lock's length over the key lock's (a longer lock moves softer)."));
-  p.push_back(ParamDesc::real(kRestoring, "Restoring", 20).range(0, 1e5).display(0, 200).on_page(kPageClone)
+  p.push_back(ParamDesc::real(kRestoring, "Restoring", 5).range(0, 1e5).display(0, 200).on_page(kPageClone)
                   .not_animated()
                   .with_hint("k of eq. 3-9, per second squared: pulls each link back to its angle in the key, so "
                              "the hairstyle is kept. 0: the reference's motion alone."));
