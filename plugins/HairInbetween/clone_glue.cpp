@@ -106,6 +106,7 @@ Status measure_reference(std::vector<motion_clone::TorqueTrack>& tracks, std::ve
   // Per lock and frame its skeleton (null: missing there).
   std::vector<std::vector<std::unique_ptr<skeleton::Skeleton>>> skel(nl);
   std::vector<KeyLock> last_seen = locks0;
+  std::vector<Vec2> last_root(nl, Vec2(0, 0));
   for (size_t l = 0; l < nl; ++l) skel[l].resize(size_t(F));
   for (int t = 0; t < F; ++t) {
     const double frame = first + t;
@@ -121,7 +122,6 @@ Status measure_reference(std::vector<motion_clone::TorqueTrack>& tracks, std::ve
       for (const KeyLock& l : last_seen) tracked.push_back(&l);
       of = follow_locks(tracked, found);
     }
-    const Vec2 anchor = p.auto_anchor ? (found.empty() ? Vec2(0, 0) : top_centre(found)) : p.anchor;
     for (size_t l = 0; l < nl; ++l) {
       if (of[l] < 0) continue;
       KeyLock& lock = found[size_t(of[l])];
@@ -130,15 +130,20 @@ Status measure_reference(std::vector<motion_clone::TorqueTrack>& tracks, std::ve
         if (t == 0) return Status::bad_input("Reference: " + s.message());
         continue;  // a sliver of the lock: missing here
       }
-      // Every frame's trunk starts at the same place on the lock: the first
-      // frame's root is the contour point nearest the head, a later
-      // frame's the point that corresponds to it (as key B's root does).
-      SkeletonRoot root{std::nullopt, anchor, t == 0 ? nullptr : skel[l][0].get(), false};
+      // The first frame's root is the contour point nearest the head (the
+      // top centre of its locks, or Reference Anchor); a later frame's the
+      // contour point nearest the root the lock had where it was last seen,
+      // so that the root slides with the lock as a head moves. (Mapping the
+      // first frame's root onto each frame, as key B's is, put the root at
+      // the tip on a frame whose trunk grew from the other end.)
+      const Vec2 near = t == 0 ? (p.auto_anchor ? top_centre(found) : p.anchor) : last_root[l];
+      SkeletonRoot root{std::nullopt, near, nullptr, false};
       auto s_t = std::make_unique<skeleton::Skeleton>();
       if (Status s = rooted_skeleton(*s_t, lock, root, p.joint_count); !s)
         return Status::bad_input(name + ": skeleton: " + s.message());
       if (s_t->trunk.size() < 2 || (t == 0 && s_t->joints.size() < 2))
         return Status::bad_input(name + " is too small for a linkage (its skeleton has under two points)");
+      last_root[l] = s_t->root;
       skel[l][size_t(t)] = std::move(s_t);
       last_seen[l] = std::move(lock);
     }
@@ -172,8 +177,9 @@ Status apply_control_settings(motion_clone::TorqueTrack& track, const CloneSetti
     return Status::ok();  // every joint: the track as measured
   if (!st) {
     const char* param = s.control_joints.empty() ? "controlPoints" : "controlJoints";
-    return Status::error(std::string(param) + ": " + which + ": " + st.message() + " (its linkage has " +
-                             std::to_string(track.joints() + 1) + " joints, one track joint per link)",
+    return Status::error(std::string(param) + ": " + which + ": " + st.message() + " (a linkage of " +
+                             std::to_string(track.joints() + 1) + " Joints has " + std::to_string(track.joints()) +
+                             " torque joints, one per link)",
                          st.code());
   }
   if (Status a = motion_clone::apply_control_points(track, control); !a)
