@@ -9,4 +9,4 @@ add_library(celfx_hair STATIC
   feature_frames.cpp
 )
 celfx_warnings(celfx_hair)
-target_link_libraries(celfx_hair PUBLIC celfx_linkage Threads::Threads)
+target_link_libraries(celfx_hair PUBLIC celfx_linkage celfx_io Threads::Threads)

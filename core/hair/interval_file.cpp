@@ -2,6 +2,7 @@
 #include "core/hair/interval_file.h"
 
 #include "core/hair/byte_writer.h"
+#include "core/io/temp_file.h"
 
 #include <unistd.h>
 
@@ -135,25 +136,9 @@ Status decode_interval_file(std::vector<StoredInterval>& out, std::string_view b
 }
 
 Status write_interval_file(const std::string& path, const std::vector<StoredInterval>& entries) {
-  const std::string bytes = encode_interval_file(entries);
-  static std::atomic<unsigned long> counter{0};
-  // pid and a counter: farm tasks (processes) and threads never share a
-  // temporary file; rename() replaces the file whole.
-  const std::string tmp = path + ".tmp" + std::to_string(long(::getpid())) + "." + std::to_string(++counter);
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) return Status::bad_input("cannot write '" + path + "': " + std::strerror(errno));
-  const size_t n = std::fwrite(bytes.data(), 1, bytes.size(), f);
-  const int err = std::ferror(f) ? errno : 0;
-  if (std::fclose(f) != 0 || n != bytes.size()) {
-    std::remove(tmp.c_str());
-    return Status::bad_input("cannot write '" + path + "': " + std::strerror(err ? err : EIO));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    std::remove(tmp.c_str());
-    return Status::bad_input("cannot write '" + path + "': " + std::strerror(e));
-  }
-  return Status::ok();
+  // Farm tasks (processes) and threads never share a temporary file;
+  // the rename replaces the file whole.
+  return write_file_atomically(path, encode_interval_file(entries));
 }
 
 Status read_interval_file(std::vector<StoredInterval>& out, bool& found, const std::string& path) {

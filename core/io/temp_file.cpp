@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdio>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -84,6 +85,20 @@ Status TempFile::commit(const std::string& final_path) {
   committed_ = true;
   release_slot(slot_);
   slot_ = -1;
+  return Status::ok();
+}
+
+Status write_file_atomically(const std::string& path, const std::string& bytes) {
+  TempFile tmp(path);
+  {
+    std::FILE* f = std::fopen(tmp.path().c_str(), "wb");
+    if (!f) return Status::bad_input("cannot write '" + path + "': " + std::strerror(errno));
+    const size_t n = std::fwrite(bytes.data(), 1, bytes.size(), f);
+    const int err = std::ferror(f) ? errno : 0;
+    if (std::fclose(f) != 0 || n != bytes.size())
+      return Status::bad_input("cannot write '" + path + "': " + std::strerror(err ? err : EIO));
+  }
+  if (Status s = tmp.commit(path); !s) return Status::bad_input("cannot write '" + path + "': " + s.message());
   return Status::ok();
 }
 

@@ -38,6 +38,12 @@ class TempFile {
   bool committed_ = false;
 };
 
+/// Writes `bytes` to `path` through a TempFile and a rename: a reader sees
+/// the old file or the new one, never half of one, and concurrent writers
+/// of the same bytes (render threads, farm tasks) are harmless. Fails,
+/// BadInput, as "cannot write '<path>': <reason>".
+Status write_file_atomically(const std::string& path, const std::string& bytes);
+
 /// Deletes every temporary of this process still being written. Safe to call
 /// from a signal handler (unlink(2) only, no allocation, no locks).
 void remove_temporaries_in_flight() noexcept;

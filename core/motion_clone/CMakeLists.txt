@@ -12,4 +12,4 @@ add_library(celfx_motion_clone STATIC
   torque_file.cpp
 )
 celfx_warnings(celfx_motion_clone)
-target_link_libraries(celfx_motion_clone PUBLIC celfx_linkage celfx_skeleton Eigen3::Eigen)
+target_link_libraries(celfx_motion_clone PUBLIC celfx_linkage celfx_skeleton celfx_io Eigen3::Eigen)

@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 
+#include "core/io/temp_file.h"
 #include "core/motion_clone/json_reader.h"
 
 namespace celfx::motion_clone {
@@ -188,21 +189,8 @@ Status write_torque_file(const std::string& path, const TorqueTrack& track) {
     if (track.torque[size_t(f)].size() != track.joints() || !track.torque[size_t(f)].allFinite())
       return Status::bad_input(path + ": torque frame " + std::to_string(f) +
                                " is not one finite torque per joint; not written");
-  const std::string tmp = path + ".tmp." + std::to_string(long(::getpid()));
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) return Status::error(path + ": cannot be written");
-    const std::string text = encode_torque_track(track);
-    f.write(text.data(), std::streamsize(text.size()));
-    if (!f.flush()) {
-      std::remove(tmp.c_str());
-      return Status::error(path + ": cannot be written");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    return Status::error(path + ": cannot be written (rename failed)");
-  }
+  if (Status s = write_file_atomically(path, encode_torque_track(track)); !s)
+    return Status::error(path + ": " + s.message(), s.code());
   return Status::ok();
 }
 

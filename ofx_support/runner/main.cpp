@@ -347,6 +347,21 @@ int cmd_process(const Job& job) {
   FrameWriter writer(job.threads != 1 && !(serial && *serial && std::string(serial) != "0"));
   std::atomic<size_t> done{0};  // counted on the writer's thread
   size_t skipped = 0;
+  // Begin Sequence Render before the first frame, End after the last (or
+  // a failure), as hosts render a sequence.
+  struct Sequence {
+    Pipeline* pipeline = nullptr;
+    int first = 0, last = 0;
+    ~Sequence() {
+      if (pipeline) (void)pipeline->end_sequence(first, last);
+    }
+  } sequence;
+  if (r.pipeline && !frames.empty()) {
+    const auto [lo, hi] = std::minmax_element(frames.begin(), frames.end());
+    if (Status s = r.pipeline->begin_sequence(*lo, *hi); !s) return fail(s.message());
+    sequence.first = *lo, sequence.last = *hi;  // members, not a temporary (its destructor would end it)
+    sequence.pipeline = r.pipeline.get();
+  }
   for (int frame : frames) {
     set_stop_frame(frame);
     if (already_written(r, job, frame)) {
@@ -390,6 +405,10 @@ int cmd_process(const Job& job) {
     if (Status s = writer.submit(frame, std::move(write)); !s) return fail(s.message());
   }
   if (Status s = writer.finish(); !s) return fail(s.message());
+  if (sequence.pipeline) {
+    sequence.pipeline = nullptr;
+    if (Status s = r.pipeline->end_sequence(sequence.first, sequence.last); !s) return fail(s.message());
+  }
   const double secs = std::chrono::duration<double>(clock::now() - t_start).count();
   std::cout << "celfx: wrote " << frames.size() - skipped << " frame" << (frames.size() - skipped != 1 ? "s" : "")
             << " to " << job.output;

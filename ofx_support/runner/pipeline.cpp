@@ -546,6 +546,25 @@ std::vector<std::string> Pipeline::shared_work() const {
   return out;
 }
 
+Status Pipeline::begin_sequence(int first, int last) {
+  for (const auto& n : nodes_)
+    if (auto r = n->instance->begin_sequence(first, last, 1.0, options_.scale); !r)
+      return Status::error("node " + std::to_string(n->index + 1) + " (" + n->plugin_id +
+                               "): Begin Sequence Render: " + r.status().message(),
+                           r.status().code());
+  return Status::ok();
+}
+
+Status Pipeline::end_sequence(int first, int last) {
+  Status first_error = Status::ok();
+  for (const auto& n : nodes_)  // every node, even after one fails
+    if (auto r = n->instance->end_sequence(first, last, 1.0, options_.scale); !r && first_error)
+      first_error = Status::error("node " + std::to_string(n->index + 1) + " (" + n->plugin_id +
+                                      "): End Sequence Render: " + r.status().message(),
+                                  r.status().code());
+  return first_error;
+}
+
 Status Pipeline::compute_shared_work(int first, int last) {
   for (const auto& n : nodes_) {
     if (n->shared_work.empty()) continue;

@@ -82,6 +82,13 @@ class Pipeline {
   /// Sequence Render on those nodes.
   Status compute_shared_work(int first, int last);
 
+  /// OFX Begin / End Sequence Render on every node, around the frames
+  /// first..last a run renders, as hosts do: a node may keep what it
+  /// measured over its inputs for the sequence (HairInbetween's clone
+  /// reference) and do work shared by the frames in the first render.
+  Status begin_sequence(int first, int last);
+  Status end_sequence(int first, int last);
+
  private:
   struct Node;
   Pipeline() = default;

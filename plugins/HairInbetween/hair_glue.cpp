@@ -740,27 +740,6 @@ Status frame_path(std::string& out, const std::string& pattern, long frame, cons
   return Status::ok();
 }
 
-Status write_file_atomically(const std::string& path, const std::string& text) {
-  static std::atomic<unsigned long> counter{0};
-  const std::string tmp = path + ".tmp" + std::to_string(long(::getpid())) + "." + std::to_string(++counter);
-  {
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) return Status::bad_input("cannot write '" + path + "': " + std::strerror(errno));
-    const size_t n = std::fwrite(text.data(), 1, text.size(), f);
-    const int err = std::ferror(f) ? errno : 0;
-    if (std::fclose(f) != 0 || n != text.size()) {
-      std::remove(tmp.c_str());
-      return Status::bad_input("cannot write '" + path + "': " + std::strerror(err ? err : EIO));
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    std::remove(tmp.c_str());
-    return Status::bad_input("cannot write '" + path + "': " + std::strerror(err));
-  }
-  return Status::ok();
-}
-
 Status render_interval_frame(const IntervalPlan& plan, int f, ImageView dst, const std::function<bool()>& aborted) {
   const Roi win = dst.bounds();
   const int nc = dst.nchannels();

@@ -18,6 +18,7 @@
 #include "core/deform/deform.h"
 #include "core/hair/hair.h"
 #include "core/image/image.h"
+#include "core/io/temp_file.h"
 #include "core/skeleton/skeleton.h"
 #include "core/status.h"
 
@@ -215,10 +216,8 @@ std::string contours_json(const std::vector<LockContour>& contours, const Roi& f
 /// `what`) on no token or more than one.
 Status frame_path(std::string& out, const std::string& pattern, long frame, const std::string& what);
 
-/// Writes `text` to `path` through a temporary file beside it and a rename
-/// (readers never see half a file; concurrent writers of the same text are
-/// harmless). Fails naming the path and the reason.
-Status write_file_atomically(const std::string& path, const std::string& text);
+/// write_file_atomically (core/io/temp_file.h) writes the contour files.
+using celfx::write_file_atomically;
 
 /// The deformed contour (closed polygon, render-scaled) of lock `lock` at
 /// frame f: for tests and vector outputs.

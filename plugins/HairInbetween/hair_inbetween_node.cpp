@@ -190,10 +190,14 @@ class HairInbetweenEffect final : public Effect {
   void begin_sequence(double first, double last) override {
     std::lock_guard<std::mutex> lock(sequence_mutex_);
     sequence_ = std::make_pair(first, last);
+    in_sequence_ = true;
+    sequence_tracks_.clear();
   }
   void end_sequence() override {
     std::lock_guard<std::mutex> lock(sequence_mutex_);
     sequence_.reset();
+    in_sequence_ = false;
+    sequence_tracks_.clear();
   }
 
   // Every layer of a frame at once: the hair is rendered once (hairMatte is
@@ -606,27 +610,44 @@ class HairInbetweenEffect final : public Effect {
     if (!(range.second - first < double(motion_clone::kMaxTrackFrames)))
       fail(Status::bad_input("Reference: frames " + frame_name(range.first) + "-" + frame_name(range.second) +
                              " are too many to measure"));
-    std::vector<std::optional<InputImage>> images;
-    std::string key;
     const ReferenceParams rp = reference_params(*ctx.params, ctx.render_scale_x);
+    const std::string save = ctx.params->string(kSaveTorques);
+    std::string settings_key;
+    put(settings_key, first), put(settings_key, range.second), put(settings_key, rp.joint_count),
+        put(settings_key, rp.auto_anchor), put(settings_key, rp.anchor.x()), put(settings_key, rp.anchor.y()),
+        put(settings_key, rp.render_scale), put(settings_key, rp.fps), put(settings_key, rp.radius),
+        put(settings_key, rp.density), put(settings_key, settings.control_count);
+    for (int j : settings.control_joints) put(settings_key, j);
+    settings_key += '\0' + save;
+    // Within a sequence render the inputs do not change (OFX: between Begin
+    // and End Sequence Render), so the reference is fetched and measured
+    // once for the sequence, not once per frame (a reference of F frames
+    // would otherwise be read F times over).
+    {
+      std::lock_guard<std::mutex> lock(sequence_mutex_);
+      if (in_sequence_)
+        if (auto it = sequence_tracks_.find(settings_key); it != sequence_tracks_.end()) return it->second;
+    }
+    // Otherwise the reference's pixels are its identity.
+    std::vector<std::optional<InputImage>> images;
+    std::string key = settings_key;
     for (double t = first; t <= range.second; t += 1.0) {
       if (ctx.aborted()) return nullptr;
       const Roi rod = ctx.inputs->region_of_definition(kReference, t);
       images.push_back(rod.empty() ? std::nullopt : ctx.inputs->fetch(kReference, t, rod));
       put(key, images.back() ? hash_pixels(images.back()->view, 1469598103934665603ull) : uint64_t(0));
     }
-    put(key, first), put(key, rp.joint_count), put(key, rp.auto_anchor), put(key, rp.anchor.x()), put(key, rp.anchor.y()),
-        put(key, rp.render_scale), put(key, rp.fps), put(key, rp.radius), put(key, rp.density),
-        put(key, settings.control_count);
-    for (int j : settings.control_joints) put(key, j);
-    const std::string save = ctx.params->string(kSaveTorques);
-    key += '\0' + save;
+    auto keep_for_sequence = [&](const std::shared_ptr<const TrackSet>& set) {
+      std::lock_guard<std::mutex> lock(sequence_mutex_);
+      if (in_sequence_) sequence_tracks_[settings_key] = set;
+      return set;
+    };
     {
       std::lock_guard<std::mutex> lock(mutex_);
       for (auto it = tracks_.begin(); it != tracks_.end(); ++it)
         if (it->first == key) {
           tracks_.splice(tracks_.begin(), tracks_, it);
-          return tracks_.front().second;
+          return keep_for_sequence(tracks_.front().second);
         }
     }
     std::vector<const ConstImageView*> views;
@@ -634,6 +655,8 @@ class HairInbetweenEffect final : public Effect {
     std::vector<motion_clone::TorqueTrack> measured;
     std::vector<std::string> warnings;
     if (Status s = measure_reference(measured, warnings, views, first, rp); !s) fail(s);
+    ctx.log("Clone motion: Reference frames " + frame_name(first) + "-" + frame_name(range.second) + " measured" +
+            (in_sequence() ? " (kept for the sequence)" : ""));
     for (const std::string& w : warnings) ctx.warn(w);
     std::vector<std::string> names;
     for (size_t i = 0; i < measured.size(); ++i) names.push_back("reference lock " + std::to_string(i + 1));
@@ -645,10 +668,17 @@ class HairInbetweenEffect final : public Effect {
           fail(Status::bad_input("saveTorques: " + s.message()));
         ctx.log("saveTorques: reference lock " + std::to_string(i + 1) + " written to '" + path + "'");
       }
-    std::lock_guard<std::mutex> lock(mutex_);
-    tracks_.emplace_front(key, set);
-    while (tracks_.size() > 4) tracks_.pop_back();
-    return set;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      tracks_.emplace_front(key, set);
+      while (tracks_.size() > 4) tracks_.pop_back();
+    }
+    return keep_for_sequence(set);
+  }
+
+  bool in_sequence() const {
+    std::lock_guard<std::mutex> lock(sequence_mutex_);
+    return in_sequence_;
   }
 
   // "motion.json" -> "motion.2.json" (".2" appended without an extension).
@@ -767,6 +797,8 @@ class HairInbetweenEffect final : public Effect {
 
   mutable std::mutex sequence_mutex_;
   std::optional<std::pair<double, double>> sequence_;  ///< Begin Sequence Render's range, until a render takes it
+  bool in_sequence_ = false;                            ///< between Begin and End Sequence Render
+  std::map<std::string, std::shared_ptr<const TrackSet>> sequence_tracks_;  ///< Clone motion's, for this sequence
   std::mutex mutex_;
   std::list<std::pair<std::string, std::shared_ptr<const IntervalPlan>>> plans_;  // most recent first
   std::list<std::pair<std::string, std::shared_ptr<const TrackSet>>> tracks_;     // most recent first
