@@ -55,3 +55,7 @@ endif()
 if(TARGET celfx_hair)
   celfx_add_fuzz_target(interval_file LIBRARIES celfx_hair)
 endif()
+# HairInbetween's torque track files (core/motion_clone).
+if(TARGET celfx_motion_clone)
+  celfx_add_fuzz_target(torque_file LIBRARIES celfx_motion_clone)
+endif()

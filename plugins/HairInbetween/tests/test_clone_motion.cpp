@@ -19,6 +19,7 @@
 #include "ofx_support/host/host.h"
 #include "plugins/HairInbetween/clone_glue.h"
 #include "plugins/HairInbetween/tests/keys.h"
+#include "plugins/HairInbetween/tests/node.h"
 
 using namespace celfx;
 using namespace celfx::hair_inbetween;
@@ -216,40 +217,13 @@ TEST(CloneGlue, SeveralReferenceLocksDriveTheKeysLocksByOrder) {
 
 namespace {
 
-struct CloneNode {
-  host::PluginCache cache;
-  std::unique_ptr<host::Instance> fx;
-
-  CloneNode(const std::vector<std::shared_ptr<const Image>>& keys, const std::vector<std::shared_ptr<const Image>>* ref,
-            bool strict = false, unsigned threads = 1) {
-    cache.add_bundle(std::string(CELFX_BUNDLE_DIR) + "/HairInbetween.ofx.bundle");
-    host::Plugin* plugin = cache.find("org.celfx.HairInbetween");
-    if (!plugin) return;
-    auto inst = plugin->create_instance();
-    if (!inst) return;
-    fx = std::move(inst.value());
-    fx->set_threads(threads);
-    fx->set_strict(strict);
-    if (!fx->connect("Source", host::ClipSource::sequence(keys, 1)).is_ok() ||
-        (ref && !fx->connect("Reference", host::ClipSource::sequence(*ref, 1)).is_ok()) ||
-        !fx->set_value("mode", 1).is_ok())
-      fx.reset();
+// An instance in Clone motion mode, its Reference connected when given.
+struct CloneNode : hair_test::Node {
+  CloneNode(const hair_test::Frames& keys, const hair_test::Frames* ref, bool strict = false, unsigned threads = 1)
+      : Node(keys, strict, threads, ref) {
+    if (fx && !fx->set_value("mode", 1).is_ok()) fx.reset();
   }
-
-  Image render(double t, double scale = 1.0, std::string* error = nullptr) {
-    auto rod = fx->region_of_definition(t, scale);
-    if (!rod) {
-      if (error) *error = rod.status().message();
-      return Image();
-    }
-    Image out(rod.value(), 4);
-    const auto r = fx->render(t, scale, rod.value(), out.view());
-    if (!r.status().is_ok()) {
-      if (error) *error = r.status().message();
-      return Image();
-    }
-    return out;
-  }
+  Image render(double t, double scale = 1.0, std::string* error = nullptr) { return Node::render(t, 0, scale, error); }
 };
 
 std::vector<std::shared_ptr<const Image>> one_key(int frames) {
@@ -258,24 +232,8 @@ std::vector<std::shared_ptr<const Image>> one_key(int frames) {
   return k;
 }
 
-bool same(const Image& a, const Image& b) {
-  if (a.bounds() != b.bounds() || a.nchannels() != b.nchannels()) return false;
-  for (int y = a.bounds().y1; y < a.bounds().y2; ++y)
-    for (int x = a.bounds().x1; x < a.bounds().x2; ++x)
-      for (int c = 0; c < a.nchannels(); ++c)
-        if (a.pixel(x, y)[c] != b.pixel(x, y)[c]) return false;
-  return true;
-}
-
-double max_diff(const Image& a, const Image& b) {
-  double d = 0;
-  for (int y = a.bounds().y1; y < a.bounds().y2; ++y)
-    for (int x = a.bounds().x1; x < a.bounds().x2; ++x) {
-      const float* q = b.cview().pixel_checked(x, y);
-      d = std::max(d, double(std::abs(a.pixel(x, y)[3] - (q ? q[3] : 0.0f))));
-    }
-  return d;
-}
+using hair_test::max_diff;
+using hair_test::same;
 
 }  // namespace
 
@@ -291,8 +249,8 @@ TEST(CloneMotionNode, KeyThenMotionInAnyOrderAndThreadCount) {
     ASSERT_TRUE(a[size_t(t - 1)].view().valid() && b[size_t(t - 1)].view().valid()) << t;
     EXPECT_TRUE(same(a[size_t(t - 1)], b[size_t(t - 1)])) << "frame " << t;
   }
-  EXPECT_EQ(max_diff(a[0], *keys[0]), 0) << "at the key frame: the key";
-  EXPECT_GT(max_diff(a[5], *keys[0]), 0.5) << "later: the locks move";
+  EXPECT_EQ(max_diff(a[0], keys[0]->cview()), 0) << "at the key frame: the key";
+  EXPECT_GT(max_diff(a[5], keys[0]->cview()), 0.5) << "later: the locks move";
   // Past the reference's last frame the last pose holds.
   const Image after = forward.render(14);
   ASSERT_TRUE(after.view().valid());
@@ -306,17 +264,10 @@ TEST(CloneMotionNode, RenderScaleHalvesTheFrame) {
   const Image full = n.render(7), half = n.render(7, 0.5);
   ASSERT_TRUE(full.view().valid() && half.view().valid());
   EXPECT_EQ(half.bounds().width(), 80);
-  int both = 0, either = 0;
-  for (int y = 0; y < 72; ++y)
-    for (int x = 0; x < 80; ++x) {
-      float s = 0;
-      for (int j = 0; j < 2; ++j)
-        for (int i = 0; i < 2; ++i) s += full.pixel(2 * x + i, 2 * y + j)[3] / 4;
-      const bool p = s > 0.5f, q = half.pixel(x, y)[3] > 0.5f;
-      both += p && q, either += p || q;
-    }
+  int either = 0;
+  const double overlap = hair_test::half_scale_overlap(full, half, &either);
   ASSERT_GT(either, 100);
-  EXPECT_GT(double(both) / either, 0.6);
+  EXPECT_GT(overlap, 0.6);
 }
 
 TEST(CloneMotionNode, TorqueFileRoundTripsAndBadFilesAreNamed) {

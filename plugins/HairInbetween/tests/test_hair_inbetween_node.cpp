@@ -17,6 +17,7 @@
 #include "ofx_support/host/host.h"
 #include "plugins/HairInbetween/schema.h"
 #include "plugins/HairInbetween/tests/keys.h"
+#include "plugins/HairInbetween/tests/node.h"
 
 using namespace celfx;
 using namespace celfx::host;
@@ -24,60 +25,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using Frames = std::vector<std::shared_ptr<const Image>>;
-
-struct Node {
-  PluginCache cache;
-  std::unique_ptr<Instance> fx;
-
-  explicit Node(const Frames& frames, bool strict = false, unsigned threads = 1) {
-    cache.add_bundle(std::string(CELFX_BUNDLE_DIR) + "/HairInbetween.ofx.bundle");
-    Plugin* plugin = cache.find("org.celfx.HairInbetween");
-    if (!plugin) return;
-    auto inst = plugin->create_instance();
-    if (!inst) return;
-    fx = std::move(inst.value());
-    fx->set_threads(threads);
-    fx->set_strict(strict);
-    if (!fx->connect("Source", ClipSource::sequence(frames, 1)).is_ok()) fx.reset();
-  }
-
-  // Renders `layer` (0 hair, 1 hairMatte) at time t; empty image on failure
-  // with the message in `error`.
-  Image render(double t, int layer = 0, double scale = 1.0, std::string* error = nullptr) {
-    if (!fx->set_value("outputLayer", layer).is_ok()) return Image();
-    auto rod = fx->region_of_definition(t, scale);
-    if (!rod) {
-      if (error) *error = rod.status().message();
-      return Image();
-    }
-    Image out(rod.value(), 4);
-    const auto r = fx->render(t, scale, rod.value(), out.view());
-    if (!r.status().is_ok()) {
-      if (error) *error = r.status().message();
-      return Image();
-    }
-    return out;
-  }
-};
-
-bool same(const Image& a, const Image& b) {
-  if (!(a.bounds().x1 == b.bounds().x1 && a.bounds().x2 == b.bounds().x2 && a.bounds().y1 == b.bounds().y1 &&
-        a.bounds().y2 == b.bounds().y2))
-    return false;
-  for (int y = a.bounds().y1; y < a.bounds().y2; ++y)
-    for (int x = a.bounds().x1; x < a.bounds().x2; ++x)
-      for (int c = 0; c < 4; ++c)
-        if (a.pixel(x, y)[c] != b.pixel(x, y)[c]) return false;
-  return true;
-}
-
-double max_diff(const Image& a, ConstImageView b, int ca = 3, int cb = 3) {
-  double m = 0;
-  for (int y = a.bounds().y1; y < a.bounds().y2; ++y)
-    for (int x = a.bounds().x1; x < a.bounds().x2; ++x) m = std::max(m, double(std::abs(a.pixel(x, y)[ca] - b.pixel(x, y)[cb])));
-  return m;
-}
+using hair_test::Frames;
+using hair_test::max_diff;
+using hair_test::Node;
+using hair_test::same;
 
 Frames interval(int gaps = 3) {
   Frames f{hair_test::draw_keys(hair_test::hanging())};
@@ -182,17 +133,10 @@ TEST(HairInbetweenNode, RenderScaleHalvesTheFrame) {
   EXPECT_EQ(half.bounds().width(), 80);
   EXPECT_EQ(half.bounds().height(), 72);
   // The half-scale matte covers what the full one does (2x2 blocks).
-  int both = 0, either = 0;
-  for (int y = 0; y < 72; ++y)
-    for (int x = 0; x < 80; ++x) {
-      float s = 0;
-      for (int j = 0; j < 2; ++j)
-        for (int i = 0; i < 2; ++i) s += full.pixel(2 * x + i, 2 * y + j)[3] / 4;
-      const bool a = s > 0.5f, b = half.pixel(x, y)[3] > 0.5f;
-      both += a && b, either += a || b;
-    }
+  int either = 0;
+  const double overlap = hair_test::half_scale_overlap(full, half, &either);
   ASSERT_GT(either, 100);
-  EXPECT_GT(double(both) / either, 0.7);
+  EXPECT_GT(overlap, 0.7);
 }
 
 TEST(HairInbetweenNode, BadInputNamesTheKey) {
