@@ -12,11 +12,6 @@
 namespace celfx::hair_inbetween {
 namespace {
 
-std::string frame_name(double f) {
-  const double r = std::round(f);
-  return r == f ? std::to_string(long(r)) : std::to_string(f);
-}
-
 std::string reference_lock_name(size_t i) { return "Reference lock " + std::to_string(i + 1); }
 
 // Pixels where both masks are set.
@@ -126,8 +121,8 @@ Status measure_reference(std::vector<motion_clone::TorqueTrack>& tracks, std::ve
       if (of[l] < 0) continue;
       KeyLock& lock = found[size_t(of[l])];
       const std::string name = reference_lock_name(l) + " on frame " + frame_name(frame);
-      if (Status s = check_lock_interior(lock, size_t(of[l]), frame); !s) {
-        if (t == 0) return Status::bad_input("Reference: " + s.message());
+      if (Status s = check_lock_interior(lock, name); !s) {
+        if (t == 0) return s;
         continue;  // a sliver of the lock: missing here
       }
       // The first frame's root is the contour point nearest the head (the
@@ -206,8 +201,7 @@ Status build_clone_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double k
   plan.scale = params.render_scale > 0 ? params.render_scale : 1.0;
   plan.arap.iterations = params.arap_iterations;
   const double scale = plan.scale;
-  const Vec2 anchor = params.auto_anchor ? top_centre(locks) : params.head_path.empty() ? params.anchor
-                                                                                          : params.head_path.front();
+  const Vec2 anchor = params.auto_anchor ? top_centre(locks) : params.anchor;
   auto lock_id = [&](size_t i) { return locks[i].name.empty() ? std::to_string(i + 1) : locks[i].name; };
   {
     std::vector<std::string> ids;
@@ -216,9 +210,8 @@ Status build_clone_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double k
   }
   for (size_t i = 0; i < locks.size(); ++i) {
     const KeyLock& key = locks[i];
-    const std::string name = key.name.empty() ? "lock " + std::to_string(i + 1) + " of key frame " + frame_name(key_frame)
-                                              : "lock '" + key.name + "' of key frame " + frame_name(key_frame);
-    if (Status st = check_lock_interior(key, i, key_frame); !st) return st;
+    const std::string name = lock_name(key, i, key_frame);
+    if (Status st = check_lock_interior(key, name); !st) return st;
     const LockRoot* given = given_root(params.roots, lock_id(i), key_frame);
     if (Status st = check_root_on_lock(given, key, i, key_frame, scale); !st) return st;
     skeleton::Skeleton sk;

@@ -28,19 +28,6 @@ constexpr int kMinLockPixels = 4;
 constexpr const char* kOwnHairLayer = "hair";  // schema.h's output layers (the glue does not include it)
 constexpr const char* kOwnMatteLayer = "hairMatte";  // smaller regions are specks of dust, not locks
 
-std::string frame_name(double f) {
-  const double r = std::round(f);
-  return r == f ? std::to_string(long(r)) : std::to_string(f);
-}
-
-std::string lock_name(size_t i, double frame) {
-  return "lock " + std::to_string(i + 1) + " of key frame " + frame_name(frame);
-}
-
-std::string lock_name(const KeyLock& l, size_t i, double frame) {
-  if (l.name.empty()) return lock_name(i, frame);
-  return "lock '" + l.name + "' of key frame " + frame_name(frame);
-}
 
 std::string at(const Vec2& p) {
   return "(" + std::to_string(long(std::floor(p.x()))) + ", " + std::to_string(long(std::floor(p.y()))) + ")";
@@ -108,6 +95,20 @@ bool has_interior(const KeyLock& lock) {
 
 
 }  // namespace
+
+std::string frame_name(double f) {
+  const double r = std::round(f);
+  return r == f ? std::to_string(long(r)) : std::to_string(f);
+}
+
+std::string lock_name(size_t i, double frame) {
+  return "lock " + std::to_string(i + 1) + " of key frame " + frame_name(frame);
+}
+
+std::string lock_name(const KeyLock& l, size_t i, double frame) {
+  if (l.name.empty()) return lock_name(i, frame);
+  return "lock '" + l.name + "' of key frame " + frame_name(frame);
+}
 
 Status split_locks(std::vector<KeyLock>& locks, ConstImageView key, double key_frame) {
   locks.clear();
@@ -375,9 +376,9 @@ const LockRoot* given_root(const std::vector<LockRoot>& roots, const std::string
   return any;
 }
 
-Status check_lock_interior(const KeyLock& lock, size_t index, double frame) {
+Status check_lock_interior(const KeyLock& lock, const std::string& what) {
   if (has_interior(lock)) return Status::ok();
-  return Status::bad_input(lock_name(lock, index, frame) + " (first pixel at " + at(lock.top_left) +
+  return Status::bad_input(what + " (first pixel at " + at(lock.top_left) +
                            ") has no interior: a line or a dot, not a lock with a width");
 }
 
@@ -471,8 +472,8 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
   std::vector<Status> status(la.size(), Status::ok());
   auto build_lock = [&](size_t i) -> Status {
     const size_t j = size_t(b_of_a[i]);
-    if (Status s = check_lock_interior(la[i], i, frame_a); !s) return s;
-    if (Status s = check_lock_interior(lb[j], j, frame_b); !s) return s;
+    if (Status s = check_lock_interior(la[i], lock_name(la[i], i, frame_a)); !s) return s;
+    if (Status s = check_lock_interior(lb[j], lock_name(lb[j], j, frame_b)); !s) return s;
     skeleton::Skeleton sa, sb;
     const LockRoot* ra = given_root(params.roots, lock_id(i), frame_a);
     const LockRoot* rb = given_root(params.roots, lock_id(i), frame_b);

@@ -121,7 +121,15 @@ const LockRoot* given_root(const std::vector<LockRoot>& roots, const std::string
 /// (`index` of the key at `frame`) and the key. A null root passes.
 Status check_root_on_lock(const LockRoot* root, const KeyLock& lock, size_t index, double frame, double scale);
 /// The lock has an interior (a 3x3 block inside it): not a line or a dot.
-Status check_lock_interior(const KeyLock& lock, size_t index, double frame);
+/// Fails naming it as `what` (e.g. lock_name's) and its first pixel.
+Status check_lock_interior(const KeyLock& lock, const std::string& what);
+
+/// "13", or "12.500000" for a frame between frames: frames in messages.
+std::string frame_name(double f);
+/// "lock 2 of key frame 13" (index 1), or "lock 'fringe.left' of key frame
+/// 13" for a named lock: locks in messages.
+std::string lock_name(size_t index, double frame);
+std::string lock_name(const KeyLock& lock, size_t index, double frame);
 
 /// Where a lock's linkage starts (its trunk's first point).
 struct SkeletonRoot {

@@ -29,11 +29,6 @@
 namespace celfx::hair_inbetween {
 namespace {
 
-std::string frame_name(double f) {
-  const double r = std::round(f);
-  return r == f ? std::to_string(long(r)) : std::to_string(f);
-}
-
 [[noreturn]] void fail(const Status& s) { throw Error(s.message(), s.code()); }
 
 // FNV-1a over 64-bit words of the pixels (and the bounds): the identity of
@@ -513,7 +508,8 @@ class HairInbetweenEffect final : public Effect {
     render_named_locks(ctx, layer, dst, params, "svg", frame, la, lb, b_of_a, a, b);
   }
 
-  // A key's pixels over dst's bounds (zero outside the key).
+  // A key's pixels over dst's bounds (zero outside the key): RGBA, or its
+  // alpha into a one-channel destination (as render_interval_frame).
   static void copy_key(ConstImageView key, ImageView dst) {
     const Roi& win = dst.bounds();
     const int nc = dst.nchannels();
@@ -521,7 +517,10 @@ class HairInbetweenEffect final : public Effect {
       float* d = dst.pixel(win.x1, y);
       for (int x = win.x1; x < win.x2; ++x, d += nc) {
         const float* s = key.pixel_checked(x, y);
-        for (int c = 0; c < std::min(nc, 4); ++c) d[c] = s ? s[c] : 0.0f;
+        if (nc == 1)
+          d[0] = s ? s[3] : 0.0f;
+        else
+          for (int c = 0; c < 4; ++c) d[c] = s ? s[c] : 0.0f;
       }
     }
   }
@@ -543,6 +542,12 @@ class HairInbetweenEffect final : public Effect {
         put(key, settings.clone.damping_ratio), put(key, settings.clone.substeps), put(key, settings.reference_lock);
     HairParams p = params;
     p.simulation_cache.clear();  // nothing is simulated
+    // The roots are picked at the key: an animated anchor's value there, so
+    // that every frame, rendered alone or in any order, clones the same.
+    if (!p.auto_anchor) {
+      const ParamValues at_key = ctx.values_at(key_frame);
+      p.anchor = Vec2(at_key.real(kAnchor, 0), at_key.real(kAnchor, 1));
+    }
     std::shared_ptr<const IntervalPlan> plan = cached_plan(ctx, key, key_frame, key_frame, p, [&](IntervalPlan& out) {
       return build_clone_plan(out, locks, key_frame, tracks->tracks, settings, p);
     });
