@@ -4,12 +4,8 @@
 #include "core/hair/byte_writer.h"
 #include "core/io/temp_file.h"
 
-#include <unistd.h>
-
-#include <atomic>
 #include <cerrno>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>

@@ -3,11 +3,8 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <sstream>
-
-#include <unistd.h>
 
 #include "core/io/temp_file.h"
 #include "core/motion_clone/json_reader.h"

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <memory>
 #include <string>
-#include <tuple>
 
 #include "core/skeleton/skeleton.h"
 
@@ -13,15 +12,6 @@ namespace celfx::hair_inbetween {
 namespace {
 
 std::string reference_lock_name(size_t i) { return "Reference lock " + std::to_string(i + 1); }
-
-// Pixels where both masks are set.
-long overlap(const KeyLock& a, const KeyLock& b) {
-  const Roi o = roi_intersection(a.mask.bounds(), b.mask.bounds());
-  long n = 0;
-  for (int y = o.y1; y < o.y2; ++y)
-    for (int x = o.x1; x < o.x2; ++x) n += a.mask.pixel(x, y)[0] > 0.5f && b.mask.pixel(x, y)[0] > 0.5f;
-  return n;
-}
 
 Vec2 box_centre(const KeyLock& l) {
   const Roi& b = l.mask.bounds();
@@ -34,26 +24,21 @@ double box_diagonal(const KeyLock& l) {
 }
 
 // For each tracked lock (its last-seen drawing), the index of its region
-// among `found`, or -1: largest overlap first, each region claimed once;
+// among `found`, or -1: by overlap (match_by_overlap, as keys are matched);
 // then a lock that overlaps none takes the nearest unclaimed region whose
 // box centre lies within the lock's box diagonal (a thin blade that moved
 // past itself in one frame).
-std::vector<int> follow_locks(const std::vector<const KeyLock*>& tracked, const std::vector<KeyLock>& found) {
-  std::vector<std::tuple<long, size_t, size_t>> pairs;  // (-overlap, lock, region): sorted, ties by order
-  for (size_t i = 0; i < tracked.size(); ++i)
-    for (size_t j = 0; j < found.size(); ++j)
-      if (const long o = overlap(*tracked[i], found[j]); o > 0) pairs.emplace_back(-o, i, j);
-  std::sort(pairs.begin(), pairs.end());
-  std::vector<int> of(tracked.size(), -1);
+std::vector<int> follow_locks(const std::vector<KeyLock>& tracked, const std::vector<KeyLock>& found) {
+  std::vector<int> of = match_by_overlap(lock_overlaps(tracked, found));
   std::vector<char> claimed(found.size(), 0);
-  for (const auto& [o, i, j] : pairs)
-    if (of[i] < 0 && !claimed[j]) of[i] = int(j), claimed[j] = 1;
+  for (int j : of)
+    if (j >= 0) claimed[size_t(j)] = 1;
   for (size_t i = 0; i < tracked.size(); ++i) {
     if (of[i] >= 0) continue;
-    double best = box_diagonal(*tracked[i]);
+    double best = box_diagonal(tracked[i]);
     for (size_t j = 0; j < found.size(); ++j) {
       if (claimed[j]) continue;
-      const double d = (box_centre(found[j]) - box_centre(*tracked[i])).norm();
+      const double d = (box_centre(found[j]) - box_centre(tracked[i])).norm();
       if (d < best) best = d, of[i] = int(j);
     }
     if (of[i] >= 0) claimed[size_t(of[i])] = 1;
@@ -113,9 +98,7 @@ Status measure_reference(std::vector<motion_clone::TorqueTrack>& tracks, std::ve
     if (t == 0) {
       for (size_t l = 0; l < nl; ++l) of[l] = int(l);
     } else {
-      std::vector<const KeyLock*> tracked;
-      for (const KeyLock& l : last_seen) tracked.push_back(&l);
-      of = follow_locks(tracked, found);
+      of = follow_locks(last_seen, found);
     }
     for (size_t l = 0; l < nl; ++l) {
       if (of[l] < 0) continue;

@@ -174,10 +174,7 @@ Status split_locks(std::vector<KeyLock>& locks, ConstImageView key, double key_f
   return Status::ok();
 }
 
-Status match_locks(std::vector<int>& b_of_a, const std::vector<KeyLock>& a, const std::vector<KeyLock>& b,
-                   double frame_a, double frame_b) {
-  b_of_a.assign(a.size(), -1);
-  // Overlap of every pair (alpha > 0 pixels in both).
+std::vector<std::vector<long>> lock_overlaps(const std::vector<KeyLock>& a, const std::vector<KeyLock>& b) {
   std::vector<std::vector<long>> overlap(a.size(), std::vector<long>(b.size(), 0));
   for (size_t i = 0; i < a.size(); ++i)
     for (size_t j = 0; j < b.size(); ++j) {
@@ -187,6 +184,33 @@ Status match_locks(std::vector<int>& b_of_a, const std::vector<KeyLock>& a, cons
         for (int x = o.x1; x < o.x2; ++x) n += a[i].pixels.pixel(x, y)[3] > 0 && b[j].pixels.pixel(x, y)[3] > 0;
       overlap[i][j] = n;
     }
+  return overlap;
+}
+
+std::vector<int> match_by_overlap(const std::vector<std::vector<long>>& overlap) {
+  struct Pair {
+    long n;
+    size_t i, j;
+  };
+  std::vector<Pair> pairs;
+  size_t nb = 0;
+  for (size_t i = 0; i < overlap.size(); ++i) {
+    nb = std::max(nb, overlap[i].size());
+    for (size_t j = 0; j < overlap[i].size(); ++j)
+      if (overlap[i][j] > 0) pairs.push_back({overlap[i][j], i, j});
+  }
+  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& p, const Pair& q) { return p.n > q.n; });
+  std::vector<int> b_of_a(overlap.size(), -1);
+  std::vector<char> used(nb, 0);
+  for (const Pair& p : pairs)
+    if (b_of_a[p.i] < 0 && !used[p.j]) b_of_a[p.i] = int(p.j), used[p.j] = 1;
+  return b_of_a;
+}
+
+Status match_locks(std::vector<int>& b_of_a, const std::vector<KeyLock>& a, const std::vector<KeyLock>& b,
+                   double frame_a, double frame_b) {
+  b_of_a.assign(a.size(), -1);
+  const std::vector<std::vector<long>> overlap = lock_overlaps(a, b);
   if (a.size() != b.size()) {
     // Name the lock that has no counterpart: the one of the larger key
     // that overlaps least with the other key's locks.
@@ -206,19 +230,11 @@ Status match_locks(std::vector<int>& b_of_a, const std::vector<KeyLock>& a, cons
                              frame_name(frame_a) + " has " + std::to_string(a.size()) + " locks, key frame " +
                              frame_name(frame_b) + " has " + std::to_string(b.size()));
   }
-  // Greedy by overlap, largest first (ties by order), then the rest in order.
-  struct Pair {
-    long n;
-    size_t i, j;
-  };
-  std::vector<Pair> pairs;
-  for (size_t i = 0; i < a.size(); ++i)
-    for (size_t j = 0; j < b.size(); ++j)
-      if (overlap[i][j] > 0) pairs.push_back({overlap[i][j], i, j});
-  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& p, const Pair& q) { return p.n > q.n; });
+  // Greedy by overlap, then the rest in order.
+  b_of_a = match_by_overlap(overlap);
   std::vector<char> used(b.size(), 0);
-  for (const Pair& p : pairs)
-    if (b_of_a[p.i] < 0 && !used[p.j]) b_of_a[p.i] = int(p.j), used[p.j] = 1;
+  for (int j : b_of_a)
+    if (j >= 0) used[size_t(j)] = 1;
   size_t next = 0;
   for (size_t i = 0; i < a.size(); ++i) {
     if (b_of_a[i] >= 0) continue;

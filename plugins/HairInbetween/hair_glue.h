@@ -82,6 +82,13 @@ bool finish_lock(KeyLock& lock);
 /// order of their first pixels. `key_frame` names the key in messages.
 Status split_locks(std::vector<KeyLock>& locks, ConstImageView key, double key_frame);
 
+/// [i][j]: the pixels where lock i of `a` and lock j of `b` both have alpha > 0.
+std::vector<std::vector<long>> lock_overlaps(const std::vector<KeyLock>& a, const std::vector<KeyLock>& b);
+/// For each lock i of A, the lock j of B it overlaps (`overlap`, as
+/// lock_overlaps gives it): greedily, largest overlap first (ties in order),
+/// each lock of B taken once; -1 for a lock of A left without one.
+std::vector<int> match_by_overlap(const std::vector<std::vector<long>>& overlap);
+
 /// For each lock of A, the index of its lock in B: largest overlap first,
 /// the rest by order. Fails, naming the key frames and the lock, when the
 /// counts differ.
