@@ -54,3 +54,14 @@ endforeach()
 add_custom_target(update-goldens ${update_commands}
   DEPENDS celfx celfx-idiff ${plugin_targets}
   COMMENT "Regenerating golden references (review them before committing)")
+
+# The harness's own rules (test_harness.py): checks before --update writes,
+# no case without a check, helpers raise on an empty mask, Natron's abort and
+# compare count. ~20 s (one Blur case, and one tiny Natron render where Natron
+# is present).
+add_test(NAME golden_harness
+         COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py"
+                 --celfx "$<TARGET_FILE:celfx>" --idiff "$<TARGET_FILE:celfx-idiff>"
+                 --plugin-path "${CELFX_BUNDLE_DIR}" --data "${CELFX_TEST_DATA}" --natron "${natron_dir}"
+                 --out "${CELFX_TEST_OUT}/golden_harness")
+set_tests_properties(golden_harness PROPERTIES RESOURCE_LOCK natron)

@@ -28,13 +28,27 @@ expression sees:
                          as stored, 0..1)
   ref(case, file, ch)    a file of another case's ref/ of the same node
   height(file), width(file)    the display window's size
-  foot(file, t=0.5)      the lowest row (largest row index) whose alpha
-                         (channel A) exceeds t: the character's foot line
-  top(file, t=0.5)       the highest such row
+  foot(file, t=0.5, layer="")  the lowest row (largest row index) whose
+                         alpha (channel A, or <layer>.A) exceeds t: the
+                         character's foot line
+  top(file, t=0.5, layer="")   the highest such row
   rows(a, t), cols(a, t) the row / column indices where array a exceeds t
   centroid_x(a)          the a-weighted mean column
   median_x(a, t=0.5)     the median column of the pixels of a above t
   grow(mask, r)          a boolean mask dilated by r pixels (a square)
+  total(file, channel)   the sum of a channel over the file's whole data
+                         window (img clips to the display window; a blur's
+                         region of definition reaches beyond it)
+  box(a, k)              array a averaged over k x k blocks (a proxy render
+                         at scale 1/k is compared with box(full, k); the
+                         last block of a side that k does not divide
+                         averages what it has)
+
+Every helper that measures a mask (foot, top, rows, cols, centroid_x,
+median_x, grow, outline_distance) raises on an empty one, so the check fails
+with that reason: a clause about a shape that is not there never holds by
+default (a foot of -1 is "above" everything). Say "no shadow" with
+img(...).max() == 0 instead.
   exists(file)           whether the case wrote that file (folder as for img)
   json_of(file)          a JSON file the case wrote, parsed
   svg_paths(file)        an SVG file the case wrote: {path id: Nx2 array of
@@ -87,29 +101,68 @@ class Images:
         self.cache[key] = a
         return a
 
+    def total(self, path, channel):
+        inp = oiio.ImageInput.open(path)
+        if inp is None:
+            raise RuntimeError(f"cannot open {path}: {oiio.geterror()}")
+        names = list(inp.spec().channelnames)
+        if channel not in names:
+            inp.close()
+            raise RuntimeError(f"{path} has no channel {channel} (has {', '.join(names)})")
+        c = names.index(channel)
+        px = inp.read_image(c, c + 1, oiio.FLOAT)
+        inp.close()
+        return float(np.asarray(px, dtype=np.float64).sum())
+
     def out(self, name, channel):
         return self.load(os.path.join(self.out_dir, name), channel)
 
 
+class EmptyMask(ValueError):
+    """A check measured a mask with no pixel in it."""
+
+
+def nonempty(mask, what):
+    if not np.any(mask):
+        raise EmptyMask(f"{what}: empty mask (no pixel above the threshold)")
+    return mask
+
+
 def rows(a, t=0.5):
-    return np.nonzero((a > t).any(axis=1))[0]
+    return np.nonzero(nonempty(np.asarray(a) > t, f"rows(t={t})").any(axis=1))[0]
 
 
 def cols(a, t=0.5):
-    return np.nonzero((a > t).any(axis=0))[0]
+    return np.nonzero(nonempty(np.asarray(a) > t, f"cols(t={t})").any(axis=0))[0]
 
 
 def centroid_x(a):
+    a = np.asarray(a, dtype=np.float64)
+    nonempty(a != 0, "centroid_x")
     w = a.sum()
-    return float((a.sum(axis=0) * np.arange(a.shape[1])).sum() / w) if w > 0 else float("nan")
+    if w <= 0:
+        raise EmptyMask(f"centroid_x: total weight {w} <= 0")
+    return float((a.sum(axis=0) * np.arange(a.shape[1])).sum() / w)
 
 
 def median_x(a, t=0.5):
-    _, xs = np.nonzero(a > t)
-    return float(np.median(xs)) if len(xs) else float("nan")
+    _, xs = np.nonzero(nonempty(np.asarray(a) > t, f"median_x(t={t})"))
+    return float(np.median(xs))
+
+
+def box(a, k):
+    a = np.asarray(a, dtype=np.float64)
+    h, w = a.shape
+    H, W = -(-h // k), -(-w // k)
+    s = np.zeros((H, W))
+    n = np.zeros((H, W))
+    np.add.at(s, (np.arange(h)[:, None] // k, np.arange(w)[None, :] // k), a)
+    np.add.at(n, (np.arange(h)[:, None] // k, np.arange(w)[None, :] // k), 1)
+    return s / n
 
 
 def grow(mask, r):
+    nonempty(mask, "grow")
     out = mask.copy()
     h, w = mask.shape
     for dy in range(-r, r + 1):
@@ -132,6 +185,9 @@ def svg_paths(path):
 
 def outline_distance(points, mask):
     p = np.asarray(points, dtype=np.float64).reshape(-1, 2)
+    nonempty(mask, "outline_distance")
+    if len(p) == 0:
+        raise EmptyMask("outline_distance: no point")
     inner = mask & ~grow(~mask, 1)
     ys, xs = np.nonzero(mask & ~inner)
     b = np.stack([xs + 0.5, ys + 0.5], axis=1)
@@ -145,13 +201,18 @@ def namespace(images, node_dir):
     def img(name, channel):
         return images.out(name, channel)
 
-    def foot(name, t=0.5):
-        r = rows(img(name, "A"), t)
-        return int(r.max()) if len(r) else -1
+    def alpha_rows(name, t, layer):
+        channel = f"{layer}.A" if layer else "A"
+        a = img(name, channel)
+        if not np.any(a > t):
+            raise EmptyMask(f"{name} {channel}: empty mask (no alpha above {t})")
+        return rows(a, t)
 
-    def top(name, t=0.5):
-        r = rows(img(name, "A"), t)
-        return int(r.min()) if len(r) else -1
+    def foot(name, t=0.5, layer=""):
+        return int(alpha_rows(name, t, layer).max())
+
+    def top(name, t=0.5, layer=""):
+        return int(alpha_rows(name, t, layer).min())
 
     return {
         "np": np, "abs": abs, "min": min, "max": max, "all": all, "any": any, "range": range, "len": len,
@@ -161,7 +222,8 @@ def namespace(images, node_dir):
         "height": lambda name: img(name, "A").shape[0],
         "width": lambda name: img(name, "A").shape[1],
         "foot": foot, "top": top, "rows": rows, "cols": cols, "centroid_x": centroid_x, "median_x": median_x,
-        "grow": grow,
+        "grow": grow, "box": box,
+        "total": lambda name, channel: images.total(os.path.join(images.out_dir, name), channel),
         "exists": lambda name: os.path.exists(os.path.join(images.out_dir, name)),
         "json_of": lambda name: json.load(open(os.path.join(images.out_dir, name))),
         "svg_paths": lambda name: svg_paths(os.path.join(images.out_dir, name)),
@@ -173,7 +235,8 @@ def run_checks(case, out_dir, data_dir, case_dir):
     """Evaluates the case's checks; returns True when every one holds."""
     checks = case.get("checks", [])
     if not checks:
-        return True
+        print("FAIL: the case states no check")
+        return False
     if oiio is None:
         print("FAIL: the case states checks but Python's OpenImageIO module is missing "
               "(python3-openimageio; scripts/install-deps.sh installs it)")

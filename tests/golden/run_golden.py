@@ -113,8 +113,22 @@ def main():
             print(f"FAIL: celfx did not say '{case['expect_log']}' (the path this case is about did not run)")
             return 1
 
-    thresholds = dict(DEFAULT_THRESHOLDS, **case.get("thresholds", {}))
     ok = True
+    if args.host == "celfx":
+        # Facts first (tests/README.md): the case's checks on independent
+        # facts run before any reference is compared or written, and a case
+        # must state at least one; --update writes nothing when one fails.
+        if not case.get("checks"):
+            print("FAIL: the case states no check on an independent fact (case.json \"checks\", "
+                  "tests/golden/checks.py): a reference alone pins pixels, right or wrong")
+            return 1
+        if not run_variants(args, case, subst, env) or not checks.run_checks(case, args.out, args.data, args.case):
+            if args.update:
+                print("FAIL: a check does not hold: no reference written")
+                return 1
+            ok = False
+
+    thresholds = dict(DEFAULT_THRESHOLDS, **case.get("thresholds", {}))
     for name in case["outputs"]:
         result = os.path.join(args.out, name)
         reference = os.path.join(args.case, "ref", name)
@@ -128,9 +142,6 @@ def main():
             ok = False
             continue
         if not compare(args, thresholds, result, reference):
-            ok = False
-    if args.host == "celfx" and (case.get("checks") or case.get("variants")):
-        if not run_variants(args, case, subst, env) or not checks.run_checks(case, args.out, args.data, args.case):
             ok = False
     return 0 if ok else 1
 
@@ -272,23 +283,47 @@ def clip_labels(args, plugin):
     return {m.group(1): m.group(2) for m in re.finditer(r"^  (\S+)\s+(.+?)(?: \(.*\))?$", block, re.M)}
 
 
+def natron_output_files(cmd):
+    """The files a natron-render command line writes: its last argument, one
+    per frame of --frames A-B where it is a sequence."""
+    out = cmd[-1]
+    if not frame_pattern(out):
+        return [out]
+    frames = cmd[cmd.index("--frames") + 1] if "--frames" in cmd else "1-1"
+    first, last = (int(f) for f in frames.split("-", 1))
+    return [frame_path(out, f) for f in range(first, last + 1)]
+
+
+def complete_image(path):
+    """Whether `path` is an image that reads whole (every pixel decodes:
+    oiiotool's statistics read them all; a file cut short fails)."""
+    return os.path.exists(path) and subprocess.run(["oiiotool", path, "--printinfo:stats=1"], capture_output=True,
+                                                   text=True).returncode == 0
+
+
 def run_natron(cmd, env):
     """Runs natron-render; True when Natron rendered. NatronRenderer 2.5 now and
     then aborts while quitting, after "Rendering finished", with "QThread:
-    Destroyed while thread is still running" (exit 134): its own teardown
-    race, seen in Read -> Write graphs without any plugin. The frames were
-    written whole by then, so that exit counts as rendered, and says so; any
-    other failure (a crash in a render: 139) fails."""
+    Destroyed while thread is still running" (exit 134, SIGABRT): its own
+    teardown race, seen in Read -> Write graphs without any plugin. That exit
+    counts as rendered only when every frame's file it was asked for exists
+    and reads whole, and the output names the abort; any other failure (a
+    crash in a render: 139) fails."""
     run = subprocess.run(cmd, env=env, capture_output=True, text=True)
     said = run.stdout + run.stderr
     if run.returncode == 0:
         return True, said
-    teardown = ("Rendering finished" in said and "QThread: Destroyed while thread is still running" in said
-                and "exited 134" in said)
-    if teardown:
-        print("note: Natron aborted while quitting after it had rendered (its QThread teardown race); "
-              "the frames are complete")
-        return True, said
+    if "exited 134" in said and "Rendering finished" in said:
+        files = natron_output_files(cmd)
+        broken = [f for f in files if not complete_image(f)]
+        if not broken:
+            print(f"note: NatronRenderer aborted (exit 134, SIGABRT) while quitting after it had rendered; "
+                  f"all {len(files)} frame file(s) it was asked for are complete, so the render counts")
+            return True, said
+        print(said)
+        print(f"FAIL: NatronRenderer aborted (exit 134, SIGABRT) and left {len(broken)} of {len(files)} frame "
+              f"file(s) missing or incomplete: {', '.join(broken[:4])}")
+        return False, said
     print(said)
     return False, said
 
@@ -395,7 +430,12 @@ def run_in_natron(args, case):
     labels = clip_labels(args, job["plugin"])
     thresholds = dict(DEFAULT_THRESHOLDS, **case.get("thresholds", {}))
     ok = True
-    for layer, channels, label in node_layers(args, job["plugin"]):
+    layers = node_layers(args, job["plugin"])
+    if not layers:
+        print(f"FAIL: no output layer of {job['plugin']} parsed from `celfx info` (nothing would be compared)")
+        return 1
+    compared = 0
+    for layer, channels, label in layers:
         nat_out = os.path.join(args.out, "natron_" + layer + (".exr" if still else ".####.exr"))
         p = dict(params)
         if label:
@@ -426,8 +466,17 @@ def run_in_natron(args, case):
                 ok = False
                 continue
             print(f"compare {layer} frame {frame}: Natron {theirs} vs celfx {mine}")
+            compared += 1
             if not compare(args, thresholds, theirs, mine):
                 ok = False
+    # A broken parse or an early `continue` must not pass by comparing less.
+    expected = len(layers) * (last - first + 1)
+    if compared != expected:
+        print(f"FAIL: compared {compared} images, expected {len(layers)} layer(s) x {last - first + 1} frame(s) "
+              f"= {expected}")
+        ok = False
+    else:
+        print(f"compared {compared} images: {len(layers)} layer(s) x {last - first + 1} frame(s)")
     return 0 if ok else 1
 
 
