@@ -11,8 +11,10 @@
 //   frames needed: the rendered frame.
 //   clip preferences: the host's choices (see ensure_prefs).
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
+#include <random>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -60,14 +62,34 @@ Result<T> fail(const ActionContext& ctx, OfxStatus st, const std::string& detail
 
 bool is_input(const ClipHandle& c) { return !c.is_output; }
 
-// `r` cut into at most `n` horizontal bands of near-equal height, bottom up.
-std::vector<Roi> split_rows(const Roi& r, int n) {
-  n = std::max(1, std::min(n, r.height()));
+// Strict mode's tiles: `r` cut into a grid of uneven columns and rows, from
+// a generator seeded by `seed`: along each axis a strip one pixel wide at a
+// random place (where the axis is 3 pixels or more) and a random cut of the
+// rest, so tiles do not divide the frame, some are 1 pixel wide and none
+// start where a fixed grid would. Returned in a seeded random order.
+std::vector<Roi> split_tiles(const Roi& r, uint32_t seed) {
+  std::mt19937 rng(seed);
+  auto cuts = [&](int a, int b) {
+    std::vector<int> c{a, b};
+    const int n = b - a;
+    if (n >= 3) {
+      const int strip = a + 1 + int(rng() % uint32_t(n - 2));  // [strip, strip + 1), with pixels both sides
+      c.push_back(strip);
+      c.push_back(strip + 1);
+      // One more cut in the longer side of the strip, when it has room.
+      const bool left = strip - a >= b - strip - 1;
+      const int lo = left ? a : strip + 1, hi = left ? strip : b;
+      if (hi - lo >= 2) c.push_back(lo + 1 + int(rng() % uint32_t(hi - lo - 1)));
+    }
+    std::sort(c.begin(), c.end());
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+    return c;
+  };
+  const std::vector<int> xs = cuts(r.x1, r.x2), ys = cuts(r.y1, r.y2);
   std::vector<Roi> out;
-  for (int i = 0; i < n; ++i) {
-    const int y1 = r.y1 + int(int64_t(r.height()) * i / n), y2 = r.y1 + int(int64_t(r.height()) * (i + 1) / n);
-    out.push_back(Roi{r.x1, y1, r.x2, y2});
-  }
+  for (size_t j = 0; j + 1 < ys.size(); ++j)
+    for (size_t i = 0; i + 1 < xs.size(); ++i) out.push_back(Roi{xs[i], ys[j], xs[i + 1], ys[j + 1]});
+  std::shuffle(out.begin(), out.end(), rng);
   return out;
 }
 
@@ -490,17 +512,36 @@ ActionResult render_impl(InstanceState& inst, double time, double scale, const R
     targets.push_back(std::move(t));
   }
 
+  // Strict mode renders each tile into its own copy of the output, a guard
+  // band of kStrictGuard pixels around the tile included (within the
+  // output's bounds), every pixel the unwritten pattern: after the render, a
+  // written guard pixel is a write outside the render window, an unwritten
+  // tile pixel a hole; either fails the render, naming the clip.
+  constexpr int kStrictGuard = 8;
+  const bool strict = inst.strict.load();
+
   // One GetRegionsOfInterest + Render for `tile` (the whole window, or one
-  // band of it in strict mode).
+  // tile of it in strict mode).
   auto render_tile = [&](const Roi& tile) -> ActionResult {
     ActionContext ctx;
     init_ctx(ctx, inst, kOfxImageEffectActionRender, time, scale, scale);
     ctx.rendering = true;
     ctx.window = tile;
+    std::vector<celfx::Image> guarded;
+    std::vector<celfx::ImageView> views;
     for (const Target& t : targets) {
-      if (ofx_planes::is_colour(t.plane)) ctx.output = t.target;
-      if (with_planes) ctx.out_planes.emplace_back(t.plane.empty() ? std::string(kFnOfxImagePlaneColour) : t.plane,
-                                                   t.target);
+      celfx::ImageView v = t.target;
+      if (strict) {
+        guarded.emplace_back(roi_intersection(tile.expanded(kStrictGuard), t.target.bounds()), t.target.nchannels());
+        celfx::Image& g = guarded.back();
+        const float u = unwritten_value();
+        for (int y = g.bounds().y1; y < g.bounds().y2; ++y)
+          std::fill(g.pixel(g.bounds().x1, y), g.pixel(g.bounds().x1, y) + size_t(g.bounds().width()) * size_t(g.nchannels()), u);
+        v = g.view();
+      }
+      views.push_back(v);
+      if (ofx_planes::is_colour(t.plane)) ctx.output = v;
+      if (with_planes) ctx.out_planes.emplace_back(t.plane.empty() ? std::string(kFnOfxImagePlaneColour) : t.plane, v);
     }
     ctx.output_rod = rod;
     OfxStatus roi_code = kOfxStatOK;
@@ -529,20 +570,58 @@ ActionResult render_impl(InstanceState& inst, double time, double scale, const R
           action_status(ctx, kOfxStatFailed, "it did not handle the render action (kOfxStatReplyDefault)"), code);
     }
     if (is_failure(code)) return ActionResult(action_status(ctx, code), code);
+    for (size_t i = 0; strict && i < targets.size(); ++i) {
+      const celfx::Image& g = guarded[i];
+      const int nc = g.nchannels();
+      int64_t outside = 0, holes = 0;
+      for (int y = g.bounds().y1; y < g.bounds().y2; ++y) {
+        const float* p = g.pixel(g.bounds().x1, y);
+        for (int x = g.bounds().x1; x < g.bounds().x2; ++x, p += nc) {
+          bool written = false;
+          for (int c = 0; c < nc; ++c) written = written || !is_unwritten(p[c]);
+          if (tile.contains(x, y)) holes += is_unwritten(p[0]) ? 1 : 0;
+          else outside += written ? 1 : 0;
+        }
+      }
+      const std::string clip = std::string("clip Output") + (targets[i].plane.empty() ? "" : " plane '" + targets[i].plane + "'");
+      std::ostringstream win_text;
+      win_text << "(" << tile.x1 << "," << tile.y1 << ")-(" << tile.x2 << "," << tile.y2 << ")";
+      if (outside > 0)
+        return ActionResult(action_status(ctx, kOfxStatFailed, "strict host: the render wrote " + std::to_string(outside) +
+                                                                   " pixels of " + clip + " outside its render window " +
+                                                                   win_text.str()),
+                            kOfxStatFailed);
+      if (holes > 0)
+        return ActionResult(action_status(ctx, kOfxStatFailed, "strict host: the render left " + std::to_string(holes) +
+                                                                   " of " + std::to_string(tile.npixels()) + " pixels of " +
+                                                                   clip + " unwritten in its render window " + win_text.str()),
+                            kOfxStatFailed);
+      convert_copy(g.cview().cropped(tile), targets[i].target.cropped(tile));
+    }
     return ActionResult(celfx::Status::ok(), code);
   };
 
-  // Strict mode splits the window into bands rendered from several threads
-  // at once, as tiling hosts do; the first failure (in band order) wins.
+  // Strict mode cuts the window into 2D tiles of uneven sizes (split_tiles),
+  // rendered in a seeded random order by several threads at once, as tiling
+  // hosts do; the first failure (in tile order) wins.
   std::vector<Roi> bands{render_win};
   const bool concurrent = !serial.owns_lock() && inst.desc->thread_safety == kOfxImageEffectRenderFullySafe;
-  if (inst.strict.load() && tiles && concurrent) bands = split_rows(render_win, inst.strict_tiles.load());
+  if (strict && tiles && concurrent) {
+    uint64_t bits;
+    std::memcpy(&bits, &time, sizeof bits);
+    bands = split_tiles(render_win, inst.strict_seed.load() ^ uint32_t(bits ^ (bits >> 32)));
+  }
   std::vector<ActionResult> results(bands.size());
   if (bands.size() == 1) {
     results[0] = render_tile(bands[0]);
   } else {
+    constexpr size_t kStrictThreads = 3;
+    std::atomic<size_t> next{0};
     std::vector<std::thread> workers;
-    for (size_t i = 0; i < bands.size(); ++i) workers.emplace_back([&, i] { results[i] = render_tile(bands[i]); });
+    for (size_t w = 0; w < std::min(kStrictThreads, bands.size()); ++w)
+      workers.emplace_back([&] {
+        for (size_t i; (i = next.fetch_add(1)) < bands.size();) results[i] = render_tile(bands[i]);
+      });
     for (std::thread& t : workers) t.join();
   }
   for (const ActionResult& r : results)
@@ -550,7 +629,7 @@ ActionResult render_impl(InstanceState& inst, double time, double scale, const R
   const OfxStatus st = results[0].ofx_status();
 
   for (const Target& t : targets) {
-    if (check) {
+    if (check && !strict) {
       int64_t left = 0;
       const int nc = t.target.nchannels();
       for (int y = render_win.y1; y < render_win.y2; ++y) {

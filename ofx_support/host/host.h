@@ -41,6 +41,7 @@
 
 #include <array>
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -404,11 +405,19 @@ class Instance {
   ///  - Pixels only inside the declared regions of interest: an input image
   ///    holds its clip's RoI for the render (the render window when the
   ///    plugin declared none) and nothing more, whatever region is asked.
-  ///  - Renders split into tiles (horizontal bands), each with its own
-  ///    GetRegionsOfInterest and Render, run from several threads at once
-  ///    (for plugins that support tiles and declare FullySafe).
+  ///    A render that asks for a region outside its declared RoI gets no
+  ///    image, and fails naming the clip.
+  ///  - Renders cut into 2D tiles of uneven sizes (some one pixel wide,
+  ///    none dividing the frame), each with its own GetRegionsOfInterest and
+  ///    Render, in a random order seeded by `seed` (and the time), from
+  ///    several threads at once (for plugins that support tiles and declare
+  ///    FullySafe; others get one tile, the whole window).
+  ///  - Each tile renders into its own output buffer, filled with a NaN
+  ///    pattern with a guard band around the tile: a pixel of the render
+  ///    window left unwritten, or one written outside it, fails the render
+  ///    with a message naming the clip and the window.
   /// Off by default; `celfx` turns it on with CELFX_HOST_STRICT=1.
-  void set_strict(bool on, int tiles = 4);
+  void set_strict(bool on, uint32_t seed = 22);
 
   // --- parameters
   /// Makes the parameter constant at `value` (deleting its keys). Numbers are

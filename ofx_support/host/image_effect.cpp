@@ -239,9 +239,23 @@ OfxStatus input_image(ClipHandle* clip, ActionContext* ctx, double time, const O
   }
   if (strict) {
     // Only what the plugin declared for this render: its RoI for the clip
-    // (the render window when it declared none), whatever it asks now.
+    // (the render window when it declared none). A region beyond it (within
+    // the clip's RoD) is a read outside the RoI: no image, and the render
+    // fails naming the clip.
     auto it = ctx->rois.find(clip->name);
     const Roi declared = it != ctx->rois.end() ? to_pixels(it->second, sx, sy, par) : ctx->window;
+    const Roi asked = roi_intersection(want, rod);
+    if (region && !asked.empty() && !declared.contains(asked)) {
+      std::ostringstream os;
+      os << "plugin asked clip '" << clip->name << "' in " << ctx->action << " for (" << asked.x1 << "," << asked.y1
+         << ")-(" << asked.x2 << "," << asked.y2 << "), outside the region of interest it declared for it ("
+         << declared.x1 << "," << declared.y1 << ")-(" << declared.x2 << "," << declared.y2
+         << "); a tiling host has no pixels there";
+      inst->warn_once("strict-roi:" + clip->name, os.str());
+      std::lock_guard<std::mutex> lock(ctx->mutex);
+      if (ctx->violation.empty()) ctx->violation = os.str();
+      return kOfxStatFailed;
+    }
     want = roi_intersection(want, declared);
   }
   const Roi bounds = layout.bounds == ImageLayout::Bounds::Whole && !strict

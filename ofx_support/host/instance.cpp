@@ -168,9 +168,9 @@ void Instance::set_image_layout(const ImageLayout& layout) {
 }
 
 void Instance::set_check_output(bool on) { state_->check_output = on; }
-void Instance::set_strict(bool on, int tiles) {
+void Instance::set_strict(bool on, uint32_t seed) {
   state_->strict = on;
-  state_->strict_tiles = std::max(1, tiles);
+  state_->strict_seed = seed;
 }
 
 // --- parameters --------------------------------------------------------------------------

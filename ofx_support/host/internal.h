@@ -371,7 +371,7 @@ struct InstanceState : MessageSink {
   std::atomic<uint64_t> image_counter{0};
   std::atomic<bool> check_output{false};
   std::atomic<bool> strict{false};
-  std::atomic<int> strict_tiles{4};
+  std::atomic<uint32_t> strict_seed{22};  // strict tiles' generator (split_tiles)
 
   mutable std::mutex state_mutex;  ///< guards the fields below
   double timeline_time = 0;

@@ -181,8 +181,10 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
     // CELFX_HOST_STRICT=1: the host's strict mode (images only in render and
     // only within the declared RoIs, tiled renders from several threads), so
     // tests render every case as the strictest hosts would.
-    if (const char* strict = std::getenv("CELFX_HOST_STRICT"); strict && *strict && std::string(strict) != "0")
+    if (const char* strict = std::getenv("CELFX_HOST_STRICT"); strict && *strict && std::string(strict) != "0") {
       fxi.set_strict(true);
+      fxi.set_check_output(true);  // a pixel left unwritten fails the render there (per tile)
+    }
     // Warnings always reach the user (e.g. a GPU path falling back to the
     // CPU); everything else only with -v. Errors come back with the failed
     // action's status, so they are not printed twice.
