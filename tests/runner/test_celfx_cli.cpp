@@ -18,6 +18,7 @@
 #include <OpenImageIO/imagebuf.h>
 
 #include "core/io/exr_io.h"
+#include "core/io/sequence.h"
 #include "tests/harness/celfx_cli.h"
 #include "tests/harness/image_compare.h"
 
@@ -52,10 +53,12 @@ LayerSet read(const std::string& path) {
   return s;
 }
 
-// A small RGBA EXR whose centre pixel can be poisoned in one channel.
-std::string write_rgba(const std::string& name, int w, int h, float poison = 0.0f, int poison_channel = 1) {
+// A small RGBA EXR whose centre pixel can be poisoned in one channel; its
+// display window is its data window unless `display` says otherwise.
+std::string write_rgba(const std::string& name, int w, int h, float poison = 0.0f, int poison_channel = 1,
+                       Roi display = {}) {
   LayerSet s;
-  s.display_window = Roi(0, 0, w, h);
+  s.display_window = display.empty() ? Roi(0, 0, w, h) : display;
   Layer l;
   l.name = "rgba";
   l.channels = {"R", "G", "B", "A"};
@@ -488,7 +491,23 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"shadow_clip_corrupt_file", "'{data}/characters/tux_small/walk-0.png' --fx org.celfx.ShadowCaster --clip 'Objects={out}/truncated.exr'", 1, {"clip Objects", "truncated.exr"}},
         BadCase{"shadow_nan_alpha", "'{out}/nan_alpha.exr' --fx org.celfx.ShadowCaster", 1, {"nan_alpha.exr", "NaN", "channel \"A\""}},
         BadCase{"shadow_bad_elevation", "'{data}/characters/tux_small/walk-0.png' --fx org.celfx.ShadowCaster lightElevation=120", 2, {"'lightElevation'", "outside its range"}},
-        BadCase{"deep_file", "'{data}/exr/v2_LowResLeftView_Trunks.exr'", 1, {"v2_LowResLeftView_Trunks.exr"}}),
+        BadCase{"deep_file", "'{data}/exr/v2_LowResLeftView_Trunks.exr'", 1, {"v2_LowResLeftView_Trunks.exr"}},
+        // AutoShade (moved from its own tests, which took any non-zero status)
+        BadCase{"autoshade_lines_size", "'{data}/lineart/synthetic/blob_flats.png' --fx org.celfx.AutoShade --clip 'Lines={out}/lines_64.exr'", 1, {"clip Lines", "lines_64.exr", "differs from the input's"}},
+        BadCase{"autoshade_no_lines", "'{data}/lineart/synthetic/blob_flats.png' --fx org.celfx.AutoShade", 1, {"Lines clip"}},
+        BadCase{"autoshade_nan_ramp", "'{data}/lineart/synthetic/sphere_flats.png' --fx org.celfx.AutoShade --clip 'Normals={data}/lineart/synthetic/sphere_normals.exr' --clip 'Ramp={out}/ramp_nan.exr'", 1, {"ramp_nan.exr", "NaN"}},
+        BadCase{"autoshade_nan_normals", "'{data}/lineart/synthetic/sphere_flats.png' --fx org.celfx.AutoShade --clip 'Normals={out}/normals_nan.exr'", 1, {"normals_nan.exr", "NaN"}},
+        BadCase{"autoshade_zero_light", "'{data}/lineart/synthetic/sphere_flats.png' --fx org.celfx.AutoShade lightDirection=0,0,0 --clip 'Normals={data}/lineart/synthetic/sphere_normals.exr'", 1, {"light 1: direction"}},
+        // HairInbetween (the same: moved here from its node tests)
+        BadCase{"hair_one_key", "'{out}/hair_one_key/k.####.exr' --frames 1-5 --fx org.celfx.HairInbetween", 1, {"one key only"}},
+        BadCase{"hair_extra_lock", "'{data}/hair/bad/extra.####.exr' --frames 1-5 --fx org.celfx.HairInbetween", 1, {"lock 3", "key frame"}},
+        BadCase{"hair_malformed_svg", "'{data}/hair/plate.exr' --frames 1-5 --fx org.celfx.HairInbetween 'keySVG=1:{data}/hair/svg/a.svg;5:{data}/hair/svg/malformed.svg'", 1, {"keySVG: key frame 5", "malformed.svg", "malformed SVG"}},
+        BadCase{"hair_layer_missing", "'{data}/hair/layered/missing.####.exr' --frames 1-13 --fx org.celfx.HairInbetween", 1, {"key frame 13 has no lock 'fringe.left'"}},
+        BadCase{"hair_contour_no_folder", "'{data}/hair/keys.####.exr' --frames 1-13 --fx org.celfx.HairInbetween 'contourExport={out}/no/such/c.####'", 1, {"contourExport: cannot write", "no/such/c.0001.svg"}},
+        BadCase{"hair_contour_no_token", "'{data}/hair/keys.####.exr' --frames 1-13 --fx org.celfx.HairInbetween 'contourExport={out}/c'", 1, {"contourExport", "needs one frame token"}},
+        BadCase{"clone_short_reference", "'{data}/hair/keys.####.exr' --frames 1-12 --fx org.celfx.HairInbetween 'mode=Clone motion' --clip 'Reference={out}/hair_short_ref/ref.####.exr'", 1, {"Reference: 2 frames"}},
+        BadCase{"clone_control_points", "'{data}/hair/keys.####.exr' --frames 1-12 --fx org.celfx.HairInbetween 'mode=Clone motion' controlPoints=12 --clip 'Reference={data}/hair/reference/ref.####.exr'", 1, {"controlPoints: reference lock 1"}},
+        BadCase{"clone_no_torque_file", "'{data}/hair/keys.####.exr' --frames 1-12 --fx org.celfx.HairInbetween 'mode=Clone motion' 'loadTorques={out}/no_torques.json'", 1, {"loadTorques", "no_torques.json"}}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return i.param.name; });
 
 TEST(CelfxCli, MissingFrameOfASequenceIsAbsentAndNamed) {
@@ -525,6 +544,68 @@ class CelfxBadInputFiles : public ::testing::Environment {
     write_rgba("inf.exr", 16, 16, INFINITY);
     write_rgba("mixed.1.exr", 16, 16);
     write_rgba("mixed.2.exr", 20, 16);
+    // AutoShade: Lines of another size than the 96x96 flats; a ramp and
+    // normals with one NaN.
+    write_rgba("lines_64.exr", 64, 64);
+    write_rgba("ramp_nan.exr", 4, 2, NAN, 1, Roi(0, 0, 96, 96));
+    write_rgba("normals_nan.exr", 96, 96, NAN);
+    // HairInbetween: a sequence holding one key only; a Reference of 2 frames.
+    fs::create_directories(kOut + "/hair_one_key");
+    fs::copy_file(kData + "/hair/keys.0001.exr", kOut + "/hair_one_key/k.0001.exr",
+                  fs::copy_options::overwrite_existing);
+    fs::create_directories(kOut + "/hair_short_ref");
+    for (const char* f : {"ref.0001.exr", "ref.0002.exr"})
+      fs::copy_file(kData + "/hair/reference/" + f, kOut + "/hair_short_ref/" + f, fs::copy_options::overwrite_existing);
   }
 };
 const auto* const kBadFiles = ::testing::AddGlobalTestEnvironment(new CelfxBadInputFiles);
+
+// --- determinism: every node, through celfx, gives the same bits on 1, 2
+// and 8 threads and with its frames rendered in reversed order (a node that
+// keeps state between frames, or splits work by thread count, differs).
+struct DeterminismCase {
+  std::string name, input, frames, reversed, fx;
+};
+void PrintTo(const DeterminismCase& c, std::ostream* os) { *os << c.name; }
+
+class CelfxDeterminism : public ::testing::TestWithParam<DeterminismCase> {};
+
+TEST_P(CelfxDeterminism, SameBitsOnAnyThreadCountAndFrameOrder) {
+  const DeterminismCase& c = GetParam();
+  std::vector<int> frames;
+  ASSERT_TRUE(parse_frame_range(frames, c.frames).is_ok());
+  const std::string dir = kOut + "/determinism_" + c.name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto render = [&](const std::string& run, const std::string& order, int threads) {
+    const CliRun r = run_celfx("'" + kData + "/" + c.input + "' --frames " + order + " --threads " +
+                               std::to_string(threads) + " " + c.fx + " -o '" + dir + "/" + run + ".#.exr'");
+    EXPECT_EQ(r.code, 0) << run << ":\n" << r.output;
+  };
+  render("t1", c.frames, 1);
+  render("t2", c.frames, 2);
+  render("t8", c.frames, 8);
+  render("reversed", c.reversed, 2);
+  test::CompareThresholds exact;
+  exact.fail = 0;
+  for (int f : frames)
+    for (const char* run : {"t2", "t8", "reversed"}) {
+      const std::string n = "." + std::to_string(f) + ".exr";
+      test::CompareResult cmp;
+      ASSERT_TRUE(test::compare_layer_sets(cmp, read(dir + "/" + run + n), read(dir + "/t1" + n), exact).is_ok());
+      EXPECT_TRUE(cmp.pass) << c.name << " " << run << " frame " << f << " differs from 1 thread:\n" << cmp.report();
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryNode, CelfxDeterminism,
+    ::testing::Values(
+        DeterminismCase{"Blur", "characters/tux_walk/walk-@.png", "0-2", "2,1,0", "--fx org.celfx.Blur size=3,3"},
+        DeterminismCase{"ShadowCaster", "characters/tux_small/walk-@.png", "0-2", "2,1,0",
+                        "--fx org.celfx.ShadowCaster blur=2 --clip 'Background=" + kData +
+                            "/backgrounds/small/meadow_192x108.png'"},
+        DeterminismCase{"AutoShade", "lineart/synthetic/blob_flats.png", "1", "1",
+                        "--fx org.celfx.AutoShade --clip 'Lines=" + kData + "/lineart/synthetic/blob_lines.png'"},
+        DeterminismCase{"HairInbetween", "hair/keys.####.exr", "1-13x3", "13,10,7,4,1",
+                        "--fx org.celfx.HairInbetween"}),
+    [](const ::testing::TestParamInfo<DeterminismCase>& i) { return i.param.name; });

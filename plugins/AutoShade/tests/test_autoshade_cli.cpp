@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // AutoShade run through celfx as a user runs it: real files, the real bundle.
-// Bad input gives a defined result, or a message naming the clip with a
-// non-zero exit and no output file.
+// Inputs at the edge give a defined result. Bad input (exact exit code, the
+// message naming the clip, no output) is in the one table of every node,
+// CelfxBadInput (tests/runner/test_celfx_cli.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -69,45 +70,6 @@ const std::string kFx = " --fx org.celfx.AutoShade";
 
 }  // namespace
 
-TEST(AutoShadeCli, LinesOfAnotherSizeAreRefusedNamingTheClip) {
-  const std::string lines = write_rgba("lines_64.exr", 64, 64, 0.0f);
-  const std::string o = out("mismatch.exr");
-  const CliRun r = run_celfx(kData + "/blob_flats.png" + kFx + " --clip Lines=" + lines + " -o " + o);
-  EXPECT_NE(r.code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "Lines")) << r.output;
-  // celfx refuses it before the node sees it; a host that passes it on gets
-  // the node's own "must be registered with Flats".
-  EXPECT_TRUE(contains(r.output, "differs") || contains(r.output, "registered with Flats")) << r.output;
-  EXPECT_FALSE(fs::exists(o));
-}
-
-TEST(AutoShadeCli, NoLinesAndNoNormalsIsRefused) {
-  const std::string o = out("nolines.exr");
-  const CliRun r = run_celfx(kData + "/blob_flats.png" + kFx + " -o " + o);
-  EXPECT_NE(r.code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "Lines clip")) << r.output;
-  EXPECT_FALSE(fs::exists(o));
-}
-
-TEST(AutoShadeCli, NanInRampOrNormalsIsRefusedNamingTheInput) {
-  const std::string flats = kData + "/sphere_flats.png";
-  const std::string normals = kData + "/sphere_normals.exr";
-  const std::string bad_ramp = write_rgba("ramp_nan.exr", 4, 2, 0.5f, NAN, Roi(0, 0, 96, 96));
-  std::string o = out("nan_ramp.exr");
-  CliRun r = run_celfx(flats + kFx + " --clip Normals=" + normals + " --clip Ramp=" + bad_ramp + " -o " + o);
-  EXPECT_NE(r.code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "ramp_nan.exr")) << r.output;
-  EXPECT_TRUE(contains(r.output, "NaN")) << r.output;
-  EXPECT_FALSE(fs::exists(o));
-
-  const std::string bad_normals = write_rgba("normals_nan.exr", 96, 96, 0.5f, NAN);
-  o = out("nan_normals.exr");
-  r = run_celfx(flats + kFx + " --clip Normals=" + bad_normals + " -o " + o);
-  EXPECT_NE(r.code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "normals_nan.exr")) << r.output;
-  EXPECT_FALSE(fs::exists(o));
-}
-
 TEST(AutoShadeCli, NoRegionsGiveTheLinesAlone) {
   const std::string empty = write_rgba("empty_flats.exr", 128, 128, 0.0f);
   const std::string o = out("noregions.exr");
@@ -160,11 +122,3 @@ TEST(AutoShadeCli, SamePixelsOnOneAndTwoThreads) {
   }
 }
 
-TEST(AutoShadeCli, BadParameterIsNamed) {
-  const std::string o = out("badparam.exr");
-  const CliRun r = run_celfx(kData + "/sphere_flats.png" + kFx + " lightDirection=0,0,0 --clip Normals=" + kData +
-                             "/sphere_normals.exr -o " + o);
-  EXPECT_NE(r.code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "light 1: direction")) << r.output;
-  EXPECT_FALSE(fs::exists(o));
-}
