@@ -4,19 +4,36 @@ if(TARGET celfx_shadow)
   celfx_warnings(shadow_caster_bench)
   target_link_libraries(shadow_caster_bench PRIVATE celfx_shadow ${OpenCV_LIBS})
 endif()
+# Benchmarks built with everything and run once each on a tiny input by
+# CTest (bench_smoke.<name>: `<bench> --smoke`, every case once, no timing
+# asserted, a failed timed call fails), so none silently stops compiling or
+# times a failure. ~10 s for both below.
+if(CELFX_BUILD_TESTS)
+  enable_testing()
+endif()
+function(celfx_bench_smoke target)
+  if(CELFX_BUILD_TESTS)
+    add_test(NAME bench_smoke.${target} COMMAND ${target} --smoke)
+  endif()
+endfunction()
 if(TARGET celfx_autoshade)
-  add_executable(autoshade_bench EXCLUDE_FROM_ALL autoshade_bench.cpp)
+  add_executable(autoshade_bench autoshade_bench.cpp)
   celfx_warnings(autoshade_bench)
   target_link_libraries(autoshade_bench PRIVATE celfx_autoshade Eigen3::Eigen OpenImageIO::OpenImageIO)
+  # The Morevna head of the repository's test data by default (no path
+  # outside the repository).
+  target_compile_definitions(autoshade_bench PRIVATE CELFX_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+  celfx_bench_smoke(autoshade_bench)
 endif()
 if(TARGET celfx_hair AND TARGET celfx_deform)
   # HairInbetween core: ABA vs dense dynamics, ARAP, a whole interval.
-  add_executable(hair_bench EXCLUDE_FROM_ALL hair_bench.cpp)
+  add_executable(hair_bench hair_bench.cpp)
   celfx_warnings(hair_bench)
   target_link_libraries(hair_bench PRIVATE celfx_hair celfx_deform)
   if(TARGET celfx_hair_inbetween)  # (e): the node's glue
     target_link_libraries(hair_bench PRIVATE celfx_hair_inbetween)
   endif()
+  celfx_bench_smoke(hair_bench)
 endif()
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)

@@ -6,6 +6,9 @@
 //   build/bin/autoshade_bench --frame [--runs N] [--threads T] [--fidelity F]: the frame only (best of N
 //   runs, default 3; T threads only, default 1 and 2; fidelity F, default the node's 20), wall and
 //   process CPU time
+//   build/bin/autoshade_bench --smoke: every case once on a tiny input (a 48^2 square, the 480x270
+//   Morevna head of tests/data), no timing asserted; exits 1 when a timed call fails (ctest
+//   bench_smoke.autoshade_bench, so the bench cannot rot)
 //
 // For a square region of 512^2, 1024^2 and 2048^2 pixels (initial vectors on
 // its boundary ring, pointing out, and on a diagonal interior stroke), on 1
@@ -13,16 +16,20 @@
 //   (a) eq. 4.2 (core/autoshade/inpaint.h, nested augmented Lagrangian) to a
 //       constraint residual of 1e-3, inner solves to 1e-4;
 //   (b) eq. 4.1 by our MG-PCG, to a relative residual of 1e-5 (both components);
-//   (c) peer: Eigen ConjugateGradient, diagonal preconditioner, on the same
-//       eq. 4.1 system (both components), to 1e-5; at 2048^2 its iterations
-//       are capped (the time is then a lower bound, flagged "capped");
+//   (c) peer of (b): Eigen ConjugateGradient, diagonal preconditioner, on
+//       the same eq. 4.1 system (both components), to 1e-5; at 2048^2 its
+//       iterations are capped (the time is then a lower bound, flagged
+//       "capped"). Eigen has no solver for eq. 4.2's constrained problem, so
+//       it is compared with what it solves: "CG/MG 4.1" is the like-for-like
+//       ratio; "CG4.1/4.2" says how the node's eq. 4.2 compares with a
+//       general-purpose solve of the easier eq. 4.1 (not the same equation);
 //   (d) peer: one multigrid Poisson solve (the height's, on the same grid),
 //       to 1e-5 from zero.
 // Prints times (median of runs), iterations and the ratios the issue
-// targets: Eigen CG / eq. 4.2 (>= 20 at 1024^2), eq. 4.2 / Poisson (<= 15),
+// targets: Eigen CG eq. 4.1 / eq. 4.2 (>= 20 at 1024^2), eq. 4.2 / Poisson (<= 15),
 // eq. 4.2 at 2048^2 / 1024^2 (<= 4.5). Then the whole geometry of a
-// 1920x1080 frame (flats + lines PNGs; the Morevna head by default) on 1 and
-// 2 threads.
+// 1920x1080 frame (flats + lines PNGs; the Morevna head of tests/data by
+// default) on 1 and 2 threads.
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
 #include <OpenImageIO/imageio.h>
@@ -169,7 +176,7 @@ bool read_rgba(Image& out, const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, frame_only = false, no_eigen = false;
+  bool quick = false, frame_only = false, no_eigen = false, smoke = false;
   int frame_runs = 3;
   // The frame is timed with the node's default fidelity (plugins/AutoShade/
   // schema.cpp: 20; the core's default, used by the square problems, is 4):
@@ -180,6 +187,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0)
       quick = true;
+    else if (std::strcmp(argv[i], "--smoke") == 0)
+      smoke = true;
     else if (std::strcmp(argv[i], "--no-eigen") == 0)
       no_eigen = true;
     else if (std::strcmp(argv[i], "--frame") == 0)
@@ -193,16 +202,27 @@ int main(int argc, char** argv) {
     else
       files.push_back(argv[i]);
   }
-  if (files.size() != 2)
-    files = {"/work/shared/data/lineart/morevna_saha_head45/head45_flats.png",
-             "/work/shared/data/lineart/morevna_saha_head45/head45_lines_only.png"};
+  const std::string head = std::string(CELFX_TEST_DATA) + "/lineart/morevna_saha_head45/";
+  if (files.size() != 2 && smoke)
+    files = {head + "head45_flats_480x270.png", head + "head45_lines_480x270.png"};
+  else if (files.size() != 2)
+    files = {head + "head45_flats.png", head + "head45_lines_only.png"};
+  if (smoke) frame_runs = 1;
+  // A timed call that fails must fail the bench, not be timed.
+  int failures = 0;
+  auto check = [&](const Status& st, const char* what) {
+    if (!st) {
+      std::printf("FAIL: %s: %s\n", what, st.message().c_str());
+      ++failures;
+    }
+  };
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   const double tol = 1e-5;
-  std::vector<int> sizes = quick ? std::vector<int>{512} : std::vector<int>{512, 1024, 2048};
+  std::vector<int> sizes = smoke ? std::vector<int>{48} : quick ? std::vector<int>{512} : std::vector<int>{512, 1024, 2048};
   if (frame_only) sizes.clear();
   std::printf("AutoShade core bench: square regions, linear solves to relative residual %.0e\n", tol);
-  std::printf("%6s %3s | %-24s | %-20s | %-28s | %-18s | %8s %8s\n", "n", "thr", "eq4.2 s (outer/lin it)",
-              "eq4.1 MG s (it)", "Eigen CG eq4.1 s (it)", "Poisson MG s (it)", "CG/4.2", "4.2/Pois");
+  std::printf("%6s %3s | %-24s | %-20s | %-28s | %-18s | %9s %9s %8s\n", "n", "thr", "eq4.2 s (outer/lin it)",
+              "eq4.1 MG s (it)", "Eigen CG eq4.1 s (it)", "Poisson MG s (it)", "CG/MG 4.1", "CG4.1/4.2", "4.2/Pois");
   double t42_1024[3] = {0, 0, 0}, cpu42_1024[3] = {0, 0, 0};
   for (int n : sizes) {
     const InpaintProblem p = square_problem(n, AutoShadeGeometryParams{}.fidelity);
@@ -214,15 +234,25 @@ int main(int argc, char** argv) {
       m2[i] = double(y - n / 2) / n * std::cos(0.01 * x);
     }
     EigenRun eig;
-    if (!no_eigen && (!quick || n <= 512)) eig = eigen_cg_h1(p, tol, n >= 2048 ? 300 : 100000);
+    if (!no_eigen && (!quick || n <= 512)) {
+      eig = eigen_cg_h1(p, tol, n >= 2048 ? 300 : 100000);
+      if (!eig.capped && !(eig.error <= tol)) {
+        std::printf("FAIL: Eigen CG stopped at residual %.1e > %.0e\n", eig.error, tol);
+        ++failures;
+      }
+    }
     for (int threads : {1, 2}) {
       InpaintOptions opt;
       InpaintResult r42, r41;
-      const Timing t42t = timed([&] { (void)inpaint_divergence_free(r42, p, opt, threads); }, n <= 1024 ? 3 : 2);
+      Status st42, st41;
+      const Timing t42t = timed([&] { st42 = inpaint_divergence_free(r42, p, opt, threads); },
+                                smoke ? 1 : n <= 1024 ? 3 : 2);
+      check(st42, "eq. 4.2 (inpaint_divergence_free)");
       const double t42 = t42t.wall;
       InpaintOptions opt41 = opt;
       opt41.tolerance = tol;
-      const double t41 = seconds([&] { (void)inpaint_h1(r41, p, opt41, threads); });
+      const double t41 = seconds([&] { st41 = inpaint_h1(r41, p, opt41, threads); });
+      check(st41, "eq. 4.1 (inpaint_h1)");
       const Multigrid lap(region_laplacian(p.shape, p.labels));
       std::vector<double> phi;
       SolveReport rp;
@@ -231,15 +261,20 @@ int main(int argc, char** argv) {
             phi.clear();
             rp = fit_potential(phi, lap, p.labels, m1, m2, tol, 200, threads);
           },
-          3);
+          smoke ? 1 : 3);
+      if (!rp.converged) {
+        std::printf("FAIL: the Poisson peer did not converge (%d it, residual %.1e)\n", rp.iterations,
+                    rp.relative_residual);
+        ++failures;
+      }
       if (n == 1024) t42_1024[threads] = t42, cpu42_1024[threads] = t42t.cpu;
       char e42[64], e41[64], eg[64], ep[64];
       std::snprintf(e42, sizeof e42, "%.3f (%d/%d) r=%.1e", t42, r42.iterations, r42.linear_iterations, r42.residual);
       std::snprintf(e41, sizeof e41, "%.3f (%d)", t41, r41.iterations);
       std::snprintf(eg, sizeof eg, "%.2f (%d)%s", eig.seconds, eig.iterations, eig.capped ? " capped" : "");
       std::snprintf(ep, sizeof ep, "%.4f (%d)", tp, rp.iterations);
-      std::printf("%6d %3d | %-24s | %-20s | %-28s | %-18s | %8.1f %8.1f\n", n, threads, e42, e41, eg, ep,
-                  eig.seconds / t42, t42 / tp);
+      std::printf("%6d %3d | %-24s | %-20s | %-28s | %-18s | %9.1f %9.1f %8.1f\n", n, threads, e42, e41, eg, ep,
+                  eig.seconds / t41, eig.seconds / t42, t42 / tp);
       if (n == 2048 && t42_1024[threads] > 0)
         std::printf("           eq4.2 2048^2 / 1024^2 on %d thread(s): %.2f (CPU time: %.2f)\n", threads,
                     t42 / t42_1024[threads], t42t.cpu / cpu42_1024[threads]);
@@ -257,6 +292,7 @@ int main(int argc, char** argv) {
       Status st;
       const Timing t =
           timed([&] { st = estimate_surface(g, flats.cview(), lines.cview(), {}, params, threads); }, frame_runs);
+      check(st, "the frame (estimate_surface)");
       std::printf("frame %dx%d, fidelity %g, %d thread(s): %.3f s, cpu %.3f s  (%s; %d regions, %d strokes, %d T-junctions, %lld constrained px, "
                   "eq4.2 %d outer / %d linear it, residual %.1e%s, energy %.2f)\n",
                   flats.width(), flats.height(), double(frame_fidelity), threads, t.wall, t.cpu, st ? "ok" : st.message().c_str(), g.stats.regions,
@@ -265,7 +301,8 @@ int main(int argc, char** argv) {
                   g.stats.energy);
     }
   } else {
-    std::printf("frame: cannot read %s / %s\n", files[0].c_str(), files[1].c_str());
+    std::printf("FAIL: frame: cannot read %s / %s\n", files[0].c_str(), files[1].c_str());
+    ++failures;
   }
-  return 0;
+  return failures ? 1 : 0;
 }

@@ -6,6 +6,9 @@ and writes (the character and the plate in, 16 channels out, zip), in one run.
 
 Runs, interleaved (median of --runs each):
   oiiotool        reads both sequences, writes 16 float channels per frame
+  oiiotool half   the same, 16 half channels: the peer of celfx default,
+                  which writes half too (like with like: each celfx run is
+                  compared with the oiiotool run of its output type)
   celfx today     what celfx did before multi-plane: one render per output
                   layer, float outputs, each frame written before the next
                   renders (CELFX_HOST_NO_MULTIPLANE=1 CELFX_NO_WRITE_OVERLAP=1,
@@ -70,10 +73,14 @@ def main():
         celfx = [args.celfx, "--no-progress", "-v", "--threads", str(args.threads), p("char.####.exr"), "--frames",
                  f"1-{last}", "--fx", "org.celfx.ShadowCaster", "--clip", "Background=" + p("plate.####.exr"),
                  "--compression", "zip"]
+        def oiiotool(dtype):
+            return ([args.oiiotool, "--threads", str(args.threads), "--frames", f"1-{last}", p("char.#.exr"),
+                     p("plate.#.exr"), "--chappend", "--dup", "--chappend", "--chnames", CHANNELS, "-d", dtype,
+                     "--compression", "zip", "-o", p(f"oiio_{dtype}.#.exr")], env)
+
         runs = {
-            "oiiotool": ([args.oiiotool, "--threads", str(args.threads), "--frames", f"1-{last}", p("char.#.exr"),
-                          p("plate.#.exr"), "--chappend", "--dup", "--chappend", "--chnames", CHANNELS, "-d",
-                          "float", "--compression", "zip", "-o", p("oiio.#.exr")], env),
+            "oiiotool": oiiotool("float"),
+            "oiiotool half": oiiotool("half"),
             "celfx today": (celfx + ["--node-type", "float", "--keep-data-window", "-o", p("today.####.exr")], legacy),
             "celfx float": (celfx + ["--node-type", "float", "-o", p("float.####.exr")], env),
             "celfx default": (celfx + ["-o", p("default.####.exr")], env),
@@ -95,8 +102,9 @@ def main():
             if name in phases:
                 line += f"   ({phases[name]})"
             print(line)
-        for name in ("celfx today", "celfx float", "celfx default"):
-            print(f"  ratio {name} / oiiotool = {med[name] / med['oiiotool']:.2f}")
+        for name, peer in (("celfx today", "oiiotool"), ("celfx float", "oiiotool"),
+                           ("celfx default", "oiiotool half")):
+            print(f"  ratio {name} / {peer} = {med[name] / med[peer]:.2f}")
         print(f"  speed-up of celfx default over celfx today = {med['celfx today'] / med['celfx default']:.2f}x")
     return 0
 

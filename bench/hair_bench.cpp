@@ -18,6 +18,9 @@
 //       bytes (memcpy of a finished frame into each output, both layers).
 // Prints the median of several runs and the ratios the issue targets:
 // ABA <= 1 us per step at 20 links, dense / ABA >= 5 at 50 links, (e) < 2 s.
+// --smoke: every case once, one repetition, (e) on a 320x180 frame of 3
+// locks x 4 frames; no timing asserted; exits 1 when a timed call fails
+// (ctest bench_smoke.hair_bench, so the bench cannot rot).
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -41,6 +44,16 @@ using Vec2 = Eigen::Vector2d;
 namespace {
 
 volatile double g_sink = 0;
+bool g_smoke = false;
+std::atomic<int> g_failures{0};
+
+// A call the bench times (or sets up with) that fails fails the bench: its
+// time would be a failure's.
+void must(const Status& s, const char* what) {
+  if (s) return;
+  std::printf("FAIL: %s: %s\n", what, s.message().c_str());
+  ++g_failures;
+}
 
 // This thread's CPU time in ns: on a machine shared with other work the
 // wall clock would count the time the thread waited for a core.
@@ -52,6 +65,7 @@ double thread_cpu_ns() {
 
 // Median over `runs` of the CPU time of `reps` calls, per call, in ns.
 double median_ns(int runs, int reps, const std::function<void()>& f) {
+  if (g_smoke) runs = reps = 1;
   std::vector<double> t;
   for (int r = 0; r < runs; ++r) {
     const double a = thread_cpu_ns();
@@ -72,7 +86,7 @@ ChainCase chain_case(int n) {
   std::mt19937 rng(static_cast<uint32_t>(n));
   std::uniform_real_distribution<double> u(-1, 1);
   ChainCase c;
-  (void)linkage::make_cylinder_chain(c.chain, std::vector<double>(size_t(n), 12.0), 2.0, 1.0);
+  must(linkage::make_cylinder_chain(c.chain, std::vector<double>(size_t(n), 12.0), 2.0, 1.0), "make_cylinder_chain");
   c.q.resize(n);
   c.qd.resize(n);
   c.tau.resize(n);
@@ -155,7 +169,7 @@ NodeRun node_interval(const Image& a, const Image& b, int frames, int threads, i
   std::vector<Image> hair(size_t(threads), Image(frame, 4)), matte(size_t(threads), Image(frame, 4));
   const double t0 = wall_s(), c0 = process_cpu_ns();
   if (Status s = hair_inbetween::build_interval_plan(plan, a.cview(), b.cview(), 1, 1 + frames, p, cache); !s) {
-    std::printf("  plan failed: %s\n", s.message().c_str());
+    must(s, "build_interval_plan");
     return run;
   }
   const double t1 = wall_s();
@@ -174,7 +188,7 @@ NodeRun node_interval(const Image& a, const Image& b, int frames, int threads, i
         std::memcpy(h.view().pixel(frame.x1, frame.y1), (f == 0 ? a : b).cview().pixel(frame.x1, frame.y1),
                     size_t(frame.npixels()) * 4 * sizeof(float));
       } else {
-        (void)hair_inbetween::render_interval_frame(plan, f, h.view());
+        must(hair_inbetween::render_interval_frame(plan, f, h.view()), "render_interval_frame");
       }
       const float* s = h.cview().pixel(frame.x1, frame.y1);
       float* d = m.view().pixel(frame.x1, frame.y1);
@@ -214,11 +228,14 @@ NodeRun node_interval(const Image& a, const Image& b, int frames, int threads, i
 
 bool node_bench(int runs) {
   bool met = true;
-  std::printf("(e) node interval: 30 locks x 20 links, 24 frames, 1920x1080, 2 threads (wall time, median of %d)\n", runs);
-  const Image ka = strand_key(1920, 1080, 30, 300, 0.05, -0.1), kb = strand_key(1920, 1080, 30, 290, 0.5, 0.2);
+  const int w = g_smoke ? 320 : 1920, h = g_smoke ? 180 : 1080, locks = g_smoke ? 3 : 30, frames = g_smoke ? 4 : 24;
+  std::printf("(e) node interval: %d locks x 20 links, %d frames, %dx%d, 2 threads (wall time, median of %d)\n", locks,
+              frames, w, h, runs);
+  const double len = g_smoke ? 90 : 300;
+  const Image ka = strand_key(w, h, locks, len, 0.05, -0.1), kb = strand_key(w, h, locks, len - 10, 0.5, 0.2);
   for (int k : {1, 2}) {
     std::vector<NodeRun> rs;
-    for (int r = 0; r < runs; ++r) rs.push_back(node_interval(ka, kb, 24, 2, k));
+    for (int r = 0; r < runs; ++r) rs.push_back(node_interval(ka, kb, frames, 2, k));
     std::sort(rs.begin(), rs.end(), [](const NodeRun& x, const NodeRun& y) { return x.plan_s + x.frames_s < y.plan_s + y.frames_s; });
     const NodeRun& m = rs[rs.size() / 2];
     const double total = m.plan_s + m.frames_s;
@@ -237,6 +254,7 @@ bool node_bench(int runs) {
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::strcmp(argv[1], "--node") == 0) return node_bench(argc > 2 ? std::atoi(argv[2]) : 3) ? 0 : 1;
+  g_smoke = argc > 1 && std::strcmp(argv[1], "--smoke") == 0;
   std::printf("HairInbetween core benchmark (median of 7 runs, thread CPU time)\n\n");
   std::printf("(a) forward dynamics per step: kinematics (shared), ABA alone, kinematics + ABA,\n");
   std::printf("    kinematics + dense (CRBA + RNEA + LDLT)\n");
@@ -280,7 +298,7 @@ int main(int argc, char** argv) {
     linkage::LinkageSimulator sim;
     Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
     q0(0) = -1.5;
-    (void)sim.reset(std::vector<double>(size_t(n), 12.0), q0, q0, p);
+    must(sim.reset(std::vector<double>(size_t(n), 12.0), q0, q0, p), "LinkageSimulator::reset");
     const double ns = median_ns(7, 100000 / n, [&] { sim.step(); });
     std::printf("%6d links %10.0f ns/step\n", n, ns);
   }
@@ -293,9 +311,9 @@ int main(int argc, char** argv) {
   deform::LockMesh mesh;
   deform::LockMeshParams mp;
   mp.spacing = 2.4;
-  (void)deform::build_lock_mesh(mesh, contour, joints, mp);
+  must(deform::build_lock_mesh(mesh, contour, joints, mp), "build_lock_mesh");
   deform::ArapDeformer arap;
-  (void)arap.init(mesh);
+  must(arap.init(mesh), "ArapDeformer::init");
   std::vector<Vec2> moved;
   for (size_t k = 0; k < joints.size(); ++k) {
     const double a = 1.2 * double(k) / 8;
@@ -303,13 +321,13 @@ int main(int argc, char** argv) {
   }
   std::vector<Vec2> out;
   const double solve = median_ns(7, 5, [&] {
-    (void)arap.deform(out, moved);
+    must(arap.deform(out, moved), "ArapDeformer::deform");
     g_sink = g_sink + out[0].x();
   });
   const double refactor = median_ns(7, 3, [&] {
     deform::ArapDeformer fresh;
-    (void)fresh.init(mesh);
-    (void)fresh.deform(out, moved);
+    must(fresh.init(mesh), "ArapDeformer::init");
+    must(fresh.deform(out, moved), "ArapDeformer::deform");
     g_sink = g_sink + out[0].x();
   });
   std::printf("%zu vertices, %zu triangles, 8 iterations\n", mesh.vertices.size(), mesh.triangles.size());
@@ -326,16 +344,17 @@ int main(int argc, char** argv) {
   ip.sim.wind.gust_amplitude = 0.4;
   const double interval = median_ns(7, 3, [&] {
     hair::IntervalResult r;
-    (void)hair::simulate_interval(r, keys, ip);
+    must(hair::simulate_interval(r, keys, ip), "simulate_interval");
     g_sink = g_sink + r.joints.back().back().x();
   });
   std::printf("  %.3f ms per interval (%ld steps)\n", interval * 1e-6, long(std::llround(1.0 / ip.sim.step)));
 
   std::printf("\n");
-  const bool node_met = node_bench(3);
+  const bool node_met = node_bench(g_smoke ? 1 : 3);
   std::printf("\nTargets: kinematics + ABA at 20 links %.0f ns (<= 1000: %s); dense/ABA at 50 links %.1f (>= 5: %s)\n",
               aba20,
               aba20 <= 1000 ? "met" : "MISSED", ratio50, ratio50 >= 5 ? "met" : "MISSED");
   std::printf("         node interval (e) at featureOversample 1 < 2 s: %s\n", node_met ? "met" : "MISSED");
-  return 0;
+  if (g_failures) std::printf("FAIL: %d timed call(s) failed\n", g_failures.load());
+  return g_failures ? 1 : 0;
 }
