@@ -11,6 +11,7 @@ checks them on every run, --update included:
                                                  # again with these values set
                                                  # (written under {out}/nolag/);
                                                  # "--scale" drops an option,
+                                                 # "--scale=0.25" sets one,
                                                  # "--no-clip=Objects" a clip
   "checks": [
     {"what": "eq. 4.3: the peak opacity is Iv (1 - d)",
@@ -284,6 +285,13 @@ def variant_args(case_args, values):
                 if lst[i - 1] == "--clip" and lst[i].startswith(name + "="):
                     del lst[i - 1:i + 1]
     removed = [v for v in removed if not v.startswith("--no-clip=")]
+    for v in [v for v in removed if "=" in v]:  # "--scale=0.25": the option set (replaced or added)
+        opt, value = v.split("=", 1)
+        for lst in (head, tail):
+            if opt in lst:
+                del lst[lst.index(opt):lst.index(opt) + 2]
+        head[len(head) - 2:len(head) - 2] = [opt, value]  # before the last "--fx NAME"
+    removed = [v for v in removed if "=" not in v]
     for opt in removed:
         for lst in (head, tail):
             if opt in lst:

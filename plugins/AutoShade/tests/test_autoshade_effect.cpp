@@ -75,11 +75,14 @@ struct Fixture {
   EffectDesc desc = describe();
   ParamValues params = defaults(desc);
   FakeInputs inputs;
-  Fixture() {
+  // The glue is under test, not the model: the harmonic model (eq. 4.1)
+  // solves many times faster (these tests solve eight times, under ASan
+  // too); `default_model` keeps the node's default (eq. 4.2), whose nested
+  // solves are the ones a data race would break.
+  explicit Fixture(bool default_model = false) {
     inputs.clips[kSource] = load("tjunction_flats.png");
     inputs.clips[kLines] = load("tjunction_lines.png");
-    // The glue is under test, not the model: the harmonic model (eq. 4.1)
-    // solves many times faster (these tests solve eight times, under ASan too).
+    if (default_model) return;
     ParamValues::Value h1;
     h1.v = {double(kModelHarmonic), 0, 0, 0};
     params.set(kModel, h1);
@@ -133,8 +136,7 @@ TEST(AutoShadeEffect, RegionActionsReadBoundsOnly) {
   EXPECT_EQ(f.inputs.fetches.load(), 0) << "only render may fetch";
 }
 
-TEST(AutoShadeEffect, ConcurrentTilesGiveTheFramesPixels) {
-  Fixture f;
+void concurrent_tiles_give_the_frames_pixels(const Fixture& f) {
   auto reference_fx = make_effect();
   const auto reference = render_all(*reference_fx, f, 1);
   const Image& n = reference.at(kNormalsLayer);
@@ -171,6 +173,14 @@ TEST(AutoShadeEffect, ConcurrentTilesGiveTheFramesPixels) {
   for (auto& th : threads) th.join();
   EXPECT_EQ(errors.load(), 0);
   EXPECT_EQ(mismatches.load(), 0) << "tiles on any thread count equal the whole frame on one";
+}
+
+TEST(AutoShadeEffect, ConcurrentTilesGiveTheFramesPixels) { concurrent_tiles_give_the_frames_pixels(Fixture()); }
+
+TEST(AutoShadeEffect, ConcurrentTilesGiveTheFramesPixelsWithTheDefaultModel) {
+  const Fixture f(true);
+  ASSERT_EQ(int(f.params.at(kModel).v[0]), int(kModelDivergenceFree)) << "the node's default model is eq. 4.2";
+  concurrent_tiles_give_the_frames_pixels(f);
 }
 
 TEST(AutoShadeEffect, AbortThrowsAndLeavesNothingStale) {
