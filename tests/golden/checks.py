@@ -78,10 +78,9 @@ class Images:
         self.out_dir, self.data_dir, self.case_dir = out_dir, data_dir, case_dir
         self.cache = {}
 
-    def load(self, path, channel):
-        key = (path, channel)
-        if key in self.cache:
-            return self.cache[key]
+    @staticmethod
+    def data_window(path, channel):
+        """(spec, the channel over the file's data window as a 2D array)."""
         inp = oiio.ImageInput.open(path)
         if inp is None:
             raise RuntimeError(f"cannot open {path}: {oiio.geterror()}")
@@ -93,8 +92,14 @@ class Images:
         c = names.index(channel)
         pixels = inp.read_image(c, c + 1, oiio.FLOAT)
         inp.close()
+        return spec, np.asarray(pixels, dtype=np.float64).reshape(spec.height, spec.width)
+
+    def load(self, path, channel):
+        key = (path, channel)
+        if key in self.cache:
+            return self.cache[key]
+        spec, px = self.data_window(path, channel)
         a = np.zeros((spec.full_height, spec.full_width), dtype=np.float64)
-        px = np.asarray(pixels, dtype=np.float64).reshape(spec.height, spec.width)
         y0, x0 = spec.y - spec.full_y, spec.x - spec.full_x
         ys = slice(max(0, y0), min(spec.full_height, y0 + spec.height))
         xs = slice(max(0, x0), min(spec.full_width, x0 + spec.width))
@@ -103,17 +108,7 @@ class Images:
         return a
 
     def total(self, path, channel):
-        inp = oiio.ImageInput.open(path)
-        if inp is None:
-            raise RuntimeError(f"cannot open {path}: {oiio.geterror()}")
-        names = list(inp.spec().channelnames)
-        if channel not in names:
-            inp.close()
-            raise RuntimeError(f"{path} has no channel {channel} (has {', '.join(names)})")
-        c = names.index(channel)
-        px = inp.read_image(c, c + 1, oiio.FLOAT)
-        inp.close()
-        return float(np.asarray(px, dtype=np.float64).sum())
+        return float(self.data_window(path, channel)[1].sum())
 
     def out(self, name, channel):
         return self.load(os.path.join(self.out_dir, name), channel)

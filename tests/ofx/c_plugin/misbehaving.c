@@ -57,22 +57,31 @@ static OfxStatus fetch_suites(void) {
   return gProp && gEffect && gParam && gMessage ? kOfxStatOK : kOfxStatErrMissingHostFeature;
 }
 
-static int behaviour(OfxImageEffectHandle effect) {
+/* The value of the choice parameter `name`; `fallback` without one. */
+static int choice_value(OfxImageEffectHandle effect, const char* name, int fallback) {
   OfxParamSetHandle params;
   OfxParamHandle p;
-  int v = 0;
+  int v = fallback;
   gEffect->getParamSet(effect, &params);
-  if (gParam->paramGetHandle(params, "behaviour", &p, NULL) != kOfxStatOK) return kFail;
+  if (gParam->paramGetHandle(params, name, &p, NULL) != kOfxStatOK) return fallback;
   gParam->paramGetValue(p, &v);
   return v;
 }
 
-static OfxStatus misbehaving_describe(OfxImageEffectHandle effect) {
+static int behaviour(OfxImageEffectHandle effect) { return choice_value(effect, "behaviour", kFail); }
+
+/* A float Filter labelled `label`: its effect properties. */
+static OfxPropertySetHandle describe_filter(OfxImageEffectHandle effect, const char* label) {
   OfxPropertySetHandle props;
   gEffect->getPropertySet(effect, &props);
-  gProp->propSetString(props, kOfxPropLabel, 0, "Misbehaving");
+  gProp->propSetString(props, kOfxPropLabel, 0, label);
   gProp->propSetString(props, kOfxImageEffectPropSupportedContexts, 0, kOfxImageEffectContextFilter);
   gProp->propSetString(props, kOfxImageEffectPropSupportedPixelDepths, 0, kOfxBitDepthFloat);
+  return props;
+}
+
+static OfxStatus misbehaving_describe(OfxImageEffectHandle effect) {
+  OfxPropertySetHandle props = describe_filter(effect, "Misbehaving");
   /* Bad plugins ignore these statuses; the host must survive both. */
   gProp->propSetInt(props, "OfxImageEffectPropSupportsTile", 0, 1);             /* misspelled */
   gProp->propSetString(props, kOfxImageEffectPropSupportsMultiResolution, 0, "yes"); /* wrong type */
@@ -143,22 +152,10 @@ static OfxStatus misbehaving_main(const char* action, const void* handle, OfxPro
 enum { kCopy = 0, kFetchInRoD = 1, kFetchInRoI = 2, kFetchInPrefs = 3, kReadOutside = 4, kWriteOutside = 5,
        kLeaveHalf = 6, kTiles = 7 };
 
-static int probe_mode(OfxImageEffectHandle effect) {
-  OfxParamSetHandle params;
-  OfxParamHandle p;
-  int v = 0;
-  gEffect->getParamSet(effect, &params);
-  if (gParam->paramGetHandle(params, "mode", &p, NULL) != kOfxStatOK) return kCopy;
-  gParam->paramGetValue(p, &v);
-  return v;
-}
+static int probe_mode(OfxImageEffectHandle effect) { return choice_value(effect, "mode", kCopy); }
 
 static OfxStatus probe_describe(OfxImageEffectHandle effect) {
-  OfxPropertySetHandle props;
-  gEffect->getPropertySet(effect, &props);
-  gProp->propSetString(props, kOfxPropLabel, 0, "StrictProbe");
-  gProp->propSetString(props, kOfxImageEffectPropSupportedContexts, 0, kOfxImageEffectContextFilter);
-  gProp->propSetString(props, kOfxImageEffectPropSupportedPixelDepths, 0, kOfxBitDepthFloat);
+  OfxPropertySetHandle props = describe_filter(effect, "StrictProbe");
   gProp->propSetInt(props, kOfxImageEffectPropSupportsTiles, 0, 1);
   gProp->propSetString(props, kOfxImageEffectPluginRenderThreadSafety, 0, kOfxImageEffectRenderFullySafe);
   return kOfxStatOK;

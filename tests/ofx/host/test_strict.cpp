@@ -32,19 +32,24 @@ std::string host_text(const Instance& inst) {
   return s;
 }
 
+// Renders `mode` over `window` in strict mode; the failure's message must
+// name `action`, `clip` and `what`.
+void expect_strict_failure(Mode mode, const Roi& window, const std::string& action, const std::string& clip,
+                           const std::string& what) {
+  auto inst = probe(mode, true);
+  Image out(kFrame, 4);
+  auto r = inst->render(0, 1.0, window, out.view());
+  ASSERT_FALSE(r) << "strict mode let mode " << mode << " through";
+  const std::string& m = r.status().message();
+  for (const std::string& word : {action, clip, what}) EXPECT_TRUE(contains(m, word)) << m;
+}
+
 TEST(StrictHost, AFetchOutsideRenderFailsNamingTheActionAndTheClip) {
   for (auto [mode, action] : {std::pair{kFetchInRoD, "OfxImageEffectActionGetRegionOfDefinition"},
                               std::pair{kFetchInRoI, "OfxImageEffectActionGetRegionsOfInterest"},
                               std::pair{kFetchInPrefs, "OfxImageEffectActionGetClipPreferences"}}) {
     SCOPED_TRACE(action);
-    auto inst = probe(mode, true);
-    Image out(kFrame, 4);
-    auto r = inst->render(0, 1.0, kFrame, out.view());
-    ASSERT_FALSE(r) << "strict mode let a fetch in " << action << " through";
-    const std::string& m = r.status().message();
-    EXPECT_TRUE(contains(m, action)) << m;
-    EXPECT_TRUE(contains(m, "clip 'Source'")) << m;
-    EXPECT_TRUE(contains(m, "only the render action may fetch images")) << m;
+    expect_strict_failure(mode, kFrame, action, "clip 'Source'", "only the render action may fetch images");
   }
 }
 
@@ -62,16 +67,8 @@ TEST(StrictHost, PermissiveModeHandsTheImageOverOutsideRender) {
 
 TEST(StrictHost, AReadOutsideTheDeclaredRoIFailsNamingTheClip) {
   const Roi win(10, 6, 20, 14);
-  {
-    auto inst = probe(kReadOutside, true);
-    Image out(kFrame, 4);
-    auto r = inst->render(0, 1.0, win, out.view());
-    ASSERT_FALSE(r) << "strict mode let a read outside the declared RoI through";
-    const std::string& m = r.status().message();
-    EXPECT_TRUE(contains(m, "OfxImageEffectActionRender")) << m;
-    EXPECT_TRUE(contains(m, "clip 'Source'")) << m;
-    EXPECT_TRUE(contains(m, "outside the region of interest it declared")) << m;
-  }
+  expect_strict_failure(kReadOutside, win, "OfxImageEffectActionRender", "clip 'Source'",
+                        "outside the region of interest it declared");
   {  // permissive: the region asked for, as asked (the copy is the source)
     auto inst = probe(kReadOutside, false);
     Image out(kFrame, 4);
@@ -82,31 +79,17 @@ TEST(StrictHost, AReadOutsideTheDeclaredRoIFailsNamingTheClip) {
 }
 
 TEST(StrictHost, AWriteOutsideTheRenderWindowFailsNamingTheClip) {
-  auto inst = probe(kWriteOutside, true);
-  Image out(kFrame, 4);
-  auto r = inst->render(0, 1.0, kFrame, out.view());
-  ASSERT_FALSE(r) << "strict mode let a write outside the render window through";
-  const std::string& m = r.status().message();
-  EXPECT_TRUE(contains(m, "OfxImageEffectActionRender")) << m;
-  EXPECT_TRUE(contains(m, "clip Output")) << m;
-  EXPECT_TRUE(contains(m, "outside its render window")) << m;
+  expect_strict_failure(kWriteOutside, kFrame, "OfxImageEffectActionRender", "clip Output", "outside its render window");
   // Permissive: the whole output image is the plugin's to write.
+  Image out(kFrame, 4);
   auto loose = probe(kWriteOutside, false);
   ASSERT_TRUE(loose->render(0, 1.0, kFrame, out.view()));
   EXPECT_LT(max_diff(out.cview(), pattern(kFrame, 4)->cview(), kFrame), 1e-7);
 }
 
 TEST(StrictHost, AHoleInTheRenderWindowFailsNamingTheClip) {
-  {
-    auto inst = probe(kLeaveHalf, true);
-    Image out(kFrame, 4);
-    auto r = inst->render(0, 1.0, kFrame, out.view());
-    ASSERT_FALSE(r) << "strict mode let unwritten pixels through";
-    const std::string& m = r.status().message();
-    EXPECT_TRUE(contains(m, "OfxImageEffectActionRender")) << m;
-    EXPECT_TRUE(contains(m, "clip Output")) << m;
-    EXPECT_TRUE(contains(m, "unwritten in its render window")) << m;
-  }
+  expect_strict_failure(kLeaveHalf, kFrame, "OfxImageEffectActionRender", "clip Output",
+                        "unwritten in its render window");
   {  // permissive, with the output check on: it renders, and counts the hole
     auto inst = probe(kLeaveHalf, false);
     inst->set_check_output(true);
