@@ -44,6 +44,11 @@ expression sees:
                          json_of / svg_paths give them) and the centres of
                          the mask's boundary pixels
   np                     numpy
+  centroid, argmax_xy, iou, box_down, erode, angle_deg, neighbour_angle_deg,
+  ray_profiles, local_maxima, srgb_to_linear, canonical_xy, spot_angle_deg,
+  ramp_bilinear, smoothstep
+                         surfaces and shading (AutoShade): see their block
+                         at the end of this file
 """
 import json
 import os
@@ -166,6 +171,7 @@ def namespace(images, node_dir):
         "json_of": lambda name: json.load(open(os.path.join(images.out_dir, name))),
         "svg_paths": lambda name: svg_paths(os.path.join(images.out_dir, name)),
         "outline_distance": outline_distance,
+        **SURFACE_HELPERS,
     }
 
 
@@ -228,6 +234,170 @@ def variant_args(case_args, values):
                 takes_value = opt in ("--scale", "--threads", "-d", "--compression")
                 del lst[i:i + (2 if takes_value else 1)]
     return head + kept + [v for v in values if not v.startswith("-")] + tail
+
+
+# --- Surfaces and shading (AutoShade's facts) ---------------------------------
+# Arrays are display-window rows (row 0 at the top) as img() gives them; a
+# point is (x, y) with x the column and y the row, pixel centres at +0.5 in
+# neither (the index itself), except where a function says "canonical":
+# celfx's pixel frame, x right, y up, pixel centres at (col + 0.5, H - row - 0.5).
+
+def centroid(a):
+    """(x, y) of the a-weighted mean column and row."""
+    w = float(a.sum())
+    ys, xs = np.indices(a.shape)
+    return (float((a * xs).sum() / w), float((a * ys).sum() / w)) if w > 0 else (float("nan"), float("nan"))
+
+
+def argmax_xy(a):
+    """(x, y) of a's largest value (the first in row order)."""
+    y, x = np.unravel_index(int(np.argmax(a)), a.shape)
+    return float(x), float(y)
+
+
+def iou(a, b, inside=None):
+    """Intersection over union of two boolean masks (within `inside` when given)."""
+    a, b = np.asarray(a, bool), np.asarray(b, bool)
+    if inside is not None:
+        a, b = a & inside, b & inside
+    u = (a | b).sum()
+    return float((a & b).sum() / u) if u else 1.0
+
+
+def box_down(a, f=2):
+    """a box-averaged over f x f cells (the size a render at scale 1/f has)."""
+    h, w = a.shape[0] // f * f, a.shape[1] // f * f
+    return a[:h, :w].reshape(h // f, f, w // f, f).mean(axis=(1, 3))
+
+
+def erode(mask, r):
+    """A boolean mask shrunk by r pixels (a square): the pixels r away from its edge."""
+    return ~grow(~np.asarray(mask, bool), r)
+
+
+def angle_deg(ax, ay, az, bx, by, bz):
+    """Per pixel, the angle in degrees between the vectors (ax, ay, az) and (bx, by, bz)."""
+    dot = ax * bx + ay * by + az * bz
+    la = np.sqrt(ax * ax + ay * ay + az * az)
+    lb = np.sqrt(bx * bx + by * by + bz * bz)
+    return np.degrees(np.arccos(np.clip(dot / np.maximum(la * lb, 1e-12), -1, 1)))
+
+
+def neighbour_angle_deg(nx, ny, nz, mask):
+    """Per pixel of mask, the largest angle (degrees) between its normal and
+    that of a 4-neighbour also in mask (0 where it has none)."""
+    out = np.zeros(mask.shape)
+    for dy, dx in ((0, 1), (1, 0)):
+        h, w = mask.shape
+        a = (slice(0, h - dy), slice(0, w - dx))
+        b = (slice(dy, h), slice(dx, w))
+        both = mask[a] & mask[b]
+        ang = np.where(both, angle_deg(nx[a], ny[a], nz[a], nx[b], ny[b], nz[b]), 0.0)
+        out[a] = np.maximum(out[a], ang)
+        out[b] = np.maximum(out[b], ang)
+    return out
+
+
+def ray_profiles(a, cx, cy, mask, n=16, step=1.0):
+    """Values of a sampled (nearest pixel) along n rays from (cx, cy), every
+    `step` pixels, each until it leaves mask: a 1D object array of n 1D arrays."""
+    out = []
+    for k in range(n):
+        t = 2 * np.pi * k / n
+        vals, r = [], 0.0
+        while True:
+            x, y = int(round(cx + r * np.cos(t))), int(round(cy + r * np.sin(t)))
+            if not (0 <= y < a.shape[0] and 0 <= x < a.shape[1]) or not mask[y, x]:
+                break
+            vals.append(float(a[y, x]))
+            r += step
+        out.append(np.array(vals))
+    rays = np.empty(n, dtype=object)
+    rays[:] = out
+    return rays
+
+
+def local_maxima(a, mask, r=3, floor=0.0):
+    """(x, y) of the pixels of mask that hold the largest value of a within r
+    pixels (a square, inside mask) and exceed `floor`; a plateau counts once
+    per 8-connected piece."""
+    m = np.where(mask, a, -np.inf)
+    best = m.copy()
+    h, w = a.shape
+    for dy in range(-r, r + 1):
+        for dx in range(-r, r + 1):
+            src = m[max(0, -dy):h - max(0, dy), max(0, -dx):w - max(0, dx)]
+            dst = best[max(0, dy):h - max(0, -dy), max(0, dx):w - max(0, -dx)]
+            np.maximum(dst, src, out=dst)
+    peak = mask & (m >= best) & (a > floor)
+    seen, out = np.zeros_like(peak), []
+    for y, x in zip(*np.nonzero(peak)):
+        if seen[y, x]:
+            continue
+        stack, px = [(y, x)], []
+        seen[y, x] = True
+        while stack:
+            cy, cx = stack.pop()
+            px.append((cx, cy))
+            for yy in range(cy - 1, cy + 2):
+                for xx in range(cx - 1, cx + 2):
+                    if 0 <= yy < h and 0 <= xx < w and peak[yy, xx] and not seen[yy, xx]:
+                        seen[yy, xx] = True
+                        stack.append((yy, xx))
+        out.append(tuple(np.mean(px, axis=0)))
+    return out
+
+
+def srgb_to_linear(v):
+    """The sRGB transfer function undone (the PNG inputs' encoding)."""
+    v = np.asarray(v, dtype=np.float64)
+    return np.where(v <= 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4)
+
+
+def canonical_xy(shape):
+    """(x, y) arrays of the canonical pixel centres of an array of `shape`."""
+    rows, cols = np.indices(shape)
+    return cols + 0.5, shape[0] - rows - 0.5
+
+
+def spot_angle_deg(shape, position, target):
+    """Per pixel, the angle (degrees) at a spot light at `position` (canonical
+    x, y, z) between its axis toward `target` and the pixel's centre on the
+    picture plane (z = 0): the cone of thesis section 4.1.42."""
+    x, y = canonical_xy(shape)
+    px, py, pz = position
+    tx, ty, tz = target
+    return angle_deg(tx - px + 0 * x, ty - py + 0 * x, tz - pz + 0 * x, x - px, y - py, -pz + 0 * x)
+
+
+def ramp_bilinear(tex, s, t):
+    """A toon texture looked up as thesis section 4.1.41 indexes it: tex is
+    (rows bottom-up, columns, channels); u = (s + 1) / 2 across, v = t up,
+    bilinear between texel centres, clamped at the edges."""
+    h, w = tex.shape[:2]
+    u = np.clip((np.asarray(s) + 1) / 2, 0, 1) * w - 0.5
+    v = np.clip(np.asarray(t), 0, 1) * h - 0.5
+    x0, y0 = np.floor(u).astype(int), np.floor(v).astype(int)
+    fx, fy = (u - x0)[..., None], (v - y0)[..., None]
+
+    def texel(x, y):
+        return tex[np.clip(y, 0, h - 1), np.clip(x, 0, w - 1)]
+
+    return ((texel(x0, y0) * (1 - fx) + texel(x0 + 1, y0) * fx) * (1 - fy) +
+            (texel(x0, y0 + 1) * (1 - fx) + texel(x0 + 1, y0 + 1) * fx) * fy)
+
+
+def smoothstep(e0, e1, x):
+    t = np.clip((np.asarray(x, dtype=np.float64) - e0) / (e1 - e0), 0, 1)
+    return t * t * (3 - 2 * t)
+
+
+SURFACE_HELPERS = {
+    "centroid": centroid, "argmax_xy": argmax_xy, "iou": iou, "box_down": box_down, "erode": erode,
+    "angle_deg": angle_deg, "neighbour_angle_deg": neighbour_angle_deg, "ray_profiles": ray_profiles,
+    "local_maxima": local_maxima, "srgb_to_linear": srgb_to_linear, "canonical_xy": canonical_xy,
+    "spot_angle_deg": spot_angle_deg, "ramp_bilinear": ramp_bilinear, "smoothstep": smoothstep,
+}
 
 
 if __name__ == "__main__":  # pragma: no cover
