@@ -46,7 +46,9 @@ expression sees:
                          averages what it has)
 
 Every helper that measures a mask (foot, top, rows, cols, centroid_x,
-median_x, grow, outline_distance) raises on an empty one, so the check fails
+median_x, grow, outline_distance, and centroid, iou, erode,
+neighbour_angle_deg, ray_profiles, local_maxima below) raises on an empty
+one, so the check fails
 with that reason: a clause about a shape that is not there never holds by
 default (a foot of -1 is "above" everything). Say "no shadow" with
 img(...).max() == 0 instead.
@@ -311,8 +313,10 @@ def variant_args(case_args, values):
 def centroid(a):
     """(x, y) of the a-weighted mean column and row."""
     w = float(a.sum())
+    if not w > 0:
+        raise EmptyMask(f"centroid: total weight {w} <= 0")
     ys, xs = np.indices(a.shape)
-    return (float((a * xs).sum() / w), float((a * ys).sum() / w)) if w > 0 else (float("nan"), float("nan"))
+    return float((a * xs).sum() / w), float((a * ys).sum() / w)
 
 
 def argmax_xy(a):
@@ -327,18 +331,20 @@ def iou(a, b, inside=None):
     if inside is not None:
         a, b = a & inside, b & inside
     u = (a | b).sum()
-    return float((a & b).sum() / u) if u else 1.0
+    if not u:
+        raise EmptyMask("iou: both masks empty")
+    return float((a & b).sum() / u)
 
 
 def box_down(a, f=2):
-    """a box-averaged over f x f cells (the size a render at scale 1/f has)."""
-    h, w = a.shape[0] // f * f, a.shape[1] // f * f
-    return a[:h, :w].reshape(h // f, f, w // f, f).mean(axis=(1, 3))
+    """a box-averaged over f x f cells (the size a render at scale 1/f has): box()."""
+    return box(a, f)
 
 
 def erode(mask, r):
     """A boolean mask shrunk by r pixels (a square): the pixels r away from its edge."""
-    return ~grow(~np.asarray(mask, bool), r)
+    m = nonempty(np.asarray(mask, bool), "erode")
+    return m.copy() if m.all() else ~grow(~m, r)
 
 
 def angle_deg(ax, ay, az, bx, by, bz):
@@ -352,6 +358,7 @@ def angle_deg(ax, ay, az, bx, by, bz):
 def neighbour_angle_deg(nx, ny, nz, mask):
     """Per pixel of mask, the largest angle (degrees) between its normal and
     that of a 4-neighbour also in mask (0 where it has none)."""
+    nonempty(mask, "neighbour_angle_deg")
     out = np.zeros(mask.shape)
     for dy, dx in ((0, 1), (1, 0)):
         h, w = mask.shape
@@ -367,6 +374,7 @@ def neighbour_angle_deg(nx, ny, nz, mask):
 def ray_profiles(a, cx, cy, mask, n=16, step=1.0):
     """Values of a sampled (nearest pixel) along n rays from (cx, cy), every
     `step` pixels, each until it leaves mask: a 1D object array of n 1D arrays."""
+    nonempty(mask, "ray_profiles")
     out = []
     for k in range(n):
         t = 2 * np.pi * k / n
@@ -387,6 +395,7 @@ def local_maxima(a, mask, r=3, floor=0.0):
     """(x, y) of the pixels of mask that hold the largest value of a within r
     pixels (a square, inside mask) and exceed `floor`; a plateau counts once
     per 8-connected piece."""
+    nonempty(mask, "local_maxima")
     m = np.where(mask, a, -np.inf)
     best = m.copy()
     h, w = a.shape
