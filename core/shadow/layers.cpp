@@ -2,7 +2,6 @@
 #include "core/shadow/layers.h"
 
 #include <algorithm>
-#include <cstdint>
 
 #include "core/shadow/bilinear.h"
 
@@ -28,19 +27,6 @@ struct RowSpan {
   const float* at(int x) const { return p + std::ptrdiff_t(x - xa) * 4; }
 };
 
-#if defined(__SSE2__)
-struct OutRow {
-  float* p = nullptr;
-  bool stream = false;  // 16-byte aligned: every RGBA float pixel is
-  explicit OutRow(float* ptr) : p(ptr), stream(ptr && reinterpret_cast<std::uintptr_t>(ptr) % 16 == 0) {}
-  void put(int i, __m128 v) const {
-    if (stream)
-      _mm_stream_ps(p + std::ptrdiff_t(i) * 4, v);
-    else
-      _mm_storeu_ps(p + std::ptrdiff_t(i) * 4, v);
-  }
-};
-#endif
 
 }  // namespace
 
@@ -57,21 +43,26 @@ void write_layers(const ShadowCasterOutputs& dst, ConstImageView character, Cons
     float* co = dst.character.valid() ? dst.character.pixel(x1, y) : nullptr;
     float* cp = dst.comp.valid() ? dst.comp.pixel(x1, y) : nullptr;
 #if defined(__SSE2__)
-    const OutRow s_out(so), c_out(co), p_out(cp);
+    // Ordinary stores, not streaming ones: _mm_stream_ps of one pixel into
+    // each of three outputs in turn leaves write-combining lines partly
+    // filled, and on the AMD EPYC guest we measure on (bench/
+    // shadow_caster_bench) that made this pass 35x slower than plain stores
+    // at 4K (1.6-2.6 s a frame against ~80 ms; issue 20's profile: 88% of
+    // the frame in this loop).
     const __m128 cv = _mm_set_ps(1.0f, colour[2], colour[1], colour[0]), one = _mm_set1_ps(1.0f);
     for (int x = x1; x < x2; ++x) {
       const int i = x - x1;
       const float a = (x >= ma && x < mz) ? opacity * clean_unit(m[x - mb.x1]) : 0.0f;
       const __m128 va = _mm_set1_ps(a);
       const __m128 s = _mm_mul_ps(cv, va);
-      if (so) s_out.put(i, s);
+      if (so) _mm_storeu_ps(so + std::ptrdiff_t(i) * 4, s);
       const __m128 c = ch.has(x) ? _mm_loadu_ps(ch.at(x)) : _mm_setzero_ps();
-      if (co) c_out.put(i, c);
+      if (co) _mm_storeu_ps(co + std::ptrdiff_t(i) * 4, c);
       if (!cp) continue;
       const __m128 b = bg.has(x) ? _mm_loadu_ps(bg.at(x)) : _mm_setzero_ps();
       const __m128 sb = _mm_add_ps(s, _mm_mul_ps(_mm_sub_ps(one, va), b));
       const __m128 ca = _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 3, 3));
-      p_out.put(i, _mm_add_ps(c, _mm_mul_ps(_mm_sub_ps(one, ca), sb)));
+      _mm_storeu_ps(cp + std::ptrdiff_t(i) * 4, _mm_add_ps(c, _mm_mul_ps(_mm_sub_ps(one, ca), sb)));
     }
 #else
     static const float kZero[4] = {0, 0, 0, 0};
@@ -89,9 +80,6 @@ void write_layers(const ShadowCasterOutputs& dst, ConstImageView character, Cons
     }
 #endif
   }
-#if defined(__SSE2__)
-  _mm_sfence();
-#endif
 }
 
 }  // namespace celfx::shadow::detail

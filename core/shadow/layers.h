@@ -3,8 +3,8 @@
 // Internal to render_shadow_caster: the one pass that writes the three
 // layers of shadow_caster.h from the finished matte. Memory-bound (it
 // reads the character and background and writes up to three RGBA frames),
-// so it reads each input once and writes with streaming stores where the
-// rows allow.
+// so it reads each input once and writes each output once, with ordinary
+// stores (layers.cpp says why not streaming ones).
 
 #include <array>
 
