@@ -1,8 +1,17 @@
 # Benchmarks run on demand, never as tests: `cmake --build build --target bench`.
+# Each bench binary's `--smoke` runs every case once on a tiny input and
+# checks the results, no timing: a ctest bench_smoke.<name> (seconds), so
+# those binaries are built with the tree.
+if(CELFX_BUILD_TESTS)
+  enable_testing()
+endif()
 if(TARGET celfx_shadow)
-  add_executable(shadow_caster_bench EXCLUDE_FROM_ALL shadow_caster_bench.cpp)
+  add_executable(shadow_caster_bench shadow_caster_bench.cpp)
   celfx_warnings(shadow_caster_bench)
   target_link_libraries(shadow_caster_bench PRIVATE celfx_shadow ${OpenCV_LIBS})
+  if(CELFX_BUILD_TESTS)
+    add_test(NAME bench_smoke.shadow_caster_bench COMMAND shadow_caster_bench --smoke)
+  endif()
 endif()
 if(TARGET celfx_autoshade)
   add_executable(autoshade_bench EXCLUDE_FROM_ALL autoshade_bench.cpp)
