@@ -482,7 +482,11 @@ Status Pipeline::render_node(Stack& out, Node& node, double time) {
       const Roi covered = nonzero_bounds(image.cview());
       const Roi in_frame = roi_intersection(image.bounds(), out.display_window);
       const Roi& b = in_frame.empty() ? image.bounds() : in_frame;
-      image.crop(covered.empty() ? Roi(b.x1, b.y1, b.x1 + 1, b.y1 + 1) : covered);
+      const Roi keep = covered.empty() ? Roi(b.x1, b.y1, b.x1 + 1, b.y1 + 1) : covered;
+      // A copy of what is kept, not Image::crop: that moves rows down in
+      // place and keeps the whole allocation, so a shadow layer cropped from
+      // a region of definition four frames large still held four frames.
+      if (keep != image.bounds()) image = image_copy(image.cview().cropped(roi_intersection(keep, image.bounds())));
     }
     layer->image = std::move(image);
     if (std::find(out.node_outputs.begin(), out.node_outputs.end(), o.name) == out.node_outputs.end())
@@ -532,7 +536,11 @@ void Pipeline::forget_far_from(int frame) {
   std::lock_guard<std::mutex> lock(mutex_);
   for (auto it = stacks_.begin(); it != stacks_.end();) {
     const bool ready = it->second.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
-    if (ready && std::fabs(it->first.second - frame) > kKeepFrames)
+    // Stacks after the last node are what evaluate() hands out, and no node
+    // fetches them: once handed out (and copied for the writer) they go, so
+    // a frame's outputs are not held twice.
+    const bool final_stack = it->first.first == nodes_.size();
+    if (ready && (final_stack || std::fabs(it->first.second - frame) > kKeepFrames))
       it = stacks_.erase(it);
     else
       ++it;

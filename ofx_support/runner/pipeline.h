@@ -72,7 +72,8 @@ class Pipeline {
 
   /// The full stack at `frame` after every node (what is written).
   Status evaluate(std::shared_ptr<const Stack>& dst, int frame);
-  /// Forgets built stacks of frames farther than a few frames from `frame`.
+  /// Forgets built stacks of frames farther than a few frames from `frame`,
+  /// and every stack after the last node (evaluate()'s, which no node reads).
   void forget_far_from(int frame);
 
   /// Work shared by many frames, as the nodes that have some declare it
