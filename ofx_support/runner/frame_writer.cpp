@@ -39,7 +39,9 @@ Status FrameWriter::submit(int frame, Write write) {
     return failure_;
   }
   std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [&] { return !failure_ || queue_.size() < max_waiting_; });
+  // The frame being written counts: with max_waiting 1 (the default) one
+  // frame is in flight while the caller renders the next, never two.
+  changed_.wait(lock, [&] { return !failure_ || queue_.size() + (busy_ ? 1 : 0) < max_waiting_; });
   if (!failure_) return failure_;
   queue_.emplace_back(frame, std::move(write));
   changed_.notify_all();

@@ -25,8 +25,9 @@ class FrameWriter {
   using Write = std::function<Status()>;
 
   /// `overlap` false writes each frame in submit() itself (one thread in all).
-  /// At most `max_waiting` frames wait behind the one being written, which
-  /// bounds the memory held to (max_waiting + 1) frames.
+  /// At most `max_waiting` frames are in the writer, the one being written
+  /// included, which bounds the memory it holds to max_waiting frames (the
+  /// default: one frame written while the caller renders the next).
   explicit FrameWriter(bool overlap, size_t max_waiting = 1);
   /// Waits for the frames already given (a caller that stops early on an
   /// error of its own still gets every earlier frame written).
@@ -34,9 +35,9 @@ class FrameWriter {
   FrameWriter(const FrameWriter&) = delete;
   FrameWriter& operator=(const FrameWriter&) = delete;
 
-  /// Queues frame `frame`, blocking while `max_waiting` frames wait. Returns
-  /// the first failure of any earlier write: from then on nothing more is
-  /// written and the caller should stop.
+  /// Queues frame `frame`, blocking while `max_waiting` frames are in the
+  /// writer. Returns the first failure of any earlier write: from then on
+  /// nothing more is written and the caller should stop.
   Status submit(int frame, Write write);
   /// Waits until every queued frame is written; the first failure, if any.
   Status finish();
