@@ -247,8 +247,10 @@ Status estimate_surface(AutoShadeGeometry& out, ConstImageView flats, ConstImage
   const std::vector<float> strength = line_strength(lines, params.lines_from);
   std::vector<uint8_t> line(s.size());
   for (size_t i = 0; i < s.size(); ++i) line[i] = strength[i] >= params.line_threshold;
-  const Regions regions =
+  Regions regions =
       find_regions(flats, line, params.flat_tolerance, params.min_region_pixels, params.flats_alpha_threshold);
+  const int colour_regions = regions.count;
+  if (params.surfaces == Surfaces::Lines) regions = merge_unstroked_regions(regions, line);
   StrokeSet strokes = trace_stroke_centrelines(s, thin_centrelines(s, line), params.tangent_window);
   find_t_junctions(strokes);
   StrokeSet hair_lines;
@@ -257,6 +259,7 @@ Status estimate_surface(AutoShadeGeometry& out, ConstImageView flats, ConstImage
   if (stop()) return Status::aborted();
   AutoShadeStats& stats = out.stats;
   stats.regions = regions.count;
+  stats.colour_regions = colour_regions;
   stats.strokes = int(strokes.strokes.size());
   for (const Stroke& st : strokes.strokes) {
     stats.open_strokes += st.kind == StrokeKind::Open;

@@ -6,7 +6,13 @@
 //
 // Pipeline of estimate_surface (one concept per file of this folder):
 //  1. regions.h      each connected area of one flat colour (within a
-//                    tolerance) is one surface; line pixels join the nearest.
+//                    tolerance) is a colour region; line pixels join the
+//                    nearest. With Surfaces::Lines (the default) colour
+//                    regions that meet without a stroke between them are
+//                    merged into one surface (merge_unstroked_regions): a
+//                    surface is bounded by the line art and the character's
+//                    edge, not by a change of paint; the colours still pick
+//                    the ramp per pixel (core/toon reads the flats).
 //     strokes.h      line-art centrelines (thinning), traced into strokes:
 //                    open / closed / connected, tangents, T-junctions.
 //  2. initial_vectors.h  sparse vectors n* on the strokes (§4.1.31):
@@ -63,6 +69,12 @@ enum class InpaintModel {
   DivergenceFree,  ///< eq. 4.2: the same energy subject to div t = 0, t = (n2, -n1), i.e. curl n = 0
 };
 
+/// What bounds a surface (one solve domain, §4.1.32's region R).
+enum class Surfaces {
+  Lines,         ///< the line art: colour regions meeting without a stroke between them are one surface
+  ColourRegions, ///< every connected area of one flat colour is a surface of its own
+};
+
 /// Vectors on strokes that lie inside a region (not on its boundary).
 enum class InteriorStrokes {
   Perpendicular,  ///< perpendicular to the tangent, toward the stroke's convex side (a fold)
@@ -86,6 +98,7 @@ struct AutoShadeGeometryParams {
   LinesFrom lines_from = LinesFrom::Auto;
   float line_threshold = 0.5f;   ///< line strength from which a pixel is line art
   int tangent_window = 4;        ///< half-window, in centreline pixels, of tangent estimation
+  Surfaces surfaces = Surfaces::Lines;
 
   // 2. Initial vectors.
   float magnitude = 1.0f;        ///< slope of the initial vectors on region boundaries
@@ -128,7 +141,8 @@ struct AutoShadeOptionalInputs {
 };
 
 struct AutoShadeStats {
-  int regions = 0;             ///< surfaces found in the flats
+  int regions = 0;             ///< surfaces (solve domains)
+  int colour_regions = 0;      ///< connected areas of one flat colour (= regions with Surfaces::ColourRegions)
   int strokes = 0;             ///< traced centreline strokes
   int open_strokes = 0, closed_strokes = 0, connected_strokes = 0;
   int t_junctions = 0;

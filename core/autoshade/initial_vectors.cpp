@@ -44,6 +44,16 @@ float downward(const Stroke& st) {
 
 }  // namespace
 
+float stroke_end_factor(const Stroke& st, size_t p, float fade) {
+  if (st.kind == StrokeKind::Closed || p >= st.arc.size()) return 1.0f;
+  const float len = st.length(), f = std::min(fade, 0.5f * len);
+  if (!(f > 0)) return 1.0f;
+  float d = len;  // distance along the stroke to its nearest free end
+  if (st.start_junction < 0) d = std::min(d, st.arc[p]);
+  if (st.end_junction < 0) d = std::min(d, len - st.arc[p]);
+  return std::min(1.0f, d / f);
+}
+
 float magnitude_pattern(MagnitudePattern pattern, float s) {
   s = std::clamp(s, 0.0f, 1.0f);
   switch (pattern) {
@@ -169,7 +179,7 @@ InitialVectors assign_initial_vectors(const Regions& regions, const StrokeSet& s
           vx = t[0] * along;
           vy = t[1] * along;
         }
-        const float m = params.interior_magnitude * stroke_factor(k, p);
+        const float m = params.interior_magnitude * stroke_factor(k, p) * stroke_end_factor(st, size_t(p), kFreeEndFade);
         vx *= m;
         vy *= m;
         rot.apply(vx, vy);

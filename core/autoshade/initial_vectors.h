@@ -15,6 +15,16 @@
 //    convex side (sign of its total turning; right of the direction of
 //    travel when straight), or parallel pointing down the image, slope
 //    `interior_magnitude`.
+//  - The kind of an interior stroke (§4.1.2, strokes.h) sets how its
+//    vectors end (§4.1.31 assigns vectors "according to ... open, closed,
+//    and connected"; the rule is ours): a free end (an end of an open
+//    stroke, the loose end of a connected one) is where the drawn fold
+//    fades into the surface, so the magnitude rises from 0 at a free end
+//    to full over kFreeEndFade pixels of arc (or half the stroke, if
+//    shorter): the fold has no step at its tip. An end at a junction
+//    continues another stroke and keeps its full magnitude; a closed
+//    stroke has no end. Strokes on a surface's boundary are occluding
+//    contours whatever their kind (a gap in an outline is not a tip).
 //  - Along each stroke the magnitude follows `pattern` of the arc fraction;
 //    every vector is rotated by `rotation_deg`; on the stem of a T-junction
 //    the magnitude is multiplied by 1 - damping * (1 - d / radius) within
@@ -43,6 +53,14 @@ struct InitialVectors {
   std::vector<float> weight;     ///< eta / 2 on Gamma, 0 elsewhere
   int64_t count = 0;             ///< pixels of Gamma
 };
+
+/// Arc length over which an interior stroke's magnitude rises from its free end.
+inline constexpr float kFreeEndFade = 10.0f;
+
+/// The factor of a stroke's kind at point p: 0 at a free end, rising
+/// linearly to 1 over `fade` pixels of arc (or half the stroke); 1 on
+/// closed strokes and at ends on a junction.
+float stroke_end_factor(const Stroke& st, size_t p, float fade);
 
 /// The factor of `pattern` at arc fraction s in [0, 1].
 float magnitude_pattern(MagnitudePattern pattern, float s);

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <numeric>
+#include <utility>
 
 namespace celfx::autoshade {
 
@@ -132,6 +135,48 @@ Regions find_regions(ConstImageView flats, const std::vector<uint8_t>& line, flo
     }
   }
   return r;
+}
+
+Regions merge_unstroked_regions(const Regions& regions, const std::vector<uint8_t>& line, int min_open) {
+  const GridShape s = regions.shape;
+  const std::vector<int32_t>& label = regions.labels;
+  // Shared boundary per pair of regions (a < b): {pairs, unstroked pairs}.
+  std::map<std::pair<int32_t, int32_t>, std::pair<int64_t, int64_t>> shared;
+  auto visit = [&](size_t i, size_t j) {
+    const int32_t a = label[i], b = label[j];
+    if (a == kNoRegion || b == kNoRegion || a == b) return;
+    auto& e = shared[{std::min(a, b), std::max(a, b)}];
+    ++e.first;
+    e.second += !line[i] && !line[j];
+  };
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) {
+      const size_t i = s.index(x, y);
+      if (x + 1 < s.width) visit(i, i + 1);
+      if (y + 1 < s.height) visit(i, i + size_t(s.width));
+    }
+  std::vector<int32_t> parent(size_t(std::max(regions.count, 0)));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int32_t r) {
+    while (parent[size_t(r)] != r) r = parent[size_t(r)] = parent[size_t(parent[size_t(r)])];
+    return r;
+  };
+  for (const auto& [ab, n] : shared)
+    if (n.second >= min_open && 2 * n.second >= n.first) {
+      const int32_t ra = find(ab.first), rb = find(ab.second);
+      if (ra != rb) parent[size_t(std::max(ra, rb))] = std::min(ra, rb);
+    }
+  Regions out;
+  out.shape = s;
+  out.labels.assign(s.size(), kNoRegion);
+  std::vector<int32_t> renumber(parent.size(), kNoRegion);
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (label[i] == kNoRegion) continue;
+    int32_t& r = renumber[size_t(find(label[i]))];
+    if (r == kNoRegion) r = out.count++;
+    out.labels[i] = r;
+  }
+  return out;
 }
 
 }  // namespace celfx::autoshade

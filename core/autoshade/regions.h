@@ -42,4 +42,16 @@ struct Regions {
 Regions find_regions(ConstImageView flats, const std::vector<uint8_t>& line, float tolerance, int min_pixels,
                      float alpha_threshold);
 
+/// Surfaces bounded by the line art (Surfaces::Lines, autoshade.h): colour
+/// regions of `regions` that meet along a boundary without a stroke on it
+/// are one surface. Two regions' shared boundary is the set of 4-adjacent
+/// pixel pairs, one in each; a pair is unstroked when neither pixel is a
+/// line pixel (line pixels join their nearest region, so a line drawn along
+/// the boundary puts line pixels on both sides of every pair under it).
+/// Regions are merged (union-find) when at least half of their shared
+/// boundary, and at least `min_open` pairs, are unstroked: a line with a
+/// small gap still separates, paint meeting paint does not. Returns the
+/// surfaces, numbered in scan order of their first pixel.
+Regions merge_unstroked_regions(const Regions& regions, const std::vector<uint8_t>& line, int min_open = 3);
+
 }  // namespace celfx::autoshade

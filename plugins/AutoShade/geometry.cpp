@@ -20,6 +20,7 @@ GeometryParams geometry_params(const ParamValues& v) {
   p.line_threshold = v.real(kLineThreshold);
   p.tolerance = v.real(kTolerance);
   p.min_region = v.integer(kMinRegion);
+  p.surfaces = v.choice(kSurfaces);
   p.model = v.choice(kModel);
   p.pattern = v.choice(kPattern);
   p.interior = v.choice(kInterior);
@@ -39,7 +40,8 @@ std::vector<double> geometry_params_key(const GeometryParams& p) {
   return {double(p.lines_from), p.line_threshold,     p.tolerance,         double(p.min_region),
           double(p.model),      double(p.pattern),    double(p.interior),  p.magnitude,
           p.rotation_deg,       p.interior_magnitude, p.tjunction_damping, p.tjunction_radius,
-          p.guide_magnitude,    p.hair_magnitude,     p.fidelity,          p.height_scale};
+          p.guide_magnitude,    p.hair_magnitude,     p.fidelity,          p.height_scale,
+          double(p.surfaces)};
 }
 
 void lines_layer(Image& dst, ConstImageView lines, int lines_from) {
@@ -110,6 +112,7 @@ autoshade::AutoShadeGeometryParams core_params(const GeometryParams& p) {
   autoshade::AutoShadeGeometryParams c;
   c.flat_tolerance = float(p.tolerance);
   c.min_region_pixels = p.min_region;
+  c.surfaces = p.surfaces == kSurfacesColourRegions ? autoshade::Surfaces::ColourRegions : autoshade::Surfaces::Lines;
   c.lines_from = p.lines_from == kLinesAlpha       ? autoshade::LinesFrom::Alpha
                  : p.lines_from == kLinesLuminance ? autoshade::LinesFrom::Luminance
                                                    : autoshade::LinesFrom::Auto;

@@ -28,6 +28,7 @@ struct GeometryParams {
   int lines_from = 0;  ///< LinesFrom of schema.h
   double line_threshold = 0.5, tolerance = 0.04;
   int min_region = 16;
+  int surfaces = 0;  ///< SurfacesFrom of schema.h
   int model = 0, pattern = 0, interior = 0;  ///< Model, Pattern, Interior of schema.h
   double magnitude = 1, rotation_deg = 0, interior_magnitude = 0.5;
   double tjunction_damping = 0.8, tjunction_radius = 12;

@@ -91,6 +91,11 @@ EffectDesc describe() {
                              "region: each connected area of one flat colour is one surface."));
   p.push_back(ParamDesc::integer(kMinRegion, "Min Region", 16).range(1, 1000000).display(1, 500).on_page(kPageSurface)
                   .with_hint("Regions of fewer pixels (antialiasing, specks) join their nearest region."));
+  p.push_back(ParamDesc::choice(kSurfaces, "Surfaces", {"Lines", "Colour regions"}, kSurfacesLines)
+                  .on_page(kPageSurface)
+                  .with_hint("What bounds a surface: the line art (flat colours that meet without a line between "
+                             "them are one surface, their colours still pick the shade per pixel), or every "
+                             "connected area of one flat colour on its own."));
   p.push_back(ParamDesc::choice(kModel, "Model", {"Divergence-free (eq. 4.2)", "Harmonic (eq. 4.1)"},
                                 kModelDivergenceFree)
                   .on_page(kPageSurface)

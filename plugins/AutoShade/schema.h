@@ -32,6 +32,7 @@ inline constexpr const char* kLinesFrom = "linesFrom";
 inline constexpr const char* kLineThreshold = "lineThreshold";
 inline constexpr const char* kTolerance = "tolerance";
 inline constexpr const char* kMinRegion = "minRegion";
+inline constexpr const char* kSurfaces = "surfaces";
 inline constexpr const char* kModel = "model";
 inline constexpr const char* kMagnitude = "magnitude";
 inline constexpr const char* kRotation = "rotation";
@@ -85,6 +86,7 @@ inline constexpr const char* kCrescentSize = "crescentSize";
 
 enum LinesFrom { kLinesAuto = 0, kLinesAlpha = 1, kLinesLuminance = 2 };
 enum Model { kModelDivergenceFree = 0, kModelHarmonic = 1 };
+enum SurfacesFrom { kSurfacesLines = 0, kSurfacesColourRegions = 1 };
 enum Pattern { kPatternConstant = 0, kPatternRampUp = 1, kPatternRampDown = 2, kPatternTaper = 3 };
 enum Interior { kInteriorPerpendicular = 0, kInteriorParallel = 1, kInteriorIgnore = 2 };
 /// Light 1 has no Off; lights 2-4 start Off.

@@ -175,3 +175,30 @@ TEST(AutoShadeColourWheel, RoundTripsDirections) {
   float dx, dy;
   EXPECT_FALSE(colour_wheel_direction(rgb, dx, dy)) << "white: no direction";
 }
+
+TEST(AutoShadeInitialVectors, StrokeKindSetsHowAnInteriorStrokeEnds) {
+  // A straight stroke of 41 points, 1 px apart.
+  Stroke st;
+  for (int k = 0; k <= 40; ++k) {
+    st.points.push_back({k, 0});
+    st.tangents.push_back({1.0f, 0.0f});
+    st.arc.push_back(float(k));
+  }
+  st.kind = StrokeKind::Open;  // both ends free: 0 there, full 10 px in
+  EXPECT_FLOAT_EQ(stroke_end_factor(st, 0, 10), 0.0f);
+  EXPECT_FLOAT_EQ(stroke_end_factor(st, 5, 10), 0.5f);
+  EXPECT_FLOAT_EQ(stroke_end_factor(st, 20, 10), 1.0f);
+  EXPECT_FLOAT_EQ(stroke_end_factor(st, 38, 10), 0.2f);
+  st.kind = StrokeKind::Connected;  // its end on a junction keeps full magnitude
+  st.end_junction = 0;
+  EXPECT_FLOAT_EQ(stroke_end_factor(st, 0, 10), 0.0f);
+  EXPECT_FLOAT_EQ(stroke_end_factor(st, 40, 10), 1.0f);
+  st.kind = StrokeKind::Closed;
+  st.end_junction = -1;
+  EXPECT_FLOAT_EQ(stroke_end_factor(st, 0, 10), 1.0f);
+  // A short open stroke fades over half its length.
+  st.kind = StrokeKind::Open;
+  st.points.resize(9), st.tangents.resize(9), st.arc.resize(9);
+  EXPECT_FLOAT_EQ(stroke_end_factor(st, 4, 10), 1.0f);
+  EXPECT_FLOAT_EQ(stroke_end_factor(st, 2, 10), 0.5f);
+}

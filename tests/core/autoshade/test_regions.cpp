@@ -68,3 +68,29 @@ TEST(AutoShadeRegions, LineStrengthAutoReadsAlphaOrDarkOnLight) {
   EXPECT_EQ(w, (std::vector<float>{1, 1, 0, 0}));
   EXPECT_EQ(line_strength(on_white.cview(), LinesFrom::Alpha), (std::vector<float>{1, 1, 1, 1}));
 }
+
+TEST(AutoShadeRegions, ColourRegionsMeetingWithoutALineAreOneSurface) {
+  // Two flats split at x = 32; a line along the split over `drawn` of its
+  // 48 rows. Without the line, or with a short one, the halves are one
+  // surface; a line along most of the split (a small gap left) keeps two.
+  const float a[3] = {0.9f, 0.6f, 0.5f}, b[3] = {0.2f, 0.3f, 0.8f};
+  const Image flats = paint(64, 48, [&](float x, float, float* p) {
+    for (int c = 0; c < 3; ++c) p[c] = x < 32 ? a[c] : b[c];
+    p[3] = 1;
+  });
+  auto surfaces = [&](int drawn) {
+    std::vector<uint8_t> line(64 * 48, 0);
+    const GridShape s{64, 48};
+    for (int y = 0; y < drawn; ++y)
+      for (int x = 31; x <= 32; ++x) line[s.index(x, y)] = 1;
+    const Regions colour = find_regions(flats.cview(), line, 0.04f, 16, 0.5f);
+    EXPECT_EQ(colour.count, 2);
+    const Regions r = merge_unstroked_regions(colour, line);
+    for (int32_t l : r.labels) EXPECT_NE(l, kNoRegion);
+    return r.count;
+  };
+  EXPECT_EQ(surfaces(0), 1);
+  EXPECT_EQ(surfaces(12), 1);  // a quarter drawn: the paint meets along the rest
+  EXPECT_EQ(surfaces(46), 2);  // a 2-row gap does not join them
+  EXPECT_EQ(surfaces(48), 2);
+}

@@ -141,7 +141,13 @@ TEST(AutoShadeSurface, DegenerateInputsHaveDefinedResults) {
   });
   const Image lines40(full.bounds(), 4);
   ASSERT_TRUE(estimate_surface(g, full.cview(), lines40.cview(), {}, p, 1));
-  EXPECT_EQ(g.stats.regions, 2) << "the stripe is no region; its pixels join a side";
+  EXPECT_EQ(g.stats.colour_regions, 2) << "the stripe is no region; its pixels join a side";
+  EXPECT_EQ(g.stats.regions, 1) << "Surfaces::Lines: no line between the two colours, one surface";
+  AutoShadeGeometryParams by_colour = p;
+  by_colour.surfaces = Surfaces::ColourRegions;
+  AutoShadeGeometry gc;
+  ASSERT_TRUE(estimate_surface(gc, full.cview(), lines40.cview(), {}, by_colour, 1));
+  EXPECT_EQ(gc.stats.regions, 2);
   for (int y = 0; y < 30; ++y)
     for (int x = 0; x < 40; ++x) {
       const float* n = g.normals.pixel(x, y);

@@ -193,14 +193,50 @@ def ramp():
                     "-o", f"{OUT}/ramp_4x2_in96.exr"], check=True)
 
 
+def surfaces():
+    # Surfaces bounded by lines, not by paint (issue 18): one outlined disc
+    # with its lower half painted another colour and no line between the
+    # halves (one surface); the same with a line along the colour boundary
+    # (two surfaces); a face disc with an eye white bounded by its own line.
+    w = h = 128
+    disc = ellipse(64, 64, 46, 46)
+    upper, lower = (0.95, 0.62, 0.48, 1.0), (0.45, 0.60, 0.90, 1.0)
+
+    def two_tone(x, y):
+        return (upper if y < 64 else lower) if disc(x, y) < 1 else (0, 0, 0, 0)
+
+    def outline(x, y):
+        return ring(disc, x, y, 2.0, 46)
+
+    render(f"{OUT}/two_tone_flats.png", w, h, two_tone)
+    render(f"{OUT}/two_tone_lines.png", w, h, lambda x, y: (0, 0, 0, 1.0) if outline(x, y) else (0, 0, 0, 0))
+    render(f"{OUT}/two_tone_split_lines.png", w, h,
+           lambda x, y: (0, 0, 0, 1.0) if outline(x, y) or (abs(y - 64) < 1 and disc(x, y) < 1) else (0, 0, 0, 0))
+
+    eye = ellipse(46, 52, 15, 9)
+
+    def face(x, y):
+        if disc(x, y) >= 1:
+            return (0, 0, 0, 0)
+        return (0.97, 0.97, 0.95, 1.0) if eye(x, y) < 1 else upper
+
+    render(f"{OUT}/eye_flats.png", w, h, face)
+    render(f"{OUT}/eye_lines.png", w, h,
+           lambda x, y: (0, 0, 0, 1.0) if outline(x, y) or ring(eye, x, y, 2.0, 12) else (0, 0, 0, 0))
+
+
 if __name__ == "__main__":
     import sys
     os.makedirs(OUT, exist_ok=True)
     if sys.argv[1:] == ["blob"]:
         blob()
         sys.exit(0)
+    if sys.argv[1:] == ["surfaces"]:
+        surfaces()
+        sys.exit(0)
     blob()
     tjunction()
     hair()
     sphere_normals()
     ramp()
+    surfaces()
