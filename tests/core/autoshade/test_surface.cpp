@@ -246,3 +246,39 @@ TEST(AutoShadeSurface, RegionsSolvedApartGiveTheSameBitsOnAnyThreadCount) {
   EXPECT_GT(one.height.pixel(260, 170)[0], 0.5f);
   EXPECT_GT(one.height.pixel(257, 50)[0], 0.5f);
 }
+
+TEST(AutoShadeSurface, AWholePixelMoveMovesTheSurfaceUnchanged) {
+  // Issue 18 part 3: a drawing moved by whole pixels gives the same
+  // surface, moved. A two-tone disc (one surface with Surfaces::Lines) and
+  // a second outlined disc beside it, at (0, 0) and moved by (7, 4).
+  const float a[3] = {0.9f, 0.6f, 0.5f}, b[3] = {0.3f, 0.5f, 0.9f};
+  auto draw = [&](int ox, int oy, Image& flats, Image& lines) {
+    flats = paint(96, 72, [&](float x, float y, float* p) {
+      const float d1 = circle_distance(x, y, 30.0f + ox, 32.0f + oy, 20), d2 = circle_distance(x, y, 68.0f + ox, 36.0f + oy, 14);
+      const bool in = d1 < 0 || d2 < 0;
+      for (int c = 0; c < 3; ++c) p[c] = in ? (y < 32.0f + oy ? a[c] : b[c]) : 0.0f;
+      p[3] = in ? 1.0f : 0.0f;
+    });
+    lines = line_art(96, 72, 1.0f, [&](float x, float y) {
+      return std::min(std::abs(circle_distance(x, y, 30.0f + ox, 32.0f + oy, 20)),
+                      std::abs(circle_distance(x, y, 68.0f + ox, 36.0f + oy, 14)));
+    });
+  };
+  Image f0, l0, f1, l1;
+  draw(0, 0, f0, l0);
+  draw(7, 4, f1, l1);
+  const AutoShadeGeometryParams p;
+  AutoShadeGeometry g0, g1;
+  ASSERT_TRUE(estimate_surface(g0, f0.cview(), l0.cview(), {}, p, 1));
+  ASSERT_TRUE(estimate_surface(g1, f1.cview(), l1.cview(), {}, p, 2));
+  EXPECT_EQ(g0.stats.regions, 2);
+  int compared = 0;
+  for (int y = 0; y + 4 < 72; ++y)
+    for (int x = 0; x + 7 < 96; ++x) {
+      for (int c = 0; c < 3; ++c)
+        ASSERT_EQ(g0.normals.pixel(x, y)[c], g1.normals.pixel(x + 7, y + 4)[c]) << x << "," << y;
+      ASSERT_EQ(g0.height.pixel(x, y)[0], g1.height.pixel(x + 7, y + 4)[0]);
+      compared += g0.normals.pixel(x, y)[2] < 1.0f;
+    }
+  EXPECT_GT(compared, 1500);
+}
