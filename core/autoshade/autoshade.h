@@ -146,7 +146,7 @@ struct AutoShadeStats {
   int strokes = 0;             ///< traced centreline strokes
   int open_strokes = 0, closed_strokes = 0, connected_strokes = 0;
   int t_junctions = 0;
-  int hair_locks = 0;          ///< hair locks whose skeleton set vectors
+  int hair_locks = 0;          ///< hair-lock skeleton branches that set vectors
   int64_t constrained_pixels = 0;  ///< pixels holding an initial vector
   // The dense vectors are solved region by region (inpaint.h); the
   // figures below are the worst region's, counts summed, energy summed.

@@ -54,30 +54,43 @@ StrokeSet trace_hair_locks(ConstImageView hair, int tangent_window, int min_pixe
     }
     skeleton::Skeleton sk;
     if (!skeleton::extract_skeleton(sk, mask.cview(), 0) || sk.trunk.size() < 2) continue;
-    // The trunk on the pixels it crosses (its points are about a pixel apart).
-    Stroke st;
-    std::vector<skeleton::Vec2> at;
-    for (const skeleton::Vec2& p : sk.trunk) {
-      const int x = int(std::floor(p.x())) - b.x1, y = int(std::floor(p.y())) - b.y1;
-      if (!s.contains(x, y) || lock[s.index(x, y)] != id) continue;
-      if (!st.points.empty() && st.points.back()[0] == x && st.points.back()[1] == y) continue;
-      st.points.push_back({x, y});
-      at.push_back(p);
+    // Every branch of the pruned skeleton (a spiky cap drawn as one matte
+    // has one branch per spike), each on the pixels it crosses (its points
+    // are about a pixel apart), pointing from its end deeper in the lock
+    // (farther from the contour: the root side) to its end nearer the
+    // contour (the tip): hair falls toward its tips.
+    auto depth = [&](const skeleton::Vec2& q) {
+      double best = 1e300;
+      for (const skeleton::Vec2& c : sk.contour) best = std::min(best, (c - q).squaredNorm());
+      return best;
+    };
+    for (skeleton::Polyline br : sk.branches.empty() ? std::vector<skeleton::Polyline>{sk.trunk} : sk.branches) {
+      if (br.size() < 2) continue;
+      if (depth(br.front()) < depth(br.back())) std::reverse(br.begin(), br.end());
+      Stroke st;
+      std::vector<skeleton::Vec2> at;
+      for (const skeleton::Vec2& p : br) {
+        const int x = int(std::floor(p.x())) - b.x1, y = int(std::floor(p.y())) - b.y1;
+        if (!s.contains(x, y) || lock[s.index(x, y)] != id) continue;
+        if (!st.points.empty() && st.points.back()[0] == x && st.points.back()[1] == y) continue;
+        st.points.push_back({x, y});
+        at.push_back(p);
+      }
+      const int n = int(st.points.size());
+      if (n < 2) continue;
+      st.arc.assign(size_t(n), 0.0f);
+      st.tangents.resize(size_t(n));
+      const int w = std::max(1, tangent_window);
+      for (int k = 0; k < n; ++k) {
+        if (k > 0) st.arc[size_t(k)] = st.arc[size_t(k - 1)] + float((at[size_t(k)] - at[size_t(k - 1)]).norm());
+        const skeleton::Vec2 d = at[size_t(std::min(n - 1, k + w))] - at[size_t(std::max(0, k - w))];
+        const double len = d.norm();
+        st.tangents[size_t(k)] = len > 0 ? std::array<float, 2>{float(d.x() / len), float(d.y() / len)}
+                                         : std::array<float, 2>{1.0f, 0.0f};
+      }
+      st.kind = StrokeKind::Open;
+      set.strokes.push_back(std::move(st));
     }
-    const int n = int(st.points.size());
-    if (n < 2) continue;
-    st.arc.assign(size_t(n), 0.0f);
-    st.tangents.resize(size_t(n));
-    const int w = std::max(1, tangent_window);
-    for (int k = 0; k < n; ++k) {
-      if (k > 0) st.arc[size_t(k)] = st.arc[size_t(k - 1)] + float((at[size_t(k)] - at[size_t(k - 1)]).norm());
-      const skeleton::Vec2 d = at[size_t(std::min(n - 1, k + w))] - at[size_t(std::max(0, k - w))];
-      const double len = d.norm();
-      st.tangents[size_t(k)] = len > 0 ? std::array<float, 2>{float(d.x() / len), float(d.y() / len)}
-                                       : std::array<float, 2>{1.0f, 0.0f};
-    }
-    st.kind = StrokeKind::Open;
-    set.strokes.push_back(std::move(st));
   }
   return set;
 }
