@@ -97,6 +97,7 @@ foreach(dir IN LISTS celfx_plugin_dirs)
     add_subdirectory("${dir}")
   endif()
 endforeach()
+include(CelfxPackage)
 
 add_subdirectory(bench)
 

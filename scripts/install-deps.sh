@@ -16,6 +16,7 @@ packages=(
   libclang-rt-14-dev clang-14
   python3 python3-numpy python3-openimageio python3-venv
   librsvg2-dev libcairo2-dev
+  patchelf   # scripts/package.sh: renames the libraries a release bundle carries
 )
 
 # The Natron conformance tests (tests/golden, natron.*) run where the headless

@@ -23,7 +23,7 @@ endfunction()
 # regression runs.
 file(GLOB celfx_core_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*")
 list(SORT celfx_core_test_dirs)
-foreach(dir IN LISTS celfx_core_test_dirs ITEMS ofx harness golden runner farm fuzz)
+foreach(dir IN LISTS celfx_core_test_dirs ITEMS ofx harness golden runner farm fuzz package)
   if(NOT IS_ABSOLUTE "${dir}")
     set(dir "${CMAKE_CURRENT_SOURCE_DIR}/${dir}")
   endif()

@@ -22,4 +22,4 @@ celfx_warnings(celfx_ofx_host)
 target_include_directories(celfx_ofx_host PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(celfx_ofx_host
   PUBLIC celfx_image celfx_ofx_abi
-  PRIVATE pugixml::pugixml ${CMAKE_DL_LIBS} Threads::Threads)
+  PRIVATE celfx_version pugixml::pugixml ${CMAKE_DL_LIBS} Threads::Threads)

@@ -184,6 +184,7 @@ struct PluginInfo {
   std::string id;  ///< pluginIdentifier
   unsigned version_major = 0, version_minor = 0;
   int api_version = 0;
+  std::string version_label;  ///< kOfxPropVersionLabel of the descriptor (the release), may be empty
   std::string label, group, description;
   std::string bundle_path;  ///< .../Name.ofx.bundle
   std::string binary_path;  ///< .../Name.ofx.bundle/Contents/Linux-x86-64/Name.ofx

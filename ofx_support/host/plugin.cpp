@@ -254,6 +254,7 @@ Result<std::shared_ptr<PluginState>> load_plugin(std::shared_ptr<Library> lib, O
   if (ps->info.label.empty()) ps->info.label = ps->info.id;
   ps->info.group = dp.get_string(kOfxImageEffectPluginPropGrouping);
   ps->info.description = dp.get_string(kOfxPropPluginDescription);
+  ps->info.version_label = dp.get_string(kOfxPropVersionLabel);
   ps->info.contexts = dp.get_strings(kOfxImageEffectPropSupportedContexts);
   if (ps->info.contexts.empty()) {
     return R::failure(celfx::Status::error(ps->info.id + ": OfxActionDescribe declared no supported context"),

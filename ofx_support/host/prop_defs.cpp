@@ -37,8 +37,8 @@ void define_host_props(PropertySet& ps) {
   ps.def_string(kOfxPropType, {kOfxTypeImageEffectHost});
   ps.def_string(kOfxPropName, {"org.celfx.host"});
   ps.def_string(kOfxPropLabel, {"celfx"});
-  ps.def_int(kOfxPropVersion, {0, 1, 0}, -1);
-  ps.def_string(kOfxPropVersionLabel, {"0.1.0"});
+  ps.def_int(kOfxPropVersion, {CELFX_VERSION_MAJOR, CELFX_VERSION_MINOR, CELFX_VERSION_PATCH}, -1);
+  ps.def_string(kOfxPropVersionLabel, {CELFX_VERSION});
   ps.def_int(kOfxPropAPIVersion, {1, 4}, -1);
   ps.def_int(kOfxImageEffectHostPropIsBackground, {1});
   ps.def_int(kOfxImageEffectPropSupportsOverlays, {0});

@@ -15,7 +15,8 @@ add_library(celfx_ofx_plugin STATIC
   render.cpp
   planes.cpp)
 celfx_warnings(celfx_ofx_plugin)
-target_link_libraries(celfx_ofx_plugin PUBLIC celfx_effect celfx_image celfx_ofx_abi Threads::Threads)
+target_link_libraries(celfx_ofx_plugin PUBLIC celfx_effect celfx_image celfx_ofx_abi Threads::Threads
+  PRIVATE celfx_version)
 set_target_properties(celfx_ofx_plugin PROPERTIES
   POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

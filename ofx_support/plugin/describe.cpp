@@ -46,9 +46,12 @@ void describe(const Plugin& plugin, const HostSuites& s, OfxImageEffectHandle de
   p.set_string(kOfxPropLongLabel, d.label.empty() ? d.id : d.label, Need::Optional);
   p.set_string(kOfxImageEffectPluginPropGrouping, d.group, Need::Optional);
   if (!d.help.empty()) p.set_string(kOfxPropPluginDescription, d.help, Need::Optional);
-  p.set_ints(kOfxPropVersion, {int(d.version_major), int(d.version_minor)}, Need::Optional);
-  p.set_string(kOfxPropVersionLabel, std::to_string(d.version_major) + "." + std::to_string(d.version_minor),
-               Need::Optional);
+  // The release's version (CMake's project version), the same for every node:
+  // kOfxPropVersion names the build a user has. The effect's own
+  // major.minor (OfxPlugin::pluginVersionMajor/Minor) stays its interface
+  // version, which hosts use to pick between two copies and to keep projects.
+  p.set_ints(kOfxPropVersion, {CELFX_VERSION_MAJOR, CELFX_VERSION_MINOR, CELFX_VERSION_PATCH}, Need::Optional);
+  p.set_string(kOfxPropVersionLabel, CELFX_VERSION, Need::Optional);
 
   p.set_strings(kOfxImageEffectPropSupportedContexts, {kOfxImageEffectContextFilter, kOfxImageEffectContextGeneral});
   // Float only: inputs in another depth would still be converted (pixels.h),

@@ -7,6 +7,5 @@ target_link_libraries(celfx_runner PUBLIC celfx_ofx_host celfx_io celfx_color ce
 
 add_executable(celfx main.cpp)
 celfx_warnings(celfx)
-target_link_libraries(celfx PRIVATE celfx_runner)
-target_compile_definitions(celfx PRIVATE CELFX_VERSION="${PROJECT_VERSION}")
+target_link_libraries(celfx PRIVATE celfx_runner celfx_version)
 install(TARGETS celfx RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -96,6 +96,7 @@ int cmd_info(host::PluginCache& cache, const std::string& id) {
   const host::PluginInfo& info = plugin->info();
   std::cout << info.id << " " << info.version_major << "." << info.version_minor << " — " << info.label << "\n";
   if (!info.description.empty()) std::cout << "  " << info.description << "\n";
+  if (!info.version_label.empty()) std::cout << "  version: " << info.version_label << "\n";
   std::cout << "  context: " << d.context << ", group: " << info.group << ", thread safety: " << d.thread_safety
             << "\n\nClips:\n";
   for (const auto& c : d.clips) {
