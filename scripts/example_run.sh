@@ -22,7 +22,7 @@ inputs=(
   lineart/morevna_saha_head45/LICENSE.morevna-characters.txt
   lineart/morevna_saha_head45/head45_flats_480x270.png
   lineart/morevna_saha_head45/head45_lines_480x270.png
-  backgrounds/bg_meadow.jpg
+  backgrounds/small/meadow_480x270.png
   hair/keys.0001.exr
   hair/keys.0013.exr
 )
@@ -36,20 +36,17 @@ out="${3:-$PWD/out/example}"
 mkdir -p "$out"
 head="$data/lineart/morevna_saha_head45"
 
-# The plate at the drawing's size (1280x720 -> 480x270).
-"$celfx" "$data/backgrounds/bg_meadow.jpg" --scale 0.375 -o "$out/plate.exr"
-
 # 1 + 2 in one chain: ShadowCaster's Source is AutoShade's shaded output.
 "$celfx" "$head/head45_flats_480x270.png" \
   --fx org.celfx.AutoShade --clip "Lines=$head/head45_lines_480x270.png" \
   --fx org.celfx.ShadowCaster lightAzimuth=-35 lightElevation=35 blur=3 opacity=0.7 \
-       --clip "Background=$out/plate.exr" \
+       --clip "Background=$data/backgrounds/small/meadow_480x270.png" \
   -o "$out/character.exr" \
   --preview "shaded=$out/shaded.png" --preview "shadow=$out/shadow.png" --preview "comp=$out/comp.png"
 
 # 3: keys only at frames 1 and 13 (the others are absent).
 "$celfx" "$data/hair/keys.####.exr" --frames 1-13 --fx org.celfx.HairInbetween \
-  -o "$out/hair.####.exr" --preview "rgba=$out/hair.####.png"
+  -o "$out/hair.####.exr" --preview "hair=$out/hair.####.png"
 
 echo "example: character.exr (AutoShade's layers, then ShadowCaster's shadow and comp over the plate),"
 echo "         hair.0001-0013.exr (HairInbetween) and PNG previews are in $out/"

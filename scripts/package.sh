@@ -98,7 +98,8 @@ bash scripts/example_run.sh --inputs | while read -r f; do
   install -D -m 644 "tests/data/$f" "$root/example/data/$f"
 done
 
-tar -C "$stage" -czf "$out/$name.tar.gz" --owner=0 --group=0 "$name"
+# CELFX_PACKAGE_GZIP: gzip's level (default 6; the tests take 1, for time).
+tar -C "$stage" -cf - --owner=0 --group=0 "$name" | gzip "-${CELFX_PACKAGE_GZIP:-6}" > "$out/$name.tar.gz"
 echo "package: $out/$name.tar.gz ($(du -h "$out/$name.tar.gz" | cut -f1)); needs glibc $glibc, GLIBCXX_$glibcxx"
 echo "  $(du -sch "$root/bin" "$root/lib" | tail -1 | cut -f1)  bin/celfx + lib/"
 for d in "$root"/OFX/Plugins/*.ofx.bundle; do

@@ -31,6 +31,7 @@ foreach(dir IN LISTS plugin_dirs)
       continue()
     endif()
     get_filename_component(case "${case_dir}" NAME)
+    set_property(GLOBAL APPEND PROPERTY CELFX_GOLDEN_CASES "${case_dir}")  # for tests/package
     set(cmd "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/run_golden.py"
         --celfx "$<TARGET_FILE:celfx>" --idiff "$<TARGET_FILE:celfx-idiff>"
         --case "${case_dir}" --data "${CELFX_TEST_DATA}"

@@ -78,6 +78,9 @@ def main():
     ap.add_argument("--host", choices=["celfx", "strict", "natron"], default="celfx",
                     help="which host renders the case (see above)")
     ap.add_argument("--natron", default="", help="folder of natron-render (for --host natron)")
+    ap.add_argument("--refs-only", action="store_true",
+                    help="compare with ref/ only, without the case's checks and variants (tests/package: "
+                         "the same pixels from another build of the bundles)")
     args = ap.parse_args()
 
     with open(os.path.join(args.case, "case.json")) as f:
@@ -129,7 +132,7 @@ def main():
             continue
         if not compare(args, thresholds, result, reference):
             ok = False
-    if args.host == "celfx" and (case.get("checks") or case.get("variants")):
+    if args.host == "celfx" and not args.refs_only and (case.get("checks") or case.get("variants")):
         if not run_variants(args, case, subst, env) or not checks.run_checks(case, args.out, args.data, args.case):
             ok = False
     return 0 if ok else 1

@@ -8,11 +8,13 @@
 #   package.check        the ELF rules (check_package.py)
 #   package.golden.*     every golden case through the extracted celfx, the
 #                        build tree and the source's share/ hidden, against the
-#                        same references as golden.*
+#                        same references as golden.* (--refs-only: the checks
+#                        and variants are the node's, run by golden.*)
 #   package.natron.*     one case per node in Natron with OFX_PLUGIN_PATH only
 #                        at the extracted bundles (skipped without Natron)
 #   package.isolation.*  the same cases with a different library of the
 #                        original name of one the bundles carry loaded first
+#   package.example      the release's example/example.sh, from the release
 # Debian's interpreter, as tests/golden (its checks use python3-openimageio).
 if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
   set(Python3_EXECUTABLE /usr/bin/python3)
@@ -63,8 +65,17 @@ add_test(NAME package.check COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOU
          "${release}" --max-glibc 2.36 --max-glibcxx 3.4.30)
 set_tests_properties(package.check PROPERTIES FIXTURES_REQUIRED celfx_release)
 
-# The shim works: the build tree's bundle, which asks for the original name,
-# is given the shim and cannot load.
+# The release's example runs from the extracted folder (its own celfx, inputs).
+add_test(NAME package.example COMMAND bash "${release}/example/example.sh"
+         WORKING_DIRECTORY "${work}")
+set_tests_properties(package.example PROPERTIES FIXTURES_REQUIRED celfx_release ${no_ld_path})
+
+# The shim works: in the build tree's celfx, whose Debian libraries ask for
+# the original name, a library is given the shim and stops at an undefined
+# symbol. (Not covered: a host that has a library of the same *symbols*
+# loaded globally interposes them on the carried copy's users, SONAME aside:
+# the build tree's AutoShade.ofx loads in the release's celfx with the shim,
+# its OpenCV symbols bound to the release's renamed OpenCV.)
 add_test(NAME package.isolation_control COMMAND ${CMAKE_COMMAND} -E env "LD_PRELOAD=${shim}"
          "$<TARGET_FILE:celfx>" -v info org.celfx.AutoShade)
 set_tests_properties(package.isolation_control PROPERTIES
@@ -72,32 +83,36 @@ set_tests_properties(package.isolation_control PROPERTIES
 
 # The same runner as the golden.* tests, pointed at the extracted release.
 set(golden "${PROJECT_SOURCE_DIR}/tests/golden/run_golden.py")
-set(natron_cases Blur/tux_walk_alpha AutoShade/blob_default ShadowCaster/walk_default HairInbetween/raster_keys)
-foreach(dir IN LISTS plugin_dirs)
-  get_filename_component(node "${dir}" NAME)
-  file(GLOB cases LIST_DIRECTORIES true CONFIGURE_DEPENDS "${dir}/cases/*")
-  foreach(case_dir IN LISTS cases)
-    if(NOT EXISTS "${case_dir}/case.json")
-      continue()
-    endif()
-    get_filename_component(case "${case_dir}" NAME)
-    set(cmd "${Python3_EXECUTABLE}" "${golden}" --celfx "${work}/tools/celfx"
-        --idiff "$<TARGET_FILE:celfx-idiff>" --case "${case_dir}" --data "${CELFX_TEST_DATA}"
-        --plugin-path "${release}/OFX/Plugins")
-    add_test(NAME package.golden.${node}.${case} COMMAND ${cmd} --out "${work}/out/golden/${node}/${case}")
-    set_tests_properties(package.golden.${node}.${case} PROPERTIES
-      FIXTURES_REQUIRED celfx_release SKIP_RETURN_CODE 77 ${no_ld_path})
-    if("${node}/${case}" IN_LIST natron_cases)
-      add_test(NAME package.natron.${node}.${case} COMMAND ${cmd} --host natron --natron "${CELFX_NATRON_DIR}"
-               --out "${work}/out/natron/${node}/${case}")
-      set_tests_properties(package.natron.${node}.${case} PROPERTIES
-        FIXTURES_REQUIRED celfx_release SKIP_RETURN_CODE 77 RESOURCE_LOCK natron ${no_ld_path})
-      if(NOT node STREQUAL "Blur")
-        add_test(NAME package.isolation.${node}.${case} COMMAND ${cmd} --out "${work}/out/isolation/${node}/${case}")
-        set_tests_properties(package.isolation.${node}.${case} PROPERTIES
-          FIXTURES_REQUIRED celfx_release SKIP_RETURN_CODE 77
-          ENVIRONMENT "CELFX_SHIM=${work}/tools/${shim_soname}" ${no_ld_path})
-      endif()
-    endif()
-  endforeach()
+# One case per node in Natron (the natron.* tests run every case with the
+# build tree's bundles): AutoShade carries the same libraries as ShadowCaster;
+# HairInbetween's SVG keys use the carried librsvg, cairo and glib in a Natron
+# that has loaded Debian's own.
+set(natron_cases Blur/tux_walk_alpha ShadowCaster/walk_default HairInbetween/svg_keys)
+set(isolation_cases AutoShade/blob_default ShadowCaster/walk_default HairInbetween/svg_keys)
+get_property(golden_cases GLOBAL PROPERTY CELFX_GOLDEN_CASES)  # plugins/<Node>/cases/<case>
+foreach(case_dir IN LISTS golden_cases)
+  get_filename_component(case "${case_dir}" NAME)
+  get_filename_component(node "${case_dir}" DIRECTORY)
+  get_filename_component(node "${node}" DIRECTORY)
+  get_filename_component(node "${node}" NAME)
+  set(cmd "${Python3_EXECUTABLE}" "${golden}" --celfx "${work}/tools/celfx"
+      --idiff "$<TARGET_FILE:celfx-idiff>" --case "${case_dir}" --data "${CELFX_TEST_DATA}"
+      --plugin-path "${release}/OFX/Plugins")
+  add_test(NAME package.golden.${node}.${case} COMMAND ${cmd} --refs-only
+           --out "${work}/out/golden/${node}/${case}")
+  set_tests_properties(package.golden.${node}.${case} PROPERTIES
+    FIXTURES_REQUIRED celfx_release SKIP_RETURN_CODE 77 ${no_ld_path})
+  if("${node}/${case}" IN_LIST natron_cases)
+    add_test(NAME package.natron.${node}.${case} COMMAND ${cmd} --host natron --natron "${CELFX_NATRON_DIR}"
+             --out "${work}/out/natron/${node}/${case}")
+    set_tests_properties(package.natron.${node}.${case} PROPERTIES
+      FIXTURES_REQUIRED celfx_release SKIP_RETURN_CODE 77 RESOURCE_LOCK natron ${no_ld_path})
+  endif()
+  if("${node}/${case}" IN_LIST isolation_cases)
+    add_test(NAME package.isolation.${node}.${case} COMMAND ${cmd} --refs-only
+             --out "${work}/out/isolation/${node}/${case}")
+    set_tests_properties(package.isolation.${node}.${case} PROPERTIES
+      FIXTURES_REQUIRED celfx_release SKIP_RETURN_CODE 77
+      ENVIRONMENT "CELFX_SHIM=${work}/tools/${shim_soname}" ${no_ld_path})
+  endif()
 endforeach()

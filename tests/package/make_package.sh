@@ -10,7 +10,7 @@ src="$1" build="$2" work="$3" shim="$4"
 rm -rf "$work"
 mkdir -p "$work/root" "$work/tools"
 t0=$(date +%s)
-CELFX_PACKAGE_BUILT=1 bash "$src/scripts/package.sh" "$build" "$work/dist"
+CELFX_PACKAGE_BUILT=1 CELFX_PACKAGE_GZIP=1 bash "$src/scripts/package.sh" "$build" "$work/dist"
 tar -C "$work/root" -xzf "$work"/dist/celfx-*-linux-x86_64.tar.gz
 release="$(echo "$work"/root/celfx-*-linux-x86_64)"
 [ -x "$release/bin/celfx" ] || { echo "make_package: no bin/celfx in the extracted release" >&2; exit 1; }
