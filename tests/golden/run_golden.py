@@ -78,6 +78,9 @@ def main():
     ap.add_argument("--host", choices=["celfx", "strict", "natron"], default="celfx",
                     help="which host renders the case (see above)")
     ap.add_argument("--natron", default="", help="folder of natron-render (for --host natron)")
+    ap.add_argument("--refs-only", action="store_true",
+                    help="compare with ref/ only, without the case's checks and variants (tests/package: "
+                         "the same pixels from another build of the bundles)")
     args = ap.parse_args()
 
     with open(os.path.join(args.case, "case.json")) as f:
@@ -114,10 +117,12 @@ def main():
             return 1
 
     ok = True
-    if args.host == "celfx":
+    if args.host == "celfx" and not args.refs_only:
         # Facts first (tests/README.md): the case's checks on independent
         # facts run before any reference is compared or written, and a case
         # must state at least one; --update writes nothing when one fails.
+        # (--refs-only, for the release package's tests: the same case has
+        # run its checks against the build tree.)
         if not case.get("checks"):
             print("FAIL: the case states no check on an independent fact (case.json \"checks\", "
                   "tests/golden/checks.py): a reference alone pins pixels, right or wrong")
