@@ -75,11 +75,10 @@ if(CELFX_FUZZ)
   foreach(dir core/image core/io core/color core/effect ofx_support/abi ofx_support/host ofx_support/runner)
     add_subdirectory(${dir})
   endforeach()
-  # HairInbetween's library for the SVG key target (not its .ofx bundle).
-  foreach(dir core/linkage core/hair core/deform core/skeleton core/motion_clone)
+  # HairInbetween's core, for the SVG key target (core/vector).
+  foreach(dir core/linkage core/hair core/deform core/skeleton core/motion_clone core/vector)
     add_subdirectory(${dir})
   endforeach()
-  add_subdirectory(plugins/HairInbetween)
   enable_testing()
   add_subdirectory(tests/fuzz)
   return()

@@ -11,7 +11,7 @@
 //       every frame;
 //   (d) a whole key interval (6 links, 24 frames at 24 fps, wind);
 //   (e) issue 9's node target: a 24-frame interval of 30 locks x 20 links
-//       at 1920x1080 through the node's glue (hair_glue.h: locks, skeletons,
+//       at 1920x1080 through the node's core (core/hair/interval_plan.h: locks, skeletons,
 //       simulations, feature-frame selection, ARAP meshes, then every
 //       frame's hair and matte rendered) on 2 threads, in wall time, beside
 //       a named peer measured in the same run: writing the same frames'
@@ -33,7 +33,7 @@
 #include "core/deform/arap.h"
 #include "core/hair/interval.h"
 #include "core/linkage/linkage.h"
-#include "plugins/HairInbetween/hair_glue.h"
+#include "core/hair/interval_plan.h"
 
 using namespace celfx;
 using Vec2 = Eigen::Vector2d;
@@ -145,16 +145,16 @@ struct NodeRun {
 
 NodeRun node_interval(const Image& a, const Image& b, int frames, int threads, int oversample) {
   NodeRun run;
-  hair_inbetween::HairParams p;
+  hair::HairParams p;
   p.joint_count = 21;  // 20 links
   p.feature_oversample = oversample;
   p.threads = threads;  // the locks built on the same threads as the frames
   hair::IntervalCache cache;
-  hair_inbetween::IntervalPlan plan;
+  hair::IntervalPlan plan;
   const Roi frame = a.bounds();
   std::vector<Image> hair(size_t(threads), Image(frame, 4)), matte(size_t(threads), Image(frame, 4));
   const double t0 = wall_s(), c0 = process_cpu_ns();
-  if (Status s = hair_inbetween::build_interval_plan(plan, a.cview(), b.cview(), 1, 1 + frames, p, cache); !s) {
+  if (Status s = hair::build_interval_plan(plan, a.cview(), b.cview(), 1, 1 + frames, p, cache); !s) {
     std::printf("  plan failed: %s\n", s.message().c_str());
     return run;
   }
@@ -174,7 +174,7 @@ NodeRun node_interval(const Image& a, const Image& b, int frames, int threads, i
         std::memcpy(h.view().pixel(frame.x1, frame.y1), (f == 0 ? a : b).cview().pixel(frame.x1, frame.y1),
                     size_t(frame.npixels()) * 4 * sizeof(float));
       } else {
-        (void)hair_inbetween::render_interval_frame(plan, f, h.view());
+        (void)hair::render_interval_frame(plan, f, h.view());
       }
       const float* s = h.cview().pixel(frame.x1, frame.y1);
       float* d = m.view().pixel(frame.x1, frame.y1);

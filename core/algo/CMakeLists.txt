@@ -1,3 +1,3 @@
-add_library(celfx_algo STATIC parallel.cpp blur.cpp over.cpp)
+add_library(celfx_algo STATIC parallel.cpp parallel_hash.cpp blur.cpp over.cpp)
 celfx_warnings(celfx_algo)
 target_link_libraries(celfx_algo PUBLIC celfx_image Threads::Threads)

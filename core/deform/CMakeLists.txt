@@ -4,6 +4,7 @@
 add_library(celfx_deform STATIC
   lock_mesh.cpp
   arap.cpp
+  warp.cpp
 )
 celfx_warnings(celfx_deform)
 target_link_libraries(celfx_deform PUBLIC celfx_image Eigen3::Eigen PRIVATE ${OpenCV_LIBS})

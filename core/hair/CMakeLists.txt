@@ -1,7 +1,12 @@
 # SPDX-License-Identifier: Apache-2.0
 # core/hair: HairInbetween's simulation mode (thesis §3.2.33-34): the
-# convergence torque, the interval simulation and its cache, feature frames.
+# convergence torque, the interval simulation and its cache, feature frames;
+# the keys' locks, their roots, and one interval end to end (interval_plan:
+# locks -> skeletons -> simulation -> ARAP-warped pixels).
 add_library(celfx_hair STATIC
+  locks.cpp
+  lock_roots.cpp
+  interval_plan.cpp
   convergence.cpp
   interval.cpp
   interval_cache.cpp
@@ -9,4 +14,4 @@ add_library(celfx_hair STATIC
   feature_frames.cpp
 )
 celfx_warnings(celfx_hair)
-target_link_libraries(celfx_hair PUBLIC celfx_linkage celfx_io Threads::Threads)
+target_link_libraries(celfx_hair PUBLIC celfx_linkage celfx_skeleton celfx_deform celfx_files Threads::Threads)

@@ -2,6 +2,7 @@
 #include "core/hair/interval_file.h"
 
 #include "core/hair/byte_writer.h"
+#include "core/image/hash.h"
 #include "core/io/temp_file.h"
 
 #include <cerrno>
@@ -16,12 +17,6 @@ namespace celfx::hair {
 namespace {
 
 constexpr char kMagic[8] = {'c', 'e', 'l', 'f', 'x', 'H', 'S', 'M'};
-
-std::uint64_t fnv1a(std::string_view s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
 
 // Reads from the bytes, every count checked against its bound and against
 // the bytes left before the caller allocates for it.

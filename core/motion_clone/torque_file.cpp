@@ -201,4 +201,32 @@ Status read_torque_file(TorqueTrack& out, const std::string& path) {
   return decode_torque_track(out, ss.str(), path);
 }
 
+Status read_torque_files(std::vector<TorqueTrack>& tracks, std::vector<std::string>& names, const std::string& list) {
+  tracks.clear();
+  names.clear();
+  std::string rest = list;
+  while (!rest.empty()) {
+    const size_t at = rest.find(';');
+    std::string path = rest.substr(0, at);
+    rest = at == std::string::npos ? std::string() : rest.substr(at + 1);
+    path.erase(0, path.find_first_not_of(" \t"));
+    path.erase(path.find_last_not_of(" \t") + 1);
+    if (path.empty()) continue;
+    TorqueTrack t;
+    if (Status s = read_torque_file(t, path); !s) return s;
+    tracks.push_back(std::move(t));
+    names.push_back("torque track '" + path + "'");
+  }
+  if (tracks.empty()) return Status::bad_param("'" + list + "' names no file");
+  return Status::ok();
+}
+
+std::string torque_file_path(const std::string& path, size_t n, size_t count) {
+  if (count == 1) return path;
+  const size_t slash = path.find_last_of('/'), dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash) || dot == slash + 1)
+    return path + "." + std::to_string(n);
+  return path.substr(0, dot) + "." + std::to_string(n) + path.substr(dot);
+}
+
 }  // namespace celfx::motion_clone

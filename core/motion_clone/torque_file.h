@@ -28,6 +28,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/motion_clone/torque_track.h"
 #include "core/status.h"
@@ -52,5 +53,16 @@ Status decode_torque_track(TorqueTrack& out, std::string_view text, const std::s
 Status write_torque_file(const std::string& path, const TorqueTrack& track);
 /// Reads and decodes `path`.
 Status read_torque_file(TorqueTrack& out, const std::string& path);
+
+/// Reads every file of `list` ("a.json; b.json": ';'-separated, blanks
+/// trimmed), in order; `names` gets "torque track 'a.json'" for each.
+/// Fails (BadParam) when it names no file, and with read_torque_file's
+/// error otherwise.
+Status read_torque_files(std::vector<TorqueTrack>& tracks, std::vector<std::string>& names, const std::string& list);
+
+/// Where track `n` (1-based) of `count` is saved: `path` itself for one
+/// track, else "motion.json" -> "motion.2.json" (".2" appended without an
+/// extension).
+std::string torque_file_path(const std::string& path, size_t n, size_t count);
 
 }  // namespace celfx::motion_clone

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/algo/parallel.h"
+#include "core/algo/parallel_hash.h"
 #include "core/toon/toon.h"
 #include "plugins/AutoShade/geometry.h"
 #include "plugins/AutoShade/schema.h"
@@ -27,49 +28,6 @@ toon::ShadeParams checked_params(const ParamValues& v) {
 std::string dims(const Roi& r) {
   return std::to_string(r.width()) + "x" + std::to_string(r.height()) + " at (" + std::to_string(r.x1) + ", " +
          std::to_string(r.y1) + ")";
-}
-
-uint64_t mix64(uint64_t h, uint64_t w) {
-  h ^= w + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-  return h * 0xff51afd7ed558ccdull;
-}
-
-// Hash of pixels and bounds: the cache key of a frame's geometry. Every row
-// is hashed on its own (four independent lanes, rows split over threads) and
-// the row hashes are folded in row order, so the key is the same on any
-// thread count.
-uint64_t hash_pixels(ConstImageView v, uint64_t h, int nthreads) {
-  const Roi& r = v.bounds();
-  h = mix64(h, uint64_t(uint32_t(r.x1)) << 32 | uint32_t(r.y1));
-  h = mix64(h, uint64_t(uint32_t(r.x2)) << 32 | uint32_t(r.y2));
-  h = mix64(h, uint64_t(v.nchannels()));
-  if (!v.valid() || !v.origin()) return h;
-  const size_t bytes = size_t(r.width()) * size_t(v.nchannels()) * sizeof(float);
-  std::vector<uint64_t> rows(size_t(r.height()));
-  parallel_for(r.y1, r.y2, nthreads, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const auto* p = reinterpret_cast<const unsigned char*>(v.pixel(r.x1, y));
-      uint64_t lane[4] = {1, 2, 3, 4};
-      size_t i = 0;
-      for (; i + 32 <= bytes; i += 32)
-        for (int k = 0; k < 4; ++k) {
-          uint64_t w;
-          std::memcpy(&w, p + i + 8 * size_t(k), 8);
-          lane[k] = (lane[k] ^ w) * 0x100000001b3ull + (lane[k] >> 29);
-        }
-      uint64_t t = mix64(mix64(lane[0], lane[1]), mix64(lane[2], lane[3]));
-      for (; i < bytes; ++i) t = mix64(t, p[i]);
-      rows[size_t(y - r.y1)] = t;
-    }
-  });
-  for (uint64_t t : rows) h = mix64(h, t);
-  return h;
-}
-
-uint64_t hash_double(double d, uint64_t h) {
-  uint64_t w;
-  std::memcpy(&w, &d, 8);
-  return mix64(h, w);
 }
 
 void clear(ImageView dst, const Roi& window) {
@@ -186,7 +144,7 @@ class AutoShadeEffect final : public Effect {
   // keyed by the inputs' pixels and the geometry parameters.
   std::shared_ptr<const Geometry> geometry(const RenderContext& ctx, const GeometryInputs& in,
                                            const GeometryParams& gp) {
-    uint64_t key = 1469598103934665603ull;
+    uint64_t key = kFnvOffset;
     for (ConstImageView v : {in.flats, in.lines, in.guides, in.hair, in.normals}) key = hash_pixels(v, key, ctx.nthreads);
     for (double d : geometry_params_key(gp)) key = hash_double(d, key);
     std::lock_guard<std::mutex> lock(mutex_);

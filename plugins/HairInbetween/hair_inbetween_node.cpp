@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // HairInbetween glue: finds the key frames around the rendered time,
 // fetches the keys (render action only), and renders the interval's frame
-// from a plan built once per interval and kept (hair_glue.h). No algorithm
+// from a plan built once per interval and kept (core/hair/interval_plan.h). No algorithm
 // lives here.
 #include <algorithm>
 #include <cctype>
@@ -21,73 +21,13 @@
 #include "core/hair/interval_file.h"
 #include "core/motion_clone/torque_file.h"
 #include "ofx_support/plugin/bundle.h"
-#include "plugins/HairInbetween/clone_glue.h"
-#include "plugins/HairInbetween/hair_glue.h"
+#include "core/image/hash.h"
 #include "plugins/HairInbetween/schema.h"
-#include "plugins/HairInbetween/svg_keys.h"
 
 namespace celfx::hair_inbetween {
 namespace {
 
 [[noreturn]] void fail(const Status& s) { throw Error(s.message(), s.code()); }
-
-// FNV-1a over 64-bit words of the pixels (and the bounds): the identity of
-// a key in the plan cache (the simulations below it are keyed exactly).
-uint64_t hash_pixels(ConstImageView v, uint64_t h) {
-  auto mix = [&h](uint64_t w) { h = (h ^ w) * 1099511628211ull; };
-  const Roi& r = v.bounds();
-  mix(uint64_t(uint32_t(r.x1)) << 32 | uint32_t(r.y1));
-  mix(uint64_t(uint32_t(r.x2)) << 32 | uint32_t(r.y2));
-  const size_t n = size_t(r.width()) * size_t(v.nchannels());
-  for (int y = r.y1; y < r.y2; ++y) {
-    const float* row = v.pixel(r.x1, y);
-    size_t i = 0;
-    for (; i + 2 <= n; i += 2) {
-      uint64_t w;
-      std::memcpy(&w, row + i, sizeof w);
-      mix(w);
-    }
-    if (i < n) {
-      uint32_t w;
-      std::memcpy(&w, row + i, sizeof w);
-      mix(w);
-    }
-  }
-  return h;
-}
-
-uint64_t hash_bytes(const std::string& bytes, uint64_t h = 1469598103934665603ull) {
-  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
-
-// Whether a frame holds a drawing: a host that fills the gaps between keys
-// with empty frames (a Read of a sequence with blank in-betweens) gives
-// frames whose alpha is 0 everywhere; those are not keys.
-bool has_ink(ConstImageView v) {
-  if (v.nchannels() != 4) return true;  // not RGBA: let the checks below name it
-  const Roi& r = v.bounds();
-  for (int y = r.y1; y < r.y2; ++y) {
-    const float* p = v.pixel(r.x1, y);
-    for (int x = 0; x < r.width(); ++x)
-      if (p[4 * x + 3] > 0) return true;
-  }
-  return false;
-}
-
-// Whether a lock layer holds a lock: RGBA with some alpha, or a matte
-// (one channel) with some coverage.
-bool layer_has_ink(ConstImageView v) {
-  if (v.nchannels() == 4) return has_ink(v);
-  if (v.nchannels() != 1) return true;  // let layer_lock name it
-  const Roi& r = v.bounds();
-  for (int y = r.y1; y < r.y2; ++y) {
-    const float* p = v.pixel(r.x1, y);
-    for (int x = 0; x < r.width(); ++x)
-      if (p[x] > 0) return true;
-  }
-  return false;
-}
 
 template <typename T>
 void put(std::string& s, const T& v) {
@@ -345,50 +285,27 @@ class HairInbetweenEffect final : public Effect {
     if (ctx.aborted()) return;
     write_contours(ctx, params, *plan);
 
-    const double t = ctx.time;
-    const bool matte = layer == kMatteLayer;
-    if (t <= a || t >= b || std::round(t) == a || std::round(t) == b) {
-      // At (or beyond) a key: the key itself.
-      copy_key((t <= a || std::round(t) == a) ? ka->view : kb->view, dst);
-      if (matte) to_matte(dst);
-      return;
-    }
-    const int f = int(std::lround(t - a));
-    if (Status s = render_interval_frame(*plan, f, dst, ctx.aborted); !s) {
+    draw(ctx, layer, dst, *plan, [&](int k) { copy_key(k ? kb->view : ka->view, dst); });
+  }
+
+  // Time ctx.time of the plan (the keys drawn by `draw_key`), as
+  // render_at_time gives it; hairMatte: the alpha in every channel.
+  static void draw(const RenderContext& ctx, const std::string& layer, ImageView dst, const IntervalPlan& plan,
+                   const std::function<void(int)>& draw_key, bool clone = false) {
+    if (Status s = render_at_time(plan, ctx.time, dst, draw_key, ctx.aborted, clone); !s) {
       if (s.code() == StatusCode::Aborted) return;
       fail(s);
     }
-    if (matte) to_matte(dst);
+    if (layer == kMatteLayer) alpha_to_grey(dst);
   }
 
-  // contourExport: the frame's lock outlines as SVG and JSON (a temporary
-  // file renamed, so a host rendering a frame twice or in tiles rewrites
-  // the same text).
-  // Clone motion (`clone`): only key A is a key; past the plan's last
-  // frame its last pose holds.
+  // contourExport (core/vector/contours.h); Clone motion (`clone`): only
+  // key A is a key.
   static void write_contours(const RenderContext& ctx, const HairParams& p, const IntervalPlan& plan,
                              bool clone = false) {
     if (p.contour_export.empty()) return;
-    std::string pattern = p.contour_export;
-    for (const char* ext : {".json", ".svg"}) {
-      const std::string e = ext;
-      if (pattern.size() > e.size() && pattern.compare(pattern.size() - e.size(), e.size(), e) == 0)
-        pattern.resize(pattern.size() - e.size());
-    }
-    const double t = ctx.time;
-    const double a = plan.frame_a, b = plan.frame_b;
-    const bool at_key = t <= a || std::round(t) == a || (!clone && (t >= b || std::round(t) == b));
-    const int f = (t <= a || std::round(t) == a) ? 0 : (t >= b || std::round(t) == b) ? plan.frames : int(std::lround(t - a));
-    std::vector<LockContour> contours;
-    if (Status s = interval_contours(contours, plan, f); !s) fail(s);
-    const Roi frame = ctx.inputs->region_of_definition(kSource, a);
-    const double scale = plan.scale;
-    std::string base;
-    if (Status s = frame_path(base, pattern, std::lround(t), "contourExport"); !s) fail(s);
-    if (Status s = write_file_atomically(base + ".svg", contours_svg(contours, frame, scale)); !s)
-      fail(Status::bad_input("contourExport: " + s.message()));
-    if (Status s = write_file_atomically(base + ".json", contours_json(contours, frame, scale, std::round(t), at_key)); !s)
-      fail(Status::bad_input("contourExport: " + s.message()));
+    const Roi frame = ctx.inputs->region_of_definition(kSource, plan.frame_a);
+    if (Status s = export_contours(p.contour_export, plan, ctx.time, frame, clone); !s) fail(s);
   }
 
   // The animatable parameters at every simulated frame of the interval
@@ -423,28 +340,13 @@ class HairInbetweenEffect final : public Effect {
   void render_layered(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params,
                       const std::vector<std::string>& names, const InputImage& ka, const InputImage& kb, double a,
                       double b, FetchLayer&& fetch_layer) {
+    auto layer_image = [&](double t, const std::string& name) -> const ConstImageView* {
+      const InputImage* img = fetch_layer(t, name);
+      return img ? &img->view : nullptr;
+    };
     std::vector<KeyLock> la, lb;
-    for (const auto& [locks, key, t] : {std::tuple<std::vector<KeyLock>*, const InputImage*, double>{&la, &ka, a},
-                                        std::tuple<std::vector<KeyLock>*, const InputImage*, double>{&lb, &kb, b}})
-      for (const std::string& name : names) {
-        const InputImage* img = fetch_layer(t, name);
-        if (!img || !layer_has_ink(img->view)) {
-          // Name the key that has it too (the lock may be drawn only in a
-          // later key: the layers are those of every key).
-          std::string has;
-          for (double o : {a, b})
-            if (o != t && has.empty())
-              if (const InputImage* other = fetch_layer(o, name); other && layer_has_ink(other->view))
-                has = "lock '" + name + "' is in key frame " + frame_name(o) + " but not key frame " + frame_name(t) + ": ";
-          fail(Status::bad_input(has + "key frame " + frame_name(t) + " has no lock '" + name + "' (its layer '" + name +
-                                 "' is missing or empty there): each non-RGBA layer of the keys is one lock, and "
-                                 "every key needs every lock (key frames " + frame_name(a) + " and " + frame_name(b) +
-                                 ")"));
-        }
-        KeyLock l;
-        if (Status s = layer_lock(l, name, img->view, key->view, t); !s) fail(s);
-        locks->push_back(std::move(l));
-      }
+    if (Status s = layer_locks(la, names, ka.view, a, a, b, layer_image); !s) fail(s);
+    if (Status s = layer_locks(lb, names, kb.view, b, a, b, layer_image); !s) fail(s);
     std::vector<int> b_of_a;
     if (Status s = match_locks_by_name(b_of_a, la, lb, a, b); !s) fail(s);
     if (ctx.aborted()) return;
@@ -460,19 +362,12 @@ class HairInbetweenEffect final : public Effect {
     std::string key = kind;
     put(key, frame);
     for (const auto* locks : {&la, &lb})
-      for (const KeyLock& l : *locks) key += l.name + '\0', put(key, hash_pixels(l.pixels.cview(), 1469598103934665603ull));
+      for (const KeyLock& l : *locks) key += l.name + '\0', put(key, hash_pixels(l.pixels.cview()));
     std::shared_ptr<const IntervalPlan> plan = cached_plan(ctx, key, a, b, params, [&](IntervalPlan& p) {
       return build_interval_plan_from_locks(p, la, lb, b_of_a, a, b, params, cache_);
     });
     write_contours(ctx, params, *plan);
-    const double t = ctx.time;
-    if (t <= a || t >= b || std::round(t) == a || std::round(t) == b) {
-      composite_locks((t <= a || std::round(t) == a) ? la : lb, dst);
-    } else if (Status s = render_interval_frame(*plan, int(std::lround(t - a)), dst, ctx.aborted); !s) {
-      if (s.code() == StatusCode::Aborted) return;
-      fail(s);
-    }
-    if (layer == kMatteLayer) to_matte(dst);
+    draw(ctx, layer, dst, *plan, [&](int k) { composite_locks(k ? lb : la, dst); });
   }
 
   void render_svg(const RenderContext& ctx, const std::string& layer, ImageView dst, HairParams params,
@@ -508,25 +403,8 @@ class HairInbetweenEffect final : public Effect {
     render_named_locks(ctx, layer, dst, params, "svg", frame, la, lb, b_of_a, a, b);
   }
 
-  // A key's pixels over dst's bounds (zero outside the key): RGBA, or its
-  // alpha into a one-channel destination (as render_interval_frame).
-  static void copy_key(ConstImageView key, ImageView dst) {
-    const Roi& win = dst.bounds();
-    const int nc = dst.nchannels();
-    for (int y = win.y1; y < win.y2; ++y) {
-      float* d = dst.pixel(win.x1, y);
-      for (int x = win.x1; x < win.x2; ++x, d += nc) {
-        const float* s = key.pixel_checked(x, y);
-        if (nc == 1)
-          d[0] = s ? s[3] : 0.0f;
-        else
-          for (int c = 0; c < 4; ++c) d[c] = s ? s[c] : 0.0f;
-      }
-    }
-  }
-
   // Clone motion: the torque tracks (measured on the Reference, or read
-  // from files), the key's locks driven by them (clone_glue.h), and frame
+  // from files), the key's locks driven by them (core/motion_clone/reference_locks.h), and frame
   // t - key of the cloned motion: at (and before) the key frame the key
   // itself, after the track's last frame its last pose.
   void render_clone(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params,
@@ -537,7 +415,7 @@ class HairInbetweenEffect final : public Effect {
     if (!tracks) return;  // aborted
     std::string key = std::string("clone/") + kind;
     put(key, frame);
-    for (const KeyLock& l : locks) key += l.name + '\0', put(key, hash_pixels(l.pixels.cview(), 1469598103934665603ull));
+    for (const KeyLock& l : locks) key += l.name + '\0', put(key, hash_pixels(l.pixels.cview()));
     put(key, tracks->hash), put(key, settings.clone.stiffness), put(key, settings.clone.restoring),
         put(key, settings.clone.damping_ratio), put(key, settings.clone.substeps), put(key, settings.reference_lock);
     HairParams p = params;
@@ -553,19 +431,7 @@ class HairInbetweenEffect final : public Effect {
     });
     if (ctx.aborted()) return;
     write_contours(ctx, p, *plan, true);
-    const double t = ctx.time;
-    if (t <= key_frame || std::round(t) == key_frame) {
-      if (key_image)
-        copy_key(*key_image, dst);
-      else
-        composite_locks(locks, dst);
-    } else if (Status s = render_interval_frame(*plan, std::min(plan->frames, int(std::lround(t - key_frame))), dst,
-                                                ctx.aborted);
-               !s) {
-      if (s.code() == StatusCode::Aborted) return;
-      fail(s);
-    }
-    if (layer == kMatteLayer) to_matte(dst);
+    draw(ctx, layer, dst, *plan, [&](int) { key_image ? copy_key(*key_image, dst) : composite_locks(locks, dst); }, true);
   }
 
   struct TrackSet {
@@ -582,7 +448,7 @@ class HairInbetweenEffect final : public Effect {
       auto set = std::make_shared<TrackSet>();
       for (size_t i = 0; i < tracks.size(); ++i) {
         if (Status s = apply_control_settings(tracks[i], settings, names[i]); !s) fail(s);
-        set->hash = hash_bytes(motion_clone::encode_torque_track(tracks[i]), set->hash ^ i);
+        set->hash = fnv1a(motion_clone::encode_torque_track(tracks[i]), set->hash ^ i);
       }
       set->tracks = std::move(tracks);
       return set;
@@ -591,20 +457,9 @@ class HairInbetweenEffect final : public Effect {
     if (!load.empty()) {
       std::vector<motion_clone::TorqueTrack> tracks;
       std::vector<std::string> names;
-      std::string rest = load;
-      while (!rest.empty()) {
-        const size_t at = rest.find(';');
-        std::string path = rest.substr(0, at);
-        rest = at == std::string::npos ? std::string() : rest.substr(at + 1);
-        path.erase(0, path.find_first_not_of(" \t"));
-        path.erase(path.find_last_not_of(" \t") + 1);
-        if (path.empty()) continue;
-        motion_clone::TorqueTrack t;
-        if (Status s = motion_clone::read_torque_file(t, path); !s) fail(Status::bad_input("loadTorques: " + s.message()));
-        tracks.push_back(std::move(t));
-        names.push_back("torque track '" + path + "'");
-      }
-      if (tracks.empty()) fail(Status::bad_param("loadTorques: '" + load + "' names no file"));
+      if (Status s = motion_clone::read_torque_files(tracks, names, load); !s)
+        fail(s.code() == StatusCode::BadParam ? Status::bad_param("loadTorques: " + s.message())
+                                              : Status::bad_input("loadTorques: " + s.message()));
       return finish(std::move(tracks), names);
     }
     if (!ctx.inputs->connected(kReference))
@@ -640,7 +495,7 @@ class HairInbetweenEffect final : public Effect {
       if (ctx.aborted()) return nullptr;
       const Roi rod = ctx.inputs->region_of_definition(kReference, t);
       images.push_back(rod.empty() ? std::nullopt : ctx.inputs->fetch(kReference, t, rod));
-      put(key, images.back() ? hash_pixels(images.back()->view, 1469598103934665603ull) : uint64_t(0));
+      put(key, images.back() ? hash_pixels(images.back()->view) : uint64_t(0));
     }
     auto keep_for_sequence = [&](const std::shared_ptr<const TrackSet>& set) {
       std::lock_guard<std::mutex> lock(sequence_mutex_);
@@ -668,7 +523,7 @@ class HairInbetweenEffect final : public Effect {
     std::shared_ptr<const TrackSet> set = finish(std::move(measured), names);
     if (!save.empty())
       for (size_t i = 0; i < set->tracks.size(); ++i) {
-        const std::string path = set->tracks.size() == 1 ? save : numbered_path(save, i + 1);
+        const std::string path = motion_clone::torque_file_path(save, i + 1, set->tracks.size());
         if (Status s = motion_clone::write_torque_file(path, set->tracks[i]); !s)
           fail(Status::bad_input("saveTorques: " + s.message()));
         ctx.log("saveTorques: reference lock " + std::to_string(i + 1) + " written to '" + path + "'");
@@ -686,40 +541,11 @@ class HairInbetweenEffect final : public Effect {
     return in_sequence_;
   }
 
-  // "motion.json" -> "motion.2.json" (".2" appended without an extension).
-  static std::string numbered_path(const std::string& path, size_t n) {
-    const size_t slash = path.find_last_of('/'), dot = path.find_last_of('.');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash) || dot == slash + 1)
-      return path + "." + std::to_string(n);
-    return path.substr(0, dot) + "." + std::to_string(n) + path.substr(dot);
-  }
-
-  // hairMatte: the hair's alpha in every channel (a grey matte in RGB, as
-  // hosts show mattes; hairMatte.A is the alpha).
-  static void to_matte(ImageView dst) {
-    if (dst.nchannels() != 4) return;
-    const Roi& r = dst.bounds();
-    for (int y = r.y1; y < r.y2; ++y) {
-      float* d = dst.pixel(r.x1, y);
-      for (int x = 0; x < r.width(); ++x, d += 4) d[0] = d[1] = d[2] = d[3];
-    }
-  }
-
-  // The keys (a, b) of the interval holding t: the nearest ones around it,
-  // the first or last interval outside the keys, and at a key the interval
-  // that follows it (the one before for the last key).
-  static std::pair<double, double> interval_around(const std::vector<double>& keys, double t) {
-    if (keys.size() < 2) return {keys.empty() ? t : keys[0], keys.empty() ? t : keys[0]};
-    size_t i = 0;
-    while (i + 2 < keys.size() && keys[i + 1] <= t) ++i;
-    return {keys[i], keys[i + 1]};
-  }
-
   std::shared_ptr<const IntervalPlan> plan_for(const RenderContext& ctx, ConstImageView ka, ConstImageView kb,
                                                double a, double b, const HairParams& p) {
     std::string key = "raster";
-    put(key, hash_pixels(ka, 1469598103934665603ull));
-    put(key, hash_pixels(kb, 1469598103934665603ull));
+    put(key, hash_pixels(ka));
+    put(key, hash_pixels(kb));
     return cached_plan(ctx, key, a, b, p, [&](IntervalPlan& plan) {
       return build_interval_plan(plan, ka, kb, a, b, p, cache_);
     });
@@ -746,58 +572,20 @@ class HairInbetweenEffect final : public Effect {
         plans_.splice(plans_.begin(), plans_, it);
         return plans_.front().second;
       }
-    // simulationCache: what the file holds goes into the simulation cache
-    // first (used only where its keys are exactly these simulations'), and
-    // the file is (re)written unless it held all of them.
+    // simulationCache: the file behind the simulation cache.
     std::string path;
-    std::vector<hair::StoredInterval> stored;
-    if (!p.simulation_cache.empty()) {
-      path = simulation_cache_path(p.simulation_cache, a);
-      bool found = false;
-      if (Status s = hair::read_interval_file(stored, found, path); !s)
-        ctx.warn("simulationCache: " + s.message() + ": simulating again and rewriting it");
-      for (const hair::StoredInterval& e : stored) cache_.insert(e.key, e.result);
-    }
-    const size_t before = cache_.computations();
+    if (!p.simulation_cache.empty())
+      if (Status s = interval_file_path(path, p.simulation_cache, a); !s) fail(s);
     auto plan = std::make_shared<IntervalPlan>();
-    if (Status s = build(*plan); !s) fail(s);
-    if (!path.empty()) {
-      const size_t run = cache_.computations() - before;
-      bool complete = stored.size() == plan->locks.size();
-      for (const auto& l : plan->locks) {
-        bool held = false;
-        for (const hair::StoredInterval& e : stored) held = held || e.key == l->simulation_key;
-        complete = complete && held;
-      }
-      if (!complete) {
-        std::vector<hair::StoredInterval> out;
-        for (const auto& l : plan->locks) out.push_back({l->simulation_key, l->simulation});
-        if (Status s = hair::write_interval_file(path, out); !s) fail(Status::bad_input("simulationCache: " + s.message()));
-      }
-      ctx.log("simulationCache: key frames " + frame_name(a) + "-" + frame_name(b) + ": " + std::to_string(run) +
-              " of " + std::to_string(plan->locks.size()) + " simulations run, " +
-              (complete ? "read from '" : "written to '") + path + "'");
-    }
+    std::vector<std::string> warnings;
+    std::string note;
+    const Status built = build_plan_with_file(*plan, path, cache_, build, warnings, note);
+    for (const std::string& w : warnings) ctx.warn(w);
+    if (!built) fail(built);
+    if (!note.empty()) ctx.log(note);
     plans_.emplace_front(key, plan);
     while (plans_.size() > 8) plans_.pop_back();
     return plan;
-  }
-
-  // The file of the interval starting at key frame `a`: the pattern's frame
-  // token replaced by it, or ".<a>" appended when it has none.
-  static std::string simulation_cache_path(const std::string& pattern, double a) {
-    // A token as frame_path (contourExport's) takes it: a run of '#' or '@',
-    // "%d" or "%0Nd" (a lone '%' is not one).
-    bool token = pattern.find_first_of("#@") != std::string::npos;
-    for (size_t at = pattern.find('%'); !token && at != std::string::npos; at = pattern.find('%', at + 1)) {
-      size_t i = at + 1;
-      while (i < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[i]))) ++i;
-      token = i < pattern.size() && pattern[i] == 'd';
-    }
-    if (!token) return pattern + "." + frame_name(a);
-    std::string out;
-    if (Status s = frame_path(out, pattern, std::lround(a), kSimulationCache); !s) fail(s);
-    return out;
   }
 
   mutable std::mutex sequence_mutex_;

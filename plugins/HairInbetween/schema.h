@@ -1,17 +1,24 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // HairInbetween's schema: clip, layer and parameter names, and how the
-// parameter values become the glue's HairParams (hair_glue.h). The
+// parameter values become the glue's HairParams (core/hair/interval_plan.h). The
 // algorithms are core/skeleton, core/linkage, core/hair and core/deform.
 
 #include <string>
 #include <vector>
 
 #include "core/effect/effect.h"
-#include "plugins/HairInbetween/clone_glue.h"
-#include "plugins/HairInbetween/hair_glue.h"
+#include "core/hair/interval_plan.h"
+#include "core/motion_clone/reference_locks.h"
+#include "core/vector/contours.h"
+#include "core/vector/svg_keys.h"
 
 namespace celfx::hair_inbetween {
+
+// The node's algorithm is core's: its locks, plans and Clone motion.
+using namespace celfx::hair;
+using namespace celfx::motion_clone;
+using namespace celfx::vector;
 
 // Clips.
 inline constexpr const char* kSource = "Source";  // labelled Keys

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <string>
 
+#include "core/image/hash.h"
 #include "core/matte/matte.h"
 #if CELFX_SHADOW_GPU
 #include "core/shadow/gpu/shadow_map_renderer.h"
@@ -275,18 +276,6 @@ class ShadowCasterEffect final : public Effect {
     matte_ = matte;
     matte_key_ = key;
     return matte_;
-  }
-
-  // FNV-1a over the pixels and bounds: the cache key of the solved matte.
-  static uint64_t hash_pixels(ConstImageView v, uint64_t h) {
-    auto mix = [&h](const void* data, size_t n) {
-      const auto* b = static_cast<const unsigned char*>(data);
-      for (size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
-    };
-    const Roi& r = v.bounds();
-    mix(&r, sizeof r);
-    for (int y = r.y1; y < r.y2; ++y) mix(v.pixel(r.x1, y), size_t(r.width()) * size_t(v.nchannels()) * sizeof(float));
-    return h;
   }
 
   std::atomic<bool> gpu_warned_{false};

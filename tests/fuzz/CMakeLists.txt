@@ -47,9 +47,9 @@ celfx_add_fuzz_target(param_text LIBRARIES celfx_runner)
 celfx_add_fuzz_target(command_line LIBRARIES celfx_runner)
 celfx_add_fuzz_target(image_read LIBRARIES celfx_io)
 celfx_add_fuzz_target(ofx_suites LIBRARIES celfx_ofx_host)
-# HairInbetween's SVG keys, where that node's library is part of the tree.
-if(TARGET celfx_hair_inbetween)
-  celfx_add_fuzz_target(svg_keys LIBRARIES celfx_hair_inbetween)
+# HairInbetween's SVG keys (core/vector).
+if(TARGET celfx_vector)
+  celfx_add_fuzz_target(svg_keys LIBRARIES celfx_vector)
 endif()
 # HairInbetween's simulation cache files (core/hair).
 if(TARGET celfx_hair)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// HairInbetween's SVG keys (plugins/HairInbetween/svg_keys.h): the keySVG
+// HairInbetween's SVG keys (core/vector/svg_keys.h): the keySVG
 // parameter text ("1:a.svg;13:b.svg") and the key drawing itself. The whole
 // input is parsed as keySVG text, then written as an SVG file in a temporary
 // folder of this process's own (removed at exit) and rasterised over a small
@@ -19,12 +19,12 @@
 #include <vector>
 
 #include "fuzz_bytes.h"
-#include "plugins/HairInbetween/svg_keys.h"
+#include "core/vector/svg_keys.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-namespace hi = celfx::hair_inbetween;
+namespace hi = celfx::vector;
 
 fs::path temp_dir() { return celfx::fuzz::private_temp_dir("svg"); }
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// HairInbetween's Clone motion mode: the glue (clone_glue.h) on drawn
+// HairInbetween's Clone motion mode: core/motion_clone/reference_locks.h on drawn
 // reference sequences, without a host (a lock cloned onto itself comes
 // back, missing frames are held and named, bad counts fail naming the
 // parameter), then the bundle through our host (any order and thread count,
@@ -17,12 +17,13 @@
 
 #include "core/motion_clone/torque_file.h"
 #include "ofx_support/host/host.h"
-#include "plugins/HairInbetween/clone_glue.h"
+#include "core/motion_clone/reference_locks.h"
 #include "plugins/HairInbetween/tests/keys.h"
 #include "plugins/HairInbetween/tests/node.h"
 
 using namespace celfx;
-using namespace celfx::hair_inbetween;
+using namespace celfx::hair;
+using namespace celfx::motion_clone;
 namespace fs = std::filesystem;
 
 namespace {

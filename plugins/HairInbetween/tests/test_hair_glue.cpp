@@ -12,11 +12,15 @@
 
 #include "core/io/exr_io.h"
 #include "core/skeleton/skeleton.h"
-#include "plugins/HairInbetween/hair_glue.h"
+#include "core/hair/interval_plan.h"
+#include "core/io/sequence.h"
+#include "core/io/temp_file.h"
+#include "core/vector/contours.h"
 #include "plugins/HairInbetween/tests/keys.h"
 
 using namespace celfx;
-using namespace celfx::hair_inbetween;
+using namespace celfx::hair;
+using namespace celfx::vector;
 using hair_test::draw_keys;
 
 namespace {

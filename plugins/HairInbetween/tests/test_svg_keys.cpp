@@ -6,10 +6,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "plugins/HairInbetween/svg_keys.h"
+#include "core/vector/svg_keys.h"
 
 using namespace celfx;
-using namespace celfx::hair_inbetween;
+using namespace celfx::hair;
+using namespace celfx::vector;
 namespace fs = std::filesystem;
 
 namespace {

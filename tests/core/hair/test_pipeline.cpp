@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// The core pipeline of the node, end to end on drawn masks: the skeletons
+// The core pipeline of the node, end to end on drawn keys: once through
+// core/hair/interval_plan.h (the entry the node uses: key images in, frames
+// out), and once assembled from its modules on masks: the skeletons
 // of a lock at two keys (core/skeleton), B's joints put in correspondence
 // with A's by arc length, the interval simulated (core/hair), A's mesh
 // deformed by every frame's joints (core/deform). Key B is key A turned by
@@ -13,6 +15,7 @@
 
 #include "core/deform/deform.h"
 #include "core/hair/hair.h"
+#include "core/hair/interval_plan.h"
 #include "core/skeleton/skeleton.h"
 
 using namespace celfx;
@@ -105,4 +108,59 @@ TEST(Pipeline, DrawnKeysToDeformedFrames) {
       }
     }
   }
+}
+
+// The same keys as RGBA drawings through the core entry the node uses
+// (build_interval_plan, deformed_contour, render_interval_frame): the last
+// frame is key B, so its deformed outline lies on B's drawn lock and its
+// pixels cover B's.
+TEST(Pipeline, CoreEntryRunsTheIntervalFromKeyImages) {
+  const double turn = 35 * kPi / 180;
+  auto rgba = [](const Image& mask) {
+    Image img(mask.bounds(), 4);
+    const Roi& r = mask.bounds();
+    for (int y = r.y1; y < r.y2; ++y)
+      for (int x = r.x1; x < r.x2; ++x)
+        for (int c = 0; c < 4; ++c) img.pixel(x, y)[c] = mask.pixel(x, y)[0];
+    return img;
+  };
+  const Image mask_b = lock_mask(turn);
+  const Image key_a = rgba(lock_mask(0)), key_b = rgba(mask_b);
+  hair::HairParams p;
+  p.auto_anchor = false;
+  p.anchor = Vec2(100, 180);
+  p.joint_count = 6;
+  p.interval.sim.wind.speed = 150;
+  hair::IntervalCache cache;
+  hair::IntervalPlan plan;
+  ASSERT_TRUE(hair::build_interval_plan(plan, key_a.cview(), key_b.cview(), 1, 13, p, cache));
+  ASSERT_EQ(plan.frames, 12);
+  ASSERT_EQ(plan.locks.size(), 1u);
+
+  std::vector<Vec2> ring;
+  ASSERT_TRUE(hair::deformed_contour(ring, plan, 0, plan.frames));
+  EXPECT_TRUE(simple(ring));
+  for (const Vec2& q : ring) {
+    // Within 3 px of one of B's pixels.
+    bool near = false;
+    for (int dy = -3; dy <= 3 && !near; ++dy)
+      for (int dx = -3; dx <= 3 && !near; ++dx) {
+        const float* m = mask_b.cview().pixel_checked(int(std::floor(q.x())) + dx, int(std::floor(q.y())) + dy);
+        near = m && m[0] > 0.5f;
+      }
+    EXPECT_TRUE(near) << q.transpose();
+  }
+
+  Image last(key_b.bounds(), 4);
+  ASSERT_TRUE(hair::render_interval_frame(plan, plan.frames, last.view()));
+  long in_b = 0, covered = 0, outside = 0;
+  const Roi& r = last.bounds();
+  for (int y = r.y1; y < r.y2; ++y)
+    for (int x = r.x1; x < r.x2; ++x) {
+      const bool b = mask_b.pixel(x, y)[0] > 0.5f, drawn = last.pixel(x, y)[3] > 0.5f;
+      in_b += b, covered += b && drawn, outside += drawn && !b;
+    }
+  ASSERT_GT(in_b, 500);
+  EXPECT_GT(double(covered) / double(in_b), 0.9);
+  EXPECT_LT(double(outside) / double(in_b), 0.1);
 }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "plugins/HairInbetween/svg_keys.h"
+#include "core/vector/svg_keys.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,7 @@
 #include <librsvg/rsvg.h>
 #endif
 
-namespace celfx::hair_inbetween {
+namespace celfx::vector {
 namespace {
 
 std::string frame_text(double f) { return std::to_string(long(std::lround(f))); }
@@ -143,7 +143,7 @@ Status rasterise_svg_locks(std::vector<KeyLock>& locks, const std::string& path,
       }
     }
     cairo_surface_destroy(surface);
-    if (!finish_lock(lock)) {
+    if (!hair::finish_lock(lock)) {
       status = Status::bad_input(where + ": lock '" + id + "' draws nothing in the frame");
       break;
     }
@@ -155,4 +155,4 @@ Status rasterise_svg_locks(std::vector<KeyLock>& locks, const std::string& path,
 #endif
 }
 
-}  // namespace celfx::hair_inbetween
+}  // namespace celfx::vector

@@ -12,9 +12,11 @@
 
 #include "core/image/roi.h"
 #include "core/status.h"
-#include "plugins/HairInbetween/hair_glue.h"
+#include "core/hair/locks.h"
 
-namespace celfx::hair_inbetween {
+namespace celfx::vector {
+
+using hair::KeyLock;
 
 /// "1:a.svg;13:b.svg" -> {(1, "a.svg"), (13, "b.svg")}, by frame. Fails
 /// naming the bad entry (no ':', a frame that is not whole, a repeat).
@@ -31,4 +33,4 @@ bool svg_supported();
 Status rasterise_svg_locks(std::vector<KeyLock>& locks, const std::string& path, const Roi& frame,
                            double key_frame);
 
-}  // namespace celfx::hair_inbetween
+}  // namespace celfx::vector

@@ -5,8 +5,8 @@
 //
 //  reference frames -> locks (alpha regions of the first frame, followed
 //  through the frames by overlap) -> each frame's skeleton, rooted as a key's
-//  (hair_glue.h rooted_skeleton) -> a torque track per reference lock
-//  (motion_clone::measure_reference_angles, measure_torques)
+//  (core/hair/lock_roots.h rooted_skeleton) -> a torque track per reference lock
+//  (measure_reference_angles, measure_torques)
 //
 //  one key -> its locks (the targets) -> skeletons and rest angles -> the
 //  cloned angles (control points, eqs. 3-8 and 3-9) -> the joints of every
@@ -22,9 +22,15 @@
 #include <vector>
 
 #include "core/motion_clone/motion_clone.h"
-#include "plugins/HairInbetween/hair_glue.h"
+#include "core/hair/interval_plan.h"
 
-namespace celfx::hair_inbetween {
+namespace celfx::motion_clone {
+
+// The in-betweens' locks and plans (core/hair), which Clone motion drives.
+using hair::HairParams;
+using hair::IntervalPlan;
+using hair::KeyLock;
+using hair::Vec2;
 
 struct ReferenceParams {
   int joint_count = 8;      ///< joints of each reference lock's linkage (the tracks then have joint_count - 1 joints)
@@ -43,19 +49,19 @@ struct ReferenceParams {
 /// missing: its angles are then held, and one warning per run of missing
 /// frames names them. Fails naming the frame when the first has no lock or
 /// a skeleton cannot be grown, and on fewer than 3 frames.
-Status measure_reference(std::vector<motion_clone::TorqueTrack>& tracks, std::vector<std::string>& warnings,
+Status measure_reference(std::vector<TorqueTrack>& tracks, std::vector<std::string>& warnings,
                          const std::vector<const ConstImageView*>& frames, double first, const ReferenceParams& p);
 
 struct CloneSettings {
   int control_count = 0;            ///< control points spread evenly; 0: every joint
   std::vector<int> control_joints;  ///< explicit control joints (the root and tip added); non-empty: count unused
-  motion_clone::CloneParams clone;  ///< L, k, damping
+  CloneParams clone;  ///< L, k, damping
   int reference_lock = 0;           ///< 0: target lock i takes track i (the last for the rest); k >= 1: track k for all
 };
 
-/// The track with `s`'s control points applied (motion_clone::apply_control_points);
+/// The track with `s`'s control points applied (apply_control_points);
 /// `which` names the track in errors ("reference lock 1").
-Status apply_control_settings(motion_clone::TorqueTrack& track, const CloneSettings& s, const std::string& which);
+Status apply_control_settings(TorqueTrack& track, const CloneSettings& s, const std::string& which);
 
 /// The plan of the cloned motion: the key's `locks` (at `key_frame`,
 /// rooted as key A's locks are: lockRoots, else the contour point nearest
@@ -64,7 +70,7 @@ Status apply_control_settings(motion_clone::TorqueTrack& track, const CloneSetti
 /// the track's frames - 1 (every track has the same count); frame f of the
 /// plan is frame f of the tracks. Fails naming the lock or the parameter.
 Status build_clone_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double key_frame,
-                        const std::vector<motion_clone::TorqueTrack>& tracks, const CloneSettings& s,
+                        const std::vector<TorqueTrack>& tracks, const CloneSettings& s,
                         const HairParams& params);
 
-}  // namespace celfx::hair_inbetween
+}  // namespace celfx::motion_clone

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "plugins/HairInbetween/clone_glue.h"
+#include "core/motion_clone/reference_locks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "core/skeleton/skeleton.h"
 
-namespace celfx::hair_inbetween {
+namespace celfx::motion_clone {
 namespace {
 
 std::string reference_lock_name(size_t i) { return "Reference lock " + std::to_string(i + 1); }
@@ -24,12 +24,12 @@ double box_diagonal(const KeyLock& l) {
 }
 
 // For each tracked lock (its last-seen drawing), the index of its region
-// among `found`, or -1: by overlap (match_by_overlap, as keys are matched);
+// among `found`, or -1: by overlap (hair::match_by_overlap, as keys are matched);
 // then a lock that overlaps none takes the nearest unclaimed region whose
 // box centre lies within the lock's box diagonal (a thin blade that moved
 // past itself in one frame).
 std::vector<int> follow_locks(const std::vector<KeyLock>& tracked, const std::vector<KeyLock>& found) {
-  std::vector<int> of = match_by_overlap(lock_overlaps(tracked, found));
+  std::vector<int> of = hair::match_by_overlap(hair::lock_overlaps(tracked, found));
   std::vector<char> claimed(found.size(), 0);
   for (int j : of)
     if (j >= 0) claimed[size_t(j)] = 1;
@@ -53,8 +53,8 @@ std::string held_warning(const std::string& lock, const std::vector<int>& held, 
   for (size_t i = 0; i < held.size();) {
     size_t j = i;
     while (j + 1 < held.size() && held[j + 1] == held[j] + 1) ++j;
-    runs += std::string(runs.empty() ? "" : ", ") + frame_name(first + held[i]) +
-            (j > i ? "-" + frame_name(first + held[j]) : "");
+    runs += std::string(runs.empty() ? "" : ", ") + hair::frame_name(first + held[i]) +
+            (j > i ? "-" + hair::frame_name(first + held[j]) : "");
     ++n_runs;
     i = j + 1;
   }
@@ -65,21 +65,21 @@ std::string held_warning(const std::string& lock, const std::vector<int>& held, 
 
 }  // namespace
 
-Status measure_reference(std::vector<motion_clone::TorqueTrack>& tracks, std::vector<std::string>& warnings,
+Status measure_reference(std::vector<TorqueTrack>& tracks, std::vector<std::string>& warnings,
                          const std::vector<const ConstImageView*>& frames, double first, const ReferenceParams& p) {
   tracks.clear();
   warnings.clear();
   const int F = int(frames.size());
-  if (F < motion_clone::kMinReferenceFrames)
+  if (F < kMinReferenceFrames)
     return Status::bad_input("Reference: " + std::to_string(F) + " frame" + (F == 1 ? "" : "s") + " (from frame " +
-                             frame_name(first) + "); measuring a motion needs at least " +
-                             std::to_string(motion_clone::kMinReferenceFrames) +
+                             hair::frame_name(first) + "); measuring a motion needs at least " +
+                             std::to_string(kMinReferenceFrames) +
                              " (the acceleration of eq. 3.5 takes a frame before and after)");
-  if (!frames[0]) return Status::bad_input("Reference: no image at its first frame " + frame_name(first));
+  if (!frames[0]) return Status::bad_input("Reference: no image at its first frame " + hair::frame_name(first));
   std::vector<KeyLock> locks0;
-  if (Status s = split_locks(locks0, *frames[0], first); !s) return Status::error("Reference: " + s.message(), s.code());
+  if (Status s = hair::split_locks(locks0, *frames[0], first); !s) return Status::error("Reference: " + s.message(), s.code());
   if (locks0.empty())
-    return Status::bad_input("Reference frame " + frame_name(first) +
+    return Status::bad_input("Reference frame " + hair::frame_name(first) +
                              " has no lock (its alpha is empty): the motion is measured from the first frame's locks");
   const double scale = p.render_scale > 0 ? p.render_scale : 1.0;
   const size_t nl = locks0.size();
@@ -92,7 +92,7 @@ Status measure_reference(std::vector<motion_clone::TorqueTrack>& tracks, std::ve
     const double frame = first + t;
     std::vector<KeyLock> found;
     if (frames[size_t(t)])
-      if (Status s = split_locks(found, *frames[size_t(t)], frame); !s)
+      if (Status s = hair::split_locks(found, *frames[size_t(t)], frame); !s)
         return Status::error("Reference: " + s.message(), s.code());
     std::vector<int> of(nl);
     if (t == 0) {
@@ -103,8 +103,8 @@ Status measure_reference(std::vector<motion_clone::TorqueTrack>& tracks, std::ve
     for (size_t l = 0; l < nl; ++l) {
       if (of[l] < 0) continue;
       KeyLock& lock = found[size_t(of[l])];
-      const std::string name = reference_lock_name(l) + " on frame " + frame_name(frame);
-      if (Status s = check_lock_interior(lock, name); !s) {
+      const std::string name = reference_lock_name(l) + " on frame " + hair::frame_name(frame);
+      if (Status s = hair::check_lock_interior(lock, name); !s) {
         if (t == 0) return s;
         continue;  // a sliver of the lock: missing here
       }
@@ -114,10 +114,10 @@ Status measure_reference(std::vector<motion_clone::TorqueTrack>& tracks, std::ve
       // so that the root slides with the lock as a head moves. (Mapping the
       // first frame's root onto each frame, as key B's is, put the root at
       // the tip on a frame whose trunk grew from the other end.)
-      const Vec2 near = t == 0 ? (p.auto_anchor ? top_centre(found) : p.anchor) : last_root[l];
-      SkeletonRoot root{std::nullopt, near, nullptr, false};
+      const Vec2 near = t == 0 ? (p.auto_anchor ? hair::top_centre(found) : p.anchor) : last_root[l];
+      hair::SkeletonRoot root{std::nullopt, near, nullptr, false};
       auto s_t = std::make_unique<skeleton::Skeleton>();
-      if (Status s = rooted_skeleton(*s_t, lock, root, p.joint_count); !s)
+      if (Status s = hair::rooted_skeleton(*s_t, lock, root, p.joint_count); !s)
         return Status::bad_input(name + ": skeleton: " + s.message());
       if (s_t->trunk.size() < 2 || (t == 0 && s_t->joints.size() < 2))
         return Status::bad_input(name + " is too small for a linkage (its skeleton has under two points)");
@@ -129,28 +129,28 @@ Status measure_reference(std::vector<motion_clone::TorqueTrack>& tracks, std::ve
   for (size_t l = 0; l < nl; ++l) {
     std::vector<const skeleton::Skeleton*> per_frame;
     for (const auto& s : skel[l]) per_frame.push_back(s.get());
-    motion_clone::ReferenceAngles angles;
-    if (Status s = motion_clone::measure_reference_angles(angles, per_frame); !s)
+    ReferenceAngles angles;
+    if (Status s = measure_reference_angles(angles, per_frame); !s)
       return Status::error(reference_lock_name(l) + ": " + s.message(), s.code());
     if (!angles.held_frames.empty()) warnings.push_back(held_warning(reference_lock_name(l), angles.held_frames, first));
     // The inertias and the reference length in full-resolution pixels.
     for (double& h : angles.fit.lengths) h /= scale;
     angles.fit.total_length /= scale;
-    motion_clone::TorqueTrack track;
-    if (Status s = motion_clone::measure_torques(track, angles, p.fps, p.radius, p.density); !s)
+    TorqueTrack track;
+    if (Status s = measure_torques(track, angles, p.fps, p.radius, p.density); !s)
       return Status::error(reference_lock_name(l) + ": " + s.message(), s.code());
     tracks.push_back(std::move(track));
   }
   return Status::ok();
 }
 
-Status apply_control_settings(motion_clone::TorqueTrack& track, const CloneSettings& s, const std::string& which) {
+Status apply_control_settings(TorqueTrack& track, const CloneSettings& s, const std::string& which) {
   std::vector<int> control;
   Status st = Status::ok();
   if (!s.control_joints.empty())
-    st = motion_clone::control_joints_explicit(control, track.joints(), s.control_joints);
+    st = control_joints_explicit(control, track.joints(), s.control_joints);
   else if (s.control_count > 0)
-    st = motion_clone::control_joints_by_count(control, track.joints(), s.control_count);
+    st = control_joints_by_count(control, track.joints(), s.control_count);
   else
     return Status::ok();  // every joint: the track as measured
   if (!st) {
@@ -160,16 +160,16 @@ Status apply_control_settings(motion_clone::TorqueTrack& track, const CloneSetti
                              " torque joints, one per link)",
                          st.code());
   }
-  if (Status a = motion_clone::apply_control_points(track, control); !a)
+  if (Status a = apply_control_points(track, control); !a)
     return Status::error(which + ": " + a.message(), a.code());
   return Status::ok();
 }
 
 Status build_clone_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double key_frame,
-                        const std::vector<motion_clone::TorqueTrack>& tracks, const CloneSettings& s,
+                        const std::vector<TorqueTrack>& tracks, const CloneSettings& s,
                         const HairParams& params) {
   plan = IntervalPlan();
-  if (locks.empty()) return Status::bad_input("key frame " + frame_name(key_frame) + " has no lock (its alpha is empty)");
+  if (locks.empty()) return Status::bad_input("key frame " + hair::frame_name(key_frame) + " has no lock (its alpha is empty)");
   if (tracks.empty()) return Status::bad_input("no torque track to clone");
   const int F = tracks[0].frames();
   for (const auto& t : tracks)
@@ -184,27 +184,27 @@ Status build_clone_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double k
   plan.scale = params.render_scale > 0 ? params.render_scale : 1.0;
   plan.arap.iterations = params.arap_iterations;
   const double scale = plan.scale;
-  const Vec2 anchor = params.auto_anchor ? top_centre(locks) : params.anchor;
+  const Vec2 anchor = params.auto_anchor ? hair::top_centre(locks) : params.anchor;
   auto lock_id = [&](size_t i) { return locks[i].name.empty() ? std::to_string(i + 1) : locks[i].name; };
   {
     std::vector<std::string> ids;
     for (size_t i = 0; i < locks.size(); ++i) ids.push_back(lock_id(i));
-    if (Status st = check_lock_roots(params.roots, ids, "key frame " + frame_name(key_frame)); !st) return st;
+    if (Status st = hair::check_lock_roots(params.roots, ids, "key frame " + hair::frame_name(key_frame)); !st) return st;
   }
   for (size_t i = 0; i < locks.size(); ++i) {
     const KeyLock& key = locks[i];
-    const std::string name = lock_name(key, i, key_frame);
-    if (Status st = check_lock_interior(key, name); !st) return st;
-    const LockRoot* given = given_root(params.roots, lock_id(i), key_frame);
-    if (Status st = check_root_on_lock(given, key, i, key_frame, scale); !st) return st;
+    const std::string name = hair::lock_name(key, i, key_frame);
+    if (Status st = hair::check_lock_interior(key, name); !st) return st;
+    const hair::LockRoot* given = hair::given_root(params.roots, lock_id(i), key_frame);
+    if (Status st = hair::check_root_on_lock(given, key, i, key_frame, scale); !st) return st;
     skeleton::Skeleton sk;
-    SkeletonRoot root{given ? std::optional<Vec2>(given->at) : std::nullopt, anchor, nullptr, false};
-    if (Status st = rooted_skeleton(sk, key, root, params.joint_count); !st)
+    hair::SkeletonRoot root{given ? std::optional<Vec2>(given->at) : std::nullopt, anchor, nullptr, false};
+    if (Status st = hair::rooted_skeleton(sk, key, root, params.joint_count); !st)
       return Status::bad_input(name + ": skeleton: " + st.message());
     if (sk.joints.size() < 2) return Status::bad_input(name + " is too small for a linkage (its skeleton has under two points)");
 
     // The target in full-resolution pixels: link lengths and rest angles.
-    motion_clone::CloneTarget target;
+    CloneTarget target;
     const size_t links = sk.joints.size() - 1;
     target.rest_angle.resize(Eigen::Index(links));
     for (size_t j = 0; j < links; ++j) {
@@ -213,19 +213,19 @@ Status build_clone_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double k
       target.rest_angle(Eigen::Index(j)) = std::atan2(d.y(), d.x());
     }
     const size_t which = s.reference_lock > 0 ? size_t(s.reference_lock - 1) : std::min(i, tracks.size() - 1);
-    motion_clone::ClonedMotion cloned;
-    if (Status st = motion_clone::clone_motion(cloned, tracks[which], target, s.clone); !st)
+    ClonedMotion cloned;
+    if (Status st = clone_motion(cloned, tracks[which], target, s.clone); !st)
       return Status::error(name + ": " + st.message(), st.code());
 
     auto lock = std::make_unique<IntervalPlan::Lock>();
     lock->key_a_joints.assign(sk.joints.begin(), sk.joints.end());
-    if (Status st = init_lock_mesh(*lock, key, params.mesh_spacing); !st)
+    if (Status st = hair::init_lock_mesh(*lock, key, params.mesh_spacing); !st)
       return Status::bad_input(name + ": " + st.message());
     lock->id = lock_id(i);
     auto motion = std::make_shared<hair::IntervalResult>();
     const Eigen::Vector2d root_px = sk.joints.front() / scale;
     for (const Eigen::VectorXd& a : cloned.angles) {
-      motion->joints.push_back(motion_clone::chain_points(root_px, target.lengths, a));
+      motion->joints.push_back(chain_points(root_px, target.lengths, a));
       motion->angles.push_back(a);
     }
     for (const Vec2& q : motion->joints.back()) lock->key_b_joints.push_back(q * scale);
@@ -235,8 +235,8 @@ Status build_clone_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double k
   }
   // The last frame's outlines are the deformed ones (there is no key B).
   for (size_t l = 0; l < plan.locks.size(); ++l)
-    if (Status st = deformed_contour(plan.locks[l]->key_b_contour, plan, l, plan.frames); !st) return st;
+    if (Status st = hair::deformed_contour(plan.locks[l]->key_b_contour, plan, l, plan.frames); !st) return st;
   return Status::ok();
 }
 
-}  // namespace celfx::hair_inbetween
+}  // namespace celfx::motion_clone

@@ -1,0 +1,407 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "core/hair/interval_plan.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <atomic>
+#include <cmath>
+#include <string>
+#include <thread>
+
+#include "core/deform/warp.h"
+#include "core/hair/interval_file.h"
+#include "core/io/sequence.h"
+#include "core/skeleton/skeleton.h"
+
+namespace celfx::hair {
+namespace {
+
+// The outline the lock's mesh is built on: the alpha > 0 pixels dilated by
+// one (3x3), so the antialiased fringe of the drawing lies inside it.
+Status mesh_outline(skeleton::Polyline& contour, const KeyLock& lock) {
+  const Roi& b = lock.pixels.bounds();
+  skeleton::MaskGrid grid;
+  grid.x0 = b.x1, grid.y0 = b.y1, grid.width = b.width(), grid.height = b.height();
+  grid.inside.assign(size_t(grid.width) * size_t(grid.height), 0);
+  for (int j = 0; j < grid.height; ++j)
+    for (int i = 0; i < grid.width; ++i) {
+      if (lock.pixels.pixel(b.x1 + i, b.y1 + j)[3] <= 0) continue;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int ii = i + di, jj = j + dj;
+          if (ii > 0 && jj > 0 && ii < grid.width - 1 && jj < grid.height - 1)
+            grid.inside[size_t(jj) * size_t(grid.width) + size_t(ii)] = 1;
+        }
+    }
+  std::vector<std::array<int, 2>> cells;
+  skeleton::MaskGrid filled;
+  return skeleton::outer_contour(contour, cells, filled, grid);
+}
+
+// An empty plan of the interval frame_a..frame_b (whole frames apart).
+Status start_plan(IntervalPlan& plan, double frame_a, double frame_b, const HairParams& params) {
+  plan = IntervalPlan();
+  const double frames_d = frame_b - frame_a;
+  if (!(frames_d >= 1) || frames_d != std::round(frames_d))
+    return Status::bad_input("key frames " + frame_name(frame_a) + " and " + frame_name(frame_b) +
+                             " are not whole frames apart");
+  plan.frame_a = frame_a, plan.frame_b = frame_b, plan.frames = int(frames_d);
+  plan.scale = params.render_scale > 0 ? params.render_scale : 1.0;
+  plan.arap.iterations = params.arap_iterations;
+  return Status::ok();
+}
+
+}  // namespace
+
+Status build_interval_plan(IntervalPlan& plan, ConstImageView key_a, ConstImageView key_b, double frame_a,
+                           double frame_b, const HairParams& params, hair::IntervalCache& cache) {
+  plan = IntervalPlan();
+  if (key_a.bounds().width() != key_b.bounds().width() || key_a.bounds().height() != key_b.bounds().height())
+    return Status::bad_input("keys of different sizes: key frame " + frame_name(frame_a) + " is " +
+                             std::to_string(key_a.bounds().width()) + "x" + std::to_string(key_a.bounds().height()) +
+                             ", key frame " + frame_name(frame_b) + " is " + std::to_string(key_b.bounds().width()) +
+                             "x" + std::to_string(key_b.bounds().height()));
+  if (Status s = start_plan(plan, frame_a, frame_b, params); !s) return s;
+
+  std::vector<KeyLock> la, lb;
+  if (Status s = split_locks(la, key_a, frame_a); !s) return s;
+  if (Status s = split_locks(lb, key_b, frame_b); !s) return s;
+  if (la.empty()) return Status::bad_input("key frame " + frame_name(frame_a) + " has no lock (its alpha is empty)");
+  if (lb.empty()) return Status::bad_input("key frame " + frame_name(frame_b) + " has no lock (its alpha is empty)");
+  std::vector<int> b_of_a;
+  if (Status s = match_locks(b_of_a, la, lb, frame_a, frame_b); !s) return s;
+  return build_interval_plan_from_locks(plan, std::move(la), std::move(lb), b_of_a, frame_a, frame_b, params, cache);
+}
+
+Status init_lock_mesh(IntervalPlan::Lock& lock, const KeyLock& key, double mesh_spacing) {
+  skeleton::Polyline outline;
+  if (Status s = mesh_outline(outline, key); !s) return s;
+  deform::LockMesh mesh;
+  deform::LockMeshParams mp;
+  mp.spacing = mesh_spacing;
+  if (Status s = deform::build_lock_mesh(mesh, outline, lock.key_a_joints, mp); !s)
+    return Status::error("mesh: " + s.message(), s.code());
+  if (Status s = lock.arap.init(mesh); !s) return Status::error("ARAP: " + s.message(), s.code());
+  lock.key_a_contour.clear();
+  for (int c : mesh.contour) lock.key_a_contour.push_back(mesh.vertices[size_t(c)]);
+  return Status::ok();
+}
+
+Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> la, std::vector<KeyLock> lb,
+                                      const std::vector<int>& b_of_a, double frame_a, double frame_b,
+                                      const HairParams& params, hair::IntervalCache& cache) {
+  if (Status s = start_plan(plan, frame_a, frame_b, params); !s) return s;
+  if (la.empty()) return Status::bad_input("key frame " + frame_name(frame_a) + " has no lock");
+  if (b_of_a.size() != la.size()) return Status::bad_param("lock matching");
+
+  const bool path = !params.auto_anchor && !params.head_path.empty();
+  const int k_over = std::max(1, params.feature_oversample);
+  if (path && params.head_path.size() != size_t(plan.frames * k_over) + 1)
+    return Status::bad_param("anchor: " + std::to_string(params.head_path.size()) + " positions for the " +
+                             std::to_string(plan.frames * k_over + 1) + " simulated frames of the interval");
+  const Vec2 anchor_a = params.auto_anchor ? top_centre(la) : path ? params.head_path.front() : params.anchor;
+  const Vec2 anchor_b = params.auto_anchor ? top_centre(lb) : path ? params.head_path.back() : params.anchor;
+  const double scale = plan.scale;
+
+  // lockRoots: every entry names a lock of these keys.
+  auto lock_id = [&](size_t i) { return la[i].name.empty() ? std::to_string(i + 1) : la[i].name; };
+  {
+    std::vector<std::string> ids;
+    for (size_t i = 0; i < la.size(); ++i) ids.push_back(lock_id(i));
+    if (Status s = check_lock_roots(params.roots, ids, "key frames " + frame_name(frame_a) + " and " + frame_name(frame_b)); !s)
+      return s;
+  }
+
+  // Each lock on its own (skeletons, mesh, ARAP factorisation, simulation):
+  // on up to params.threads threads, the same result on any count.
+  std::vector<std::unique_ptr<IntervalPlan::Lock>> built(la.size());
+  std::vector<Status> status(la.size(), Status::ok());
+  auto build_lock = [&](size_t i) -> Status {
+    const size_t j = size_t(b_of_a[i]);
+    if (Status s = check_lock_interior(la[i], lock_name(la[i], i, frame_a)); !s) return s;
+    if (Status s = check_lock_interior(lb[j], lock_name(lb[j], j, frame_b)); !s) return s;
+    skeleton::Skeleton sa, sb;
+    const LockRoot* ra = given_root(params.roots, lock_id(i), frame_a);
+    const LockRoot* rb = given_root(params.roots, lock_id(i), frame_b);
+    if (Status s = check_root_on_lock(ra, la[i], i, frame_a, scale); !s) return s;
+    if (Status s = check_root_on_lock(rb, lb[j], j, frame_b, scale); !s) return s;
+    // Key A's root: the given point or the contour point nearest the
+    // anchor; key B's the given point, or else the place of B's lock that
+    // corresponds to A's root, so that both keys hang from the same place.
+    SkeletonRoot root_a{ra ? std::optional<Vec2>(ra->at) : std::nullopt, anchor_a, nullptr, false};
+    if (Status s = rooted_skeleton(sa, la[i], root_a, params.joint_count); !s)
+      return Status::bad_input(lock_name(la[i], i, frame_a) + ": skeleton: " + s.message());
+    SkeletonRoot root_b{rb ? std::optional<Vec2>(rb->at) : std::nullopt, anchor_b, &sa, ra != nullptr};
+    if (Status s = rooted_skeleton(sb, lb[j], root_b, params.joint_count); !s)
+      return Status::bad_input(lock_name(lb[j], j, frame_b) + ": skeleton: " + s.message());
+    if (sa.joints.size() < 2 || sb.trunk.size() < 2)
+      return Status::bad_input((sa.joints.size() < 2 ? lock_name(la[i], i, frame_a) : lock_name(lb[j], j, frame_b)) +
+                               " is too small for a linkage (its skeleton has under two points)");
+    const skeleton::Polyline jb = skeleton::resample_at_fractions(sb.trunk, skeleton::arclength_fractions(sa.joints));
+
+    auto lock = std::make_unique<IntervalPlan::Lock>();
+    lock->key_a_joints.assign(sa.joints.begin(), sa.joints.end());
+    lock->key_b_joints.assign(jb.begin(), jb.end());
+
+    if (Status s = init_lock_mesh(*lock, la[i], params.mesh_spacing); !s)
+      return Status::bad_input(lock_name(la[i], i, frame_a) + ": " + s.message());
+    lock->id = lock_id(i);
+    {
+      skeleton::Polyline outline_b;
+      if (Status s = mesh_outline(outline_b, lb[j]); !s) return Status::bad_input(lock_name(lb[j], j, frame_b) + ": " + s.message());
+      lock->key_b_contour = deform::resample_closed(std::vector<Vec2>(outline_b.begin(), outline_b.end()), params.mesh_spacing);
+    }
+
+    // The simulation runs in full-resolution pixels, whatever the scale.
+    hair::LockKeys keys;
+    for (const Vec2& p : lock->key_a_joints) keys.key_a.push_back(p / scale);
+    for (const Vec2& p : lock->key_b_joints) keys.key_b.push_back(p / scale);
+    hair::IntervalParams ip = params.interval;
+    const int k = std::max(1, params.feature_oversample);
+    ip.frames = plan.frames * k;
+    ip.impulses.clear();
+    ip.head.clear();
+    if (path)
+      for (const Vec2& h : params.head_path) ip.head.push_back(h / scale);
+    const int links = int(keys.key_a.size()) - 1;
+    for (const ImpulseSpec& im : params.impulses) {
+      if (im.link >= links)
+        return Status::bad_param("impulses: link " + std::to_string(im.link) + " but " + lock_name(la[i], i, frame_a) +
+                                 " has links 0.." + std::to_string(links - 1));
+      linkage::Impulse li;
+      li.link = im.link;
+      li.time = im.frame / ip.fps;
+      li.impulse = im.impulse;
+      ip.impulses.push_back(li);
+    }
+    std::shared_ptr<const hair::IntervalResult> sim;
+    if (Status s = cache.get(sim, keys, ip); !s)
+      return Status::error(lock_name(la[i], i, frame_a) + " to key frame " + frame_name(frame_b) + ": " + s.message(), s.code());
+    lock->simulation = sim;
+    lock->simulation_key = hair::interval_cache_key(keys, ip);
+    if (k > 1) {
+      auto picked = std::make_shared<hair::IntervalResult>();
+      std::vector<int> idx;
+      if (Status s = hair::select_interval_frames(*picked, idx, *sim, plan.frames + 1); !s)
+        return Status::error(lock_name(la[i], i, frame_a) + ": feature frames: " + s.message(), s.code());
+      sim = picked;
+    }
+    lock->motion = sim;
+    lock->key = std::make_shared<const KeyLock>(std::move(la[i]));
+    built[i] = std::move(lock);
+    return Status::ok();
+  };
+  const size_t workers = std::min(la.size(), size_t(std::max(1, params.threads)));
+  std::atomic<size_t> next{0};
+  std::atomic<bool> failed{false};
+  auto work = [&] {
+    for (size_t i; !failed && (i = next++) < la.size();) {
+      status[i] = build_lock(i);
+      if (!status[i]) failed = true;
+    }
+  };
+  if (workers <= 1) {
+    work();
+  } else {
+    std::vector<std::thread> pool;
+    for (size_t w = 0; w + 1 < workers; ++w) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+  }
+  // The first failing lock in stacking order (locks after it may not have run).
+  for (size_t i = 0; i < la.size(); ++i)
+    if (!status[i]) return status[i];
+  for (size_t i = 0; i < la.size(); ++i) {
+    if (!built[i]) return Status::error("lock " + std::to_string(i + 1) + " was not built");
+    plan.locks.push_back(std::move(built[i]));
+  }
+  return Status::ok();
+}
+
+namespace {
+
+Status frame_vertices(std::vector<Vec2>& out, const IntervalPlan& plan, const IntervalPlan::Lock& lock, int f) {
+  if (f < 0 || f > plan.frames || size_t(f) >= lock.motion->joints.size())
+    return Status::bad_param("frame " + std::to_string(f) + " outside the interval");
+  std::vector<Vec2> handles;
+  for (const Vec2& p : lock.motion->joints[size_t(f)]) handles.push_back(p * plan.scale);
+  return lock.arap.deform(out, handles, plan.arap);
+}
+
+}  // namespace
+
+void composite_locks(const std::vector<KeyLock>& locks, ImageView dst) {
+  const Roi win = dst.bounds();
+  const int nc = dst.nchannels();
+  for (int y = win.y1; y < win.y2; ++y) std::fill(dst.pixel(win.x1, y), dst.pixel(win.x1, y) + win.width() * nc, 0.0f);
+  for (const KeyLock& l : locks) {
+    const Roi o = roi_intersection(win, l.pixels.bounds());
+    for (int y = o.y1; y < o.y2; ++y)
+      for (int x = o.x1; x < o.x2; ++x) {
+        const float* s = l.pixels.pixel(x, y);
+        float* d = dst.pixel(x, y);
+        const float k = 1.0f - s[3];
+        if (nc == 4)
+          for (int c = 0; c < 4; ++c) d[c] = s[c] + d[c] * k;
+        else
+          d[0] = s[3] + d[0] * k;
+      }
+  }
+}
+
+Status deformed_contour(std::vector<Vec2>& contour, const IntervalPlan& plan, size_t lock, int f) {
+  contour.clear();
+  if (lock >= plan.locks.size()) return Status::bad_param("lock index");
+  std::vector<Vec2> v;
+  if (Status s = frame_vertices(v, plan, *plan.locks[lock], f); !s) return s;
+  for (int c : plan.locks[lock]->arap.mesh().contour) contour.push_back(v[size_t(c)]);
+  return Status::ok();
+}
+
+Status interval_contours(std::vector<LockContour>& out, const IntervalPlan& plan, int f) {
+  out.clear();
+  if (f < 0 || f > plan.frames) return Status::bad_param("frame " + std::to_string(f) + " outside the interval");
+  for (size_t l = 0; l < plan.locks.size(); ++l) {
+    LockContour c;
+    c.id = plan.locks[l]->id;
+    if (f == 0) {
+      c.points = plan.locks[l]->key_a_contour;
+    } else if (f == plan.frames) {
+      c.points = plan.locks[l]->key_b_contour;
+    } else if (Status s = deformed_contour(c.points, plan, l, f); !s) {
+      return s;
+    }
+    out.push_back(std::move(c));
+  }
+  return Status::ok();
+}
+
+Status render_interval_frame(const IntervalPlan& plan, int f, ImageView dst, const std::function<bool()>& aborted) {
+  const Roi win = dst.bounds();
+  const int nc = dst.nchannels();
+  if (nc != 4 && nc != 1) return Status::bad_param("destination: 4 or 1 channels");
+  for (int y = win.y1; y < win.y2; ++y) std::fill(dst.pixel(win.x1, y), dst.pixel(win.x1, y) + win.width() * nc, 0.0f);
+  std::vector<float> buf;
+  std::vector<char> written;
+  std::vector<Vec2> verts;
+  for (const auto& lp : plan.locks) {
+    if (aborted && aborted()) return Status::aborted();
+    const IntervalPlan::Lock& lock = *lp;
+    if (Status s = frame_vertices(verts, plan, lock, f); !s) return s;
+    // The lock's pixels: its deformed mesh's box within the window.
+    const Roi box = deform::warped_box(verts, win);
+    if (box.empty()) continue;
+    const size_t w = size_t(box.width());
+    deform::warp_mesh(buf, written, lock.arap.mesh(), verts, lock.key->pixels, box);
+    // Over, in stacking order.
+    for (int y = box.y1; y < box.y2; ++y) {
+      float* d = dst.pixel(box.x1, y);
+      for (int x = 0; x < box.width(); ++x, d += nc) {
+        const float* s = &buf[(size_t(y - box.y1) * w + size_t(x)) * 4];
+        if (s[3] == 0 && s[0] == 0 && s[1] == 0 && s[2] == 0) continue;
+        const float k = 1.0f - s[3];
+        if (nc == 4)
+          for (int c = 0; c < 4; ++c) d[c] = s[c] + d[c] * k;
+        else
+          d[0] = s[3] + d[0] * k;
+      }
+    }
+  }
+  return Status::ok();
+}
+
+Status render_at_time(const IntervalPlan& plan, double t, ImageView dst, const std::function<void(int)>& draw_key,
+                      const std::function<bool()>& aborted, bool clone) {
+  const double a = plan.frame_a, b = plan.frame_b;
+  if (t <= a || std::round(t) == a) {
+    draw_key(0);
+  } else if (clone) {
+    return render_interval_frame(plan, std::min(plan.frames, int(std::lround(t - a))), dst, aborted);
+  } else if (t >= b || std::round(t) == b) {
+    draw_key(1);
+  } else {
+    return render_interval_frame(plan, int(std::lround(t - a)), dst, aborted);
+  }
+  return Status::ok();
+}
+
+std::pair<double, double> interval_around(const std::vector<double>& keys, double t) {
+  if (keys.size() < 2) return {keys.empty() ? t : keys[0], keys.empty() ? t : keys[0]};
+  size_t i = 0;
+  while (i + 2 < keys.size() && keys[i + 1] <= t) ++i;
+  return {keys[i], keys[i + 1]};
+}
+
+void copy_key(ConstImageView key, ImageView dst) {
+  const Roi& win = dst.bounds();
+  const int nc = dst.nchannels();
+  for (int y = win.y1; y < win.y2; ++y) {
+    float* d = dst.pixel(win.x1, y);
+    for (int x = win.x1; x < win.x2; ++x, d += nc) {
+      const float* s = key.pixel_checked(x, y);
+      if (nc == 1)
+        d[0] = s ? s[3] : 0.0f;
+      else
+        for (int c = 0; c < 4; ++c) d[c] = s ? s[c] : 0.0f;
+    }
+  }
+}
+
+void alpha_to_grey(ImageView dst) {
+  if (dst.nchannels() != 4) return;
+  const Roi& r = dst.bounds();
+  for (int y = r.y1; y < r.y2; ++y) {
+    float* d = dst.pixel(r.x1, y);
+    for (int x = 0; x < r.width(); ++x, d += 4) d[0] = d[1] = d[2] = d[3];
+  }
+}
+
+Status interval_file_path(std::string& out, const std::string& pattern, double a) {
+  // A token as frame_path takes it: a run of '#' or '@', "%d" or "%0Nd" (a
+  // lone '%' is not one).
+  bool token = pattern.find_first_of("#@") != std::string::npos;
+  for (size_t at = pattern.find('%'); !token && at != std::string::npos; at = pattern.find('%', at + 1)) {
+    size_t i = at + 1;
+    while (i < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[i]))) ++i;
+    token = i < pattern.size() && pattern[i] == 'd';
+  }
+  if (!token) {
+    out = pattern + "." + frame_name(a);
+    return Status::ok();
+  }
+  return frame_path(out, pattern, std::lround(a), "simulationCache");
+}
+
+Status build_plan_with_file(IntervalPlan& plan, const std::string& path, IntervalCache& cache,
+                            const std::function<Status(IntervalPlan&)>& build, std::vector<std::string>& warnings,
+                            std::string& note) {
+  std::vector<StoredInterval> stored;
+  if (!path.empty()) {
+    bool found = false;
+    if (Status s = read_interval_file(stored, found, path); !s)
+      warnings.push_back("simulationCache: " + s.message() + ": simulating again and rewriting it");
+    for (const StoredInterval& e : stored) cache.insert(e.key, e.result);
+  }
+  const size_t before = cache.computations();
+  if (Status s = build(plan); !s) return s;
+  if (path.empty()) return Status::ok();
+  const size_t run = cache.computations() - before;
+  bool complete = stored.size() == plan.locks.size();
+  for (const auto& l : plan.locks) {
+    bool held = false;
+    for (const StoredInterval& e : stored) held = held || e.key == l->simulation_key;
+    complete = complete && held;
+  }
+  if (!complete) {
+    std::vector<StoredInterval> out;
+    for (const auto& l : plan.locks) out.push_back({l->simulation_key, l->simulation});
+    if (Status s = write_interval_file(path, out); !s) return Status::bad_input("simulationCache: " + s.message());
+  }
+  note = "simulationCache: key frames " + frame_name(plan.frame_a) + "-" + frame_name(plan.frame_b) + ": " +
+         std::to_string(run) + " of " + std::to_string(plan.locks.size()) + " simulations run, " +
+         (complete ? "read from '" : "written to '") + path + "'";
+  return Status::ok();
+}
+
+}  // namespace celfx::hair
