@@ -14,4 +14,4 @@ add_library(celfx_hair STATIC
   feature_frames.cpp
 )
 celfx_warnings(celfx_hair)
-target_link_libraries(celfx_hair PUBLIC celfx_linkage celfx_skeleton celfx_deform celfx_files Threads::Threads)
+target_link_libraries(celfx_hair PUBLIC celfx_linkage celfx_skeleton celfx_deform celfx_files celfx_algo Threads::Threads)

@@ -7,8 +7,8 @@
 #include <atomic>
 #include <cmath>
 #include <string>
-#include <thread>
 
+#include "core/algo/parallel.h"
 #include "core/deform/warp.h"
 #include "core/hair/interval_file.h"
 #include "core/io/sequence.h"
@@ -192,23 +192,18 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     built[i] = std::move(lock);
     return Status::ok();
   };
-  const size_t workers = std::min(la.size(), size_t(std::max(1, params.threads)));
-  std::atomic<size_t> next{0};
-  std::atomic<bool> failed{false};
-  auto work = [&] {
-    for (size_t i; !failed && (i = next++) < la.size();) {
+  // Locks after a failed one are skipped; every lock before it runs, so the
+  // failure reported is the first in stacking order on any thread count.
+  std::atomic<size_t> first_failed{la.size()};
+  parallel_for(0, int(la.size()), std::max(1, params.threads), [&](int i0, int i1) {
+    for (size_t i = size_t(i0); i < size_t(i1) && i < first_failed; ++i) {
       status[i] = build_lock(i);
-      if (!status[i]) failed = true;
+      if (status[i]) continue;
+      size_t f = first_failed;
+      while (i < f && !first_failed.compare_exchange_weak(f, i)) {
+      }
     }
-  };
-  if (workers <= 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    for (size_t w = 0; w + 1 < workers; ++w) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
-  }
+  });
   // The first failing lock in stacking order (locks after it may not have run).
   for (size_t i = 0; i < la.size(); ++i)
     if (!status[i]) return status[i];
