@@ -76,7 +76,7 @@ if(CELFX_FUZZ)
     add_subdirectory(${dir})
   endforeach()
   # HairInbetween's core, for the SVG key target (core/vector).
-  foreach(dir core/linkage core/hair core/deform core/skeleton core/motion_clone core/vector)
+  foreach(dir core/algo core/linkage core/hair core/deform core/skeleton core/motion_clone core/vector)
     add_subdirectory(${dir})
   endforeach()
   enable_testing()
