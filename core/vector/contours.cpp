@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/io/json_text.h"
 #include "core/io/sequence.h"
 #include "core/io/temp_file.h"
 
@@ -29,23 +30,6 @@ std::string xml_escape(const std::string& s) {
       case '>': o += "&gt;"; break;
       case '"': o += "&quot;"; break;
       default: o += c;
-    }
-  }
-  return o;
-}
-
-std::string json_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", unsigned(static_cast<unsigned char>(c)));
-      o += b;
-    } else {
-      o += c;
     }
   }
   return o;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/io/json_text.h"
 #include "core/io/sequence.h"
 
 namespace celfx::runner {
@@ -34,22 +35,7 @@ exec "$@" > >(progress) 2>&1
 )";
 
 // A YAML double-quoted scalar (JSON's escapes are YAML's).
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += char(c);
-    } else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += char(c);
-    }
-  }
-  return out + "\"";
-}
+std::string quoted(const std::string& s) { return json_quoted(s); }
 
 std::string number_text(double v) {
   char buf[32];
