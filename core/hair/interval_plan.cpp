@@ -130,10 +130,10 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     // anchor; key B's the given point, or else the place of B's lock that
     // corresponds to A's root, so that both keys hang from the same place.
     SkeletonRoot root_a{ra ? std::optional<Vec2>(ra->at) : std::nullopt, anchor_a, nullptr, false};
-    if (Status s = rooted_skeleton(sa, la[i], root_a, params.joint_count); !s)
+    if (Status s = rooted_skeleton(sa, la[i], root_a, params.joint_count, scale); !s)
       return Status::bad_input(lock_name(la[i], i, frame_a) + ": skeleton: " + s.message());
     SkeletonRoot root_b{rb ? std::optional<Vec2>(rb->at) : std::nullopt, anchor_b, &sa, ra != nullptr};
-    if (Status s = rooted_skeleton(sb, lb[j], root_b, params.joint_count); !s)
+    if (Status s = rooted_skeleton(sb, lb[j], root_b, params.joint_count, scale); !s)
       return Status::bad_input(lock_name(lb[j], j, frame_b) + ": skeleton: " + s.message());
     if (sa.joints.size() < 2 || sb.trunk.size() < 2)
       return Status::bad_input((sa.joints.size() < 2 ? lock_name(la[i], i, frame_a) : lock_name(lb[j], j, frame_b)) +

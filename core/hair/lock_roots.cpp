@@ -52,7 +52,78 @@ Status check_root_on_lock(const LockRoot* root, const KeyLock& lock, size_t inde
                            " (" + lock_name(lock, index, frame) + ", first pixel at " + point_text(lock.top_left) + ")");
 }
 
-Status rooted_skeleton(skeleton::Skeleton& out, const KeyLock& lock, const SkeletonRoot& root, int joint_count) {
+namespace {
+
+// Every coordinate of a skeleton times `k` (radii too): a skeleton grown at
+// one resolution, expressed at another.
+skeleton::Skeleton scaled_skeleton(skeleton::Skeleton s, double k) {
+  auto scale_line = [k](skeleton::Polyline& line) {
+    for (Vec2& p : line) p *= k;
+  };
+  scale_line(s.contour);
+  for (skeleton::Polyline& b : s.branches) scale_line(b);
+  scale_line(s.trunk);
+  for (double& r : s.trunk_radius) r *= k;
+  s.root *= k;
+  scale_line(s.grown_trunk);
+  scale_line(s.joints);
+  return s;
+}
+
+// The lock's alpha brought back to full resolution from a proxy at render
+// scale `scale` < 1: each full-resolution pixel centre samples the proxy's
+// alpha bilinearly (pixel centres at i + 0.5, zero outside the lock's box).
+Image full_resolution_alpha(const KeyLock& lock, double scale) {
+  const Roi& b = lock.pixels.bounds();
+  const Roi full(int(std::floor(b.x1 / scale)), int(std::floor(b.y1 / scale)), int(std::ceil(b.x2 / scale)),
+                 int(std::ceil(b.y2 / scale)));
+  Image out(full, 1);
+  const ConstImageView px = lock.pixels.cview();
+  auto alpha = [&px](int x, int y) {
+    const float* p = px.pixel_checked(x, y);
+    return p ? double(p[3]) : 0.0;
+  };
+  for (int y = full.y1; y < full.y2; ++y) {
+    const double v = (y + 0.5) * scale - 0.5;
+    const int y0 = int(std::floor(v));
+    const double fy = v - y0;
+    for (int x = full.x1; x < full.x2; ++x) {
+      const double u = (x + 0.5) * scale - 0.5;
+      const int x0 = int(std::floor(u));
+      const double fx = u - x0;
+      const double a = (1 - fy) * ((1 - fx) * alpha(x0, y0) + fx * alpha(x0 + 1, y0)) +
+                       fy * ((1 - fx) * alpha(x0, y0 + 1) + fx * alpha(x0 + 1, y0 + 1));
+      out.pixel(x, y)[0] = float(a);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Status rooted_skeleton(skeleton::Skeleton& out, const KeyLock& lock, const SkeletonRoot& root, int joint_count,
+                       double scale) {
+  if (scale < 1 && scale > 0) {
+    // A proxy: the skeleton is grown at full resolution and brought back,
+    // so that its ends (a pixel inside the contour, where a pointed tip is
+    // 3 px wide) and the joints DCE picks are those of the full-size
+    // render, not of a drawing scale times as coarse.
+    const Image full = full_resolution_alpha(lock, scale);
+    KeyLock full_lock;
+    full_lock.mask = image_copy(full.cview());
+    SkeletonRoot full_root = root;
+    if (full_root.given) *full_root.given /= scale;
+    full_root.anchor /= scale;
+    skeleton::Skeleton follow;
+    if (root.follow) {
+      follow = scaled_skeleton(*root.follow, 1 / scale);
+      full_root.follow = &follow;
+    }
+    skeleton::Skeleton grown;
+    if (Status s = rooted_skeleton(grown, full_lock, full_root, joint_count, 1); !s) return s;
+    out = scaled_skeleton(std::move(grown), scale);
+    return Status::ok();
+  }
   skeleton::SkeletonParams sp;
   sp.joint_count = joint_count;
   // A point inside the lock is the root itself when it is exact; otherwise

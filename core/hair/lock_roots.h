@@ -49,6 +49,15 @@ struct SkeletonRoot {
 
 /// The lock's skeleton (core/skeleton) with `joint_count` joints, rooted at
 /// `root`. The errors are extract_skeleton's.
-Status rooted_skeleton(skeleton::Skeleton& out, const KeyLock& lock, const SkeletonRoot& root, int joint_count);
+///
+/// `scale` < 1: the lock is a proxy at that render scale (its pixels, the
+/// root, the anchor and `follow` are render-scaled, and so is the result),
+/// but the skeleton is grown on its alpha brought back to full resolution
+/// (bilinear, > 0.5), so the trunk's ends and the joints are those of the
+/// full-size drawing to within what the proxy lost, not of a drawing
+/// `scale` times as coarse (at 0.5 the trunk stopped short of the tips
+/// and the in-betweens' contours moved up to 21 px).
+Status rooted_skeleton(skeleton::Skeleton& out, const KeyLock& lock, const SkeletonRoot& root, int joint_count,
+                       double scale = 1);
 
 }  // namespace celfx::hair

@@ -117,7 +117,7 @@ Status measure_reference(std::vector<TorqueTrack>& tracks, std::vector<std::stri
       const Vec2 near = t == 0 ? (p.auto_anchor ? hair::top_centre(found) : p.anchor) : last_root[l];
       hair::SkeletonRoot root{std::nullopt, near, nullptr, false};
       auto s_t = std::make_unique<skeleton::Skeleton>();
-      if (Status s = hair::rooted_skeleton(*s_t, lock, root, p.joint_count); !s)
+      if (Status s = hair::rooted_skeleton(*s_t, lock, root, p.joint_count, scale); !s)
         return Status::bad_input(name + ": skeleton: " + s.message());
       if (s_t->trunk.size() < 2 || (t == 0 && s_t->joints.size() < 2))
         return Status::bad_input(name + " is too small for a linkage (its skeleton has under two points)");
@@ -199,7 +199,7 @@ Status build_clone_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double k
     if (Status st = hair::check_root_on_lock(given, key, i, key_frame, scale); !st) return st;
     skeleton::Skeleton sk;
     hair::SkeletonRoot root{given ? std::optional<Vec2>(given->at) : std::nullopt, anchor, nullptr, false};
-    if (Status st = hair::rooted_skeleton(sk, key, root, params.joint_count); !st)
+    if (Status st = hair::rooted_skeleton(sk, key, root, params.joint_count, scale); !st)
       return Status::bad_input(name + ": skeleton: " + st.message());
     if (sk.joints.size() < 2) return Status::bad_input(name + " is too small for a linkage (its skeleton has under two points)");
 

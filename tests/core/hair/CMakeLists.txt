@@ -8,4 +8,5 @@ celfx_add_gtest(test_core_hair
     test_pipeline.cpp
     test_moving_head.cpp
     test_forcing.cpp
-  LIBRARIES celfx_hair celfx_skeleton celfx_deform)
+    test_render_scale.cpp
+  LIBRARIES celfx_hair celfx_skeleton celfx_deform celfx_io)
