@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/image/components.h"
 #include "core/skeleton/skeleton.h"
 
 namespace celfx::autoshade {
@@ -18,34 +19,15 @@ StrokeSet trace_hair_locks(ConstImageView hair, int tangent_window, int min_pixe
     for (int x = 0; x < s.width; ++x) in[s.index(x, y)] = hair.pixel(b.x1 + x, b.y1 + y)[ch] >= 0.5f;
 
   // Locks: 8-connected components, in scan order of their first pixel.
-  std::vector<int32_t> lock(s.size(), -1);
-  std::vector<size_t> stack, members;
-  int nlocks = 0;
-  for (size_t seed = 0; seed < s.size(); ++seed) {
-    if (!in[seed] || lock[seed] >= 0) continue;
-    members.clear();
-    stack.assign(1, seed);
-    lock[seed] = nlocks;
+  std::vector<int32_t> lock;
+  label_components(lock, s.width, s.height, Connectivity::Eight, [&](size_t i) { return in[i] != 0; },
+                   [&](int id, const std::vector<size_t>& members) {
+    if (int(members.size()) < min_pixels) return;
     int x0 = s.width, y0 = s.height, x1 = -1, y1 = -1;
-    while (!stack.empty()) {
-      const size_t i = stack.back();
-      stack.pop_back();
-      members.push_back(i);
+    for (size_t i : members) {
       const int x = int(i % size_t(s.width)), y = int(i / size_t(s.width));
       x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int nx = x + dx, ny = y + dy;
-          if (!s.contains(nx, ny)) continue;
-          const size_t j = s.index(nx, ny);
-          if (in[j] && lock[j] < 0) {
-            lock[j] = nlocks;
-            stack.push_back(j);
-          }
-        }
     }
-    const int id = nlocks++;
-    if (int(members.size()) < min_pixels) continue;
     // The lock alone, on its bounding box, in canonical coordinates.
     Image mask(Roi(b.x1 + x0, b.y1 + y0, b.x1 + x1 + 1, b.y1 + y1 + 1), 1);
     for (size_t i : members) {
@@ -53,7 +35,7 @@ StrokeSet trace_hair_locks(ConstImageView hair, int tangent_window, int min_pixe
       mask.pixel(b.x1 + x, b.y1 + y)[0] = 1.0f;
     }
     skeleton::Skeleton sk;
-    if (!skeleton::extract_skeleton(sk, mask.cview(), 0) || sk.trunk.size() < 2) continue;
+    if (!skeleton::extract_skeleton(sk, mask.cview(), 0) || sk.trunk.size() < 2) return;
     // Every branch of the pruned skeleton (a spiky cap drawn as one matte
     // has one branch per spike), each on the pixels it crosses (its points
     // are about a pixel apart), pointing from its end deeper in the lock
@@ -91,7 +73,7 @@ StrokeSet trace_hair_locks(ConstImageView hair, int tangent_window, int min_pixe
       st.kind = StrokeKind::Open;
       set.strokes.push_back(std::move(st));
     }
-  }
+  });
   return set;
 }
 

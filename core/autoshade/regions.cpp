@@ -7,6 +7,8 @@
 #include <numeric>
 #include <utility>
 
+#include "core/image/components.h"
+
 namespace celfx::autoshade {
 
 std::vector<float> line_strength(ConstImageView lines, LinesFrom from) {
@@ -59,37 +61,17 @@ Regions find_regions(ConstImageView flats, const std::vector<uint8_t>& line, flo
 
   // Flood fill from each unlabelled paint pixel in scan order: the seed's
   // colour is the reference of its component.
-  std::vector<int32_t> comp(s.size(), kNoRegion);
+  std::vector<int32_t> comp;
   std::vector<int> comp_size;
-  std::vector<size_t> queue;
-  queue.reserve(s.size());
-  const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
-  for (size_t seed = 0; seed < s.size(); ++seed) {
-    if (!paint[seed] || comp[seed] != kNoRegion) continue;
-    const int32_t id = int32_t(comp_size.size());
-    const float* c0 = colour(seed);
-    const float ref[3] = {c0[0], c0[1], c0[2]};
-    queue.clear();
-    queue.push_back(seed);
-    comp[seed] = id;
-    for (size_t head = 0; head < queue.size(); ++head) {
-      const size_t i = queue[head];
-      const int x = int(i % size_t(s.width)), y = int(i / size_t(s.width));
-      for (int k = 0; k < 4; ++k) {
-        const int nx = x + dx[k], ny = y + dy[k];
-        if (!s.contains(nx, ny)) continue;
-        const size_t j = s.index(nx, ny);
-        if (!paint[j] || comp[j] != kNoRegion) continue;
-        const float* c = colour(j);
-        if (std::abs(c[0] - ref[0]) > tolerance || std::abs(c[1] - ref[1]) > tolerance ||
-            std::abs(c[2] - ref[2]) > tolerance)
-          continue;
-        comp[j] = id;
-        queue.push_back(j);
-      }
-    }
-    comp_size.push_back(int(queue.size()));
-  }
+  label_components(
+      comp, s.width, s.height, Connectivity::Four, [&](size_t i) { return paint[i] != 0; },
+      [&](size_t seed, size_t j) {
+        const float *ref = colour(seed), *c = colour(j);
+        return !(std::abs(c[0] - ref[0]) > tolerance || std::abs(c[1] - ref[1]) > tolerance ||
+                 std::abs(c[2] - ref[2]) > tolerance);
+      },
+      [&](int, const std::vector<size_t>& cells) { comp_size.push_back(int(cells.size())); });
+  static_assert(kNoRegion == -1, "label_components marks a cell in no component with -1");
 
   // A component is a region when it has min_pixels and a core: a pixel
   // whose 3x3 neighbourhood is all its own. The antialiased rim between two
@@ -113,7 +95,9 @@ Regions find_regions(ConstImageView flats, const std::vector<uint8_t>& line, flo
   for (size_t c = 0; c < comp_size.size(); ++c)
     if (comp_size[c] >= std::max(1, min_pixels) && has_core[c]) renumber[c] = r.count++;
   r.labels.assign(s.size(), kNoRegion);
-  queue.clear();
+  std::vector<size_t> queue;
+  queue.reserve(s.size());
+  const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
   for (size_t i = 0; i < s.size(); ++i)
     if (comp[i] != kNoRegion && renumber[size_t(comp[i])] != kNoRegion) {
       r.labels[i] = renumber[size_t(comp[i])];

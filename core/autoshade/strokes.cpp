@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/image/components.h"
+
 namespace celfx::autoshade {
 namespace {
 
@@ -110,29 +112,9 @@ StrokeSet trace_stroke_centrelines(GridShape s, const std::vector<uint8_t>& skel
   auto is_node = [&](size_t i) { return skel[i] && degree[i] != 2; };
 
   // Junction clusters: 8-connected groups of pixels with 3+ neighbours.
-  std::vector<int32_t> junction(s.size(), -1);
-  int njunctions = 0;
-  std::vector<size_t> stack;
-  for (size_t i = 0; i < s.size(); ++i) {
-    if (!skel[i] || degree[i] < 3 || junction[i] >= 0) continue;
-    junction[i] = njunctions;
-    stack.assign(1, i);
-    while (!stack.empty()) {
-      const size_t j = stack.back();
-      stack.pop_back();
-      const int x = int(j % size_t(s.width)), y = int(j / size_t(s.width));
-      for (int k = 0; k < 8; ++k) {
-        const int nx = x + kRingX[k], ny = y + kRingY[k];
-        if (!s.contains(nx, ny)) continue;
-        const size_t q = s.index(nx, ny);
-        if (skel[q] && degree[q] >= 3 && junction[q] < 0) {
-          junction[q] = njunctions;
-          stack.push_back(q);
-        }
-      }
-    }
-    ++njunctions;
-  }
+  std::vector<int32_t> junction;
+  label_components(junction, s.width, s.height, Connectivity::Eight,
+                   [&](size_t i) { return skel[i] && degree[i] >= 3; }, [](int, const std::vector<size_t>&) {});
 
   std::vector<uint8_t> visited(s.size(), 0);
   auto xy = [&](size_t i) { return std::array<int, 2>{int(i % size_t(s.width)), int(i / size_t(s.width))}; };

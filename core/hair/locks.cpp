@@ -7,6 +7,8 @@
 #include <cmath>
 #include <string>
 
+#include "core/image/components.h"
+
 namespace celfx::hair {
 namespace {
 
@@ -53,8 +55,6 @@ Status split_locks(std::vector<KeyLock>& locks, ConstImageView key, double key_f
     return Status::bad_input("key frame " + frame_name(key_frame) + ": not an RGBA image");
   const Roi& r = key.bounds();
   const int w = r.width(), h = r.height();
-  std::vector<int> label(size_t(w) * size_t(h), -1);
-  auto idx = [&](int x, int y) { return size_t(y - r.y1) * size_t(w) + size_t(x - r.x1); };
   auto ink = [&](int x, int y) {
     const float a = key.pixel(x, y)[3];
     return std::isfinite(a) && a > 0.0f;
@@ -65,33 +65,23 @@ Status split_locks(std::vector<KeyLock>& locks, ConstImageView key, double key_f
     Vec2 first;
   };
   std::vector<Region> regions;
-  std::vector<std::array<int, 2>> stack;
   // Reading order: from the top row (largest y: the frame is y up) down,
-  // left to right.
-  for (int y = r.y2 - 1; y >= r.y1; --y)
-    for (int x = r.x1; x < r.x2; ++x) {
-      if (label[idx(x, y)] >= 0 || !ink(x, y)) continue;
-      const int id = int(regions.size());
-      Region reg;
-      reg.first = Vec2(x, y);
-      reg.box = Roi(x, y, x + 1, y + 1);
-      stack.push_back({x, y});
-      label[idx(x, y)] = id;
-      while (!stack.empty()) {
-        const auto p = stack.back();
-        stack.pop_back();
-        reg.pixels.push_back(p);
-        reg.box = roi_union(reg.box, Roi(p[0], p[1], p[0] + 1, p[1] + 1));
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int nx = p[0] + dx, ny = p[1] + dy;
-            if (!r.contains(nx, ny) || label[idx(nx, ny)] >= 0 || !ink(nx, ny)) continue;
-            label[idx(nx, ny)] = id;
-            stack.push_back({nx, ny});
-          }
-      }
-      regions.push_back(std::move(reg));
-    }
+  // left to right; so the grid's row 0 is the frame's top row.
+  auto at = [&](size_t i) { return std::array<int, 2>{r.x1 + int(i % size_t(w)), r.y2 - 1 - int(i / size_t(w))}; };
+  std::vector<int32_t> label;
+  label_components(label, w, h, Connectivity::Eight, [&](size_t i) { const auto p = at(i); return ink(p[0], p[1]); },
+                   [&](int, const std::vector<size_t>& cells) {
+                     Region reg;
+                     const auto seed = at(cells.front());
+                     reg.first = Vec2(seed[0], seed[1]);
+                     reg.box = Roi(seed[0], seed[1], seed[0] + 1, seed[1] + 1);
+                     for (size_t i : cells) {
+                       const auto p = at(i);
+                       reg.pixels.push_back(p);
+                       reg.box = roi_union(reg.box, Roi(p[0], p[1], p[0] + 1, p[1] + 1));
+                     }
+                     regions.push_back(std::move(reg));
+                   });
   for (const Region& reg : regions) {
     if (int(reg.pixels.size()) < kMinLockPixels) continue;
     KeyLock l;

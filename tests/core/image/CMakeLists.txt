@@ -1,3 +1,3 @@
 celfx_add_gtest(test_core_image
-  SOURCES test_image.cpp
+  SOURCES test_image.cpp test_components.cpp
   LIBRARIES celfx_image)
