@@ -19,8 +19,12 @@ Status over(ImageView dst, ConstImageView fg, ConstImageView bg, Roi roi, int nt
         const float* f = fg.valid() ? fg.pixel_checked(x, y) : nullptr;
         const float* b = bg.valid() ? bg.pixel_checked(x, y) : nullptr;
         float* d = dst.pixel(x, y);
-        const float k = f ? 1.0f - f[3] : 1.0f;
-        for (int c = 0; c < 4; ++c) d[c] = (f ? f[c] : 0.0f) + (b ? k * b[c] : 0.0f);
+        // Through a copy of bg's pixel: dst may alias fg or bg.
+        float p[4] = {0, 0, 0, 0};
+        if (b)
+          for (int c = 0; c < 4; ++c) p[c] = b[c];
+        if (f) over_pixel(p, f, 4);
+        for (int c = 0; c < 4; ++c) d[c] = p[c];
       }
   });
   return Status::ok();

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/algo/over.h"
 #include "core/algo/parallel.h"
 #include "core/deform/warp.h"
 #include "core/hair/interval_file.h"
@@ -235,12 +236,7 @@ void composite_locks(const std::vector<KeyLock>& locks, ImageView dst) {
     for (int y = o.y1; y < o.y2; ++y)
       for (int x = o.x1; x < o.x2; ++x) {
         const float* s = l.pixels.pixel(x, y);
-        float* d = dst.pixel(x, y);
-        const float k = 1.0f - s[3];
-        if (nc == 4)
-          for (int c = 0; c < 4; ++c) d[c] = s[c] + d[c] * k;
-        else
-          d[0] = s[3] + d[0] * k;
+        over_pixel(dst.pixel(x, y), s, nc);
       }
   }
 }
@@ -295,11 +291,7 @@ Status render_interval_frame(const IntervalPlan& plan, int f, ImageView dst, con
       for (int x = 0; x < box.width(); ++x, d += nc) {
         const float* s = &buf[(size_t(y - box.y1) * w + size_t(x)) * 4];
         if (s[3] == 0 && s[0] == 0 && s[1] == 0 && s[2] == 0) continue;
-        const float k = 1.0f - s[3];
-        if (nc == 4)
-          for (int c = 0; c < 4; ++c) d[c] = s[c] + d[c] * k;
-        else
-          d[0] = s[3] + d[0] * k;
+        over_pixel(d, s, nc);
       }
     }
   }
