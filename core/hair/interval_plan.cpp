@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <atomic>
 #include <cmath>
 #include <string>
@@ -345,15 +344,9 @@ void alpha_to_grey(ImageView dst) {
 }
 
 Status interval_file_path(std::string& out, const std::string& pattern, double a) {
-  // A token as frame_path takes it: a run of '#' or '@', "%d" or "%0Nd" (a
-  // lone '%' is not one).
-  bool token = pattern.find_first_of("#@") != std::string::npos;
-  for (size_t at = pattern.find('%'); !token && at != std::string::npos; at = pattern.find('%', at + 1)) {
-    size_t i = at + 1;
-    while (i < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[i]))) ++i;
-    token = i < pattern.size() && pattern[i] == 'd';
-  }
-  if (!token) {
+  // No frame token: one file per interval, named by its first key.
+  FramePattern p;
+  if (FramePattern::parse(p, pattern) && !p.is_sequence()) {
     out = pattern + "." + frame_name(a);
     return Status::ok();
   }

@@ -171,36 +171,12 @@ Status parse_frame_range(std::vector<int>& dst, const std::string& text) {
 }
 
 Status frame_path(std::string& out, const std::string& pattern, long frame, const std::string& what) {
-  // Tokens: a run of '#'/'@', or %d / %Nd / %0Nd.
-  size_t start = std::string::npos, len = 0;
-  int width = 0;
-  int tokens = 0;
-  for (size_t i = 0; i < pattern.size();) {
-    if (pattern[i] == '#' || pattern[i] == '@') {
-      size_t j = i;
-      while (j < pattern.size() && (pattern[j] == '#' || pattern[j] == '@')) ++j;
-      ++tokens, start = i, len = j - i, width = int(j - i);
-      i = j;
-    } else if (pattern[i] == '%') {
-      size_t j = i + 1;
-      while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
-      if (j < pattern.size() && pattern[j] == 'd') {
-        ++tokens, start = i, len = j + 1 - i;
-        width = j > i + 1 ? std::atoi(pattern.substr(i + 1, j - i - 1).c_str()) : 0;
-        i = j + 1;
-      } else {
-        ++i;
-      }
-    } else {
-      ++i;
-    }
-  }
-  if (tokens != 1)
-    return Status::bad_param(what + ": '" + pattern + "' needs one frame token (#### or %04d), it has " +
-                             std::to_string(tokens));
-  char num[64];
-  std::snprintf(num, sizeof num, "%0*ld", std::min(width, 30), frame);
-  out = pattern.substr(0, start) + num + pattern.substr(start + len);
+  FramePattern p;
+  const Status parsed = FramePattern::parse(p, pattern);
+  if (!parsed || !p.is_sequence())
+    return Status::bad_param(what + ": '" + pattern + "' needs one frame token (#### or %04d), " +
+                             (parsed ? std::string("it has none") : parsed.message()));
+  out = p.path(int(std::clamp(frame, long(INT_MIN), long(INT_MAX))));
   return Status::ok();
 }
 

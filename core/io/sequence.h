@@ -57,7 +57,8 @@ Status parse_frame_range(std::vector<int>& dst, const std::string& text);
 /// `pattern` with its frame token ("####" or "@@@@": zero-padded to the
 /// run's length; "%d", "%04d") replaced by `frame`: the path of one frame of
 /// a file the node writes (contourExport, simulationCache). Fails
-/// (BadParam, naming `what`) on no token or more than one.
+/// (BadParam, naming `what`) on no token, or a pattern FramePattern::parse
+/// refuses (more than one token, %s, ...).
 Status frame_path(std::string& out, const std::string& pattern, long frame, const std::string& what);
 
 }  // namespace celfx
