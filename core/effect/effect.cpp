@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "core/effect/effect.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -86,7 +87,7 @@ const ClipDesc* EffectDesc::find_clip(std::string_view name) const {
   return nullptr;
 }
 
-Status EffectDesc::validate() const {
+Status EffectDesc::validate(const std::vector<std::string>& reserved) const {
   const std::string who = "effect '" + id + "': ";
   if (id.empty()) return Status::error("effect without an identifier");
   if (clips.empty() || clips[0].name != "Source")
@@ -101,7 +102,7 @@ Status EffectDesc::validate() const {
   names.clear();
   for (const auto& p : params) {
     if (p.name.empty()) return Status::error(who + "parameter without a name");
-    if (p.name == kOutputLayerParam || p.name == kOutputLayersSpecParam)
+    if (std::find(reserved.begin(), reserved.end(), p.name) != reserved.end())
       return Status::error(who + "parameter name '" + p.name + "' is reserved");
     if (!names.insert(p.name).second) return Status::error(who + "duplicate parameter '" + p.name + "'");
     if (p.min > p.max) return Status::error(who + "parameter '" + p.name + "' has min > max");

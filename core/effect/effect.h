@@ -140,38 +140,15 @@ struct EffectDesc {
   /// Several output layers, or a clip reading named layers: the adapter
   /// declares such a node multi-planar to hosts with the plane suite.
   bool wants_planes() const;
-  /// Checks the description is coherent (unique names, first clip "Source",
-  /// defaults inside ranges, at least one output). A plugin's describe fails
-  /// with this message rather than publish a broken node.
-  Status validate() const;
+  /// Checks the description is coherent (unique names, none of `reserved`
+  /// (the names a host adapter adds itself), first clip "Source", defaults
+  /// inside ranges, at least one output). A plugin's describe fails with
+  /// this message rather than publish a broken node.
+  Status validate(const std::vector<std::string>& reserved = {}) const;
 };
 
-/// Name of the choice parameter the adapter adds to pick which output layer
-/// the OFX Output clip carries, and of the hidden string parameter listing
-/// every output layer and its channels ("shadow:R,G,B,A;N:X,Y,Z") so that a
-/// host that wants all layers (celfx) can render each in turn.
-inline constexpr const char* kOutputLayerParam = "outputLayer";
-inline constexpr const char* kOutputLayersSpecParam = "celfxOutputLayers";
 /// Layer name fetch_layer() takes as "the clip's main image" (its RGBA).
 inline constexpr const char* kClipColourLayer = "";
-/// Name of the boolean parameter of nodes that have a GPU path; `celfx --gpu`
-/// turns it on for every node that declares it.
-inline constexpr const char* kUseGpuParam = "useGPU";
-/// Name of the secret string parameter of a node with work shared by many
-/// frames (a simulation cache): its default says what that work is. Such a
-/// node notes the frames begin_sequence() (OFX Begin Sequence Render) gives
-/// and does the work over all of them in the sequence's first render (OFX
-/// lets it fetch its inputs only there; Natron recurses otherwise), keeping
-/// it where its frames find it (a cache file). `celfx job` then gives the
-/// farm job a SharedWork step, run once, that the Render step depends on
-/// (celfx --shared-work-only runs it: Begin Sequence Render, a render of
-/// the first frame, dropped, End Sequence Render).
-inline constexpr const char* kSharedWorkParam = "celfxSharedWork";
-/// Optional beside it: a secret string parameter whose default names the
-/// (string) parameter that switches the shared work on; the node then has
-/// shared work only where that parameter is not empty (HairInbetween:
-/// "simulationCache"), so a job without a cache gets no SharedWork step.
-inline constexpr const char* kSharedWorkSwitchParam = "celfxSharedWorkSwitch";
 
 /// Parameter values evaluated at one time, spatial ones already scaled.
 class ParamValues {

@@ -51,7 +51,7 @@ void create_instance(const Plugin& plugin, const HostSuites& s, OfxImageEffectHa
   inst->output = clip_handle(s, h, kOfxImageEffectOutputClipName, nullptr);
 
   OfxParamSetHandle set = effect_params(s, h);
-  std::vector<std::string> names{kOutputLayerParam, kOutputLayersSpecParam};
+  std::vector<std::string> names = adapter_params();
   for (const auto& p : plugin.desc.params) names.push_back(p.name);
   for (const auto& name : names) {
     OfxParamHandle ph = nullptr;

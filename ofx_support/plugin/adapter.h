@@ -18,11 +18,19 @@
 #include <string_view>
 #include <vector>
 
+#include "celfx_ofx/celfx_protocol.h"
 #include "celfx_ofx/ofx.h"
 #include "core/effect/effect.h"
 #include "ofx_support/plugin/pixels.h"
 
 namespace celfx::ofx {
+
+/// The parameters the adapter adds to every node (params.cpp), in the order
+/// it defines them: names no node may declare itself.
+inline const std::vector<std::string>& adapter_params() {
+  static const std::vector<std::string> names{kCelfxParamOutputLayer, kCelfxParamOutputLayers};
+  return names;
+}
 
 /// A host call failed; `status` is what the action returns.
 class HostError : public std::runtime_error {

@@ -39,7 +39,7 @@ Props define_clip(const HostSuites& s, OfxImageEffectHandle h, const std::string
 
 void describe(const Plugin& plugin, const HostSuites& s, OfxImageEffectHandle descriptor) {
   const EffectDesc& d = plugin.desc;
-  throw_if_failed(d.validate());
+  throw_if_failed(d.validate(adapter_params()));
   Props p = effect_props(s, descriptor);
   p.set_string(kOfxPropLabel, d.label.empty() ? d.id : d.label);
   p.set_string(kOfxPropShortLabel, d.label.empty() ? d.id : d.label, Need::Optional);
@@ -84,7 +84,7 @@ void describe(const Plugin& plugin, const HostSuites& s, OfxImageEffectHandle de
 void describe_in_context(const Plugin& plugin, const HostSuites& s, OfxImageEffectHandle descriptor,
                          const Props& in_args) {
   const EffectDesc& d = plugin.desc;
-  throw_if_failed(d.validate());
+  throw_if_failed(d.validate(adapter_params()));
   const std::string context = in_args.get_string_or(kOfxImageEffectPropContext, kOfxImageEffectContextGeneral);
   const bool filter = context == kOfxImageEffectContextFilter;
 

@@ -3,11 +3,11 @@
 // kOfxImageEffectActionDescribeInContext, and is read back at a time.
 //
 // Besides the effect's own parameters the adapter defines two:
-//  * kOutputLayerParam ("outputLayer"), a Choice with one option per output
+//  * kCelfxParamOutputLayer ("outputLayer"), a Choice with one option per output
 //    layer (the layer's label, else its name, in EffectDesc::outputs order),
 //    default EffectDesc::default_output; always present, even with one layer,
 //    so hosts and celfx can rely on it. It is first on the first page.
-//  * kOutputLayersSpecParam ("celfxOutputLayers"), a hidden, non-animated,
+//  * kCelfxParamOutputLayers ("celfxOutputLayers"), a hidden, non-animated,
 //    non-persistent String whose default is "name:C1,C2,...;name2:..." (layer
 //    names and channels in option order), for hosts that render every layer.
 // Parameters are grouped on one OFX Page parameter per distinct page name, in
@@ -18,6 +18,7 @@
 #include <cmath>
 #include <set>
 
+#include "celfx_ofx/celfx_protocol.h"
 #include "ofx_support/plugin/adapter.h"
 
 namespace celfx::ofx {
@@ -159,11 +160,11 @@ void define_params(const EffectDesc& desc, const HostSuites& s, OfxParamSetHandl
     pages.emplace_back(name, std::vector<std::string>{});
     return pages.back().second;
   };
-  page(desc.params.empty() ? std::string("Controls") : desc.params.front().page).push_back(kOutputLayerParam);
+  page(desc.params.empty() ? std::string("Controls") : desc.params.front().page).push_back(kCelfxParamOutputLayer);
   for (const auto& d : desc.params) page(d.page).push_back(d.name);
-  pages.front().second.push_back(kOutputLayersSpecParam);
+  pages.front().second.push_back(kCelfxParamOutputLayers);
 
-  std::set<std::string> taken{kOutputLayerParam, kOutputLayersSpecParam};
+  std::set<std::string> taken{kCelfxParamOutputLayer, kCelfxParamOutputLayers};
   for (const auto& d : desc.params) taken.insert(d.name);
   std::vector<Props> page_props;
   for (const auto& pg : pages) {
@@ -174,9 +175,9 @@ void define_params(const EffectDesc& desc, const HostSuites& s, OfxParamSetHandl
   }
 
   {
-    Props p = define(s, set, kOfxParamTypeChoice, kOutputLayerParam);
+    Props p = define(s, set, kOfxParamTypeChoice, kCelfxParamOutputLayer);
     p.set_string(kOfxPropLabel, "Output Layer");
-    p.set_string(kOfxParamPropScriptName, kOutputLayerParam, Need::Optional);
+    p.set_string(kOfxParamPropScriptName, kCelfxParamOutputLayer, Need::Optional);
     p.set_string(kOfxParamPropHint, "The output layer the node's Output carries", Need::Optional);
     std::vector<std::string> options;
     for (const auto& o : desc.outputs) options.push_back(layer_option(o));
@@ -186,9 +187,9 @@ void define_params(const EffectDesc& desc, const HostSuites& s, OfxParamSetHandl
   }
   for (const auto& d : desc.params) define_one(d, s, set);
   {
-    Props p = define(s, set, kOfxParamTypeString, kOutputLayersSpecParam);
+    Props p = define(s, set, kOfxParamTypeString, kCelfxParamOutputLayers);
     p.set_string(kOfxPropLabel, "Output layers");
-    p.set_string(kOfxParamPropScriptName, kOutputLayersSpecParam, Need::Optional);
+    p.set_string(kOfxParamPropScriptName, kCelfxParamOutputLayers, Need::Optional);
     p.set_string(kOfxParamPropHint, "Every output layer and its channels: name:C1,C2,...;name2:...",
                  Need::Optional);
     p.set_string(kOfxParamPropDefault, output_layers_spec(desc));
@@ -246,9 +247,9 @@ ParamValues read_params(const Instance& inst, const HostSuites& s, const ActionA
 size_t read_output_layer(const Instance& inst, const HostSuites& s, double time) {
   const EffectDesc& desc = inst.plugin->desc;
   int i = desc.default_output;
-  OfxStatus st = s.param->paramGetValueAtTime(inst.param(kOutputLayerParam), time, &i);
+  OfxStatus st = s.param->paramGetValueAtTime(inst.param(kCelfxParamOutputLayer), time, &i);
   if (st != kOfxStatOK)
-    throw Error(std::string("could not read parameter '") + kOutputLayerParam + "' (OFX status " +
+    throw Error(std::string("could not read parameter '") + kCelfxParamOutputLayer + "' (OFX status " +
                     std::to_string(st) + ")",
                 StatusCode::BadParam);
   if (i < 0 || size_t(i) >= desc.outputs.size()) i = desc.default_output;

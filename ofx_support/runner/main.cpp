@@ -19,6 +19,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "celfx_ofx/celfx_protocol.h"
 #include "core/effect/effect.h"
 #include "core/io/sequence.h"
 #include "core/io/temp_file.h"
@@ -121,7 +122,7 @@ int cmd_info(host::PluginCache& cache, const std::string& id) {
   }
   std::cout << "\nOutput layers:\n";
   std::vector<OutputLayer> layers;
-  if (const host::ParamInfo* spec = d.find_param(kOutputLayersSpecParam))
+  if (const host::ParamInfo* spec = d.find_param(kCelfxParamOutputLayers))
     layers = parse_output_layers(spec->default_string);
   if (layers.empty()) layers.push_back({kMainLayer, {"R", "G", "B", "A"}});
   for (const auto& l : layers) {

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "celfx_ofx/celfx_protocol.h"
 #include "core/effect/effect.h"
 #include "core/io/exr_io.h"
 #include "ofx_support/runner/param_text.h"
@@ -101,7 +102,7 @@ struct Pipeline::Node {
   std::vector<OutputLayer> outputs;
   size_t default_output = 0;
   bool has_layer_choice = false;
-  std::string shared_work;  ///< what the node declares under kSharedWorkParam; empty: nothing
+  std::string shared_work;  ///< what the node declares under kCelfxParamSharedWork; empty: nothing
   /// Multi-planar in this host: every output layer in one render action,
   /// output i into the plane plane_names[i] ("" the colour plane).
   bool planes = false;
@@ -198,10 +199,10 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
     // Output layers: as the celfx adapter publishes them; a third-party
     // plugin's are the planes it produces (below), or its single output
     // becomes the main layer.
-    const host::ParamInfo* layers_spec = desc.find_param(kOutputLayersSpecParam);
+    const host::ParamInfo* layers_spec = desc.find_param(kCelfxParamOutputLayers);
     if (layers_spec) node->outputs = parse_output_layers(layers_spec->default_string);
     if (node->outputs.empty()) node->outputs.push_back({kMainLayer, {"R", "G", "B", "A"}});
-    if (const host::ParamInfo* choice = desc.find_param(kOutputLayerParam)) {
+    if (const host::ParamInfo* choice = desc.find_param(kCelfxParamOutputLayer)) {
       node->has_layer_choice = true;
       node->default_output = size_t(std::max(0.0, choice->default_value[0]));
       if (node->default_output >= node->outputs.size()) node->default_output = 0;
@@ -216,16 +217,16 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
       if (Status s = parse_assignment(a, text, desc, fx.plugin_id); !s) return s;
       if (Status s = apply_assignment(fxi, a); !s) return s;
     }
-    if (const host::ParamInfo* shared = desc.find_param(kSharedWorkParam); shared && shared->is_string()) {
+    if (const host::ParamInfo* shared = desc.find_param(kCelfxParamSharedWork); shared && shared->is_string()) {
       node->shared_work = shared->default_string.empty() ? "work shared by every frame" : shared->default_string;
       // Switched by another parameter: none while that one is empty.
-      if (const host::ParamInfo* sw = desc.find_param(kSharedWorkSwitchParam); sw && sw->is_string()) {
+      if (const host::ParamInfo* sw = desc.find_param(kCelfxParamSharedWorkSwitch); sw && sw->is_string()) {
         auto v = fxi.value(sw->default_string, double(range.first));
         if (!v || v->s.empty()) node->shared_work.clear();
       }
     }
-    if (options.gpu && desc.find_param(kUseGpuParam))
-      if (Status s = fxi.set_value(kUseGpuParam, true); !s) return s;
+    if (options.gpu && desc.find_param(kCelfxParamUseGPU))
+      if (Status s = fxi.set_value(kCelfxParamUseGPU, true); !s) return s;
 
     for (const host::ClipInfo& clip : desc.clips) {
       if (clip.name == "Output") continue;
@@ -511,7 +512,7 @@ Status Pipeline::render_node(Stack& out, Node& node, double time) {
   for (size_t i = 0; i < node.outputs.size(); ++i) {
     const OutputLayer& o = node.outputs[i];
     if (node.has_layer_choice)
-      if (Status s = fx.set_value(kOutputLayerParam, int(i)); !s) return failed(s);
+      if (Status s = fx.set_value(kCelfxParamOutputLayer, int(i)); !s) return failed(s);
     Image rgba(bounds, 4);
     if (auto r = fx.render(time, options_.scale, bounds, rgba.view()); !r) return failed(r.status());
     if (o.channels.size() == 4) {
@@ -525,7 +526,7 @@ Status Pipeline::render_node(Stack& out, Node& node, double time) {
     }
   }
   if (node.has_layer_choice)
-    if (Status s = fx.set_value(kOutputLayerParam, int(node.default_output)); !s) return failed(s);
+    if (Status s = fx.set_value(kCelfxParamOutputLayer, int(node.default_output)); !s) return failed(s);
   out.current = node.outputs[node.default_output].name;
   return Status::ok();
 }

@@ -77,7 +77,7 @@ class Pipeline {
   void forget_far_from(int frame);
 
   /// Work shared by many frames, as the nodes that have some declare it
-  /// (kSharedWorkParam): "plugin id: what it is", one per node; empty: none.
+  /// (kCelfxParamSharedWork): "plugin id: what it is", one per node; empty: none.
   std::vector<std::string> shared_work() const;
   /// Does that work once for frames first..last: OFX Begin then End
   /// Sequence Render on those nodes.

@@ -10,4 +10,6 @@ celfx_warnings(celfx_hair_inbetween)
 set_target_properties(celfx_hair_inbetween PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(celfx_hair_inbetween PUBLIC celfx_effect celfx_hair celfx_deform celfx_skeleton celfx_motion_clone
                       celfx_vector)
+# celfx_ofx_abi: the schema declares celfx's shared-work parameters (celfx_ofx/celfx_protocol.h).
+target_link_libraries(celfx_hair_inbetween PRIVATE celfx_ofx_abi)
 celfx_add_plugin(HairInbetween SOURCES hair_inbetween_node.cpp LIBRARIES celfx_hair_inbetween)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "plugins/HairInbetween/schema.h"
 
+#include "celfx_ofx/celfx_protocol.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -189,10 +191,10 @@ EffectDesc describe() {
                              "either way. `celfx job` runs the simulations once, in a SharedWork step. Empty: off."));
   // The farm's shared work (core/effect/effect.h): declared for celfx, on
   // only with a simulationCache.
-  p.push_back(ParamDesc::string(kSharedWorkParam, "Shared Work",
+  p.push_back(ParamDesc::string(kCelfxParamSharedWork, "Shared Work",
                                 "simulate key intervals once into simulationCache")
                   .not_animated().hidden());
-  p.push_back(ParamDesc::string(kSharedWorkSwitchParam, "Shared Work Switch", kSimulationCache).not_animated().hidden());
+  p.push_back(ParamDesc::string(kCelfxParamSharedWorkSwitch, "Shared Work Switch", kSimulationCache).not_animated().hidden());
   p.push_back(ParamDesc::integer(kJointCount, "Joints", 8).range(2, 40).display(3, 20).on_page(kPageKeys).not_animated()
                   .with_hint("Joints of each lock's linkage, root and tip included (DCE of the trunk)."));
   p.push_back(ParamDesc::real(kMeshSpacing, "Mesh Spacing", 4).range(1, 64).display(2, 16).spatial()

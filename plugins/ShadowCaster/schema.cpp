@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "plugins/ShadowCaster/schema.h"
 
+#include "celfx_ofx/celfx_protocol.h"
+
 namespace celfx::shadow_caster {
 namespace {
 
@@ -142,7 +144,7 @@ EffectDesc describe() {
                              "look-alike objects elsewhere in the plate)."));
   // Declared whether or not the GPU path is built, so projects and scripts
   // stay portable; without it the node says so and renders on the CPU.
-  p.push_back(ParamDesc::boolean(kUseGpuParam, "Use GPU", false).on_page(kPageShadow)
+  p.push_back(ParamDesc::boolean(kCelfxParamUseGPU, "Use GPU", false).on_page(kPageShadow)
                   .with_hint("Render the shadow map through EGL + OpenGL ES 3; falls back to the CPU with a "
                              "message when no EGL device is present."));
 

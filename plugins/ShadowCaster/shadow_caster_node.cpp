@@ -8,6 +8,7 @@
 #include <mutex>
 #include <string>
 
+#include "celfx_ofx/celfx_protocol.h"
 #include "core/image/hash.h"
 #include "core/matte/matte.h"
 #if CELFX_SHADOW_GPU
@@ -109,7 +110,7 @@ shadow::gpu::ShadowMapRenderer* gpu_renderer(std::string& why) {
 // path ran is logged on every render (`celfx -v` shows it; the GPU golden
 // case checks it).
 shadow::ShadowProjector projector_for(const RenderContext& ctx, std::atomic<bool>& warned) {
-  if (!ctx.params->boolean(kUseGpuParam)) {
+  if (!ctx.params->boolean(kCelfxParamUseGPU)) {
     ctx.log("shadow projected on the CPU");
     return {};
   }

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "celfx_ofx/celfx_protocol.h"
 #include "core/io/exr_io.h"
 #include "ofx_support/runner/command_line.h"
 #include "ofx_support/runner/openjd_bundle.h"
@@ -335,7 +336,7 @@ TEST(Farm, OpenjdRangeJoinsRunsOfFrames) {
   EXPECT_EQ(openjd_range({-2, -1, 0, 1}), "-2-1");
 }
 
-// A node with work shared by many frames (kSharedWorkParam; HairInbetween
+// A node with work shared by many frames (kCelfxParamSharedWork; HairInbetween
 // with a simulationCache, below) gets a SharedWork step, run once before Render. The bundle
 // is written here as `celfx job` writes it for such a node.
 TEST(Farm, SharedWorkIsAStepRenderDependsOn) {

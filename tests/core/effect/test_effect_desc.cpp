@@ -45,8 +45,9 @@ TEST(EffectDesc, ValidationNamesTheProblem) {
   }
   {
     EffectDesc d = valid_desc();
-    d.params.push_back(ParamDesc::integer(kOutputLayerParam, "x", 0));
-    EXPECT_NE(d.validate().message().find("reserved"), std::string::npos);
+    d.params.push_back(ParamDesc::integer("outputLayer", "x", 0));
+    EXPECT_TRUE(d.validate());
+    EXPECT_NE(d.validate({"outputLayer"}).message().find("'outputLayer' is reserved"), std::string::npos);
   }
   {
     EffectDesc d = valid_desc();

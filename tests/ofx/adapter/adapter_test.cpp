@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "celfx_ofx/celfx_protocol.h"
 #include "celfx_ofx/ofx.h"
 #include "core/effect/effect.h"
 #include "ofx_support/host/host.h"
@@ -212,14 +213,14 @@ TEST_F(Adapter, SpatialParamsAreCanonicalCoordinates) {
 }
 
 TEST_F(Adapter, OutputLayerChoiceAndSpecStringAreAlwaysThere) {
-  const ParamInfo& layer = param(kOutputLayerParam);
+  const ParamInfo& layer = param(kCelfxParamOutputLayer);
   EXPECT_EQ(layer.type, kOfxParamTypeChoice);
   EXPECT_EQ(layer.options, (std::vector<std::string>{"rgba", "Info", "matte"}));
   EXPECT_EQ(layer.default_value[0], 1);  // EffectDesc::default_output
   EXPECT_EQ(layer.page, "Controls");
   EXPECT_FALSE(layer.secret);
 
-  const ParamInfo& spec = param(kOutputLayersSpecParam);
+  const ParamInfo& spec = param(kCelfxParamOutputLayers);
   EXPECT_EQ(spec.type, kOfxParamTypeString);
   EXPECT_EQ(spec.default_string, "rgba:R,G,B,A;info:X,Y,Z;matte:A");
   EXPECT_TRUE(spec.secret);
@@ -229,10 +230,10 @@ TEST_F(Adapter, OutputLayerChoiceAndSpecStringAreAlwaysThere) {
   Plugin* one = cache_->find(probe::kNoCreateId);
   ASSERT_NE(one, nullptr);
   const EffectDescriptor& d = *one->describe().value();
-  ASSERT_NE(d.find_param(kOutputLayerParam), nullptr);
-  EXPECT_EQ(d.find_param(kOutputLayerParam)->options, std::vector<std::string>{"rgba"});
-  ASSERT_NE(d.find_param(kOutputLayersSpecParam), nullptr);
-  EXPECT_EQ(d.find_param(kOutputLayersSpecParam)->default_string, "rgba:R,G,B,A");
+  ASSERT_NE(d.find_param(kCelfxParamOutputLayer), nullptr);
+  EXPECT_EQ(d.find_param(kCelfxParamOutputLayer)->options, std::vector<std::string>{"rgba"});
+  ASSERT_NE(d.find_param(kCelfxParamOutputLayers), nullptr);
+  EXPECT_EQ(d.find_param(kCelfxParamOutputLayers)->default_string, "rgba:R,G,B,A");
 }
 
 TEST_F(Adapter, OnePageParamPerPageListsItsChildrenInOrder) {
@@ -243,9 +244,9 @@ TEST_F(Adapter, OnePageParamPerPageListsItsChildrenInOrder) {
   EXPECT_EQ(pages[0]->name, "Controls");
   EXPECT_EQ(pages[0]->label, "Controls");
   EXPECT_EQ(pages[0]->children,
-            (std::vector<std::string>{kOutputLayerParam, probe::kGain, probe::kCount, probe::kInvert, probe::kMode,
+            (std::vector<std::string>{kCelfxParamOutputLayer, probe::kGain, probe::kCount, probe::kInvert, probe::kMode,
                                       probe::kOffset, probe::kRadius, probe::kVector, probe::kTint, probe::kColor,
-                                      probe::kText, probe::kPath, kOutputLayersSpecParam}));
+                                      probe::kText, probe::kPath, kCelfxParamOutputLayers}));
   EXPECT_EQ(pages[1]->name, "Advanced");
   EXPECT_EQ(pages[1]->children,
             (std::vector<std::string>{probe::kMargin, probe::kIdentity, probe::kFail, probe::kExplode}));
@@ -276,7 +277,7 @@ TEST_F(Adapter, DefaultLayerIsRenderedPackedWithOpaqueAlpha) {
 
 TEST_F(Adapter, RgbaLayerRendersInPlaceFromTheSource) {
   auto fx = instance();
-  ASSERT_TRUE(fx->set_value(kOutputLayerParam, 0).is_ok());
+  ASSERT_TRUE(fx->set_value(kCelfxParamOutputLayer, 0).is_ok());
   ASSERT_TRUE(fx->set_value(probe::kGain, 2.0).is_ok());
   const Roi window(3, 2, 11, 9);
   Image out = render(*fx, window);
@@ -292,7 +293,7 @@ TEST_F(Adapter, RgbaLayerRendersInPlaceFromTheSource) {
 
 TEST_F(Adapter, OneChannelLayerGoesToRedWithOpaqueAlpha) {
   auto fx = instance();
-  ASSERT_TRUE(fx->set_value(kOutputLayerParam, 2).is_ok());
+  ASSERT_TRUE(fx->set_value(kCelfxParamOutputLayer, 2).is_ok());
   Image out = render(*fx, Roi(0, 0, 4, 4));
   EXPECT_EQ(out.pixel(1, 1)[0], 0.25f);  // no Matte connected
   EXPECT_EQ(out.pixel(1, 1)[1], 0.0f);
@@ -341,7 +342,7 @@ TEST_F(Adapter, HostImageLayoutsAreWrappedWithoutMistakes) {
     SCOPED_TRACE("layout " + std::to_string(i));
     auto fx = instance();
     fx->set_image_layout(layouts[i]);
-    ASSERT_TRUE(fx->set_value(kOutputLayerParam, 0).is_ok());
+    ASSERT_TRUE(fx->set_value(kCelfxParamOutputLayer, 0).is_ok());
     const Roi window(5, 3, 13, 10);
     Image out = render(*fx, window);
     for (int y = window.y1; y < window.y2; ++y)
@@ -354,14 +355,14 @@ TEST_F(Adapter, HostImageLayoutsAreWrappedWithoutMistakes) {
 
 TEST_F(Adapter, FilterContextRenders) {
   auto fx = instance(kFilter);
-  ASSERT_TRUE(fx->set_value(kOutputLayerParam, 0).is_ok());
+  ASSERT_TRUE(fx->set_value(kCelfxParamOutputLayer, 0).is_ok());
   Image out = render(*fx, Roi(0, 0, 16, 12));
   EXPECT_FLOAT_EQ(out.pixel(8, 6)[0], 0.5f);
 }
 
 TEST_F(Adapter, ConcurrentRendersOfOneInstance) {
   auto fx = instance();
-  ASSERT_TRUE(fx->set_value(kOutputLayerParam, 0).is_ok());
+  ASSERT_TRUE(fx->set_value(kCelfxParamOutputLayer, 0).is_ok());
   std::atomic<int> bad{0};
   std::vector<std::thread> threads;
   for (int t = 0; t < 4; ++t)
@@ -591,14 +592,14 @@ TEST_F(Adapter, OneRenderActionGivesEveryLayerWithThePixelsOfTheFallback) {
   plain->set_multiplane(false);
   const std::pair<int, const Image*> layers[] = {{0, &rgba}, {1, &info}, {2, &matte}};
   for (const auto& [index, planes_image] : layers) {
-    ASSERT_TRUE(plain->set_value(kOutputLayerParam, index).is_ok());
+    ASSERT_TRUE(plain->set_value(kCelfxParamOutputLayer, index).is_ok());
     Image one = render(*plain, w);
     expect_same(one.cview(), planes_image->cview(), planes_image->nchannels(), "layer " + std::to_string(index));
   }
   // The colour plane alone is the chosen layer, as without the extension.
   Image colour(w, 4);
   ASSERT_TRUE(fx->render_planes(0, 1.0, w, {{"", colour.view()}}).ok());
-  ASSERT_TRUE(plain->set_value(kOutputLayerParam, 1).is_ok());
+  ASSERT_TRUE(plain->set_value(kCelfxParamOutputLayer, 1).is_ok());
   expect_same(colour.cview(), render(*plain, w).cview(), 4, "colour plane");
 }
 
@@ -639,7 +640,7 @@ TEST_F(Adapter, ANodeReadsANamedLayerOfItsClipElseTheRgba) {
       EXPECT_FLOAT_EQ(rgba.pixel(3, 4)[c], 0.25f + 0.01f * float(std::min(c, nc - 1))) << nc << " channels, c " << c;
     // Without the extension the node falls back to the RGBA.
     fx->set_multiplane(false);
-    ASSERT_TRUE(fx->set_value(kOutputLayerParam, 0).is_ok());
+    ASSERT_TRUE(fx->set_value(kCelfxParamOutputLayer, 0).is_ok());
     Image plain = render(*fx, w);
     EXPECT_FLOAT_EQ(plain.pixel(3, 4)[0], 3.0f / 16.0f);
   }
