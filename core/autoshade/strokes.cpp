@@ -161,6 +161,20 @@ StrokeSet trace_stroke_centrelines(GridShape s, const std::vector<uint8_t>& skel
     set.strokes.push_back(std::move(st));
   };
 
+  // The first neighbour of `cur`, in trace order, that `accept` takes;
+  // SIZE_MAX when none does.
+  auto first_neighbour = [&](size_t cur, const auto& accept) {
+    const auto [cx, cy] = xy(cur);
+    for (int jj = 0; jj < 8; ++jj) {
+      const int j = kTraceOrder[jj];
+      const int mx = cx + kRingX[j], my = cy + kRingY[j];
+      if (!s.contains(mx, my)) continue;
+      const size_t c = s.index(mx, my);
+      if (accept(c)) return c;
+    }
+    return SIZE_MAX;
+  };
+
   // Strokes that start at a node (an end or a junction).
   std::vector<size_t> chain;
   for (size_t start = 0; start < s.size(); ++start) {
@@ -188,15 +202,9 @@ StrokeSet trace_stroke_centrelines(GridShape s, const std::vector<uint8_t>& skel
       size_t prev = start, cur = q;
       while (true) {
         const auto [cx, cy] = xy(cur);
-        size_t next = SIZE_MAX;
-        for (int jj = 0; jj < 8 && next == SIZE_MAX; ++jj) {
-          const int j = kTraceOrder[jj];
-          const int mx = cx + kRingX[j], my = cy + kRingY[j];
-          if (!s.contains(mx, my)) continue;
-          const size_t c = s.index(mx, my);
-          if (!skel[c] || c == prev || c == start) continue;
-          if (is_node(c) || !visited[c]) next = c;
-        }
+        const size_t next = first_neighbour(cur, [&](size_t c) {
+          return skel[c] && c != prev && c != start && (is_node(c) || !visited[c]);
+        });
         if (next == SIZE_MAX) {
           // Back at the start node (a loop through one junction) or a dead end.
           const int dxs = std::abs(cx - sx), dys = std::abs(cy - sy);
@@ -219,15 +227,7 @@ StrokeSet trace_stroke_centrelines(GridShape s, const std::vector<uint8_t>& skel
     visited[start] = 1;
     size_t prev = SIZE_MAX, cur = start;
     while (true) {
-      const auto [cx, cy] = xy(cur);
-      size_t next = SIZE_MAX;
-      for (int jj = 0; jj < 8 && next == SIZE_MAX; ++jj) {
-        const int j = kTraceOrder[jj];
-        const int mx = cx + kRingX[j], my = cy + kRingY[j];
-        if (!s.contains(mx, my)) continue;
-        const size_t c = s.index(mx, my);
-        if (skel[c] && c != prev && !visited[c]) next = c;
-      }
+      const size_t next = first_neighbour(cur, [&](size_t c) { return skel[c] && c != prev && !visited[c]; });
       if (next == SIZE_MAX) break;
       chain.push_back(next);
       visited[next] = 1;

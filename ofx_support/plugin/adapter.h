@@ -204,6 +204,9 @@ ImageRef fetch_image(const std::shared_ptr<const HostSuites>& s, OfxImageClipHan
 /// The layout of a fetched image; throws Error (BadInput) naming `clip` for
 /// pixel depths or components celfx does not handle.
 HostImage image_layout(const HostSuites& s, OfxPropertySetHandle image, std::string_view clip);
+/// A fetched image `img` (laid out as `im`) as the InputImage an effect
+/// reads: float pixels in place (`img` held), other depths as a float copy.
+InputImage input_image(const HostImage& im, ImageRef img, bool premultiplied);
 
 /// Inputs over the instance's OFX clips at one render scale.
 class ClipInputs final : public Inputs {

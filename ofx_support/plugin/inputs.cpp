@@ -59,10 +59,14 @@ std::optional<InputImage> ClipInputs::fetch(std::string_view clip, double time, 
   HostImage im = image_layout(*s_, img.get(), clip);
   if (!im.data || im.bounds.empty()) return std::nullopt;
 
-  InputImage out;
   const std::string premult =
       Props(*s_->prop, img.get()).get_string_or(kOfxImageEffectPropPreMultiplication, kOfxImagePreMultiplied);
-  out.premultiplied = premult != kOfxImageUnPreMultiplied;
+  return input_image(im, std::move(img), premult != kOfxImageUnPreMultiplied);
+}
+
+InputImage input_image(const HostImage& im, ImageRef img, bool premultiplied) {
+  InputImage out;
+  out.premultiplied = premultiplied;
   if (im.depth == Depth::Float) {
     out.view = ConstImageView(static_cast<const float*>(im.data), im.bounds, im.nchannels, im.row_bytes);
     out.holder = std::move(img);

@@ -140,18 +140,8 @@ std::optional<InputImage> ClipInputs::fetch_layer(std::string_view clip, std::st
                     std::to_string(im.nchannels) + " channels, the plane has " +
                     std::to_string(found->channels.size()),
                 StatusCode::BadInput);
-  InputImage out;
-  out.premultiplied = false;
-  if (im.depth == Depth::Float) {
-    out.view = ConstImageView(static_cast<const float*>(im.data), im.bounds, im.nchannels, im.row_bytes);
-    out.holder = std::move(img);
-  } else {
-    auto owned = std::make_shared<Image>(to_float(im));
-    out.view = owned->cview();
-    out.holder = std::move(owned);
-  }
   if (fell_back) *fell_back = false;
-  return out;
+  return input_image(im, std::move(img), false);
 }
 
 }  // namespace celfx::ofx
