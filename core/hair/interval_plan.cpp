@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/algo/parallel.h"
+#include "core/algo/same_bits.h"
 #include "core/deform/warp.h"
 #include "core/hair/interval_file.h"
 #include "core/io/sequence.h"
@@ -397,6 +398,23 @@ Status build_plan_with_file(IntervalPlan& plan, const std::string& path, Interva
          std::to_string(run) + " of " + std::to_string(plan.locks.size()) + " simulations run, " +
          (complete ? "read from '" : "written to '") + path + "'";
   return Status::ok();
+}
+
+bool same_plan_params(const HairParams& x, const HairParams& y) {
+  auto same_vec = [](const Vec2& u, const Vec2& v) { return same_bits(u.x(), v.x()) && same_bits(u.y(), v.y()); };
+  auto same_impulse = [&](const ImpulseSpec& u, const ImpulseSpec& v) {
+    return u.link == v.link && same_bits(u.frame, v.frame) && same_vec(u.impulse, v.impulse);
+  };
+  auto same_root = [&](const LockRoot& u, const LockRoot& v) {
+    return u.lock == v.lock && same_bits(u.key, v.key) && u.any_key == v.any_key && same_vec(u.at, v.at);
+  };
+  return same_bits(x.render_scale, y.render_scale) && x.auto_anchor == y.auto_anchor && same_vec(x.anchor, y.anchor) &&
+         x.joint_count == y.joint_count && same_bits(x.mesh_spacing, y.mesh_spacing) &&
+         x.arap_iterations == y.arap_iterations && x.feature_oversample == y.feature_oversample &&
+         std::equal(x.impulses.begin(), x.impulses.end(), y.impulses.begin(), y.impulses.end(), same_impulse) &&
+         std::equal(x.head_path.begin(), x.head_path.end(), y.head_path.begin(), y.head_path.end(), same_vec) &&
+         std::equal(x.roots.begin(), x.roots.end(), y.roots.begin(), y.roots.end(), same_root) &&
+         interval_cache_key(LockKeys{}, x.interval) == interval_cache_key(LockKeys{}, y.interval);
 }
 
 }  // namespace celfx::hair

@@ -54,6 +54,14 @@ struct HairParams {
   std::vector<ImpulseSpec> impulses;
 };
 
+/// Whether a plan built with `x` is the one built with `y` (HairInbetween's
+/// plan cache): every member compared, doubles bit for bit and `interval`
+/// by interval_cache_key, but those the plan does not depend on or that its
+/// cache key names otherwise: key_frames and key_svg (the key names the
+/// interval's keys), contour_export, simulation_cache and threads. A new
+/// member of HairParams (or ImpulseSpec, LockRoot) must be added here.
+bool same_plan_params(const HairParams& x, const HairParams& y);
+
 /// Everything one key interval needs to render any of its frames.
 struct IntervalPlan {
   struct Lock {

@@ -12,6 +12,8 @@ add_library(celfx_motion_clone STATIC
   json_reader.cpp
   torque_file.cpp
   reference_locks.cpp
+  plan_cache.cpp
+  track_set.cpp
 )
 celfx_warnings(celfx_motion_clone)
 target_link_libraries(celfx_motion_clone PUBLIC celfx_hair celfx_linkage celfx_skeleton celfx_files Eigen3::Eigen)

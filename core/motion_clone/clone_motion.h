@@ -39,6 +39,7 @@
 
 #include <Eigen/Core>
 
+#include "core/algo/same_bits.h"
 #include "core/motion_clone/torque_track.h"
 #include "core/status.h"
 
@@ -50,6 +51,11 @@ struct CloneParams {
   double damping_ratio = 1;  ///< zeta, c = 2 zeta sqrt(k)
   int substeps = 4;          ///< RK4 steps per half frame
 };
+/// Member by member, doubles bit for bit (a cache key's): a new member must be added here.
+inline bool operator==(const CloneParams& x, const CloneParams& y) {
+  return same_bits(x.stiffness, y.stiffness) && same_bits(x.restoring, y.restoring) &&
+         same_bits(x.damping_ratio, y.damping_ratio) && x.substeps == y.substeps;
+}
 
 struct CloneTarget {
   std::vector<double> lengths;  ///< n_t link lengths, px

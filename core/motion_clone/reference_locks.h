@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "core/algo/same_bits.h"
 #include "core/motion_clone/motion_clone.h"
 #include "core/hair/interval_plan.h"
 
@@ -40,6 +41,12 @@ struct ReferenceParams {
   double fps = 24;
   double radius = 2, density = 1;  ///< eq. 3-13's cylinder of the track's inertias
 };
+/// Member by member, doubles bit for bit (a cache key's): a new member must be added here.
+inline bool operator==(const ReferenceParams& x, const ReferenceParams& y) {
+  return x.joint_count == y.joint_count && x.auto_anchor == y.auto_anchor && same_bits(x.anchor.x(), y.anchor.x()) &&
+         same_bits(x.anchor.y(), y.anchor.y()) && same_bits(x.render_scale, y.render_scale) &&
+         same_bits(x.fps, y.fps) && same_bits(x.radius, y.radius) && same_bits(x.density, y.density);
+}
 
 /// The torque track of every lock of a reference sequence: `frames[i]` is
 /// frame `first + i` (null: the host has no image there: every lock is

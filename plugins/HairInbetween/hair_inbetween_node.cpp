@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <list>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -18,8 +18,8 @@
 #include <tuple>
 #include <utility>
 
-#include "core/hair/interval_file.h"
-#include "core/motion_clone/torque_file.h"
+#include "core/motion_clone/plan_cache.h"
+#include "core/motion_clone/track_set.h"
 #include "ofx_support/plugin/bundle.h"
 #include "core/image/hash.h"
 #include "plugins/HairInbetween/schema.h"
@@ -28,11 +28,6 @@ namespace celfx::hair_inbetween {
 namespace {
 
 [[noreturn]] void fail(const Status& s) { throw Error(s.message(), s.code()); }
-
-template <typename T>
-void put(std::string& s, const T& v) {
-  s.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
 
 class HairInbetweenEffect final : public Effect {
  public:
@@ -359,12 +354,9 @@ class HairInbetweenEffect final : public Effect {
   void render_named_locks(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params,
                           const char* kind, const Roi& frame, const std::vector<KeyLock>& la,
                           const std::vector<KeyLock>& lb, const std::vector<int>& b_of_a, double a, double b) {
-    std::string key = kind;
-    put(key, frame);
-    for (const auto* locks : {&la, &lb})
-      for (const KeyLock& l : *locks) key += l.name + '\0', put(key, hash_pixels(l.pixels.cview()));
-    std::shared_ptr<const IntervalPlan> plan = cached_plan(ctx, key, a, b, params, [&](IntervalPlan& p) {
-      return build_interval_plan_from_locks(p, la, lb, b_of_a, a, b, params, cache_);
+    const PlanKey key = lock_key(kind, frame, {&la, &lb}, a, b, params);
+    std::shared_ptr<const IntervalPlan> plan = cached_plan(ctx, key, [&](IntervalPlan& p) {
+      return build_interval_plan_from_locks(p, la, lb, b_of_a, a, b, params, plans_.simulations());
     });
     write_contours(ctx, params, *plan);
     draw(ctx, layer, dst, *plan, [&](int k) { composite_locks(k ? lb : la, dst); });
@@ -413,11 +405,6 @@ class HairInbetweenEffect final : public Effect {
     const CloneSettings settings = clone_settings(*ctx.params);
     const std::shared_ptr<const TrackSet> tracks = torque_tracks(ctx, settings);
     if (!tracks) return;  // aborted
-    std::string key = std::string("clone/") + kind;
-    put(key, frame);
-    for (const KeyLock& l : locks) key += l.name + '\0', put(key, hash_pixels(l.pixels.cview()));
-    put(key, tracks->hash), put(key, settings.clone.stiffness), put(key, settings.clone.restoring),
-        put(key, settings.clone.damping_ratio), put(key, settings.clone.substeps), put(key, settings.reference_lock);
     HairParams p = params;
     p.simulation_cache.clear();  // nothing is simulated
     // The roots are picked at the key: an animated anchor's value there, so
@@ -426,7 +413,11 @@ class HairInbetweenEffect final : public Effect {
       const ParamValues at_key = ctx.values_at(key_frame);
       p.anchor = Vec2(at_key.real(kAnchor, 0), at_key.real(kAnchor, 1));
     }
-    std::shared_ptr<const IntervalPlan> plan = cached_plan(ctx, key, key_frame, key_frame, p, [&](IntervalPlan& out) {
+    PlanKey key = lock_key(std::string("clone/") + kind, frame, {&locks}, key_frame, key_frame, p);
+    key.tracks = tracks->hash;
+    key.clone = settings.clone;
+    key.reference_lock = settings.reference_lock;
+    std::shared_ptr<const IntervalPlan> plan = cached_plan(ctx, key, [&](IntervalPlan& out) {
       return build_clone_plan(out, locks, key_frame, tracks->tracks, settings, p);
     });
     if (ctx.aborted()) return;
@@ -434,33 +425,16 @@ class HairInbetweenEffect final : public Effect {
     draw(ctx, layer, dst, *plan, [&](int) { key_image ? copy_key(*key_image, dst) : composite_locks(locks, dst); }, true);
   }
 
-  struct TrackSet {
-    std::vector<motion_clone::TorqueTrack> tracks;
-    uint64_t hash = 0;  ///< of the tracks' file text: their identity in the plan cache
-  };
-
   // The tracks to clone, control points applied: read from loadTorques, or
   // measured on every frame of the Reference (kept for the 4 most recent
   // references and settings) and, when measured, written to saveTorques.
   // Null when aborted.
   std::shared_ptr<const TrackSet> torque_tracks(const RenderContext& ctx, const CloneSettings& settings) {
-    auto finish = [&settings](std::vector<motion_clone::TorqueTrack> tracks, const std::vector<std::string>& names) {
-      auto set = std::make_shared<TrackSet>();
-      for (size_t i = 0; i < tracks.size(); ++i) {
-        if (Status s = apply_control_settings(tracks[i], settings, names[i]); !s) fail(s);
-        set->hash = fnv1a(motion_clone::encode_torque_track(tracks[i]), set->hash ^ i);
-      }
-      set->tracks = std::move(tracks);
-      return set;
-    };
+    std::shared_ptr<const TrackSet> set;
     const std::string load = ctx.params->string(kLoadTorques);
     if (!load.empty()) {
-      std::vector<motion_clone::TorqueTrack> tracks;
-      std::vector<std::string> names;
-      if (Status s = motion_clone::read_torque_files(tracks, names, load); !s)
-        fail(s.code() == StatusCode::BadParam ? Status::bad_param("loadTorques: " + s.message())
-                                              : Status::bad_input("loadTorques: " + s.message()));
-      return finish(std::move(tracks), names);
+      if (Status s = load_track_set(set, load, settings); !s) fail(s);
+      return set;
     }
     if (!ctx.inputs->connected(kReference))
       fail(Status::bad_input("Clone motion needs a Reference: connect the sequence whose motion is cloned (or set "
@@ -470,15 +444,11 @@ class HairInbetweenEffect final : public Effect {
     if (!(range.second - first < double(motion_clone::kMaxTrackFrames)))
       fail(Status::bad_input("Reference: frames " + frame_name(range.first) + "-" + frame_name(range.second) +
                              " are too many to measure"));
-    const ReferenceParams rp = reference_params(*ctx.params, ctx.render_scale_x);
-    const std::string save = ctx.params->string(kSaveTorques);
-    std::string settings_key;
-    put(settings_key, first), put(settings_key, range.second), put(settings_key, rp.joint_count),
-        put(settings_key, rp.auto_anchor), put(settings_key, rp.anchor.x()), put(settings_key, rp.anchor.y()),
-        put(settings_key, rp.render_scale), put(settings_key, rp.fps), put(settings_key, rp.radius),
-        put(settings_key, rp.density), put(settings_key, settings.control_count);
-    for (int j : settings.control_joints) put(settings_key, j);
-    settings_key += '\0' + save;
+    TrackKey settings_key;
+    settings_key.first = first, settings_key.last = range.second;
+    settings_key.reference = reference_params(*ctx.params, ctx.render_scale_x);
+    settings_key.control_count = settings.control_count, settings_key.control_joints = settings.control_joints;
+    settings_key.save = ctx.params->string(kSaveTorques);
     // Within a sequence render the inputs do not change (OFX: between Begin
     // and End Sequence Render), so the reference is fetched and measured
     // once for the sequence, not once per frame (a reference of F frames
@@ -486,53 +456,37 @@ class HairInbetweenEffect final : public Effect {
     {
       std::lock_guard<std::mutex> lock(sequence_mutex_);
       if (in_sequence_)
-        if (auto it = sequence_tracks_.find(settings_key); it != sequence_tracks_.end()) return it->second;
+        if (auto kept = sequence_tracks_.find(settings_key)) return *kept;
     }
     // Otherwise the reference's pixels are its identity.
     std::vector<std::optional<InputImage>> images;
-    std::string key = settings_key;
+    TrackKey key = settings_key;
     for (double t = first; t <= range.second; t += 1.0) {
       if (ctx.aborted()) return nullptr;
       const Roi rod = ctx.inputs->region_of_definition(kReference, t);
       images.push_back(rod.empty() ? std::nullopt : ctx.inputs->fetch(kReference, t, rod));
-      put(key, images.back() ? hash_pixels(images.back()->view) : uint64_t(0));
+      key.frames.push_back(images.back() ? hash_pixels(images.back()->view) : uint64_t(0));
     }
-    auto keep_for_sequence = [&](const std::shared_ptr<const TrackSet>& set) {
+    auto keep_for_sequence = [&](const std::shared_ptr<const TrackSet>& kept) {
       std::lock_guard<std::mutex> lock(sequence_mutex_);
-      if (in_sequence_) sequence_tracks_[settings_key] = set;
-      return set;
+      if (in_sequence_) sequence_tracks_.insert(settings_key, kept);
+      return kept;
     };
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      for (auto it = tracks_.begin(); it != tracks_.end(); ++it)
-        if (it->first == key) {
-          tracks_.splice(tracks_.begin(), tracks_, it);
-          return keep_for_sequence(tracks_.front().second);
-        }
-    }
+    if (auto kept = tracks_.find(key)) return keep_for_sequence(*kept);
     std::vector<const ConstImageView*> views;
     for (const auto& img : images) views.push_back(img ? &img->view : nullptr);
     std::vector<motion_clone::TorqueTrack> measured;
     std::vector<std::string> warnings;
-    if (Status s = measure_reference(measured, warnings, views, first, rp); !s) fail(s);
+    if (Status s = measure_reference(measured, warnings, views, first, settings_key.reference); !s) fail(s);
     ctx.log("Clone motion: Reference frames " + frame_name(first) + "-" + frame_name(range.second) + " measured" +
             (in_sequence() ? " (kept for the sequence)" : ""));
     for (const std::string& w : warnings) ctx.warn(w);
     std::vector<std::string> names;
     for (size_t i = 0; i < measured.size(); ++i) names.push_back("reference lock " + std::to_string(i + 1));
-    std::shared_ptr<const TrackSet> set = finish(std::move(measured), names);
-    if (!save.empty())
-      for (size_t i = 0; i < set->tracks.size(); ++i) {
-        const std::string path = motion_clone::torque_file_path(save, i + 1, set->tracks.size());
-        if (Status s = motion_clone::write_torque_file(path, set->tracks[i]); !s)
-          fail(Status::bad_input("saveTorques: " + s.message()));
-        ctx.log("saveTorques: reference lock " + std::to_string(i + 1) + " written to '" + path + "'");
-      }
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      tracks_.emplace_front(key, set);
-      while (tracks_.size() > 4) tracks_.pop_back();
-    }
+    if (Status s = make_track_set(set, std::move(measured), names, settings); !s) fail(s);
+    if (!settings_key.save.empty())
+      if (Status s = save_track_set(*set, settings_key.save, [&](const std::string& m) { ctx.log(m); }); !s) fail(s);
+    tracks_.insert(key, set);
     return keep_for_sequence(set);
   }
 
@@ -543,59 +497,45 @@ class HairInbetweenEffect final : public Effect {
 
   std::shared_ptr<const IntervalPlan> plan_for(const RenderContext& ctx, ConstImageView ka, ConstImageView kb,
                                                double a, double b, const HairParams& p) {
-    std::string key = "raster";
-    put(key, hash_pixels(ka));
-    put(key, hash_pixels(kb));
-    return cached_plan(ctx, key, a, b, p, [&](IntervalPlan& plan) {
-      return build_interval_plan(plan, ka, kb, a, b, p, cache_);
+    PlanKey key;
+    key.kind = "raster";
+    key.locks = {{"", hash_pixels(ka)}, {"", hash_pixels(kb)}};
+    key.a = a, key.b = b, key.params = p;
+    return cached_plan(ctx, key, [&](IntervalPlan& plan) {
+      return build_interval_plan(plan, ka, kb, a, b, p, plans_.simulations());
     });
   }
 
-  // The plan for `inputs` (the keys' identity) and the parameters, built
-  // once by `build` and kept (the 8 most recent).
-  template <typename Build>
-  std::shared_ptr<const IntervalPlan> cached_plan(const RenderContext& ctx, std::string key, double a, double b,
-                                                  const HairParams& p, Build&& build) {
-    put(key, a), put(key, b), put(key, p.render_scale), put(key, p.auto_anchor), put(key, p.anchor.x()),
-        put(key, p.anchor.y()), put(key, p.joint_count), put(key, p.mesh_spacing), put(key, p.arap_iterations),
-        put(key, p.feature_oversample);
-    for (const ImpulseSpec& im : p.impulses)
-      put(key, im.link), put(key, im.frame), put(key, im.impulse.x()), put(key, im.impulse.y());
-    put(key, p.head_path.size());
-    for (const Vec2& h : p.head_path) put(key, h.x()), put(key, h.y());
-    put(key, p.roots.size());
-    for (const LockRoot& r : p.roots) key += r.lock + '\0', put(key, r.key), put(key, r.any_key), put(key, r.at.x()), put(key, r.at.y());
-    key += hair::interval_cache_key(hair::LockKeys{}, p.interval);
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (auto it = plans_.begin(); it != plans_.end(); ++it)
-      if (it->first == key) {
-        plans_.splice(plans_.begin(), plans_, it);
-        return plans_.front().second;
-      }
-    // simulationCache: the file behind the simulation cache.
-    std::string path;
-    if (!p.simulation_cache.empty())
-      if (Status s = interval_file_path(path, p.simulation_cache, a); !s) fail(s);
-    auto plan = std::make_shared<IntervalPlan>();
+  // The key of a plan of locks found by name: theirs (`sets` in order).
+  static PlanKey lock_key(std::string kind, const Roi& frame, std::initializer_list<const std::vector<KeyLock>*> sets,
+                          double a, double b, const HairParams& p) {
+    PlanKey key;
+    key.kind = std::move(kind), key.frame = frame, key.a = a, key.b = b, key.params = p;
+    for (const auto* locks : sets)
+      for (const KeyLock& l : *locks) key.locks.emplace_back(l.name, hash_pixels(l.pixels.cview()));
+    return key;
+  }
+
+  // The plan for `key` (the 8 most recent are kept), built by `build`.
+  std::shared_ptr<const IntervalPlan> cached_plan(const RenderContext& ctx, const PlanKey& key,
+                                                  const std::function<Status(IntervalPlan&)>& build) {
+    std::shared_ptr<const IntervalPlan> plan;
     std::vector<std::string> warnings;
     std::string note;
-    const Status built = build_plan_with_file(*plan, path, cache_, build, warnings, note);
+    const Status built = plans_.get(plan, key, build, warnings, note);
     for (const std::string& w : warnings) ctx.warn(w);
     if (!built) fail(built);
     if (!note.empty()) ctx.log(note);
-    plans_.emplace_front(key, plan);
-    while (plans_.size() > 8) plans_.pop_back();
     return plan;
   }
 
   mutable std::mutex sequence_mutex_;
   std::optional<std::pair<double, double>> sequence_;  ///< Begin Sequence Render's range, until a render takes it
   bool in_sequence_ = false;                            ///< between Begin and End Sequence Render
-  std::map<std::string, std::shared_ptr<const TrackSet>> sequence_tracks_;  ///< Clone motion's, for this sequence
-  std::mutex mutex_;
-  std::list<std::pair<std::string, std::shared_ptr<const IntervalPlan>>> plans_;  // most recent first
-  std::list<std::pair<std::string, std::shared_ptr<const TrackSet>>> tracks_;     // most recent first
-  hair::IntervalCache cache_;
+  /// Clone motion's, for this sequence (by settings: the inputs do not change)
+  LruCache<TrackKey, std::shared_ptr<const TrackSet>> sequence_tracks_{std::numeric_limits<size_t>::max()};
+  LruCache<TrackKey, std::shared_ptr<const TrackSet>> tracks_{4};
+  PlanCache plans_;
 };
 
 }  // namespace

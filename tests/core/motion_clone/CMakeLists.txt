@@ -6,4 +6,5 @@ celfx_add_gtest(test_core_motion_clone
     test_control_points.cpp
     test_clone_motion.cpp
     test_torque_file.cpp
+    test_plan_cache.cpp
   LIBRARIES celfx_motion_clone)

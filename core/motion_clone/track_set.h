@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// Clone motion's torque tracks as HairInbetween uses them: control points
+// applied, with their identity (a hash of their file text) for the plan
+// cache; read from loadTorques or written to saveTorques; and TrackKey,
+// what a set measured on a Reference depends on (its in-memory cache's key).
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/motion_clone/reference_locks.h"
+#include "core/motion_clone/torque_track.h"
+
+namespace celfx::motion_clone {
+
+struct TrackSet {
+  std::vector<TorqueTrack> tracks;
+  std::uint64_t hash = 0;  ///< of the tracks' file text: their identity in the plan cache
+};
+
+/// `tracks` (track i named names[i] in errors) with `s`'s control points
+/// applied (apply_control_settings), and their hash.
+Status make_track_set(std::shared_ptr<const TrackSet>& out, std::vector<TorqueTrack> tracks,
+                      const std::vector<std::string>& names, const CloneSettings& s);
+/// loadTorques' tracks (read_torque_files of `list`) made a set; errors
+/// start "loadTorques: " (BadParam for a bad list, else BadInput).
+Status load_track_set(std::shared_ptr<const TrackSet>& out, const std::string& list, const CloneSettings& s);
+/// saveTorques: track i to torque_file_path(save, i + 1, count), `log`
+/// told each; errors (BadInput) start "saveTorques: ".
+Status save_track_set(const TrackSet& set, const std::string& save, const std::function<void(const std::string&)>& log);
+
+/// A measured set's inputs: compared field by field (a new member must be
+/// added to operator==).
+struct TrackKey {
+  double first = 0, last = 0;  ///< the Reference's frames
+  ReferenceParams reference;
+  int control_count = 0;
+  std::vector<int> control_joints;
+  std::string save;                   ///< saveTorques (a set is written once)
+  std::vector<std::uint64_t> frames;  ///< each frame's hash_pixels (0: no image); empty within a sequence
+  bool operator==(const TrackKey& o) const;
+};
+
+}  // namespace celfx::motion_clone
