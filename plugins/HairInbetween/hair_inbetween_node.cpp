@@ -18,6 +18,7 @@
 #include <tuple>
 #include <utility>
 
+#include "core/effect/clip_frames.h"
 #include "core/motion_clone/plan_cache.h"
 #include "core/motion_clone/track_set.h"
 #include "ofx_support/plugin/bundle.h"
@@ -195,37 +196,14 @@ class HairInbetweenEffect final : public Effect {
     // Multi-layer keys: every non-RGBA layer of the keys is one lock
     // (fetched here, in the render action only: Natron recurses otherwise).
     const std::vector<std::string> lock_layers = lock_layer_names(ctx.inputs->layers(kSource));
-    std::map<double, InputImage> fetched;
-    std::map<std::pair<double, std::string>, std::optional<InputImage>> fetched_layers;
+    ClipFrames source(*ctx.inputs, kSource);
     std::vector<double> keys = params.key_frames;
-    auto fetch = [&](double t) -> const InputImage* {
-      if (auto it = fetched.find(t); it != fetched.end()) return &it->second;
-      const Roi rod = ctx.inputs->region_of_definition(kSource, t);
-      if (rod.empty()) return nullptr;
-      std::optional<InputImage> img = ctx.inputs->fetch(kSource, t, rod);
-      if (!img) return nullptr;
-      return &fetched.emplace(t, std::move(*img)).first->second;
-    };
-    // Layer `name` at t; null when the key has no such layer (a host that
-    // gives the main image instead says so).
-    auto fetch_layer = [&](double t, const std::string& name) -> const InputImage* {
-      auto it = fetched_layers.find({t, name});
-      if (it == fetched_layers.end()) {
-        const Roi rod = ctx.inputs->region_of_definition(kSource, t);
-        bool fell_back = true;
-        std::optional<InputImage> img;
-        if (!rod.empty()) img = ctx.inputs->fetch_layer(kSource, name, t, rod, &fell_back);
-        if (fell_back) img.reset();
-        it = fetched_layers.emplace(std::make_pair(t, name), std::move(img)).first;
-      }
-      return it->second ? &*it->second : nullptr;
-    };
     auto is_key = [&](double t) {
-      const InputImage* img = fetch(t);
+      const InputImage* img = source.at(t);
       if (!img) return false;
       if (has_ink(img->view)) return true;
       for (const std::string& name : lock_layers)
-        if (const InputImage* l = fetch_layer(t, name); l && layer_has_ink(l->view)) return true;
+        if (const InputImage* l = source.layer(t, name); l && layer_has_ink(l->view)) return true;
       return false;
     };
     if (keys.empty()) {
@@ -242,7 +220,7 @@ class HairInbetweenEffect final : public Effect {
       // The first key's locks: its alpha regions, or its lock layers (those
       // it has: a lock drawn only in a later key is not cloned).
       const double k = keys.front();
-      const InputImage* key = fetch(k);
+      const InputImage* key = source.at(k);
       if (!key) fail(Status::bad_input("key frame " + frame_name(k) + ": Keys has no image there"));
       if (key->view.nchannels() != 4) fail(Status::bad_input("the key must be RGBA (key frame " + frame_name(k) + ")"));
       std::vector<KeyLock> locks;
@@ -251,7 +229,7 @@ class HairInbetweenEffect final : public Effect {
         return render_clone(ctx, layer, dst, params, "raster", key->view.bounds(), std::move(locks), k, &key->view);
       }
       for (const std::string& name : lock_layers) {
-        const InputImage* img = fetch_layer(k, name);
+        const InputImage* img = source.layer(k, name);
         if (!img || !layer_has_ink(img->view)) continue;
         KeyLock l;
         if (Status s = layer_lock(l, name, img->view, key->view, k); !s) fail(s);
@@ -265,14 +243,14 @@ class HairInbetweenEffect final : public Effect {
                              "frames, or Key Frames)"));
     const auto [a, b] = interval_around(keys, ctx.time);
     if (interval) *interval = {a, b};
-    const InputImage* ka = fetch(a);
-    const InputImage* kb = fetch(b);
+    const InputImage* ka = source.at(a);
+    const InputImage* kb = source.at(b);
     if (!ka) fail(Status::bad_input("key frame " + frame_name(a) + ": Keys has no image there"));
     if (!kb) fail(Status::bad_input("key frame " + frame_name(b) + ": Keys has no image there"));
     if (ka->view.nchannels() != 4 || kb->view.nchannels() != 4)
       fail(Status::bad_input("the keys must be RGBA (key frames " + frame_name(a) + ", " + frame_name(b) + ")"));
     read_paths(ctx, params, a, b);
-    if (!lock_layers.empty()) return render_layered(ctx, layer, dst, params, lock_layers, *ka, *kb, a, b, fetch_layer);
+    if (!lock_layers.empty()) return render_layered(ctx, layer, dst, params, lock_layers, *ka, *kb, a, b, source);
 
     // The plan validates the interval even at its keys, so that bad keys
     // fail every frame alike and nothing is half-written.
@@ -331,12 +309,11 @@ class HairInbetweenEffect final : public Effect {
 
   // Keys with lock layers: one lock per layer, matched by name; at a key
   // the output is its locks composited in the layers' order.
-  template <typename FetchLayer>
   void render_layered(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params,
                       const std::vector<std::string>& names, const InputImage& ka, const InputImage& kb, double a,
-                      double b, FetchLayer&& fetch_layer) {
+                      double b, ClipFrames& source) {
     auto layer_image = [&](double t, const std::string& name) -> const ConstImageView* {
-      const InputImage* img = fetch_layer(t, name);
+      const InputImage* img = source.layer(t, name);
       return img ? &img->view : nullptr;
     };
     std::vector<KeyLock> la, lb;

@@ -1,1 +1,1 @@
-celfx_add_gtest(test_core_effect SOURCES test_effect_desc.cpp LIBRARIES celfx_effect)
+celfx_add_gtest(test_core_effect SOURCES test_effect_desc.cpp test_clip_frames.cpp LIBRARIES celfx_effect)
