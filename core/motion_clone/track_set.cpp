@@ -42,4 +42,43 @@ bool TrackKey::operator==(const TrackKey& o) const {
          control_count == o.control_count && control_joints == o.control_joints && save == o.save && frames == o.frames;
 }
 
+void TrackCache::begin_sequence() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  in_sequence_ = true;
+  sequence_.clear();
+}
+
+void TrackCache::end_sequence() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  in_sequence_ = false;
+  sequence_.clear();
+}
+
+bool TrackCache::in_sequence() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return in_sequence_;
+}
+
+std::shared_ptr<const TrackSet> TrackCache::for_sequence(const TrackKey& settings) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!in_sequence_) return nullptr;
+  return sequence_.find(settings).value_or(nullptr);
+}
+
+void TrackCache::keep_for_sequence(const TrackKey& settings, const std::shared_ptr<const TrackSet>& set) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (in_sequence_) sequence_.insert(settings, set);
+}
+
+std::shared_ptr<const TrackSet> TrackCache::find(const TrackKey& key, const TrackKey& settings) {
+  std::shared_ptr<const TrackSet> set = recent_.find(key).value_or(nullptr);
+  if (set) keep_for_sequence(settings, set);
+  return set;
+}
+
+void TrackCache::insert(const TrackKey& key, const TrackKey& settings, const std::shared_ptr<const TrackSet>& set) {
+  recent_.insert(key, set);
+  keep_for_sequence(settings, set);
+}
+
 }  // namespace celfx::motion_clone

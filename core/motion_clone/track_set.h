@@ -7,10 +7,13 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
+#include "core/algo/lru_cache.h"
 #include "core/motion_clone/reference_locks.h"
 #include "core/motion_clone/torque_track.h"
 
@@ -42,6 +45,31 @@ struct TrackKey {
   std::string save;                   ///< saveTorques (a set is written once)
   std::vector<std::uint64_t> frames;  ///< each frame's hash_pixels (0: no image); empty within a sequence
   bool operator==(const TrackKey& o) const;
+};
+
+/// Measured sets kept in memory: the 4 most recent by TrackKey, and within a
+/// sequence (begin_sequence to end_sequence: the inputs do not change)
+/// every one by its settings alone (a TrackKey without frames), so that a
+/// sequence fetches and measures its Reference once. Thread-safe.
+class TrackCache {
+ public:
+  void begin_sequence();  ///< forgets the last sequence's sets
+  void end_sequence();    ///< the same
+  bool in_sequence() const;
+  /// Within a sequence, the set kept for `settings`; else null.
+  std::shared_ptr<const TrackSet> for_sequence(const TrackKey& settings);
+  /// The set kept for `key` (then kept for the sequence under `settings`
+  /// too); null when none.
+  std::shared_ptr<const TrackSet> find(const TrackKey& key, const TrackKey& settings);
+  /// Keeps `set` for `key`, and within a sequence for `settings`.
+  void insert(const TrackKey& key, const TrackKey& settings, const std::shared_ptr<const TrackSet>& set);
+
+ private:
+  void keep_for_sequence(const TrackKey& settings, const std::shared_ptr<const TrackSet>& set);
+  mutable std::mutex mutex_;
+  bool in_sequence_ = false;
+  LruCache<TrackKey, std::shared_ptr<const TrackSet>> sequence_{std::numeric_limits<size_t>::max()};
+  LruCache<TrackKey, std::shared_ptr<const TrackSet>> recent_{4};
 };
 
 }  // namespace celfx::motion_clone

@@ -1,21 +1,19 @@
 // SPDX-License-Identifier: Apache-2.0
 // HairInbetween glue: finds the key frames around the rendered time,
 // fetches the keys (render action only), and renders the interval's frame
-// from a plan built once per interval and kept (core/hair/interval_plan.h). No algorithm
+// from a plan built once per interval and kept (core/hair/interval_plan.h,
+// core/motion_clone/plan_cache.h). No algorithm
 // lives here.
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
-#include <limits>
-#include <map>
+#include <functional>
+#include <initializer_list>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
-#include <tuple>
 #include <utility>
 
 #include "core/effect/clip_frames.h"
@@ -121,14 +119,12 @@ class HairInbetweenEffect final : public Effect {
   void begin_sequence(double first, double last) override {
     std::lock_guard<std::mutex> lock(sequence_mutex_);
     sequence_ = std::make_pair(first, last);
-    in_sequence_ = true;
-    sequence_tracks_.clear();
+    tracks_.begin_sequence();
   }
   void end_sequence() override {
     std::lock_guard<std::mutex> lock(sequence_mutex_);
     sequence_.reset();
-    in_sequence_ = false;
-    sequence_tracks_.clear();
+    tracks_.end_sequence();
   }
 
   // Every layer of a frame at once: the hair is rendered once (hairMatte is
@@ -430,11 +426,7 @@ class HairInbetweenEffect final : public Effect {
     // and End Sequence Render), so the reference is fetched and measured
     // once for the sequence, not once per frame (a reference of F frames
     // would otherwise be read F times over).
-    {
-      std::lock_guard<std::mutex> lock(sequence_mutex_);
-      if (in_sequence_)
-        if (auto kept = sequence_tracks_.find(settings_key)) return *kept;
-    }
+    if (auto kept = tracks_.for_sequence(settings_key)) return kept;
     // Otherwise the reference's pixels are its identity.
     std::vector<std::optional<InputImage>> images;
     TrackKey key = settings_key;
@@ -444,32 +436,22 @@ class HairInbetweenEffect final : public Effect {
       images.push_back(rod.empty() ? std::nullopt : ctx.inputs->fetch(kReference, t, rod));
       key.frames.push_back(images.back() ? hash_pixels(images.back()->view) : uint64_t(0));
     }
-    auto keep_for_sequence = [&](const std::shared_ptr<const TrackSet>& kept) {
-      std::lock_guard<std::mutex> lock(sequence_mutex_);
-      if (in_sequence_) sequence_tracks_.insert(settings_key, kept);
-      return kept;
-    };
-    if (auto kept = tracks_.find(key)) return keep_for_sequence(*kept);
+    if (auto kept = tracks_.find(key, settings_key)) return kept;
     std::vector<const ConstImageView*> views;
     for (const auto& img : images) views.push_back(img ? &img->view : nullptr);
     std::vector<motion_clone::TorqueTrack> measured;
     std::vector<std::string> warnings;
     if (Status s = measure_reference(measured, warnings, views, first, settings_key.reference); !s) fail(s);
     ctx.log("Clone motion: Reference frames " + frame_name(first) + "-" + frame_name(range.second) + " measured" +
-            (in_sequence() ? " (kept for the sequence)" : ""));
+            (tracks_.in_sequence() ? " (kept for the sequence)" : ""));
     for (const std::string& w : warnings) ctx.warn(w);
     std::vector<std::string> names;
     for (size_t i = 0; i < measured.size(); ++i) names.push_back("reference lock " + std::to_string(i + 1));
     if (Status s = make_track_set(set, std::move(measured), names, settings); !s) fail(s);
     if (!settings_key.save.empty())
       if (Status s = save_track_set(*set, settings_key.save, [&](const std::string& m) { ctx.log(m); }); !s) fail(s);
-    tracks_.insert(key, set);
-    return keep_for_sequence(set);
-  }
-
-  bool in_sequence() const {
-    std::lock_guard<std::mutex> lock(sequence_mutex_);
-    return in_sequence_;
+    tracks_.insert(key, settings_key, set);
+    return set;
   }
 
   std::shared_ptr<const IntervalPlan> plan_for(const RenderContext& ctx, ConstImageView ka, ConstImageView kb,
@@ -508,10 +490,7 @@ class HairInbetweenEffect final : public Effect {
 
   mutable std::mutex sequence_mutex_;
   std::optional<std::pair<double, double>> sequence_;  ///< Begin Sequence Render's range, until a render takes it
-  bool in_sequence_ = false;                            ///< between Begin and End Sequence Render
-  /// Clone motion's, for this sequence (by settings: the inputs do not change)
-  LruCache<TrackKey, std::shared_ptr<const TrackSet>> sequence_tracks_{std::numeric_limits<size_t>::max()};
-  LruCache<TrackKey, std::shared_ptr<const TrackSet>> tracks_{4};
+  TrackCache tracks_;  ///< Clone motion's measured tracks
   PlanCache plans_;
 };
 

@@ -50,3 +50,22 @@ TEST(TrackKey, EveryField) {
   b.frames.push_back(0);
   EXPECT_FALSE(a == b);
 }
+
+TEST(TrackCache, KeepsASequencesSetsBySettings) {
+  TrackCache c;
+  TrackKey settings, key;
+  key.frames = {7};
+  auto set = std::make_shared<const TrackSet>();
+  c.insert(key, settings, set);
+  EXPECT_EQ(c.for_sequence(settings), nullptr);  // not in a sequence
+  EXPECT_EQ(c.find(key, settings), set);
+  c.begin_sequence();
+  EXPECT_TRUE(c.in_sequence());
+  EXPECT_EQ(c.for_sequence(settings), nullptr);
+  EXPECT_EQ(c.find(key, settings), set);  // now kept for the sequence too
+  EXPECT_EQ(c.for_sequence(settings), set);
+  c.end_sequence();
+  EXPECT_FALSE(c.in_sequence());
+  EXPECT_EQ(c.for_sequence(settings), nullptr);
+  EXPECT_EQ(c.find(key, settings), set);
+}
