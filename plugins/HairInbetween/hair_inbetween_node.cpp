@@ -143,12 +143,8 @@ class HairInbetweenEffect final : public Effect {
       if (hair && &dst == hair) continue;
       if (hair && name == kMatteLayer && dst.nchannels() == 4 && dst.bounds() == hair->bounds()) {
         if (ctx.aborted()) return;
-        const Roi& r = dst.bounds();
-        for (int y = r.y1; y < r.y2; ++y) {
-          const float* s = hair->pixel(r.x1, y);
-          float* d = dst.pixel(r.x1, y);
-          for (int x = 0; x < r.width(); ++x) d[4 * x] = d[4 * x + 1] = d[4 * x + 2] = d[4 * x + 3] = s[4 * x + 3];
-        }
+        copy_key(*hair, dst);  // the hair's alpha in every channel
+        alpha_to_grey(dst);
         continue;
       }
       render_layer(ctx, name, dst, !exported);
