@@ -25,4 +25,11 @@ const InputImage* ClipFrames::layer(double t, const std::string& name) {
   return it->second ? &*it->second : nullptr;
 }
 
+std::function<const ConstImageView*(double, const std::string&)> ClipFrames::layer_view() {
+  return [this](double t, const std::string& name) -> const ConstImageView* {
+    const InputImage* img = layer(t, name);
+    return img ? &img->view : nullptr;
+  };
+}
+
 }  // namespace celfx

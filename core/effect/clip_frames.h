@@ -4,6 +4,7 @@
 // of a frame) fetched once, whole (over its region of definition), and kept
 // while the object lives. Not thread-safe: one per render call.
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -22,6 +23,9 @@ class ClipFrames {
   /// Layer `name` at `t`; null when the frame has no such layer (a host
   /// that gives the main image instead says so) or no image.
   const InputImage* layer(double t, const std::string& name);
+  /// layer() as a function of (t, name) giving the layer's pixels (null
+  /// when none), valid while this object lives.
+  std::function<const ConstImageView*(double, const std::string&)> layer_view();
 
  private:
   const Inputs& inputs_;

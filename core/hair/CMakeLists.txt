@@ -6,6 +6,7 @@
 add_library(celfx_hair STATIC
   locks.cpp
   lock_roots.cpp
+  param_text.cpp
   interval_plan.cpp
   convergence.cpp
   interval.cpp

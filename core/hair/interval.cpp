@@ -51,6 +51,13 @@ HeadOffset head_offset(const std::vector<Vec2>& head, double frame_time, double 
   return o;
 }
 
+void set_forcing(IntervalParams& ip, const Forcing& f) {
+  ip.sim.gravity = f.gravity;
+  ip.sim.wind.direction = f.wind_direction;
+  ip.sim.wind.speed = f.wind_speed;
+  ip.sim.wind.gust_amplitude = f.gust_amplitude;
+}
+
 Forcing forcing_at(const std::vector<Forcing>& forcing, double frame_time, double t) {
   if (forcing.empty()) return Forcing{};
   const int last = int(forcing.size()) - 1;

@@ -68,6 +68,9 @@ struct IntervalParams {
   std::vector<Forcing> forcing;
 };
 
+/// Sets ip.sim's gravity, wind direction, speed and gust amplitude to `f`.
+void set_forcing(IntervalParams& ip, const Forcing& f);
+
 /// The forcing at time t (seconds from key A) of frames `forcing` spaced
 /// frame_time apart: linear between frames, clamped at the ends.
 Forcing forcing_at(const std::vector<Forcing>& forcing, double frame_time, double t);

@@ -320,6 +320,20 @@ std::pair<double, double> interval_around(const std::vector<double>& keys, doubl
   return {keys[i], keys[i + 1]};
 }
 
+std::vector<double> keys_needed(const std::vector<double>& keys, double t,
+                                const std::optional<std::pair<double, double>>& sequence) {
+  const auto [a, b] = interval_around(keys, t);
+  std::vector<double> out{a};
+  if (b != a) out.push_back(b);
+  if (!sequence) return out;
+  for (size_t i = 0; i < keys.size(); ++i) {
+    const bool touches = (i + 1 < keys.size() && keys[i + 1] >= sequence->first && keys[i] <= sequence->second) ||
+                         (i > 0 && keys[i - 1] <= sequence->second && keys[i] >= sequence->first);
+    if (touches && keys[i] != a && keys[i] != b) out.push_back(keys[i]);
+  }
+  return out;
+}
+
 void copy_key(ConstImageView key, ImageView dst) {
   const Roi& win = dst.bounds();
   const int nc = dst.nchannels();
@@ -400,6 +414,24 @@ bool same_plan_params(const HairParams& x, const HairParams& y) {
          std::equal(x.head_path.begin(), x.head_path.end(), y.head_path.begin(), y.head_path.end(), same_vec) &&
          std::equal(x.roots.begin(), x.roots.end(), y.roots.begin(), y.roots.end(), same_root) &&
          interval_cache_key(LockKeys{}, x.interval) == interval_cache_key(LockKeys{}, y.interval);
+}
+
+void sample_interval_paths(HairParams& p, double a, double b, const std::function<AnimatedValues(double t)>& at) {
+  p.head_path.clear();
+  p.interval.forcing.clear();
+  if (b - a != std::round(b - a) || b - a < 1) return;
+  const int k = std::max(1, p.feature_oversample);
+  const int n = int(std::lround(b - a)) * k;
+  std::vector<Forcing> forcing;
+  bool varies = false;
+  for (int i = 0; i <= n; ++i) {
+    const AnimatedValues v = at(a + double(i) / double(k));
+    if (!p.auto_anchor) p.head_path.push_back(v.anchor);
+    forcing.push_back(v.forcing);
+    varies = varies || forcing.back() != forcing.front();
+  }
+  set_forcing(p.interval, forcing.front());
+  if (varies) p.interval.forcing = std::move(forcing);
 }
 
 }  // namespace celfx::hair

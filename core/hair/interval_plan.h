@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,6 +54,21 @@ struct HairParams {
   IntervalParams interval;  ///< frames and impulses set per interval
   std::vector<ImpulseSpec> impulses;
 };
+
+/// The animated values of one time of an interval: the anchor (used when
+/// not automatic) and gravity and the wind.
+struct AnimatedValues {
+  Vec2 anchor{0, 0};
+  Forcing forcing;
+};
+
+/// Sets p.head_path and p.interval's forcing for the interval a..b from the
+/// values `at` every simulated frame (feature_oversample per frame):
+/// key A's forcing when it does not change over the interval, else its path
+/// (IntervalParams::forcing), so that every frame of the interval, rendered
+/// alone or in any order, simulates the same interval (the values at the
+/// rendered frame do not enter it). Clears both for a non-whole interval.
+void sample_interval_paths(HairParams& p, double a, double b, const std::function<AnimatedValues(double t)>& at);
 
 /// Whether a plan built with `x` is the one built with `y` (HairInbetween's
 /// plan cache): every member compared, doubles bit for bit and `interval`
@@ -134,6 +150,12 @@ Status render_at_time(const IntervalPlan& plan, double t, ImageView dst, const s
 /// the first or last interval outside the keys, and at a key the interval
 /// that follows it (the one before for the last key). One key: (it, it).
 std::pair<double, double> interval_around(const std::vector<double>& keys, double t);
+
+/// The keys rendering time t needs: its interval's (a, then b), and with
+/// `sequence` (the range whose every interval a sequence's first render
+/// simulates) the keys of every interval that range touches, each once.
+std::vector<double> keys_needed(const std::vector<double>& keys, double t,
+                                const std::optional<std::pair<double, double>>& sequence);
 
 /// A key's pixels over dst's bounds (zero outside the key): RGBA, or its
 /// alpha into a one-channel destination (as render_interval_frame).

@@ -327,4 +327,30 @@ Status layer_locks(std::vector<KeyLock>& locks, const std::vector<std::string>& 
   return Status::ok();
 }
 
+Status present_layer_locks(std::vector<KeyLock>& locks, const std::vector<std::string>& names, ConstImageView main,
+                           double t, const std::function<const ConstImageView*(double, const std::string&)>& layer) {
+  locks.clear();
+  for (const std::string& name : names) {
+    const ConstImageView* img = layer(t, name);
+    if (!img || !layer_has_ink(*img)) continue;
+    KeyLock l;
+    if (Status s = layer_lock(l, name, *img, main, t); !s) return s;
+    locks.push_back(std::move(l));
+  }
+  return Status::ok();
+}
+
+Status find_key_frames(std::vector<double>& keys, double first, double last, const std::function<bool(double)>& is_key,
+                       const std::function<bool()>& aborted) {
+  keys.clear();
+  for (double t = std::ceil(first); t <= last; t += 1.0) {
+    if (aborted()) return Status::aborted();
+    if (is_key(t)) keys.push_back(t);
+  }
+  if (keys.empty())
+    return Status::bad_input("no key: Keys has no drawing (an image with alpha) in frames " + frame_name(first) + "-" +
+                             frame_name(last));
+  return Status::ok();
+}
+
 }  // namespace celfx::hair

@@ -78,6 +78,18 @@ Status layer_lock(KeyLock& lock, const std::string& name, ConstImageView layer, 
 Status layer_locks(std::vector<KeyLock>& locks, const std::vector<std::string>& names, ConstImageView main, double t,
                    double a, double b, const std::function<const ConstImageView*(double, const std::string&)>& layer);
 
+/// The locks of the multi-layer key at `t` that it has (layer_lock of
+/// each layer of `names` with ink there): Clone motion's key, where a lock
+/// drawn only in a later key is not cloned.
+Status present_layer_locks(std::vector<KeyLock>& locks, const std::vector<std::string>& names, ConstImageView main,
+                           double t, const std::function<const ConstImageView*(double, const std::string&)>& layer);
+
+/// The frames of a clip from ceil(first) to last where `is_key` holds (a
+/// drawing): the keys when none are given. Fails (BadInput) naming the
+/// frames when none is; Status::aborted() when `aborted` says so.
+Status find_key_frames(std::vector<double>& keys, double first, double last, const std::function<bool(double)>& is_key,
+                       const std::function<bool()>& aborted);
+
 /// The top centre of the union of a key's locks: the automatic head anchor.
 Vec2 top_centre(const std::vector<KeyLock>& locks);
 /// The lock has an interior (a 3x3 block inside it): not a line or a dot.

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -33,6 +34,14 @@ struct PlanKey {
   int reference_lock = 0;
   /// Field by field: a new member must be added here.
   bool operator==(const PlanKey& o) const;
+
+  /// The key of raster keys ka (frame a) and kb (frame b): their pixels.
+  static PlanKey of_keys(ConstImageView ka, ConstImageView kb, double a, double b, const hair::HairParams& p);
+  /// The key of locks found by name (`sets` in order: each lock's name and
+  /// pixels), from `kind`'s source over `frame`.
+  static PlanKey of_locks(std::string kind, const Roi& frame,
+                          std::initializer_list<const std::vector<hair::KeyLock>*> sets, double a, double b,
+                          const hair::HairParams& p);
 };
 
 class PlanCache {

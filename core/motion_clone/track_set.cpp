@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "core/motion_clone/track_set.h"
 
+#include <cmath>
+
 #include "core/algo/same_bits.h"
+#include "core/hair/locks.h"
 #include "core/image/hash.h"
 #include "core/motion_clone/torque_file.h"
 
@@ -79,6 +82,40 @@ std::shared_ptr<const TrackSet> TrackCache::find(const TrackKey& key, const Trac
 void TrackCache::insert(const TrackKey& key, const TrackKey& settings, const std::shared_ptr<const TrackSet>& set) {
   recent_.insert(key, set);
   keep_for_sequence(settings, set);
+}
+
+Status measure_track_set(std::shared_ptr<const TrackSet>& out, TrackCache& cache, const TrackKey& settings,
+                         const CloneSettings& s, const ReferenceFrames& ref) {
+  using hair::frame_name;
+  out.reset();
+  if (!(settings.last - settings.first < double(kMaxTrackFrames)))
+    return Status::bad_input("Reference: frames " + frame_name(settings.first) + "-" + frame_name(settings.last) +
+                             " are too many to measure");
+  if ((out = cache.for_sequence(settings))) return Status::ok();
+  // Outside a sequence the Reference's pixels are its identity.
+  std::vector<const ConstImageView*> views;
+  TrackKey key = settings;
+  for (double t = settings.first; t <= settings.last; t += 1.0) {
+    if (ref.aborted()) return Status::ok();
+    views.push_back(ref.frame(t));
+    key.frames.push_back(views.back() ? hash_pixels(*views.back()) : std::uint64_t(0));
+  }
+  if ((out = cache.find(key, settings))) return Status::ok();
+  std::vector<TorqueTrack> measured;
+  std::vector<std::string> warnings;
+  if (Status st = measure_reference(measured, warnings, views, settings.first, settings.reference); !st) return st;
+  ref.log("Clone motion: Reference frames " + frame_name(settings.first) + "-" + frame_name(settings.last) +
+          " measured" + (cache.in_sequence() ? " (kept for the sequence)" : ""));
+  for (const std::string& w : warnings) ref.warn(w);
+  std::vector<std::string> names;
+  for (size_t i = 0; i < measured.size(); ++i) names.push_back("reference lock " + std::to_string(i + 1));
+  std::shared_ptr<const TrackSet> set;
+  if (Status st = make_track_set(set, std::move(measured), names, s); !st) return st;
+  if (!settings.save.empty())
+    if (Status st = save_track_set(*set, settings.save, ref.log); !st) return st;
+  cache.insert(key, settings, set);
+  out = std::move(set);
+  return Status::ok();
 }
 
 }  // namespace celfx::motion_clone

@@ -72,4 +72,25 @@ class TrackCache {
   LruCache<TrackKey, std::shared_ptr<const TrackSet>> recent_{4};
 };
 
+/// A Reference as measure_track_set reads it, from its host.
+struct ReferenceFrames {
+  /// Frame t's image (null: none there); the pointer stays valid until
+  /// measure_track_set returns.
+  std::function<const ConstImageView*(double t)> frame;
+  std::function<bool()> aborted = [] { return false; };
+  std::function<void(const std::string&)> log = [](const std::string&) {};
+  std::function<void(const std::string&)> warn = [](const std::string&) {};
+};
+
+/// The set measured on frames settings.first..settings.last of `ref`
+/// (settings.frames empty), control points `s` applied, written to
+/// settings.save when set, and kept in `cache`. Within a sequence the set
+/// kept for the same settings is reused without reading a frame (the
+/// inputs do not change between Begin and End Sequence Render); otherwise
+/// every frame is read and a set measured on the same pixels is reused.
+/// `out` is null when aborted. Fails (BadInput) on a Reference of more
+/// than kMaxTrackFrames frames, or as measure_reference does.
+Status measure_track_set(std::shared_ptr<const TrackSet>& out, TrackCache& cache, const TrackKey& settings,
+                         const CloneSettings& s, const ReferenceFrames& ref);
+
 }  // namespace celfx::motion_clone

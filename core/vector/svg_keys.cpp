@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "core/vector/svg_keys.h"
 
+#include "core/hair/interval_plan.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include <pugixml.hpp>
 
@@ -153,6 +156,31 @@ Status rasterise_svg_locks(std::vector<KeyLock>& locks, const std::string& path,
   if (!status) locks.clear();
   return status;
 #endif
+}
+
+Status svg_interval(SvgInterval& out, const std::string& spec, double t, const Roi& frame, bool first_only) {
+  out = SvgInterval{};
+  std::vector<std::pair<double, std::string>> svgs;
+  if (Status s = parse_key_svg(svgs, spec); !s) return s;
+  const Status no_frame = Status::bad_input("keySVG: Keys sets the frame's format: connect an image there");
+  if (first_only && !svgs.empty()) {
+    if (frame.empty()) return no_frame;
+    out.a = out.b = svgs.front().first;  // parse_key_svg orders them by frame
+    return rasterise_svg_locks(out.la, svgs.front().second, frame, out.a);
+  }
+  if (svgs.size() < 2)
+    return Status::bad_input("keySVG: one key only (frame " + hair::frame_name(svgs.empty() ? t : svgs[0].first) +
+                             "): in-betweens need a key on each side");
+  std::vector<double> keys;
+  for (const auto& k : svgs) keys.push_back(k.first);
+  std::tie(out.a, out.b) = hair::interval_around(keys, t);
+  if (frame.empty()) return no_frame;
+  auto path_of = [&](double k) {
+    return std::find_if(svgs.begin(), svgs.end(), [&](const auto& e) { return e.first == k; })->second;
+  };
+  if (Status s = rasterise_svg_locks(out.la, path_of(out.a), frame, out.a); !s) return s;
+  if (Status s = rasterise_svg_locks(out.lb, path_of(out.b), frame, out.b); !s) return s;
+  return hair::match_locks_by_name(out.b_of_a, out.la, out.lb, out.a, out.b);
 }
 
 }  // namespace celfx::vector

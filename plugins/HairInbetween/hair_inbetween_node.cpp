@@ -1,14 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
-// HairInbetween glue: finds the key frames around the rendered time,
-// fetches the keys (render action only), and renders the interval's frame
-// from a plan built once per interval and kept (core/hair/interval_plan.h,
-// core/motion_clone/plan_cache.h). No algorithm
-// lives here.
+// HairInbetween glue: the OFX actions; the render fetches the keys (only
+// there) and draws the frame from a plan built once per interval and kept
+// (core/hair/interval_plan.h, core/motion_clone/plan_cache.h and
+// track_set.h). The algorithms are core's.
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
+#include <deque>
 #include <functional>
-#include <initializer_list>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -20,7 +18,6 @@
 #include "core/motion_clone/plan_cache.h"
 #include "core/motion_clone/track_set.h"
 #include "ofx_support/plugin/bundle.h"
-#include "core/image/hash.h"
 #include "plugins/HairInbetween/schema.h"
 
 namespace celfx::hair_inbetween {
@@ -52,53 +49,37 @@ class HairInbetweenEffect final : public Effect {
   }
 
   void frames_needed(const ActionContext& ctx, FramesMap& frames) const override {
-    if (mode_of(*ctx.params) == Mode::CloneMotion) {
-      // The whole reference (its motion is measured over every frame) unless
-      // a saved track replaces it, and the first key.
-      if (ctx.params->string(kLoadTorques).empty() && ctx.inputs->connected(kReference)) {
-        const auto range = ctx.inputs->frame_range(kReference);
-        frames[kReference].push_back({range.first, range.second});
-      }
-      const std::vector<double> keys = parse_key_frames(ctx.params->string(kKeyFrames));
-      if (!ctx.params->string(kKeySVG).empty()) {
-        frames[kSource].push_back({ctx.time, ctx.time});
-      } else if (!keys.empty()) {
-        frames[kSource].push_back({keys.front(), keys.front()});
-      } else {
-        const auto range = ctx.inputs->frame_range(kSource);
-        frames[kSource].push_back({range.first, range.second});
-      }
-      return;
+    const bool clone = mode_of(*ctx.params) == Mode::CloneMotion;
+    // Clone motion: the whole reference (its motion is measured over every
+    // frame) unless a saved track replaces it.
+    if (clone && ctx.params->string(kLoadTorques).empty() && ctx.inputs->connected(kReference)) {
+      const auto range = ctx.inputs->frame_range(kReference);
+      frames[kReference].push_back({range.first, range.second});
     }
+    auto& f = frames[kSource];
     if (!ctx.params->string(kKeySVG).empty()) {  // Keys only sets the format
-      frames[kSource].push_back({ctx.time, ctx.time});
+      f.push_back({ctx.time, ctx.time});
       return;
     }
     const std::vector<double> keys = parse_key_frames(ctx.params->string(kKeyFrames));
-    auto& f = frames[kSource];
     if (keys.empty()) {
       // Which frames hold keys is known only by fetching: all of them.
       const auto range = ctx.inputs->frame_range(kSource);
       f.push_back({range.first, range.second});
       return;
     }
-    const auto [a, b] = interval_around(keys, ctx.time);
-    f.push_back({a, a});
-    if (b != a) f.push_back({b, b});
+    if (clone) {  // the first key's locks
+      f.push_back({keys.front(), keys.front()});
+      return;
+    }
     // The sequence's first render fetches the keys of every interval of the
     // range Begin Sequence Render gave (simulate_sequence): declared too.
-    if (ctx.params->string(kSimulationCache).empty()) return;
     std::optional<std::pair<double, double>> range;
-    {
+    if (!ctx.params->string(kSimulationCache).empty()) {
       std::lock_guard<std::mutex> lock(sequence_mutex_);
       range = sequence_;
     }
-    if (!range) return;
-    for (size_t i = 0; i < keys.size(); ++i) {
-      const bool touches = (i + 1 < keys.size() && keys[i + 1] >= range->first && keys[i] <= range->second) ||
-                           (i > 0 && keys[i - 1] <= range->second && keys[i] >= range->first);
-      if (touches && keys[i] != a && keys[i] != b) f.push_back({keys[i], keys[i]});
-    }
+    for (double k : keys_needed(keys, ctx.time, range)) f.push_back({k, k});
   }
 
   void render(const RenderContext& ctx, const std::string& layer, ImageView dst) override {
@@ -200,13 +181,10 @@ class HairInbetweenEffect final : public Effect {
     };
     if (keys.empty()) {
       const auto range = ctx.inputs->frame_range(kSource);
-      for (double t = std::ceil(range.first); t <= range.second; t += 1.0) {
-        if (ctx.aborted()) return;
-        if (is_key(t)) keys.push_back(t);
+      if (Status s = find_key_frames(keys, range.first, range.second, is_key, ctx.aborted); !s) {
+        if (s.code() == StatusCode::Aborted) return;
+        fail(s);
       }
-      if (keys.empty())
-        fail(Status::bad_input("no key: Keys has no drawing (an image with alpha) in frames " + frame_name(range.first) + "-" +
-                               frame_name(range.second)));
     }
     if (mode_of(*ctx.params) == Mode::CloneMotion) {
       // The first key's locks: its alpha regions, or its lock layers (those
@@ -220,13 +198,7 @@ class HairInbetweenEffect final : public Effect {
         if (Status s = split_locks(locks, key->view, k); !s) fail(s);
         return render_clone(ctx, layer, dst, params, "raster", key->view.bounds(), std::move(locks), k, &key->view);
       }
-      for (const std::string& name : lock_layers) {
-        const InputImage* img = source.layer(k, name);
-        if (!img || !layer_has_ink(img->view)) continue;
-        KeyLock l;
-        if (Status s = layer_lock(l, name, img->view, key->view, k); !s) fail(s);
-        locks.push_back(std::move(l));
-      }
+      if (Status s = present_layer_locks(locks, lock_layers, key->view, k, source.layer_view()); !s) fail(s);
       return render_clone(ctx, layer, dst, params, "layers", key->view.bounds(), std::move(locks), k, nullptr);
     }
     if (keys.size() < 2)
@@ -242,11 +214,22 @@ class HairInbetweenEffect final : public Effect {
     if (ka->view.nchannels() != 4 || kb->view.nchannels() != 4)
       fail(Status::bad_input("the keys must be RGBA (key frames " + frame_name(a) + ", " + frame_name(b) + ")"));
     read_paths(ctx, params, a, b);
-    if (!lock_layers.empty()) return render_layered(ctx, layer, dst, params, lock_layers, *ka, *kb, a, b, source);
+    if (!lock_layers.empty()) {  // a lock per layer, matched by name
+      std::vector<KeyLock> la, lb;
+      std::vector<int> b_of_a;
+      if (Status s = layer_locks(la, lock_layers, ka->view, a, a, b, source.layer_view()); !s) fail(s);
+      if (Status s = layer_locks(lb, lock_layers, kb->view, b, a, b, source.layer_view()); !s) fail(s);
+      if (Status s = match_locks_by_name(b_of_a, la, lb, a, b); !s) fail(s);
+      if (ctx.aborted()) return;
+      return render_named_locks(ctx, layer, dst, params, "layers", ka->view.bounds(), la, lb, b_of_a, a, b);
+    }
 
     // The plan validates the interval even at its keys, so that bad keys
     // fail every frame alike and nothing is half-written.
-    std::shared_ptr<const IntervalPlan> plan = plan_for(ctx, ka->view, kb->view, a, b, params);
+    std::shared_ptr<const IntervalPlan> plan =
+        cached_plan(ctx, PlanKey::of_keys(ka->view, kb->view, a, b, params), [&](IntervalPlan& p) {
+          return build_interval_plan(p, ka->view, kb->view, a, b, params, plans_.simulations());
+        });
     if (ctx.aborted()) return;
     write_contours(ctx, params, *plan);
 
@@ -273,48 +256,14 @@ class HairInbetweenEffect final : public Effect {
     if (Status s = export_contours(p.contour_export, plan, ctx.time, frame, clone); !s) fail(s);
   }
 
-  // The animatable parameters at every simulated frame of the interval
-  // a..b (values_at interpolates within a frame when featureOversample
-  // asks for more than one a frame): the anchor (when not automatic), whose
-  // animation moves the head (moving base), and gravity and the wind. Those
-  // are key A's value when they do not change over the interval, or their
-  // path (hair::IntervalParams::forcing) when they do; either way every
-  // frame of the interval, rendered alone or in any order, simulates the
-  // same interval (the values at the rendered frame do not enter it).
+  // The anchor's and the forcing's paths over the interval a..b
+  // (sample_interval_paths; values_at interpolates within a frame when
+  // featureOversample asks for more than one a frame).
   static void read_paths(const RenderContext& ctx, HairParams& p, double a, double b) {
-    p.head_path.clear();
-    p.interval.forcing.clear();
-    if (b - a != std::round(b - a) || b - a < 1) return;
-    const int k = std::max(1, p.feature_oversample);
-    const int n = int(std::lround(b - a)) * k;
-    std::vector<hair::Forcing> forcing;
-    bool varies = false;
-    for (int i = 0; i <= n; ++i) {
-      const ParamValues v = ctx.values_at(a + double(i) / double(k));
-      if (!p.auto_anchor) p.head_path.emplace_back(v.real(kAnchor, 0), v.real(kAnchor, 1));
-      forcing.push_back(forcing_of(v));
-      varies = varies || forcing.back() != forcing.front();
-    }
-    set_forcing(p.interval, forcing.front());
-    if (varies) p.interval.forcing = std::move(forcing);
-  }
-
-  // Keys with lock layers: one lock per layer, matched by name; at a key
-  // the output is its locks composited in the layers' order.
-  void render_layered(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params,
-                      const std::vector<std::string>& names, const InputImage& ka, const InputImage& kb, double a,
-                      double b, ClipFrames& source) {
-    auto layer_image = [&](double t, const std::string& name) -> const ConstImageView* {
-      const InputImage* img = source.layer(t, name);
-      return img ? &img->view : nullptr;
-    };
-    std::vector<KeyLock> la, lb;
-    if (Status s = layer_locks(la, names, ka.view, a, a, b, layer_image); !s) fail(s);
-    if (Status s = layer_locks(lb, names, kb.view, b, a, b, layer_image); !s) fail(s);
-    std::vector<int> b_of_a;
-    if (Status s = match_locks_by_name(b_of_a, la, lb, a, b); !s) fail(s);
-    if (ctx.aborted()) return;
-    render_named_locks(ctx, layer, dst, params, "layers", ka.view.bounds(), la, lb, b_of_a, a, b);
+    sample_interval_paths(p, a, b, [&](double t) {
+      const ParamValues v = ctx.values_at(t);
+      return AnimatedValues{Vec2(v.real(kAnchor, 0), v.real(kAnchor, 1)), forcing_of(v)};
+    });
   }
 
   // Locks found by name in both keys (layers or SVG ids): the interval's
@@ -323,7 +272,7 @@ class HairInbetweenEffect final : public Effect {
   void render_named_locks(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params,
                           const char* kind, const Roi& frame, const std::vector<KeyLock>& la,
                           const std::vector<KeyLock>& lb, const std::vector<int>& b_of_a, double a, double b) {
-    const PlanKey key = lock_key(kind, frame, {&la, &lb}, a, b, params);
+    const PlanKey key = PlanKey::of_locks(kind, frame, {&la, &lb}, a, b, params);
     std::shared_ptr<const IntervalPlan> plan = cached_plan(ctx, key, [&](IntervalPlan& p) {
       return build_interval_plan_from_locks(p, la, lb, b_of_a, a, b, params, plans_.simulations());
     });
@@ -333,35 +282,15 @@ class HairInbetweenEffect final : public Effect {
 
   void render_svg(const RenderContext& ctx, const std::string& layer, ImageView dst, HairParams params,
                   std::pair<double, double>* interval) {
-    std::vector<std::pair<double, std::string>> svgs;
-    if (Status s = parse_key_svg(svgs, params.key_svg); !s) fail(s);
-    if (mode_of(*ctx.params) == Mode::CloneMotion && !svgs.empty()) {
-      const auto first = *std::min_element(svgs.begin(), svgs.end());
-      const Roi frame = ctx.inputs->region_of_definition(kSource, ctx.time);
-      if (frame.empty()) fail(Status::bad_input("keySVG: Keys sets the frame's format: connect an image there"));
-      std::vector<KeyLock> locks;
-      if (Status s = rasterise_svg_locks(locks, first.second, frame, first.first); !s) fail(s);
-      return render_clone(ctx, layer, dst, params, "svg", frame, std::move(locks), first.first, nullptr);
-    }
-    if (svgs.size() < 2)
-      fail(Status::bad_input("keySVG: one key only (frame " + frame_name(svgs.empty() ? ctx.time : svgs[0].first) +
-                             "): in-betweens need a key on each side"));
-    std::vector<double> keys;
-    for (const auto& k : svgs) keys.push_back(k.first);
-    const auto [a, b] = interval_around(keys, ctx.time);
-    if (interval) *interval = {a, b};
-    read_paths(ctx, params, a, b);
-    const std::string& path_a = std::find_if(svgs.begin(), svgs.end(), [&](const auto& k) { return k.first == a; })->second;
-    const std::string& path_b = std::find_if(svgs.begin(), svgs.end(), [&](const auto& k) { return k.first == b; })->second;
+    const bool clone = mode_of(*ctx.params) == Mode::CloneMotion;
     const Roi frame = ctx.inputs->region_of_definition(kSource, ctx.time);
-    if (frame.empty()) fail(Status::bad_input("keySVG: Keys sets the frame's format: connect an image there"));
-    std::vector<KeyLock> la, lb;
-    if (Status s = rasterise_svg_locks(la, path_a, frame, a); !s) fail(s);
-    if (Status s = rasterise_svg_locks(lb, path_b, frame, b); !s) fail(s);
-    std::vector<int> b_of_a;
-    if (Status s = match_locks_by_name(b_of_a, la, lb, a, b); !s) fail(s);
+    SvgInterval keys;
+    if (Status s = svg_interval(keys, params.key_svg, ctx.time, frame, clone); !s) fail(s);
+    if (clone) return render_clone(ctx, layer, dst, params, "svg", frame, std::move(keys.la), keys.a, nullptr);
+    if (interval) *interval = {keys.a, keys.b};
+    read_paths(ctx, params, keys.a, keys.b);
     if (ctx.aborted()) return;
-    render_named_locks(ctx, layer, dst, params, "svg", frame, la, lb, b_of_a, a, b);
+    render_named_locks(ctx, layer, dst, params, "svg", frame, keys.la, keys.lb, keys.b_of_a, keys.a, keys.b);
   }
 
   // Clone motion: the torque tracks (measured on the Reference, or read
@@ -382,7 +311,7 @@ class HairInbetweenEffect final : public Effect {
       const ParamValues at_key = ctx.values_at(key_frame);
       p.anchor = Vec2(at_key.real(kAnchor, 0), at_key.real(kAnchor, 1));
     }
-    PlanKey key = lock_key(std::string("clone/") + kind, frame, {&locks}, key_frame, key_frame, p);
+    PlanKey key = PlanKey::of_locks(std::string("clone/") + kind, frame, {&locks}, key_frame, key_frame, p);
     key.tracks = tracks->hash;
     key.clone = settings.clone;
     key.reference_lock = settings.reference_lock;
@@ -409,66 +338,22 @@ class HairInbetweenEffect final : public Effect {
       fail(Status::bad_input("Clone motion needs a Reference: connect the sequence whose motion is cloned (or set "
                              "Load Torque Track)"));
     const auto range = ctx.inputs->frame_range(kReference);
-    const double first = std::ceil(range.first);
-    if (!(range.second - first < double(motion_clone::kMaxTrackFrames)))
-      fail(Status::bad_input("Reference: frames " + frame_name(range.first) + "-" + frame_name(range.second) +
-                             " are too many to measure"));
-    TrackKey settings_key;
-    settings_key.first = first, settings_key.last = range.second;
-    settings_key.reference = reference_params(*ctx.params, ctx.render_scale_x);
-    settings_key.control_count = settings.control_count, settings_key.control_joints = settings.control_joints;
-    settings_key.save = ctx.params->string(kSaveTorques);
-    // Within a sequence render the inputs do not change (OFX: between Begin
-    // and End Sequence Render), so the reference is fetched and measured
-    // once for the sequence, not once per frame (a reference of F frames
-    // would otherwise be read F times over).
-    if (auto kept = tracks_.for_sequence(settings_key)) return kept;
-    // Otherwise the reference's pixels are its identity.
-    std::vector<std::optional<InputImage>> images;
-    TrackKey key = settings_key;
-    for (double t = first; t <= range.second; t += 1.0) {
-      if (ctx.aborted()) return nullptr;
+    TrackKey key;
+    key.first = std::ceil(range.first), key.last = range.second;
+    key.reference = reference_params(*ctx.params, ctx.render_scale_x);
+    key.control_count = settings.control_count, key.control_joints = settings.control_joints;
+    key.save = ctx.params->string(kSaveTorques);
+    std::deque<std::optional<InputImage>> images;  // held while measured
+    ReferenceFrames ref;
+    ref.frame = [&](double t) -> const ConstImageView* {
       const Roi rod = ctx.inputs->region_of_definition(kReference, t);
       images.push_back(rod.empty() ? std::nullopt : ctx.inputs->fetch(kReference, t, rod));
-      key.frames.push_back(images.back() ? hash_pixels(images.back()->view) : uint64_t(0));
-    }
-    if (auto kept = tracks_.find(key, settings_key)) return kept;
-    std::vector<const ConstImageView*> views;
-    for (const auto& img : images) views.push_back(img ? &img->view : nullptr);
-    std::vector<motion_clone::TorqueTrack> measured;
-    std::vector<std::string> warnings;
-    if (Status s = measure_reference(measured, warnings, views, first, settings_key.reference); !s) fail(s);
-    ctx.log("Clone motion: Reference frames " + frame_name(first) + "-" + frame_name(range.second) + " measured" +
-            (tracks_.in_sequence() ? " (kept for the sequence)" : ""));
-    for (const std::string& w : warnings) ctx.warn(w);
-    std::vector<std::string> names;
-    for (size_t i = 0; i < measured.size(); ++i) names.push_back("reference lock " + std::to_string(i + 1));
-    if (Status s = make_track_set(set, std::move(measured), names, settings); !s) fail(s);
-    if (!settings_key.save.empty())
-      if (Status s = save_track_set(*set, settings_key.save, [&](const std::string& m) { ctx.log(m); }); !s) fail(s);
-    tracks_.insert(key, settings_key, set);
+      return images.back() ? &images.back()->view : nullptr;
+    };
+    ref.aborted = ctx.aborted;
+    ref.log = ctx.log, ref.warn = ctx.warn;
+    if (Status s = measure_track_set(set, tracks_, key, settings, ref); !s) fail(s);
     return set;
-  }
-
-  std::shared_ptr<const IntervalPlan> plan_for(const RenderContext& ctx, ConstImageView ka, ConstImageView kb,
-                                               double a, double b, const HairParams& p) {
-    PlanKey key;
-    key.kind = "raster";
-    key.locks = {{"", hash_pixels(ka)}, {"", hash_pixels(kb)}};
-    key.a = a, key.b = b, key.params = p;
-    return cached_plan(ctx, key, [&](IntervalPlan& plan) {
-      return build_interval_plan(plan, ka, kb, a, b, p, plans_.simulations());
-    });
-  }
-
-  // The key of a plan of locks found by name: theirs (`sets` in order).
-  static PlanKey lock_key(std::string kind, const Roi& frame, std::initializer_list<const std::vector<KeyLock>*> sets,
-                          double a, double b, const HairParams& p) {
-    PlanKey key;
-    key.kind = std::move(kind), key.frame = frame, key.a = a, key.b = b, key.params = p;
-    for (const auto* locks : sets)
-      for (const KeyLock& l : *locks) key.locks.emplace_back(l.name, hash_pixels(l.pixels.cview()));
-    return key;
   }
 
   // The plan for `key` (the 8 most recent are kept), built by `build`.

@@ -9,6 +9,7 @@
 
 #include "core/effect/effect.h"
 #include "core/hair/interval_plan.h"
+#include "core/hair/param_text.h"
 #include "core/motion_clone/reference_locks.h"
 #include "core/vector/contours.h"
 #include "core/vector/svg_keys.h"
@@ -88,23 +89,8 @@ Mode mode_of(const ParamValues& v);
 ReferenceParams reference_params(const ParamValues& v, double render_scale);
 CloneSettings clone_settings(const ParamValues& v);
 
-/// "0 3 5" or "0,3,5" -> {0, 3, 5}: whole joint numbers >= 0. Throws Error
-/// naming the bad entry.
-std::vector<int> parse_control_joints(const std::string& text);
-
 /// The animatable dynamics at one time: gravity, wind direction, speed and
 /// gust amplitude (the node reads them at every simulated frame).
 hair::Forcing forcing_of(const ParamValues& v);
-/// Sets those of `ip.sim` to `f`.
-void set_forcing(hair::IntervalParams& ip, const hair::Forcing& f);
-
-/// "lock1=120,40;fringe.left@13=200,38;2=80,130" -> roots in
-/// full-resolution pixels times `render_scale`. Throws Error naming the bad
-/// entry.
-std::vector<LockRoot> parse_lock_roots(const std::string& text, double render_scale);
-
-/// "1,13" or "1 7 13" -> {1, 13}; empty for "" (the keys are the frames
-/// the Source has). Throws Error naming the bad entry.
-std::vector<double> parse_key_frames(const std::string& text);
 
 }  // namespace celfx::hair_inbetween
