@@ -42,6 +42,7 @@ endif()
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(CelfxWarnings)
+include(CelfxModule)
 include(CelfxPlugin)
 
 find_package(Threads REQUIRED)

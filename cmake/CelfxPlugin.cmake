@@ -15,6 +15,9 @@ function(celfx_add_plugin name)
   set(target "celfx_plugin_${name}")
   add_library(${target} MODULE ${P_SOURCES})
   celfx_warnings(${target})
+  # The node's own folder (its schema header); another node's is not there.
+  file(RELATIVE_PATH folder "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}")
+  celfx_module_headers(${target} "${folder}")
   target_link_libraries(${target} PRIVATE celfx_ofx_plugin ${P_LIBRARIES})
   set_target_properties(${target} PROPERTIES
     PREFIX "" OUTPUT_NAME "${name}" SUFFIX ".ofx"

@@ -10,6 +10,7 @@ function(celfx_add_gtest name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   celfx_warnings(${name})
+  celfx_module_headers(${name} tests)
   target_link_libraries(${name} PRIVATE ${T_LIBRARIES} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     CELFX_TEST_DATA="${CELFX_TEST_DATA}" CELFX_TEST_OUT="${CELFX_TEST_OUT}"
@@ -23,7 +24,7 @@ endfunction()
 # regression runs.
 file(GLOB celfx_core_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*")
 list(SORT celfx_core_test_dirs)
-foreach(dir IN LISTS celfx_core_test_dirs ITEMS ofx harness golden runner farm fuzz package)
+foreach(dir IN LISTS celfx_core_test_dirs ITEMS ofx harness golden runner farm fuzz package layering)
   if(NOT IS_ABSOLUTE "${dir}")
     set(dir "${CMAKE_CURRENT_SOURCE_DIR}/${dir}")
   endif()

@@ -15,4 +15,5 @@ add_library(celfx_autoshade STATIC
   autoshade.cpp
 )
 celfx_warnings(celfx_autoshade)
+celfx_module_headers(celfx_autoshade core/autoshade)
 target_link_libraries(celfx_autoshade PUBLIC celfx_algo celfx_image PRIVATE celfx_skeleton)

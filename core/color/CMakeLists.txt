@@ -17,6 +17,7 @@ endif()
 
 add_library(celfx_color STATIC color.cpp)
 celfx_warnings(celfx_color)
+celfx_module_headers(celfx_color core/color)
 target_link_libraries(celfx_color PUBLIC celfx_image OpenColorIO::OpenColorIO PRIVATE Threads::Threads)
 # The source-tree copy of the shipped config: found by binaries run from the
 # build tree. Installed binaries find the installed copy first, at

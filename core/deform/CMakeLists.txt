@@ -7,5 +7,6 @@ add_library(celfx_deform STATIC
   warp.cpp
 )
 celfx_warnings(celfx_deform)
+celfx_module_headers(celfx_deform core/deform)
 target_link_libraries(celfx_deform PUBLIC celfx_image Eigen3::Eigen PRIVATE ${OpenCV_LIBS})
 target_include_directories(celfx_deform SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

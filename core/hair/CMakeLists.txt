@@ -15,4 +15,5 @@ add_library(celfx_hair STATIC
   feature_frames.cpp
 )
 celfx_warnings(celfx_hair)
+celfx_module_headers(celfx_hair core/hair)
 target_link_libraries(celfx_hair PUBLIC celfx_linkage celfx_skeleton celfx_deform celfx_files celfx_algo Threads::Threads)

@@ -6,6 +6,7 @@
 # torque tracks, core/vector's contours) without linking an image library.
 add_library(celfx_files STATIC sequence.cpp temp_file.cpp json_text.cpp)
 celfx_warnings(celfx_files)
+celfx_module_headers(celfx_files core/io)  # celfx_io links it: one folder, two targets
 target_link_libraries(celfx_files PUBLIC celfx_image)
 add_library(celfx_io STATIC layers.cpp exr_read.cpp exr_write.cpp exr_attributes.cpp half_convert.cpp exr_header.cpp validate.cpp)
 celfx_warnings(celfx_io)

@@ -12,4 +12,5 @@ add_library(celfx_linkage STATIC
   simulator.cpp
 )
 celfx_warnings(celfx_linkage)
+celfx_module_headers(celfx_linkage core/linkage)
 target_link_libraries(celfx_linkage PUBLIC celfx_image Eigen3::Eigen)

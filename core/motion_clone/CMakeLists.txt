@@ -16,4 +16,5 @@ add_library(celfx_motion_clone STATIC
   track_set.cpp
 )
 celfx_warnings(celfx_motion_clone)
+celfx_module_headers(celfx_motion_clone core/motion_clone)
 target_link_libraries(celfx_motion_clone PUBLIC celfx_hair celfx_linkage celfx_skeleton celfx_files Eigen3::Eigen)

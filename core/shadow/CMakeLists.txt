@@ -18,6 +18,7 @@ add_library(celfx_shadow STATIC
   layers.cpp
 )
 celfx_warnings(celfx_shadow)
+celfx_module_headers(celfx_shadow core/shadow)
 target_link_libraries(celfx_shadow PUBLIC celfx_algo celfx_image)
 
 if(CELFX_ENABLE_GPU)

@@ -13,5 +13,6 @@ add_library(celfx_skeleton STATIC
   skeleton.cpp
 )
 celfx_warnings(celfx_skeleton)
+celfx_module_headers(celfx_skeleton core/skeleton)
 target_link_libraries(celfx_skeleton PUBLIC celfx_image Eigen3::Eigen PRIVATE ${OpenCV_LIBS})
 target_include_directories(celfx_skeleton SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -19,7 +19,7 @@ add_library(celfx_ofx_host STATIC
   properties.cpp
   threads.cpp)
 celfx_warnings(celfx_ofx_host)
-target_include_directories(celfx_ofx_host PUBLIC "${PROJECT_SOURCE_DIR}")
+celfx_module_headers(celfx_ofx_host ofx_support/host)
 target_link_libraries(celfx_ofx_host
   PUBLIC celfx_image celfx_ofx_abi
   PRIVATE celfx_version pugixml::pugixml ${CMAKE_DL_LIBS} Threads::Threads)

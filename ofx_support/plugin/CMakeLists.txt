@@ -15,6 +15,7 @@ add_library(celfx_ofx_plugin STATIC
   render.cpp
   planes.cpp)
 celfx_warnings(celfx_ofx_plugin)
+celfx_module_headers(celfx_ofx_plugin ofx_support/plugin)
 target_link_libraries(celfx_ofx_plugin PUBLIC celfx_effect celfx_image celfx_ofx_abi Threads::Threads
   PRIVATE celfx_version)
 set_target_properties(celfx_ofx_plugin PROPERTIES

@@ -3,6 +3,7 @@
 add_library(celfx_runner STATIC command_line.cpp param_text.cpp inputs.cpp pipeline.cpp output.cpp frame_writer.cpp
             resume.cpp openjd_bundle.cpp)
 celfx_warnings(celfx_runner)
+celfx_module_headers(celfx_runner ofx_support/runner)
 target_link_libraries(celfx_runner PUBLIC celfx_ofx_host celfx_io celfx_color celfx_effect celfx_ofx_abi)
 
 add_executable(celfx main.cpp)

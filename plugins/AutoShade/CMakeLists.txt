@@ -4,7 +4,7 @@
 add_library(celfx_autoshade_node STATIC schema.cpp geometry.cpp autoshade_node.cpp)
 celfx_warnings(celfx_autoshade_node)
 target_link_libraries(celfx_autoshade_node PUBLIC celfx_toon celfx_effect celfx_algo celfx_image)
-target_include_directories(celfx_autoshade_node PUBLIC "${PROJECT_SOURCE_DIR}")
+celfx_module_headers(celfx_autoshade_node plugins/AutoShade)
 if(TARGET celfx_autoshade AND EXISTS "${PROJECT_SOURCE_DIR}/core/autoshade/autoshade.h")
   target_link_libraries(celfx_autoshade_node PUBLIC celfx_autoshade)
   target_compile_definitions(celfx_autoshade_node PRIVATE CELFX_HAVE_AUTOSHADE_CORE=1)

@@ -7,6 +7,7 @@
 # the host.
 add_library(celfx_hair_inbetween STATIC schema.cpp)
 celfx_warnings(celfx_hair_inbetween)
+celfx_module_headers(celfx_hair_inbetween plugins/HairInbetween)
 set_target_properties(celfx_hair_inbetween PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(celfx_hair_inbetween PUBLIC celfx_effect celfx_hair celfx_deform celfx_skeleton celfx_motion_clone
                       celfx_vector)

@@ -2,7 +2,7 @@
 add_library(celfx_test_harness STATIC image_compare.cpp)
 celfx_warnings(celfx_test_harness)
 target_link_libraries(celfx_test_harness PUBLIC celfx_io)
-target_include_directories(celfx_test_harness PUBLIC "${PROJECT_SOURCE_DIR}")
+celfx_module_headers(celfx_test_harness tests)  # the tests' shared helpers (tests/harness, tests/ofx, ...)
 
 add_executable(celfx-idiff idiff_main.cpp)
 celfx_warnings(celfx-idiff)

@@ -11,6 +11,7 @@ endif()
 set(adapter_bundle "${CELFX_TEST_PLUGIN_DIR}/CelfxAdapterTest.ofx.bundle")
 add_library(celfx_test_bundle_adapter MODULE probe_effect.cpp)
 celfx_warnings(celfx_test_bundle_adapter)
+celfx_module_headers(celfx_test_bundle_adapter tests)  # tests/ofx/adapter/probe.h
 target_link_libraries(celfx_test_bundle_adapter PRIVATE celfx_ofx_plugin)
 set_target_properties(celfx_test_bundle_adapter PROPERTIES
   PREFIX "" OUTPUT_NAME "CelfxAdapterTest" SUFFIX ".ofx"
@@ -29,6 +30,6 @@ celfx_add_gtest(celfx_ofx_adapter_unit_test
 # The test bundle driven through the real host.
 celfx_add_gtest(celfx_ofx_adapter_test
   SOURCES adapter_test.cpp
-  LIBRARIES celfx_ofx_host celfx_ofx_abi Threads::Threads)
+  LIBRARIES celfx_ofx_host celfx_ofx_abi celfx_effect Threads::Threads)  # it includes core/effect/effect.h
 target_compile_definitions(celfx_ofx_adapter_test PRIVATE CELFX_ADAPTER_TEST_BUNDLE="${adapter_bundle}")
 add_dependencies(celfx_ofx_adapter_test celfx_test_bundle_adapter)
