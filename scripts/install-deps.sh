@@ -17,6 +17,7 @@ packages=(
   python3 python3-numpy python3-openimageio python3-venv
   librsvg2-dev libcairo2-dev
   patchelf   # scripts/package.sh: renames the libraries a release bundle carries
+  locales    # a decimal-comma locale (de_DE), for the tests that read numbers under a host's locale
 )
 
 # The Natron conformance tests (tests/golden, natron.*) run where the headless
@@ -52,24 +53,36 @@ openjd_cli() {
     echo "install-deps: openjd-cli not installed; the farm tests that run openjd will be skipped"
 }
 
+# A host may run plugins under a locale whose decimal point is a comma:
+# tests/core/io (ParseNumber) checks parameter text under de_DE.UTF-8.
+decimal_comma_locale() {
+  if ! locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\?8$'; then
+    $SUDO localedef -i de_DE -f UTF-8 de_DE.UTF-8 ||
+      echo "install-deps: de_DE.UTF-8 not generated; ParseNumber's locale test will be skipped"
+  fi
+}
+
 natron_runtime() {
   if [ -x "$natron/install-runtime.sh" ]; then
     bash "$natron/install-runtime.sh" || echo "install-deps: Natron runtime incomplete; natron.* tests will fail"
   fi
 }
 
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+
 if [ "${#missing[@]}" -eq 0 ]; then
   echo "install-deps: all packages present"
+  decimal_comma_locale
   natron_runtime
   openjd_cli
   exit 0
 fi
 
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 echo "install-deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+decimal_comma_locale
 natron_runtime
 openjd_cli

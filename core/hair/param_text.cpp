@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/io/number_text.h"
 #include "core/status.h"
 
 namespace celfx::hair {
@@ -25,16 +26,9 @@ std::vector<std::string> split(const std::string& s, const std::string& seps) {
 }
 
 double number(const std::string& s, const std::string& what) {
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (...) {
-    used = 0;
-  }
-  if (used != s.size() || !std::isfinite(v))
-    throw Error(what + ": '" + s + "' is not a number", StatusCode::BadParam);
-  return v;
+  const std::optional<double> v = parse_number(s);
+  if (!v) throw Error(what + ": '" + s + "' is not a number", StatusCode::BadParam);
+  return *v;
 }
 
 std::string trim(const std::string& s) {

@@ -4,7 +4,7 @@
 # JSON string text, files written through a temporary renamed into place), for the modules that
 # write their own files (core/hair's simulation cache, core/motion_clone's
 # torque tracks, core/vector's contours) without linking an image library.
-add_library(celfx_files STATIC sequence.cpp temp_file.cpp json_text.cpp)
+add_library(celfx_files STATIC sequence.cpp temp_file.cpp json_text.cpp number_text.cpp)
 celfx_warnings(celfx_files)
 celfx_module_headers(celfx_files core/io)  # celfx_io links it: one folder, two targets
 target_link_libraries(celfx_files PUBLIC celfx_image)

@@ -2,6 +2,7 @@
 #include "core/vector/svg_keys.h"
 
 #include "core/hair/interval_plan.h"
+#include "core/io/number_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -42,19 +43,13 @@ Status parse_key_svg(std::vector<std::pair<double, std::string>>& keys, const st
     if (colon == std::string::npos)
       return Status::bad_param("keySVG: entry '" + entry + "' is not 'frame:file.svg'");
     const std::string f = trim(entry.substr(0, colon)), file = trim(entry.substr(colon + 1));
-    size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(f, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (used == 0 || used != f.size() || v != std::round(v))
+    const std::optional<double> frame = parse_number(f);
+    if (!frame || *frame != std::round(*frame))
       return Status::bad_param("keySVG: '" + f + "' in entry '" + entry + "' is not a whole frame");
     if (file.empty()) return Status::bad_param("keySVG: entry '" + entry + "' names no file");
     for (const auto& k : keys)
-      if (k.first == v) return Status::bad_param("keySVG: frame " + f + " is given twice");
-    keys.emplace_back(v, file);
+      if (k.first == *frame) return Status::bad_param("keySVG: frame " + f + " is given twice");
+    keys.emplace_back(*frame, file);
   }
   std::sort(keys.begin(), keys.end());
   return Status::ok();

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "core/io/number_text.h"
+
 namespace celfx::runner {
 namespace {
 
@@ -16,9 +18,9 @@ bool parse_int(const std::string& s, int& out) {
 }
 
 bool parse_double(const std::string& s, double& out) {
-  char* end = nullptr;
-  out = std::strtod(s.c_str(), &end);
-  return !s.empty() && *end == '\0' && std::isfinite(out);
+  const std::optional<double> v = parse_number(s);
+  if (v) out = *v;
+  return v.has_value();
 }
 
 Status parse_clip(ClipSpec& dst, const std::string& text) {

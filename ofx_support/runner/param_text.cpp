@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "celfx_ofx/param.h"
+#include "core/io/number_text.h"
 #include "ofx_support/runner/text.h"
 
 namespace celfx::runner {
@@ -30,10 +31,9 @@ std::string trim(const std::string& s) {
 }
 
 bool to_number(const std::string& text, double& out) {
-  const std::string t = trim(text);
-  char* end = nullptr;
-  out = std::strtod(t.c_str(), &end);
-  return !t.empty() && *end == '\0';
+  const std::optional<double> v = parse_number(trim(text));
+  if (v) out = *v;
+  return v.has_value();
 }
 
 std::string fmt(double v) {
