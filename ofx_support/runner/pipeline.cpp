@@ -320,7 +320,22 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
           }
           std::shared_ptr<const Layer> layer;
           if (is_source) {
-            if (auto* l = st->find(st->current)) layer = *l;
+            if (auto* l = st->find(st->current)) {
+              layer = *l;
+            } else if (st->has_input && st->current == kMainLayer && !st->layers.empty()) {
+              // A file with layers and no RGBA (a key whose locks are
+              // layers, say) reads as hosts read it: transparent black RGBA
+              // over its frame (and any layer outside it), the layers as
+              // planes; not as a missing frame, which the node would take
+              // for no key.
+              Roi window = st->display_window;
+              for (const auto& each : st->layers) window = roi_union(window, each->image.bounds());
+              auto empty = std::make_shared<Layer>();
+              empty->name = kMainLayer;
+              empty->channels = {"R", "G", "B", "A"};
+              empty->image = Image(window, 4);
+              layer = std::move(empty);
+            }
           } else {
             layer = find_layer_nocase(st->layers, name);
           }

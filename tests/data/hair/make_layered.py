@@ -9,6 +9,9 @@
 #       lock1.{R,G,B,A} (the right lock), in that (stacking) order
 #   layered/missing.0001.exr (= layered/keys.0001.exr),
 #   layered/missing.0013.exr: key B without the layer fringe.left
+#   layered/lockonly.0001.exr, layered/lockonly.0013.exr: keys.* without the
+#       main RGBA (only the two lock layers), as a painting program that
+#       exports one layer per lock writes them
 # Run: python3 make_layered.py in tests/data/hair (numpy and OpenImageIO).
 import os
 
@@ -45,9 +48,10 @@ def region(alpha, seed):
 
 
 def write(path, main, layers):
-    h, w, _ = main.shape
-    names = ["R", "G", "B", "A"]
-    planes = [main]
+    """`main` RGBA (None: no main layer) and the named RGBA layers."""
+    h, w, _ = (main if main is not None else layers[0][1]).shape
+    names = ["R", "G", "B", "A"] if main is not None else []
+    planes = [main] if main is not None else []
     for name, px in layers:
         names += [name + "." + c for c in "RGBA"]
         planes.append(px)
@@ -72,6 +76,7 @@ for f in (1, 13):
     key = read("keys.%04d.exr" % f)
     left, right = split(key)
     write("layered/keys.%04d.exr" % f, key, [("fringe.left", left), ("lock1", right)])
+    write("layered/lockonly.%04d.exr" % f, None, [("fringe.left", left), ("lock1", right)])
     if f == 1:
         write("layered/missing.0001.exr", key, [("fringe.left", left), ("lock1", right)])
     else:
