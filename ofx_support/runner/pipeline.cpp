@@ -250,11 +250,10 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
         const int probe_frame = reader->is_sequence() ? own.first : range.first;
         std::shared_ptr<const LayerSet> probe;
         if (Status s = reader->read(probe, probe_frame); !s) return named(s);
+        // Its frames keep their own size and region of definition, as in
+        // any host (a reference is another character's animation, a ramp
+        // texture a small image): the node uses the pixels where they are.
         if (probe) {
-          if (probe->display_window != self->display_window_)
-            return Status::bad_input("clip " + clip.name + " (" + reader->path(probe_frame) + "): frame size " +
-                                     dims(probe->display_window) + " differs from the input's " +
-                                     dims(self->display_window_));
           const std::string want = attached->layer.empty() ? std::string(kMainLayer) : attached->layer;
           src.planes = infos(planes_of(probe->layers, [&probe](const Layer& l) {
             return std::shared_ptr<const Layer>(probe, &l);
@@ -269,19 +268,13 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
         FrameReader* r = reader.get();
         const std::string layer = attached->layer.empty() ? std::string(kMainLayer) : attached->layer;
         Node* n = node.get();
-        const Roi dw = self->display_window_;
-        src.fetch = [r, layer, n, dw, clip_name = clip.name](double t) -> std::optional<host::Frame> {
+        src.fetch = [r, layer, n, clip_name = clip.name](double t) -> std::optional<host::Frame> {
           std::shared_ptr<const LayerSet> set;
           if (Status s = r->read(set, int(std::lround(t))); !s) {
             n->note_fetch_error("clip " + clip_name + ": " + s.message());
             return std::nullopt;
           }
           if (!set) return std::nullopt;
-          if (set->display_window != dw) {
-            n->note_fetch_error(r->path(int(std::lround(t))) + ": frame size " + dims(set->display_window) +
-                                " differs from the input's " + dims(dw));
-            return std::nullopt;
-          }
           const Layer* l = set->find(layer);
           if (!l) return std::nullopt;
           std::shared_ptr<const Layer> keep(set, l);

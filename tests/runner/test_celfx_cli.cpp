@@ -106,6 +106,54 @@ TEST(CelfxCli, PassthroughKeepsEveryLayer) {
   EXPECT_GE(cmp.channels.size(), 20u);
 }
 
+// A clip attached from a file of another size keeps its own region of
+// definition, as in any OFX host: canonical coordinates start at each
+// image's bottom-left, so the node reads the clip's pixels where they are
+// and the output holds them there (read back, both files are in those
+// coordinates). A size mismatch was refused once ("differs from the
+// input's"); a reference or a ramp is usually another size.
+TEST(CelfxCli, AClipOfAnotherSizeIsUsedWhereItsPixelsAre) {
+  const int w = 37, h = 23;  // not the input's 400x328, odd both ways
+  LayerSet clip;
+  clip.display_window = Roi(0, 0, w, h);
+  Layer l;
+  l.name = "rgba";
+  l.channels = {"R", "G", "B", "A"};
+  l.storage = StorageType::Float;
+  l.image = Image(Roi(0, 0, w, h), 4);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float* p = l.image.pixel(x, y);
+      p[0] = float(x) / w, p[1] = float(y) / h, p[2] = 0.25f, p[3] = 1.0f;
+    }
+  clip.layers.push_back(std::move(l));
+  const std::string in = kOut + "/small_clip.exr", o = out("small_clip_blur.exr");
+  fs::create_directories(kOut);
+  ASSERT_TRUE(write_layers(in, clip).is_ok());
+  CliRun r = run_celfx("'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur size=0,0 --clip 'Source=" + in +
+                       "' -o '" + o + "'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  LayerSet s = read(o);
+  EXPECT_EQ(s.display_window, Roi(0, 0, 400, 328));  // the input's frame
+  const Layer* blur = s.find("blur");
+  ASSERT_NE(blur, nullptr);
+  ASSERT_TRUE(blur->image.bounds().contains(Roi(0, 0, w, h))) << blur->image.bounds();
+  float worst = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 4; ++c)
+        worst = std::max(worst, std::abs(blur->image.pixel(x, y)[c] - clip.layers[0].image.pixel(x, y)[c]));
+  EXPECT_LT(worst, 1e-3f) << "size 0 passes the clip through, stored as half";
+  // Nothing outside the clip's pixels.
+  const Roi b = blur->image.bounds();
+  for (int y = b.y1; y < b.y2; ++y)
+    for (int x = b.x1; x < b.x2; ++x) {
+      if (!Roi(0, 0, w, h).contains(x, y)) {
+        ASSERT_EQ(blur->image.pixel(x, y)[3], 0.0f) << x << "," << y;
+      }
+    }
+}
+
 TEST(CelfxCli, NodeAddsItsLayerBesideTheInput) {
   const std::string o = out("blur_chain.exr");
   CliRun r = run_celfx("'" + kData + "/silhouettes/horse.png' --fx org.celfx.Blur size=3,3 -o '" + o + "'");
@@ -484,16 +532,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"nan_value", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur size=nan,1", 2, {"'size'", "not a finite number"}},
         BadCase{"unknown_plugin", "'{data}/silhouettes/horse.png' --fx org.celfx.Nope", 2, {"unknown plugin 'org.celfx.Nope'"}},
         BadCase{"missing_layer", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur --clip 'Source={data}/silhouettes/horse_binary_fg255.png:shadow'", 1, {"clip Source", "no layer 'shadow'"}},
-        BadCase{"mismatched_sizes", "'{data}/silhouettes/horse.png' --fx org.celfx.Blur --clip 'Source={data}/exr/DisplayWindow_t01.exr'", 1, {"clip Source", "DisplayWindow_t01.exr", "differs from the input's"}},
         BadCase{"mismatched_sequence", "'{out}/mixed.#.exr' --frames 2 --fx org.celfx.Blur", 1, {"mixed.2.exr", "differs from the first frame's"}},
-        BadCase{"shadow_background_size", "'{data}/characters/tux_small/walk-0.png' --fx org.celfx.ShadowCaster --clip 'Background={data}/backgrounds/bg_meadow.jpg'", 1, {"clip Background", "bg_meadow.jpg", "differs from the input's"}},
         BadCase{"shadow_clip_missing_file", "'{data}/characters/tux_small/walk-0.png' --fx org.celfx.ShadowCaster --clip 'Background={out}/nope_plate.exr'", 1, {"clip Background", "nope_plate.exr", "no such file"}},
         BadCase{"shadow_clip_corrupt_file", "'{data}/characters/tux_small/walk-0.png' --fx org.celfx.ShadowCaster --clip 'Objects={out}/truncated.exr'", 1, {"clip Objects", "truncated.exr"}},
         BadCase{"shadow_nan_alpha", "'{out}/nan_alpha.exr' --fx org.celfx.ShadowCaster", 1, {"nan_alpha.exr", "NaN", "channel \"A\""}},
         BadCase{"shadow_bad_elevation", "'{data}/characters/tux_small/walk-0.png' --fx org.celfx.ShadowCaster lightElevation=120", 2, {"'lightElevation'", "outside its range"}},
         BadCase{"deep_file", "'{data}/exr/v2_LowResLeftView_Trunks.exr'", 1, {"v2_LowResLeftView_Trunks.exr"}},
         // AutoShade (moved from its own tests, which took any non-zero status)
-        BadCase{"autoshade_lines_size", "'{data}/lineart/synthetic/blob_flats.png' --fx org.celfx.AutoShade --clip 'Lines={out}/lines_64.exr'", 1, {"clip Lines", "lines_64.exr", "differs from the input's"}},
         BadCase{"autoshade_no_lines", "'{data}/lineart/synthetic/blob_flats.png' --fx org.celfx.AutoShade", 1, {"Lines clip"}},
         BadCase{"autoshade_nan_ramp", "'{data}/lineart/synthetic/sphere_flats.png' --fx org.celfx.AutoShade --clip 'Normals={data}/lineart/synthetic/sphere_normals.exr' --clip 'Ramp={out}/ramp_nan.exr'", 1, {"ramp_nan.exr", "NaN"}},
         BadCase{"autoshade_nan_normals", "'{data}/lineart/synthetic/sphere_flats.png' --fx org.celfx.AutoShade --clip 'Normals={out}/normals_nan.exr'", 1, {"normals_nan.exr", "NaN"}},
@@ -544,9 +589,7 @@ class CelfxBadInputFiles : public ::testing::Environment {
     write_rgba("inf.exr", 16, 16, INFINITY);
     write_rgba("mixed.1.exr", 16, 16);
     write_rgba("mixed.2.exr", 20, 16);
-    // AutoShade: Lines of another size than the 96x96 flats; a ramp and
-    // normals with one NaN.
-    write_rgba("lines_64.exr", 64, 64);
+    // AutoShade: a ramp and normals with one NaN.
     write_rgba("ramp_nan.exr", 4, 2, NAN, 1, Roi(0, 0, 96, 96));
     write_rgba("normals_nan.exr", 96, 96, NAN);
     // HairInbetween: a sequence holding one key only; a Reference of 2 frames.
