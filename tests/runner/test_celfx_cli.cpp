@@ -53,10 +53,9 @@ LayerSet read(const std::string& path) {
   return s;
 }
 
-// A small RGBA EXR whose centre pixel can be poisoned in one channel; its
-// display window is its data window unless `display` says otherwise.
-std::string write_rgba(const std::string& name, int w, int h, float poison = 0.0f, int poison_channel = 1,
-                       Roi display = {}) {
+// A w x h float RGBA layer set (display window = data window unless
+// `display` says otherwise), every pixel 0.5.
+LayerSet rgba_set(int w, int h, Roi display = {}) {
   LayerSet s;
   s.display_window = display.empty() ? Roi(0, 0, w, h) : display;
   Layer l;
@@ -67,8 +66,16 @@ std::string write_rgba(const std::string& name, int w, int h, float poison = 0.0
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       for (int c = 0; c < 4; ++c) l.image.pixel(x, y)[c] = 0.5f;
-  if (poison != 0.0f) l.image.pixel(w / 2, h / 2)[poison_channel] = poison;
   s.layers.push_back(std::move(l));
+  return s;
+}
+
+// A small RGBA EXR whose centre pixel can be poisoned in one channel; its
+// display window is its data window unless `display` says otherwise.
+std::string write_rgba(const std::string& name, int w, int h, float poison = 0.0f, int poison_channel = 1,
+                       Roi display = {}) {
+  LayerSet s = rgba_set(w, h, display);
+  if (poison != 0.0f) s.layers[0].image.pixel(w / 2, h / 2)[poison_channel] = poison;
   const std::string path = kOut + "/" + name;
   EXPECT_TRUE(write_layers(path, s).is_ok());
   return path;
@@ -114,19 +121,12 @@ TEST(CelfxCli, PassthroughKeepsEveryLayer) {
 // input's"); a reference or a ramp is usually another size.
 TEST(CelfxCli, AClipOfAnotherSizeIsUsedWhereItsPixelsAre) {
   const int w = 37, h = 23;  // not the input's 400x328, odd both ways
-  LayerSet clip;
-  clip.display_window = Roi(0, 0, w, h);
-  Layer l;
-  l.name = "rgba";
-  l.channels = {"R", "G", "B", "A"};
-  l.storage = StorageType::Float;
-  l.image = Image(Roi(0, 0, w, h), 4);
+  LayerSet clip = rgba_set(w, h);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      float* p = l.image.pixel(x, y);
+      float* p = clip.layers[0].image.pixel(x, y);
       p[0] = float(x) / w, p[1] = float(y) / h, p[2] = 0.25f, p[3] = 1.0f;
     }
-  clip.layers.push_back(std::move(l));
   const std::string in = kOut + "/small_clip.exr", o = out("small_clip_blur.exr");
   fs::create_directories(kOut);
   ASSERT_TRUE(write_layers(in, clip).is_ok());
