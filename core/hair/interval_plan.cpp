@@ -152,6 +152,14 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
       skeleton::Polyline outline_b;
       if (Status s = mesh_outline(outline_b, lb[j]); !s) return Status::bad_input(lock_name(lb[j], j, frame_b) + ": " + s.message());
       lock->key_b_contour = deform::resample_closed(std::vector<Vec2>(outline_b.begin(), outline_b.end()), params.mesh_spacing);
+      deform::LockMesh mesh_b;
+      deform::LockMeshParams mp;
+      mp.spacing = params.mesh_spacing;
+      if (Status s = deform::build_lock_mesh(mesh_b, outline_b, lock->key_b_joints, mp); !s)
+        return Status::bad_input(lock_name(lb[j], j, frame_b) + ": mesh: " + s.message());
+      if (Status s = lock->arap_b.init(mesh_b); !s)
+        return Status::bad_input(lock_name(lb[j], j, frame_b) + ": ARAP: " + s.message());
+      lock->key_b = std::make_shared<const KeyLock>(lb[j]);
     }
 
     // The simulation runs in full-resolution pixels, whatever the scale.
@@ -217,12 +225,15 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
 
 namespace {
 
-Status frame_vertices(std::vector<Vec2>& out, const IntervalPlan& plan, const IntervalPlan::Lock& lock, int f) {
+// The vertices of `arap`'s mesh (key A's, or key B's with `key_b`) with
+// its handles on frame f's joints.
+Status frame_vertices(std::vector<Vec2>& out, const IntervalPlan& plan, const IntervalPlan::Lock& lock, int f,
+                      bool key_b = false) {
   if (f < 0 || f > plan.frames || size_t(f) >= lock.motion->joints.size())
     return Status::bad_param("frame " + std::to_string(f) + " outside the interval");
   std::vector<Vec2> handles;
   for (const Vec2& p : lock.motion->joints[size_t(f)]) handles.push_back(p * plan.scale);
-  return lock.arap.deform(out, handles, plan.arap);
+  return (key_b ? lock.arap_b : lock.arap).deform(out, handles, plan.arap);
 }
 
 }  // namespace
@@ -273,18 +284,29 @@ Status render_interval_frame(const IntervalPlan& plan, int f, ImageView dst, con
   const int nc = dst.nchannels();
   if (nc != 4 && nc != 1) return Status::bad_param("destination: 4 or 1 channels");
   for (int y = win.y1; y < win.y2; ++y) std::fill(dst.pixel(win.x1, y), dst.pixel(win.x1, y) + win.width() * nc, 0.0f);
-  std::vector<float> buf;
+  std::vector<float> buf, buf_b;
   std::vector<char> written;
-  std::vector<Vec2> verts;
+  std::vector<Vec2> verts, verts_b;
+  const double weight_b = key_b_weight(f, plan.frames);
   for (const auto& lp : plan.locks) {
     if (aborted && aborted()) return Status::aborted();
     const IntervalPlan::Lock& lock = *lp;
     if (Status s = frame_vertices(verts, plan, lock, f); !s) return s;
-    // The lock's pixels: its deformed mesh's box within the window.
-    const Roi box = deform::warped_box(verts, win);
+    const bool blend = lock.key_b && weight_b > 0;
+    if (blend)
+      if (Status s = frame_vertices(verts_b, plan, lock, f, true); !s) return s;
+    // The lock's pixels: its deformed meshes' box within the window.
+    const Roi box = blend ? roi_union(deform::warped_box(verts, win), deform::warped_box(verts_b, win))
+                          : deform::warped_box(verts, win);
     if (box.empty()) continue;
     const size_t w = size_t(box.width());
     deform::warp_mesh(buf, written, lock.arap.mesh(), verts, lock.key->pixels, box);
+    if (blend) {
+      // Premultiplied, so a mix of the two drawings is their mix.
+      deform::warp_mesh(buf_b, written, lock.arap_b.mesh(), verts_b, lock.key_b->pixels, box);
+      const float wb = float(weight_b), wa = 1.0f - wb;
+      for (size_t i = 0; i < buf.size(); ++i) buf[i] = wa * buf[i] + wb * buf_b[i];
+    }
     // Over, in stacking order.
     for (int y = box.y1; y < box.y2; ++y) {
       float* d = dst.pixel(box.x1, y);
@@ -296,6 +318,12 @@ Status render_interval_frame(const IntervalPlan& plan, int f, ImageView dst, con
     }
   }
   return Status::ok();
+}
+
+double key_b_weight(int f, int frames) {
+  if (frames < 2) return 0;
+  const double u = std::clamp((2.0 * f - frames) / double(frames), 0.0, 1.0);
+  return u * u * (3 - 2 * u);
 }
 
 Status render_at_time(const IntervalPlan& plan, double t, ImageView dst, const std::function<void(int)>& draw_key,

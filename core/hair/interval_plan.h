@@ -83,6 +83,12 @@ struct IntervalPlan {
   struct Lock {
     std::shared_ptr<const KeyLock> key;  ///< key A's lock
     deform::ArapDeformer arap;           ///< A's mesh, joints as handles
+    /// Key B's lock and its mesh with key_b_joints as handles: B's drawing,
+    /// warped onto the same joints, is blended in as the interval ends
+    /// (key_b_weight), so the last in-between leads into key B without a
+    /// pop. Null in a cloned motion (no key B).
+    std::shared_ptr<const KeyLock> key_b;
+    deform::ArapDeformer arap_b;
     std::shared_ptr<const IntervalResult> motion;  ///< full-resolution joints
     /// The simulation as run (every oversampled frame; `motion` picks from
     /// it) and its hair::interval_cache_key: what simulationCache stores.
@@ -100,6 +106,13 @@ struct IntervalPlan {
   double scale = 1;
   deform::ArapParams arap;
 };
+
+/// How much of key B's drawing frame f of an interval of `frames` frames
+/// shows (the rest is key A's, both warped onto the frame's joints): none
+/// in the first half, then rising smoothly (smoothstep) to all of it at key
+/// B, so that each step of the second half changes the drawing a little and
+/// the key itself no more than the in-betweens before it (issue 23 part 6).
+double key_b_weight(int f, int frames);
 
 /// A plan lock's key-A side from its key_a_joints: the mesh over the lock's
 /// outline (alpha > 0 dilated by one) with the joints as handles, its ARAP

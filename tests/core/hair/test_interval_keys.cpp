@@ -87,3 +87,20 @@ TEST(ParamText, ListsReadAsDocumentedAndBadEntriesAreNamed) {
 
 }  // namespace
 }  // namespace celfx::hair
+
+namespace celfx::hair {
+namespace {
+
+TEST(KeyBWeight, NoneInTheFirstHalfAllAtKeyBRisingSmoothly) {
+  for (int frames : {2, 7, 12, 24}) {
+    for (int f = 0; 2 * f <= frames; ++f) EXPECT_EQ(key_b_weight(f, frames), 0.0) << f << "/" << frames;
+    EXPECT_EQ(key_b_weight(frames, frames), 1.0);
+    for (int f = 1; f <= frames; ++f) EXPECT_GE(key_b_weight(f, frames), key_b_weight(f - 1, frames));
+  }
+  // smoothstep: three quarters of the way through the second half, 27/32.
+  EXPECT_DOUBLE_EQ(key_b_weight(21, 24), 27.0 / 32.0);
+  EXPECT_EQ(key_b_weight(1, 1), 0.0);  // one step: the key itself follows
+}
+
+}  // namespace
+}  // namespace celfx::hair
