@@ -12,8 +12,10 @@ A case is a folder plugins/<Node>/cases/<case>/ holding:
                                                 # case is the CPU path's output)
                "expect_log": "...",             # optional: celfx runs with -v and must
                                                 # print this (the code path that ran)
-               "skip_if_log": "..."}            # optional: printed instead, the case is
+               "skip_if_log": "...",            # optional: printed instead, the case is
                                                 # skipped (e.g. no EGL device: no GPU path)
+               "natron_skip": "..."}            # optional: why Natron is not asked for the
+                                                # case (printed; natron.* reports skipped)
   ref/        the reference images, one per output, same file names
 
 {data} expands to tests/data, {case} to the case folder, {out} to the case's
@@ -342,6 +344,9 @@ def run_in_natron(args, case):
     if not render or not os.access(render, os.X_OK):
         print(f"SKIP: no Natron (natron-render not found in '{args.natron}'); the case runs in Natron where "
               "shared/hosts/natron is present")
+        return SKIP
+    if case.get("natron_skip"):
+        print("SKIP: Natron is not asked for this case: " + case["natron_skip"])
         return SKIP
     subst = {"data": args.data, "case": args.case, "out": args.out}
     job, why = parse_case_args([expand(a, subst) for a in case["args"]])
