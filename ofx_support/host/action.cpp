@@ -90,9 +90,11 @@ celfx::Status action_status(const ActionContext& ctx, OfxStatus st, const std::s
   os << " failed (" << ofx_status_name(st) << ")";
   if (!detail.empty()) os << ": " << detail;
   std::vector<Message> posted;
+  std::string violation;
   {
     std::lock_guard<std::mutex> lock(ctx.mutex);
-    posted = ctx.posted;  // a strict-mode violation is among the host's messages
+    posted = ctx.posted;  // a strict-mode violation is among the host's messages,
+    violation = ctx.violation;  // unless another action (a tile's, on another thread) warned of it first
   }
   bool any = false;
   for (const Message& m : posted) {
@@ -101,9 +103,15 @@ celfx::Status action_status(const ActionContext& ctx, OfxStatus st, const std::s
     any = true;
   }
   if (!any) os << "; the plugin posted no message";
+  bool violation_said = false;
   for (const Message& m : posted) {
-    if (m.from_host) os << "; host: " << m.text;
+    if (!m.from_host) continue;
+    os << "; host: " << m.text;
+    violation_said = violation_said || m.text == violation;
   }
+  // Each failed action names its own violation: the warning is posted once
+  // per instance, and the action that failed may not be the one that posted it.
+  if (!violation.empty() && !violation_said) os << "; host: " << violation;
   celfx::StatusCode code = celfx::StatusCode::Failed;
   if (st == kOfxStatErrMemory) code = celfx::StatusCode::OutOfMemory;
   if (ctx.instance && ctx.instance->abort.load()) code = celfx::StatusCode::Aborted;

@@ -292,13 +292,18 @@ def clip_labels(args, plugin):
 
 def natron_output_files(cmd):
     """The files a natron-render command line writes: its last argument, one
-    per frame of --frames A-B where it is a sequence."""
-    out = cmd[-1]
+    per frame of --frames A-B where it is a sequence, but for the frames its
+    input (the argument before it) has no file: a Read -> Write of a key
+    sequence writes nothing in its gaps ("Cannot load frame"). A node that
+    renders there (in-betweens) is still held to every frame: the comparison
+    after it reads each one."""
+    out, src = cmd[-1], cmd[-2]
     if not frame_pattern(out):
         return [out]
     frames = cmd[cmd.index("--frames") + 1] if "--frames" in cmd else "1-1"
     first, last = (int(f) for f in frames.split("-", 1))
-    return [frame_path(out, f) for f in range(first, last + 1)]
+    return [frame_path(out, f) for f in range(first, last + 1)
+            if not frame_pattern(src) or os.path.exists(frame_path(src, f))]
 
 
 def complete_image(path):

@@ -144,6 +144,30 @@ sys.exit(1)
         self.assertIn("aborted (exit 134, SIGABRT)", said.getvalue())
         self.assertIn("all 3 frame file(s)", said.getvalue())
 
+    def test_natron_abort_after_a_sequence_with_gaps_counts_the_frames_it_has(self):
+        # A key sequence (files at frames 1 and 3 only) through Read -> Write:
+        # Natron writes nothing at frame 2, then aborts while quitting.
+        cmd = self.fake_natron(truncate=False)
+        for f in (1, 3):
+            shutil.copyfile(os.path.join(self.dir, "frame.exr"), os.path.join(self.dir, "in.%04d.exr" % f))
+        cmd[-2] = os.path.join(self.dir, "in.####.exr")
+        with open(cmd[0]) as f:
+            script = f.read()
+        with open(cmd[0], "w") as f:
+            f.write(script.replace("for f in range(first, last + 1):",
+                                   "for f in (first, last):  # the frames the input has"))
+        with contextlib.redirect_stdout(io.StringIO()) as said:
+            rendered, _ = run_golden.run_natron(cmd, None)
+        self.assertTrue(rendered, said.getvalue())
+        self.assertIn("all 2 frame file(s)", said.getvalue())
+        # A frame the input has, left unwritten: fails.
+        os.remove(os.path.join(self.dir, "out.0003.exr"))
+        with open(cmd[0], "w") as f:
+            f.write(script.replace("for f in range(first, last + 1):", "for f in (first,):"))
+        with contextlib.redirect_stdout(io.StringIO()) as said:
+            rendered, _ = run_golden.run_natron(cmd, None)
+        self.assertFalse(rendered, said.getvalue())
+
     def test_natron_fails_when_it_compared_nothing(self):
         render = os.path.join(ARGS.natron, "natron-render")
         if not os.access(render, os.X_OK):
