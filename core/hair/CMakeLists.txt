@@ -8,6 +8,8 @@ add_library(celfx_hair STATIC
   lock_roots.cpp
   param_text.cpp
   interval_plan.cpp
+  key_plan.cpp
+  free_motion.cpp
   convergence.cpp
   interval.cpp
   interval_cache.cpp

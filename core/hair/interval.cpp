@@ -51,11 +51,11 @@ HeadOffset head_offset(const std::vector<Vec2>& head, double frame_time, double 
   return o;
 }
 
-void set_forcing(IntervalParams& ip, const Forcing& f) {
-  ip.sim.gravity = f.gravity;
-  ip.sim.wind.direction = f.wind_direction;
-  ip.sim.wind.speed = f.wind_speed;
-  ip.sim.wind.gust_amplitude = f.gust_amplitude;
+void set_forcing(linkage::SimulationParams& sp, const Forcing& f) {
+  sp.gravity = f.gravity;
+  sp.wind.direction = f.wind_direction;
+  sp.wind.speed = f.wind_speed;
+  sp.wind.gust_amplitude = f.gust_amplitude;
 }
 
 Forcing forcing_at(const std::vector<Forcing>& forcing, double frame_time, double t) {

@@ -68,8 +68,10 @@ struct IntervalParams {
   std::vector<Forcing> forcing;
 };
 
-/// Sets ip.sim's gravity, wind direction, speed and gust amplitude to `f`.
-void set_forcing(IntervalParams& ip, const Forcing& f);
+/// Sets sp's gravity, wind direction, speed and gust amplitude to `f`
+/// (the wind's other fields are left).
+void set_forcing(linkage::SimulationParams& sp, const Forcing& f);
+inline void set_forcing(IntervalParams& ip, const Forcing& f) { set_forcing(ip.sim, f); }
 
 /// The forcing at time t (seconds from key A) of frames `forcing` spaced
 /// frame_time apart: linear between frames, clamped at the ends.

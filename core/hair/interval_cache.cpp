@@ -15,7 +15,7 @@ namespace {
 // Adding a field to one of these structs must add it to the key below; the
 // sizes catch the addition (they are plain structs of 8-byte fields).
 static_assert(sizeof(linkage::JointParams) == 9 * 8, "JointParams changed: update interval_cache_key");
-static_assert(sizeof(linkage::WindParams) == 7 * 8, "WindParams changed: update interval_cache_key");
+static_assert(sizeof(linkage::WindParams) == 8 * 8, "WindParams changed: update interval_cache_key");
 static_assert(sizeof(ConvergenceParams) == 7 * 8, "ConvergenceParams changed: update interval_cache_key");
 
 }  // namespace
@@ -41,6 +41,9 @@ std::string interval_cache_key(const LockKeys& keys, const IntervalParams& p) {
   const linkage::WindParams& wd = s.wind;
   for (double v : {wd.direction, wd.speed, wd.air_density, wd.width, wd.gust_amplitude, wd.gust_period}) w.put(v);
   w.put(wd.gust_seed);
+  // Put only when set, so that the keys of files written before it (the
+  // in-betweens never set it) stay what they were.
+  if (wd.still_air > 0) w.put(wd.still_air);
   const ConvergenceParams& c = p.convergence;
   for (double v : {c.cycles, c.min_frequency, c.gain_exponent, c.damping_ratio, c.arrive_after, c.arrive_angle, c.arrive_rate})
     w.put(v);

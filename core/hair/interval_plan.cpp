@@ -169,21 +169,13 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     hair::IntervalParams ip = params.interval;
     const int k = std::max(1, params.feature_oversample);
     ip.frames = plan.frames * k;
-    ip.impulses.clear();
     ip.head.clear();
     if (path)
       for (const Vec2& h : params.head_path) ip.head.push_back(h / scale);
-    const int links = int(keys.key_a.size()) - 1;
-    for (const ImpulseSpec& im : params.impulses) {
-      if (im.link >= links)
-        return Status::bad_param("impulses: link " + std::to_string(im.link) + " but " + lock_name(la[i], i, frame_a) +
-                                 " has links 0.." + std::to_string(links - 1));
-      linkage::Impulse li;
-      li.link = im.link;
-      li.time = im.frame / ip.fps;
-      li.impulse = im.impulse;
-      ip.impulses.push_back(li);
-    }
+    if (Status s = lock_impulses(ip.impulses, params.impulses, int(keys.key_a.size()) - 1, ip.fps,
+                                 lock_name(la[i], i, frame_a));
+        !s)
+      return s;
     std::shared_ptr<const hair::IntervalResult> sim;
     if (Status s = cache.get(sim, keys, ip); !s)
       return Status::error(lock_name(la[i], i, frame_a) + " to key frame " + frame_name(frame_b) + ": " + s.message(), s.code());
@@ -442,6 +434,22 @@ bool same_plan_params(const HairParams& x, const HairParams& y) {
          std::equal(x.head_path.begin(), x.head_path.end(), y.head_path.begin(), y.head_path.end(), same_vec) &&
          std::equal(x.roots.begin(), x.roots.end(), y.roots.begin(), y.roots.end(), same_root) &&
          interval_cache_key(LockKeys{}, x.interval) == interval_cache_key(LockKeys{}, y.interval);
+}
+
+Status lock_impulses(std::vector<linkage::Impulse>& out, const std::vector<ImpulseSpec>& specs, int links,
+                     double fps, const std::string& what) {
+  out.clear();
+  for (const ImpulseSpec& im : specs) {
+    if (im.link >= links)
+      return Status::bad_param("impulses: link " + std::to_string(im.link) + " but " + what + " has links 0.." +
+                               std::to_string(links - 1));
+    linkage::Impulse li;
+    li.link = im.link;
+    li.time = im.frame / fps;
+    li.impulse = im.impulse;
+    out.push_back(li);
+  }
+  return Status::ok();
 }
 
 void sample_interval_paths(HairParams& p, double a, double b, const std::function<AnimatedValues(double t)>& at) {

@@ -55,6 +55,12 @@ struct HairParams {
   std::vector<ImpulseSpec> impulses;
 };
 
+/// `specs` as the linkage's impulses of one lock of `links` links (times in
+/// seconds from the key at `fps`). Fails on a link beyond the lock's,
+/// naming the lock as `what`.
+Status lock_impulses(std::vector<linkage::Impulse>& out, const std::vector<ImpulseSpec>& specs, int links,
+                     double fps, const std::string& what);
+
 /// The animated values of one time of an interval: the anchor (used when
 /// not automatic) and gravity and the wind.
 struct AnimatedValues {

@@ -39,14 +39,15 @@ double wind_speed(const WindParams& w, double t) {
 void add_wind_forces(std::vector<Force>& f, const SerialChain& chain, const ChainKinematics& k, const WindParams& w,
                      double t) {
   const double speed = wind_speed(w, t);
-  if (!(speed > 0)) return;
+  if (!(speed > 0) && !(w.still_air > 0)) return;
   const Vec2 wind = speed * Vec2(std::cos(w.direction), std::sin(w.direction));
   for (size_t i = 0; i < k.com.size(); ++i) {
     const Vec2 rel = wind - point_velocity(k.velocity[i], k.com[i]);
     const double v = rel.norm();
     if (!(v > 0)) continue;
     const double sin_phi = std::abs(cross2(k.direction[i], rel / v));
-    const double magnitude = w.air_density * w.width * chain.length[i] * v * v * sin_phi;  // eq. 3-17
+    const double drag_speed = w.still_air > 0 ? v + w.still_air : v;
+    const double magnitude = w.air_density * w.width * chain.length[i] * v * drag_speed * sin_phi;  // eq. 3-17
     f[i] += force_at(magnitude / v * rel, k.com[i]);
   }
 }

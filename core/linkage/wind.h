@@ -30,6 +30,13 @@ struct WindParams {
   double gust_amplitude = 0;
   double gust_period = 0.5;
   std::uint64_t gust_seed = 1;
+  /// Still air drags too (free motion, core/hair/free_motion.h): > 0, eq.
+  /// 3-17 with V relative to the link applies at any wind speed, 0
+  /// included, as rho W L V (V + still_air) sin(phi): quadratic when fast,
+  /// linear (viscous) below this speed, px/s, so a swinging lock loses its
+  /// energy to the air and settles instead of ringing on. 0: off, no wind
+  /// is no force (the in-betweens, which the convergence torque settles).
+  double still_air = 0;
 };
 
 /// The gust noise g(t) in [-1, 1]: values at knots t = k * period from the

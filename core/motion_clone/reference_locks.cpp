@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "core/hair/key_plan.h"
 #include "core/skeleton/skeleton.h"
 
 namespace celfx::motion_clone {
@@ -178,65 +179,28 @@ Status build_clone_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double k
     return Status::bad_param("referenceLock: " + std::to_string(s.reference_lock) + ", but the reference has " +
                              std::to_string(tracks.size()) + " lock" + (tracks.size() == 1 ? "" : "s"));
   if (s.reference_lock < 0) return Status::bad_param("referenceLock: negative");
-  plan.frame_a = key_frame;
-  plan.frames = F - 1;
-  plan.frame_b = key_frame + plan.frames;
-  plan.scale = params.render_scale > 0 ? params.render_scale : 1.0;
-  plan.arap.iterations = params.arap_iterations;
-  const double scale = plan.scale;
-  const Vec2 anchor = params.auto_anchor ? hair::top_centre(locks) : params.anchor;
-  auto lock_id = [&](size_t i) { return locks[i].name.empty() ? std::to_string(i + 1) : locks[i].name; };
-  {
-    std::vector<std::string> ids;
-    for (size_t i = 0; i < locks.size(); ++i) ids.push_back(lock_id(i));
-    if (Status st = hair::check_lock_roots(params.roots, ids, "key frame " + hair::frame_name(key_frame)); !st) return st;
-  }
-  for (size_t i = 0; i < locks.size(); ++i) {
-    const KeyLock& key = locks[i];
-    const std::string name = hair::lock_name(key, i, key_frame);
-    if (Status st = hair::check_lock_interior(key, name); !st) return st;
-    const hair::LockRoot* given = hair::given_root(params.roots, lock_id(i), key_frame);
-    if (Status st = hair::check_root_on_lock(given, key, i, key_frame, scale); !st) return st;
-    skeleton::Skeleton sk;
-    hair::SkeletonRoot root{given ? std::optional<Vec2>(given->at) : std::nullopt, anchor, nullptr, false};
-    if (Status st = hair::rooted_skeleton(sk, key, root, params.joint_count, scale); !st)
-      return Status::bad_input(name + ": skeleton: " + st.message());
-    if (sk.joints.size() < 2) return Status::bad_input(name + " is too small for a linkage (its skeleton has under two points)");
-
-    // The target in full-resolution pixels: link lengths and rest angles.
-    CloneTarget target;
-    const size_t links = sk.joints.size() - 1;
-    target.rest_angle.resize(Eigen::Index(links));
-    for (size_t j = 0; j < links; ++j) {
-      const Vec2 d = (sk.joints[j + 1] - sk.joints[j]) / scale;
-      target.lengths.push_back(d.norm());
-      target.rest_angle(Eigen::Index(j)) = std::atan2(d.y(), d.x());
-    }
-    const size_t which = s.reference_lock > 0 ? size_t(s.reference_lock - 1) : std::min(i, tracks.size() - 1);
-    ClonedMotion cloned;
-    if (Status st = clone_motion(cloned, tracks[which], target, s.clone); !st)
-      return Status::error(name + ": " + st.message(), st.code());
-
-    auto lock = std::make_unique<IntervalPlan::Lock>();
-    lock->key_a_joints.assign(sk.joints.begin(), sk.joints.end());
-    if (Status st = hair::init_lock_mesh(*lock, key, params.mesh_spacing); !st)
-      return Status::bad_input(name + ": " + st.message());
-    lock->id = lock_id(i);
-    auto motion = std::make_shared<hair::IntervalResult>();
-    const Eigen::Vector2d root_px = sk.joints.front() / scale;
-    for (const Eigen::VectorXd& a : cloned.angles) {
-      motion->joints.push_back(chain_points(root_px, target.lengths, a));
-      motion->angles.push_back(a);
-    }
-    for (const Vec2& q : motion->joints.back()) lock->key_b_joints.push_back(q * scale);
-    lock->motion = motion;
-    lock->key = std::make_shared<const KeyLock>(std::move(locks[i]));
-    plan.locks.push_back(std::move(lock));
-  }
-  // The last frame's outlines are the deformed ones (there is no key B).
-  for (size_t l = 0; l < plan.locks.size(); ++l)
-    if (Status st = hair::deformed_contour(plan.locks[l]->key_b_contour, plan, l, plan.frames); !st) return st;
-  return Status::ok();
+  return hair::build_key_plan(
+      plan, std::move(locks), key_frame, F - 1, params,
+      [&](hair::IntervalResult& motion, const std::vector<Vec2>& joints, double scale, size_t i) {
+        // The target in full-resolution pixels: link lengths and rest angles.
+        CloneTarget target;
+        const size_t links = joints.size() - 1;
+        target.rest_angle.resize(Eigen::Index(links));
+        for (size_t j = 0; j < links; ++j) {
+          const Vec2 d = (joints[j + 1] - joints[j]) / scale;
+          target.lengths.push_back(d.norm());
+          target.rest_angle(Eigen::Index(j)) = std::atan2(d.y(), d.x());
+        }
+        const size_t which = s.reference_lock > 0 ? size_t(s.reference_lock - 1) : std::min(i, tracks.size() - 1);
+        ClonedMotion cloned;
+        if (Status st = clone_motion(cloned, tracks[which], target, s.clone); !st) return st;
+        const Eigen::Vector2d root_px = joints.front() / scale;
+        for (const Eigen::VectorXd& a : cloned.angles) {
+          motion.joints.push_back(chain_points(root_px, target.lengths, a));
+          motion.angles.push_back(a);
+        }
+        return Status::ok();
+      });
 }
 
 }  // namespace celfx::motion_clone

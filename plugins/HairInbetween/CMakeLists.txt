@@ -3,9 +3,9 @@
 # (thesis 3.2, 5.2). The algorithm is core's: core/hair (locks, roots, one
 # interval end to end), core/deform (ARAP, the warp), core/motion_clone (the
 # Clone motion mode, thesis 3.1), core/vector (SVG keys, contour export).
-# Here: the schema and the node (hair_inbetween_node.cpp), which talks to
-# the host.
-add_library(celfx_hair_inbetween STATIC schema.cpp)
+# Here: the schema, the keys as the render fetches them (key_input) and the
+# node (hair_inbetween_node.cpp), which talks to the host.
+add_library(celfx_hair_inbetween STATIC schema.cpp key_input.cpp)
 celfx_warnings(celfx_hair_inbetween)
 celfx_module_headers(celfx_hair_inbetween plugins/HairInbetween)
 set_target_properties(celfx_hair_inbetween PROPERTIES POSITION_INDEPENDENT_CODE ON)

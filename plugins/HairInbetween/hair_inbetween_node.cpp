@@ -15,9 +15,11 @@
 #include <utility>
 
 #include "core/effect/clip_frames.h"
+#include "core/hair/key_plan.h"
 #include "core/motion_clone/plan_cache.h"
 #include "core/motion_clone/track_set.h"
 #include "ofx_support/plugin/bundle.h"
+#include "plugins/HairInbetween/key_input.h"
 #include "plugins/HairInbetween/schema.h"
 
 namespace celfx::hair_inbetween {
@@ -171,48 +173,16 @@ class HairInbetweenEffect final : public Effect {
     const std::vector<std::string> lock_layers = lock_layer_names(ctx.inputs->layers(kSource));
     ClipFrames source(*ctx.inputs, kSource);
     std::vector<double> keys = params.key_frames;
-    auto is_key = [&](double t) {
-      const InputImage* img = source.at(t);
-      if (!img) return false;
-      if (has_ink(img->view)) return true;
-      for (const std::string& name : lock_layers)
-        if (const InputImage* l = source.layer(t, name); l && layer_has_ink(l->view)) return true;
-      return false;
-    };
-    if (keys.empty()) {
-      const auto range = ctx.inputs->frame_range(kSource);
-      if (Status s = find_key_frames(keys, range.first, range.second, is_key, ctx.aborted); !s) {
-        if (s.code() == StatusCode::Aborted) return;
-        fail(s);
-      }
-    }
-    if (mode_of(*ctx.params) == Mode::CloneMotion) {
-      // The first key's locks: its alpha regions, or its lock layers (those
-      // it has: a lock drawn only in a later key is not cloned).
-      const double k = keys.front();
-      const InputImage* key = source.at(k);
-      if (!key) fail(Status::bad_input("key frame " + frame_name(k) + ": Keys has no image there"));
-      if (key->view.nchannels() != 4) fail(Status::bad_input("the key must be RGBA (key frame " + frame_name(k) + ")"));
-      std::vector<KeyLock> locks;
-      if (lock_layers.empty()) {
-        if (Status s = split_locks(locks, key->view, k); !s) fail(s);
-        return render_clone(ctx, layer, dst, params, "raster", key->view.bounds(), std::move(locks), k, &key->view);
-      }
-      if (Status s = present_layer_locks(locks, lock_layers, key->view, k, source.layer_view()); !s) fail(s);
-      return render_clone(ctx, layer, dst, params, "layers", key->view.bounds(), std::move(locks), k, nullptr);
-    }
-    if (keys.size() < 2)
-      fail(Status::bad_input("one key only (frame " + frame_name(keys[0]) +
-                             "): in-betweens need a key on each side (a sequence with files at the key "
-                             "frames, or Key Frames)"));
+    if (keys.empty() && !find_keys(keys, source, lock_layers, ctx.inputs->frame_range(kSource), ctx.aborted)) return;
+    // Clone motion moves the first key's locks; one key, or a time past
+    // the last key, the last key's (free motion).
+    const bool clone = mode_of(*ctx.params) == Mode::CloneMotion;
+    if (clone || keys.size() == 1 || ctx.time > keys.back())
+      return render_one_key(ctx, layer, dst, params, clone, one_key(source, lock_layers, clone ? keys.front() : keys.back()));
     const auto [a, b] = interval_around(keys, ctx.time);
     if (interval) *interval = {a, b};
-    const InputImage* ka = source.at(a);
-    const InputImage* kb = source.at(b);
-    if (!ka) fail(Status::bad_input("key frame " + frame_name(a) + ": Keys has no image there"));
-    if (!kb) fail(Status::bad_input("key frame " + frame_name(b) + ": Keys has no image there"));
-    if (ka->view.nchannels() != 4 || kb->view.nchannels() != 4)
-      fail(Status::bad_input("the keys must be RGBA (key frames " + frame_name(a) + ", " + frame_name(b) + ")"));
+    const InputImage* ka = &key_image(source, a);
+    const InputImage* kb = &key_image(source, b);
     read_paths(ctx, params, a, b);
     if (!lock_layers.empty()) {  // a lock per layer, matched by name
       std::vector<KeyLock> la, lb;
@@ -286,41 +256,57 @@ class HairInbetweenEffect final : public Effect {
     const Roi frame = ctx.inputs->region_of_definition(kSource, ctx.time);
     SvgInterval keys;
     if (Status s = svg_interval(keys, params.key_svg, ctx.time, frame, clone); !s) fail(s);
-    if (clone) return render_clone(ctx, layer, dst, params, "svg", frame, std::move(keys.la), keys.a, nullptr);
+    if (clone)
+      return render_one_key(ctx, layer, dst, params, true, OneKey{std::move(keys.la), "svg", frame, keys.a, nullptr});
     if (interval) *interval = {keys.a, keys.b};
     read_paths(ctx, params, keys.a, keys.b);
     if (ctx.aborted()) return;
     render_named_locks(ctx, layer, dst, params, "svg", frame, keys.la, keys.lb, keys.b_of_a, keys.a, keys.b);
   }
 
-  // Clone motion: the torque tracks (measured on the Reference, or read
-  // from files), the key's locks driven by them (core/motion_clone/reference_locks.h), and frame
-  // t - key of the cloned motion: at (and before) the key frame the key
-  // itself, after the track's last frame its last pose.
-  void render_clone(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params,
-                    const char* kind, const Roi& frame, std::vector<KeyLock> locks, double key_frame,
-                    const ConstImageView* key_image) {
-    const CloneSettings settings = clone_settings(*ctx.params);
-    const std::shared_ptr<const TrackSet> tracks = torque_tracks(ctx, settings);
-    if (!tracks) return;  // aborted
+  // A key's locks moved with no key after them, and frame t - key of the
+  // motion: at (and before) the key the key itself, past the plan's last
+  // frame its last pose. `clone`: Clone motion, the torque tracks (measured
+  // on the Reference, or read from files) driving them (core/motion_clone/
+  // reference_locks.h). Else the free motion under the anchor's path,
+  // gravity, wind and impulses (core/hair/key_plan.h build_free_plan), in a
+  // run of free_plan_frames frames from the key, so that any frame rendered
+  // alone runs a prefix of the same motion.
+  void render_one_key(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params,
+                      bool clone, const OneKey& key) {
     HairParams p = params;
-    p.simulation_cache.clear();  // nothing is simulated
-    // The roots are picked at the key: an animated anchor's value there, so
-    // that every frame, rendered alone or in any order, clones the same.
-    if (!p.auto_anchor) {
-      const ParamValues at_key = ctx.values_at(key_frame);
-      p.anchor = Vec2(at_key.real(kAnchor, 0), at_key.real(kAnchor, 1));
+    p.simulation_cache.clear();  // its files hold intervals between keys
+    PlanKey plan_key;
+    std::function<Status(IntervalPlan&)> build;
+    std::shared_ptr<const TrackSet> tracks;
+    CloneSettings settings;
+    if (clone) {
+      settings = clone_settings(*ctx.params);
+      tracks = torque_tracks(ctx, settings);
+      if (!tracks) return;  // aborted
+      // The roots are picked at the key: an animated anchor's value there,
+      // so that every frame, rendered alone or in any order, clones the same.
+      if (!p.auto_anchor) {
+        const ParamValues at_key = ctx.values_at(key.at);
+        p.anchor = Vec2(at_key.real(kAnchor, 0), at_key.real(kAnchor, 1));
+      }
+      plan_key = PlanKey::of_locks(std::string("clone/") + key.kind, key.frame, {&key.locks}, key.at, key.at, p);
+      plan_key.tracks = tracks->hash;
+      plan_key.clone = settings.clone;
+      plan_key.reference_lock = settings.reference_lock;
+      build = [&](IntervalPlan& out) { return build_clone_plan(out, key.locks, key.at, tracks->tracks, settings, p); };
+    } else {
+      const int frames = free_plan_frames(key.at, ctx.time);
+      p.feature_oversample = 1;
+      // One frame beyond the run: the head's spline there is a longer run's.
+      read_paths(ctx, p, key.at, key.at + frames + 1);
+      plan_key = PlanKey::of_locks(std::string("free/") + key.kind, key.frame, {&key.locks}, key.at, key.at + frames, p);
+      build = [&, frames](IntervalPlan& out) { return build_free_plan(out, key.locks, key.at, frames, p); };
     }
-    PlanKey key = PlanKey::of_locks(std::string("clone/") + kind, frame, {&locks}, key_frame, key_frame, p);
-    key.tracks = tracks->hash;
-    key.clone = settings.clone;
-    key.reference_lock = settings.reference_lock;
-    std::shared_ptr<const IntervalPlan> plan = cached_plan(ctx, key, [&](IntervalPlan& out) {
-      return build_clone_plan(out, locks, key_frame, tracks->tracks, settings, p);
-    });
+    std::shared_ptr<const IntervalPlan> plan = cached_plan(ctx, plan_key, build);
     if (ctx.aborted()) return;
     write_contours(ctx, p, *plan, true);
-    draw(ctx, layer, dst, *plan, [&](int) { key_image ? copy_key(*key_image, dst) : composite_locks(locks, dst); }, true);
+    draw(ctx, layer, dst, *plan, [&](int) { key.image ? copy_key(*key.image, dst) : composite_locks(key.locks, dst); }, true);
   }
 
   // The tracks to clone, control points applied: read from loadTorques, or

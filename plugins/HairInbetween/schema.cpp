@@ -32,7 +32,8 @@ EffectDesc describe() {
       "under gravity, wind and impulses with a convergence torque that lands it on the next key; the "
       "key's pixels are carried along by an as-rigid-as-possible mesh with the joints as handles. "
       "Outputs: hair (RGBA, premultiplied) and hairMatte (the hair's alpha in R, G, B and A). At a key "
-      "frame the output is that key. Mode Clone motion (section 3.1) moves one key's locks as the locks of the "
+      "frame the output is that key. With one key, and after the last key, the locks move freely from the "
+      "key under the anchor (the head, keyed), gravity, wind and impulses, the key their rest pose. Mode Clone motion (section 3.1) moves one key's locks as the locks of the "
       "Reference sequence move: the joint angles measured on the reference become torques per joint and frame, "
       "re-applied to the key's locks with a stiffness and a restoring force that keeps the hairstyle.";
   d.clips.push_back({kSource, "Keys",

@@ -544,7 +544,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"autoshade_nan_normals", "'{data}/lineart/synthetic/sphere_flats.png' --fx org.celfx.AutoShade --clip 'Normals={out}/normals_nan.exr'", 1, {"normals_nan.exr", "NaN"}},
         BadCase{"autoshade_zero_light", "'{data}/lineart/synthetic/sphere_flats.png' --fx org.celfx.AutoShade lightDirection=0,0,0 --clip 'Normals={data}/lineart/synthetic/sphere_normals.exr'", 1, {"light 1: direction"}},
         // HairInbetween (the same: moved here from its node tests)
-        BadCase{"hair_one_key", "'{out}/hair_one_key/k.####.exr' --frames 1-5 --fx org.celfx.HairInbetween", 1, {"one key only"}},
         BadCase{"hair_extra_lock", "'{data}/hair/bad/extra.####.exr' --frames 1-5 --fx org.celfx.HairInbetween", 1, {"lock 3", "key frame"}},
         BadCase{"hair_malformed_svg", "'{data}/hair/plate.exr' --frames 1-5 --fx org.celfx.HairInbetween 'keySVG=1:{data}/hair/svg/a.svg;5:{data}/hair/svg/malformed.svg'", 1, {"keySVG: key frame 5", "malformed.svg", "malformed SVG"}},
         BadCase{"hair_layer_missing", "'{data}/hair/layered/missing.####.exr' --frames 1-13 --fx org.celfx.HairInbetween", 1, {"key frame 13 has no lock 'fringe.left'"}},
@@ -592,10 +591,7 @@ class CelfxBadInputFiles : public ::testing::Environment {
     // AutoShade: a ramp and normals with one NaN.
     write_rgba("ramp_nan.exr", 4, 2, NAN, 1, Roi(0, 0, 96, 96));
     write_rgba("normals_nan.exr", 96, 96, NAN);
-    // HairInbetween: a sequence holding one key only; a Reference of 2 frames.
-    fs::create_directories(kOut + "/hair_one_key");
-    fs::copy_file(kData + "/hair/keys.0001.exr", kOut + "/hair_one_key/k.0001.exr",
-                  fs::copy_options::overwrite_existing);
+    // HairInbetween: a Reference of 2 frames.
     fs::create_directories(kOut + "/hair_short_ref");
     for (const char* f : {"ref.0001.exr", "ref.0002.exr"})
       fs::copy_file(kData + "/hair/reference/" + f, kOut + "/hair_short_ref/" + f, fs::copy_options::overwrite_existing);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The HairInbetween bundle through our host (and celfx): the schema; any
 // frame order, tiling and thread count give the same pixels; at a key the
-// output is the key; keyFrames for hosts that fill gaps; render scale; and
-// bad input failing with the key frame and lock named, nothing written.
+// output is the key; one key, and past the last key, the free motion;
+// keyFrames for hosts that fill gaps; render scale; and bad input failing with the key frame and lock named, nothing written.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -139,19 +139,43 @@ TEST(HairInbetweenNode, RenderScaleHalvesTheFrame) {
   EXPECT_GT(overlap, 0.7);
 }
 
-TEST(HairInbetweenNode, BadInputNamesTheKey) {
-  {  // one key only
-    Frames f{hair_test::draw_keys(hair_test::hanging()), nullptr, nullptr};
-    Node n(f);
-    ASSERT_TRUE(n.fx);
+TEST(HairInbetweenNode, OneKeyHangsStillAndAnyFrameAloneIsTheSequencesFrame) {
+  // One key (the thesis' second case, core/hair/free_motion.h): with the
+  // defaults (a still head, gravity, no wind) the key is the rest state, so
+  // every frame after it is the key's drawing where it was.
+  const Frames f{hair_test::draw_keys(hair_test::hanging())};
+  Node n(f);
+  ASSERT_TRUE(n.fx);
+  const Image key = n.render(1);
+  ASSERT_TRUE(key.view().valid());
+  for (double t : {2.0, 30.0, 60.0}) {
     std::string err;
-    EXPECT_FALSE(n.render(2, 0, 1.0, &err).view().valid());
-    EXPECT_NE(err.find("one key only (frame 1)"), std::string::npos) << err;
-    // ... at the key too: a sequence fails as a whole, never half-written.
-    err.clear();
-    EXPECT_FALSE(n.render(1, 0, 1.0, &err).view().valid());
-    EXPECT_NE(err.find("one key only"), std::string::npos) << err;
+    const Image later = n.render(t, 0, 1.0, &err);
+    ASSERT_TRUE(later.view().valid()) << t << ": " << err;
+    EXPECT_LT(max_diff(later, key.cview()), 0.02) << t;  // the warp's resampling only
   }
+  // Frame 30 alone (a fresh instance: its run is 48 frames) is frame 30
+  // of the same run reached through frames 2..30 (24, then 48).
+  Node alone(f);
+  ASSERT_TRUE(alone.fx);
+  const Image a = alone.render(30);
+  Node seq(f);
+  for (int t = 2; t < 30; ++t) ASSERT_TRUE(seq.render(t).view().valid());
+  EXPECT_TRUE(same(a, seq.render(30)));
+}
+
+TEST(HairInbetweenNode, PastTheLastKeyTheLocksMoveOnFromIt) {
+  // Before: key B held. Now the free motion from key B (wind blows, so the
+  // locks move on after it instead of freezing).
+  Node n(interval());
+  ASSERT_TRUE(n.fx);
+  ASSERT_TRUE(n.fx->set_value("windSpeed", 400.0).is_ok());
+  const Image b = n.render(5), later = n.render(12);
+  ASSERT_TRUE(b.view().valid() && later.view().valid());
+  EXPECT_GT(max_diff(later, b.cview()), 0.3);
+}
+
+TEST(HairInbetweenNode, BadInputNamesTheKey) {
   {  // a lock in one key only
     auto s = hair_test::blown();
     s.push_back({{15, 60}, 0, 0, 40, 8});
@@ -168,13 +192,8 @@ TEST(HairInbetweenNode, BadInputNamesTheKey) {
 TEST(HairInbetweenCli, BadKeysExitNonZeroAndWriteNothing) {
   const fs::path dir = fs::path(CELFX_TEST_OUT) / "hair_inbetween_cli";
   fs::remove_all(dir);
-  fs::create_directories(dir / "one");
-  fs::copy_file(fs::path(CELFX_TEST_DATA) / "hair/keys.0001.exr", dir / "one/k.0001.exr");
+  fs::create_directories(dir);
   const std::string celfx = std::string(CELFX_BIN_DIR) + "/celfx --plugin-path " + CELFX_BUNDLE_DIR + " ";
-  const std::string one = celfx + (dir / "one/k.####.exr").string() +
-                          " --frames 1-5 --fx org.celfx.HairInbetween -o " + (dir / "one/out.####.exr").string() +
-                          " > " + (dir / "one.log").string() + " 2>&1";
-  EXPECT_NE(std::system(one.c_str()), 0);
   const std::string extra = celfx + std::string(CELFX_TEST_DATA) + "/hair/bad/extra.####.exr" +
                             " --frames 1-5 --fx org.celfx.HairInbetween -o " + (dir / "extra.####.exr").string() +
                             " > " + (dir / "extra.log").string() + " 2>&1";
@@ -193,7 +212,6 @@ TEST(HairInbetweenCli, BadKeysExitNonZeroAndWriteNothing) {
   for (int f = 1; f <= 5; ++f) {
     char name[32];
     std::snprintf(name, sizeof name, "%04d.exr", f);
-    EXPECT_FALSE(fs::exists(dir / ("one/out." + std::string(name))));
     EXPECT_FALSE(fs::exists(dir / ("extra." + std::string(name))));
     EXPECT_FALSE(fs::exists(dir / ("svg." + std::string(name))));
   }

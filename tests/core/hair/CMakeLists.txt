@@ -10,4 +10,5 @@ celfx_add_gtest(test_core_hair
     test_forcing.cpp
     test_render_scale.cpp
     test_interval_keys.cpp
+    test_free_motion.cpp
   LIBRARIES celfx_hair celfx_skeleton celfx_deform celfx_io)
