@@ -37,7 +37,6 @@ Status simulate_free_motion(IntervalResult& out, const std::vector<Vec2>& key, c
   Eigen::VectorXd q_key;
   if (Status s = linkage::chain_from_joints(chain, q_key, key, 0.0, params.sim.radius, params.sim.density); !s)
     return Status::bad_input("simulate_free_motion: the key: " + s.message());
-  const int n = chain.size();
   const double frame_time = 1.0 / params.fps;
   const Vec2 root = key.front();
 
@@ -80,13 +79,7 @@ Status simulate_free_motion(IntervalResult& out, const std::vector<Vec2>& key, c
   sim.set_controller([&](double, Eigen::VectorXd&, Eigen::VectorXd&, linkage::JointSprings& springs,
                          std::vector<char>&) { springs.k_target += holding; });
 
-  auto record = [&] {
-    out.joints.push_back(sim.joint_positions());
-    Eigen::VectorXd abs_angle(n);
-    double a = 0;
-    for (int i = 0; i < n; ++i) abs_angle(i) = a += sim.q()(i);
-    out.angles.push_back(abs_angle);
-  };
+  auto record = [&] { record_pose(out, sim); };
   record();
   const double steps_per_frame = frame_time / params.sim.step;
   for (int f = 1; f <= params.frames; ++f) {

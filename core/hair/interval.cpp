@@ -58,6 +58,15 @@ void set_forcing(linkage::SimulationParams& sp, const Forcing& f) {
   sp.wind.gust_amplitude = f.gust_amplitude;
 }
 
+void record_pose(IntervalResult& out, const linkage::LinkageSimulator& sim) {
+  out.joints.push_back(sim.joint_positions());
+  const Eigen::Index n = sim.q().size();
+  Eigen::VectorXd abs_angle(n);
+  double a = 0;
+  for (Eigen::Index i = 0; i < n; ++i) abs_angle(i) = a += sim.q()(i);
+  out.angles.push_back(abs_angle);
+}
+
 Forcing forcing_at(const std::vector<Forcing>& forcing, double frame_time, double t) {
   if (forcing.empty()) return Forcing{};
   const int last = int(forcing.size()) - 1;
@@ -175,13 +184,7 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
     add_convergence_torque(springs, cp, frequency, s, target, inertia, holding);
   });
 
-  auto record = [&] {
-    out.joints.push_back(sim.joint_positions());
-    Eigen::VectorXd abs_angle(n);
-    double a = 0;
-    for (int i = 0; i < n; ++i) abs_angle(i) = a += sim.q()(i);
-    out.angles.push_back(abs_angle);
-  };
+  auto record = [&] { record_pose(out, sim); };
   record();
   std::vector<double> lengths(static_cast<size_t>(n));
   for (int f = 1; f <= params.frames; ++f) {

@@ -104,6 +104,10 @@ struct IntervalResult {
   double final_position_error = 0;
 };
 
+/// Appends the simulator's pose now to `out`: its joint positions and
+/// absolute link angles (the sums of the joint angles).
+void record_pose(IntervalResult& out, const linkage::LinkageSimulator& sim);
+
 /// Simulates the interval. Fails on mismatched or degenerate keys (joint
 /// counts, coincident joints) or bad parameters (a head of another length
 /// than frames + 1).
