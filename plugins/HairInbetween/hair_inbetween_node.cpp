@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "core/effect/clip_frames.h"
+#include "core/hair/anchor_track.h"
 #include "core/hair/key_plan.h"
 #include "core/motion_clone/plan_cache.h"
 #include "core/motion_clone/track_set.h"
@@ -228,11 +229,20 @@ class HairInbetweenEffect final : public Effect {
 
   // The anchor's and the forcing's paths over the interval a..b
   // (sample_interval_paths; values_at interpolates within a frame when
-  // featureOversample asks for more than one a frame).
+  // featureOversample asks for more than one a frame). anchorTrack, when
+  // set, is the anchor (render-scaled here) and Auto Anchor is off.
   static void read_paths(const RenderContext& ctx, HairParams& p, double a, double b) {
+    AnchorTrack track;
+    const std::string file = ctx.params->string(kAnchorTrack);
+    if (!file.empty()) {
+      if (Status s = read_anchor_track(track, file); !s) fail(s);
+      p.auto_anchor = false;
+    }
     sample_interval_paths(p, a, b, [&](double t) {
       const ParamValues v = ctx.values_at(t);
-      return AnimatedValues{Vec2(v.real(kAnchor, 0), v.real(kAnchor, 1)), forcing_of(v)};
+      const Vec2 anchor = file.empty() ? Vec2(v.real(kAnchor, 0), v.real(kAnchor, 1))
+                                       : Vec2(anchor_track_at(track, t) * ctx.render_scale_x);
+      return AnimatedValues{anchor, forcing_of(v)};
     });
   }
 

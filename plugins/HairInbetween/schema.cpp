@@ -71,6 +71,11 @@ EffectDesc describe() {
                              "read at every simulated frame of the interval, and the roots follow it (moving "
                              "base). Its value at key A picks the roots (each lock's contour point nearest it); key B's are "
                              "the same places on B's locks."));
+  p.push_back(ParamDesc::file(kAnchorTrack, "Anchor Track", "").on_page(kPageKeys).not_animated()
+                  .with_hint("The head's path from a tracker instead of Anchor (and Auto Anchor): a text file of "
+                             "'frame x y' rows (full-resolution pixels as Anchor: origin bottom left, y up; "
+                             "blanks, tabs or commas between the numbers, '#' comments), linear between rows and "
+                             "held before the first and after the last."));
   p.push_back(ParamDesc::string(kLockRoots, "Lock Roots", "").on_page(kPageKeys).not_animated()
                   .with_hint("Roots given per lock, instead of the anchor: 'lock=x,y' entries separated by ';' "
                              "(pixels as Anchor: origin bottom left, y up), 'lock@frame=x,y' for one key only. A "

@@ -36,6 +36,7 @@ inline constexpr const char* kKeyFrames = "keyFrames";
 inline constexpr const char* kKeySVG = "keySVG";
 inline constexpr const char* kAutoAnchor = "autoAnchor";
 inline constexpr const char* kAnchor = "anchor";
+inline constexpr const char* kAnchorTrack = "anchorTrack";
 inline constexpr const char* kLockRoots = "lockRoots";
 inline constexpr const char* kContourExport = "contourExport";
 inline constexpr const char* kSimulationCache = "simulationCache";

@@ -11,4 +11,5 @@ celfx_add_gtest(test_core_hair
     test_render_scale.cpp
     test_interval_keys.cpp
     test_free_motion.cpp
+    test_anchor_track.cpp
   LIBRARIES celfx_hair celfx_skeleton celfx_deform celfx_io)
