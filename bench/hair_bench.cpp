@@ -15,7 +15,10 @@
 //       simulations, feature-frame selection, ARAP meshes, then every
 //       frame's hair and matte rendered) on 2 threads, in wall time, beside
 //       a named peer measured in the same run: writing the same frames'
-//       bytes (memcpy of a finished frame into each output, both layers).
+//       bytes (memcpy of a finished frame into each output, both layers);
+//   (f) issue 23's one-key target: one key's free motion (core/hair/
+//       key_plan.h) over 48 frames under a moving head, 30 locks x 20 links
+//       at 1920x1080, the method and peer of (e) (--one-key runs it alone).
 // Prints the median of several runs and the ratios the issue targets:
 // ABA <= 1 us per step at 20 links, dense / ABA >= 5 at 50 links, (e) < 2 s.
 // --smoke: every case once, one repetition, (e) on a 320x180 frame of 3
@@ -37,6 +40,7 @@
 #include "core/hair/interval.h"
 #include "core/linkage/linkage.h"
 #include "core/hair/interval_plan.h"
+#include "core/hair/key_plan.h"
 
 using namespace celfx;
 using Vec2 = Eigen::Vector2d;
@@ -157,7 +161,10 @@ struct NodeRun {
   size_t locks = 0, joints = 0;
 };
 
-NodeRun node_interval(const Image& a, const Image& b, int frames, int threads, int oversample) {
+// `b` null: one key (f), its free motion (core/hair/key_plan.h) under a
+// head that moves 200 px right over the first 12 frames and stops; the
+// last frame is then an in-between too.
+NodeRun node_interval(const Image& a, const Image* b, int frames, int threads, int oversample) {
   NodeRun run;
   hair::HairParams p;
   p.joint_count = 21;  // 20 links
@@ -168,9 +175,20 @@ NodeRun node_interval(const Image& a, const Image& b, int frames, int threads, i
   const Roi frame = a.bounds();
   std::vector<Image> hair(size_t(threads), Image(frame, 4)), matte(size_t(threads), Image(frame, 4));
   const double t0 = wall_s(), c0 = process_cpu_ns();
-  if (Status s = hair::build_interval_plan(plan, a.cview(), b.cview(), 1, 1 + frames, p, cache); !s) {
-    must(s, "build_interval_plan");
-    return run;
+  if (b) {
+    if (Status s = hair::build_interval_plan(plan, a.cview(), b->cview(), 1, 1 + frames, p, cache); !s) {
+      must(s, "build_interval_plan");
+      return run;
+    }
+  } else {
+    std::vector<hair::KeyLock> locks;
+    p.auto_anchor = false;
+    for (int f = 0; f <= frames + 1; ++f)
+      p.head_path.push_back(Vec2(frame.width() / 2.0 + 200.0 * std::min(1.0, f / 12.0), frame.height() - 40.0));
+    if (Status s = hair::split_locks(locks, a.cview(), 1); !s || !(s = hair::build_free_plan(plan, locks, 1, frames, p))) {
+      must(s, "build_free_plan");
+      return run;
+    }
   }
   const double t1 = wall_s();
   run.plan_cpu_s = (process_cpu_ns() - c0) * 1e-9;
@@ -184,8 +202,8 @@ NodeRun node_interval(const Image& a, const Image& b, int frames, int threads, i
     for (int f; (f = next++) <= frames;) {
       Image& h = hair[size_t(id)];
       Image& m = matte[size_t(id)];
-      if (f == 0 || f == frames) {  // at a key the node copies the key
-        std::memcpy(h.view().pixel(frame.x1, frame.y1), (f == 0 ? a : b).cview().pixel(frame.x1, frame.y1),
+      if (f == 0 || (b && f == frames)) {  // at a key the node copies the key
+        std::memcpy(h.view().pixel(frame.x1, frame.y1), (f == 0 ? a : *b).cview().pixel(frame.x1, frame.y1),
                     size_t(frame.npixels()) * 4 * sizeof(float));
       } else {
         must(hair::render_interval_frame(plan, f, h.view()), "render_interval_frame");
@@ -208,7 +226,7 @@ NodeRun node_interval(const Image& a, const Image& b, int frames, int threads, i
     for (int f; (f = next++) <= frames;) {
       std::memcpy(hair[size_t(id)].view().pixel(frame.x1, frame.y1), a.cview().pixel(frame.x1, frame.y1),
                   size_t(frame.npixels()) * 4 * sizeof(float));
-      std::memcpy(matte[size_t(id)].view().pixel(frame.x1, frame.y1), b.cview().pixel(frame.x1, frame.y1),
+      std::memcpy(matte[size_t(id)].view().pixel(frame.x1, frame.y1), a.cview().pixel(frame.x1, frame.y1),
                   size_t(frame.npixels()) * 4 * sizeof(float));
       g_sink = g_sink + hair[size_t(id)].cview().pixel(frame.x1, frame.y1)[0];
     }
@@ -235,7 +253,7 @@ bool node_bench(int runs) {
   const Image ka = strand_key(w, h, locks, len, 0.05, -0.1), kb = strand_key(w, h, locks, len - 10, 0.5, 0.2);
   for (int k : {1, 2}) {
     std::vector<NodeRun> rs;
-    for (int r = 0; r < runs; ++r) rs.push_back(node_interval(ka, kb, frames, 2, k));
+    for (int r = 0; r < runs; ++r) rs.push_back(node_interval(ka, &kb, frames, 2, k));
     std::sort(rs.begin(), rs.end(), [](const NodeRun& x, const NodeRun& y) { return x.plan_s + x.frames_s < y.plan_s + y.frames_s; });
     const NodeRun& m = rs[rs.size() / 2];
     const double total = m.plan_s + m.frames_s;
@@ -252,8 +270,31 @@ bool node_bench(int runs) {
   return met;
 }
 
+// (f) issue 23's one-key target: one key, 48 frames of its free motion
+// under a moving head, 30 locks x 20 links at 1920x1080, < 2 s on 2 threads
+// (the method of (e); the same peer).
+bool one_key_bench(int runs) {
+  const int w = g_smoke ? 320 : 1920, h = g_smoke ? 180 : 1080, locks = g_smoke ? 3 : 30, frames = g_smoke ? 4 : 48;
+  std::printf("(f) one key, free motion: %d locks x 20 links, %d frames, %dx%d, 2 threads (wall time, median of %d)\n",
+              locks, frames, w, h, runs);
+  const Image ka = strand_key(w, h, locks, g_smoke ? 90 : 300, 0.05, -0.1);
+  std::vector<NodeRun> rs;
+  for (int r = 0; r < runs; ++r) rs.push_back(node_interval(ka, nullptr, frames, 2, 1));
+  std::sort(rs.begin(), rs.end(), [](const NodeRun& x, const NodeRun& y) { return x.plan_s + x.frames_s < y.plan_s + y.frames_s; });
+  const NodeRun& m = rs[rs.size() / 2];
+  const double total = m.plan_s + m.frames_s;
+  std::printf("    %zu locks x %zu links; wall: plan (locks, skeletons, simulations, meshes) %.3f s + %d frames x 2 "
+              "layers %.3f s = %.3f s (target < 2 s: %s)\n"
+              "    CPU:  plan %.3f s, frames %.3f s (%.3f s on the busier thread)\n"
+              "    peer: memcpy of the same frames x 2 layers on the same threads %.4f s wall; ratio %.1fx\n",
+              m.locks, m.joints ? m.joints - 1 : 0, m.plan_s, frames + 1, m.frames_s, total, total < 2 ? "met" : "MISSED",
+              m.plan_cpu_s, m.frames_cpu_s, m.frames_cpu_max_s, m.peer_s, total / std::max(1e-9, m.peer_s));
+  return total < 2;
+}
+
 int main(int argc, char** argv) {
   if (argc > 1 && std::strcmp(argv[1], "--node") == 0) return node_bench(argc > 2 ? std::atoi(argv[2]) : 3) ? 0 : 1;
+  if (argc > 1 && std::strcmp(argv[1], "--one-key") == 0) return one_key_bench(argc > 2 ? std::atoi(argv[2]) : 3) ? 0 : 1;
   g_smoke = argc > 1 && std::strcmp(argv[1], "--smoke") == 0;
   std::printf("HairInbetween core benchmark (median of 7 runs, thread CPU time)\n\n");
   std::printf("(a) forward dynamics per step: kinematics (shared), ABA alone, kinematics + ABA,\n");
@@ -351,10 +392,13 @@ int main(int argc, char** argv) {
 
   std::printf("\n");
   const bool node_met = node_bench(g_smoke ? 1 : 3);
+  std::printf("\n");
+  const bool one_key_met = one_key_bench(g_smoke ? 1 : 3);
   std::printf("\nTargets: kinematics + ABA at 20 links %.0f ns (<= 1000: %s); dense/ABA at 50 links %.1f (>= 5: %s)\n",
               aba20,
               aba20 <= 1000 ? "met" : "MISSED", ratio50, ratio50 >= 5 ? "met" : "MISSED");
   std::printf("         node interval (e) at featureOversample 1 < 2 s: %s\n", node_met ? "met" : "MISSED");
+  std::printf("         one key (f), 48 frames < 2 s: %s\n", one_key_met ? "met" : "MISSED");
   if (g_failures) std::printf("FAIL: %d timed call(s) failed\n", g_failures.load());
   return g_failures ? 1 : 0;
 }

@@ -2,6 +2,7 @@
 #include "core/algo/parallel.h"
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -42,6 +43,23 @@ void parallel_for(int begin, int end, int nthreads, const std::function<void(int
   run(begin, begin + int(int64_t(n) / nt));
   for (auto& th : threads) th.join();
   if (first_error) std::rethrow_exception(first_error);
+}
+
+Status parallel_for_each(int n, int nthreads, const std::function<Status(int)>& item) {
+  std::vector<Status> status(size_t(std::max(0, n)), Status::ok());
+  std::atomic<int> first_failed{n};
+  parallel_for(0, n, nthreads, [&](int i0, int i1) {
+    for (int i = i0; i < i1 && i < first_failed; ++i) {
+      status[size_t(i)] = item(i);
+      if (status[size_t(i)]) continue;
+      int f = first_failed;
+      while (i < f && !first_failed.compare_exchange_weak(f, i)) {
+      }
+    }
+  });
+  for (const Status& s : status)
+    if (!s) return s;
+  return Status::ok();
 }
 
 }  // namespace celfx

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <string>
 
@@ -117,7 +116,6 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
   // Each lock on its own (skeletons, mesh, ARAP factorisation, simulation):
   // on up to params.threads threads, the same result on any count.
   std::vector<std::unique_ptr<IntervalPlan::Lock>> built(la.size());
-  std::vector<Status> status(la.size(), Status::ok());
   auto build_lock = [&](size_t i) -> Status {
     const size_t j = size_t(b_of_a[i]);
     if (Status s = check_lock_interior(la[i], lock_name(la[i], i, frame_a)); !s) return s;
@@ -193,21 +191,11 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     built[i] = std::move(lock);
     return Status::ok();
   };
-  // Locks after a failed one are skipped; every lock before it runs, so the
-  // failure reported is the first in stacking order on any thread count.
-  std::atomic<size_t> first_failed{la.size()};
-  parallel_for(0, int(la.size()), std::max(1, params.threads), [&](int i0, int i1) {
-    for (size_t i = size_t(i0); i < size_t(i1) && i < first_failed; ++i) {
-      status[i] = build_lock(i);
-      if (status[i]) continue;
-      size_t f = first_failed;
-      while (i < f && !first_failed.compare_exchange_weak(f, i)) {
-      }
-    }
-  });
-  // The first failing lock in stacking order (locks after it may not have run).
-  for (size_t i = 0; i < la.size(); ++i)
-    if (!status[i]) return status[i];
+  // The first failing lock in stacking order, on any thread count.
+  if (Status s = parallel_for_each(int(la.size()), std::max(1, params.threads),
+                                   [&](int i) { return build_lock(size_t(i)); });
+      !s)
+    return s;
   for (size_t i = 0; i < la.size(); ++i) {
     if (!built[i]) return Status::error("lock " + std::to_string(i + 1) + " was not built");
     plan.locks.push_back(std::move(built[i]));

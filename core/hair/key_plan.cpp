@@ -6,6 +6,7 @@
 #include <optional>
 #include <utility>
 
+#include "core/algo/parallel.h"
 #include "core/hair/free_motion.h"
 #include "core/skeleton/skeleton.h"
 
@@ -30,7 +31,10 @@ Status build_key_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double key
     for (size_t i = 0; i < locks.size(); ++i) ids.push_back(lock_id(i));
     if (Status st = check_lock_roots(params.roots, ids, "key frame " + frame_name(key_frame)); !st) return st;
   }
-  for (size_t i = 0; i < locks.size(); ++i) {
+  // Each lock on its own (skeleton, motion, mesh) on up to params.threads
+  // threads; the first failing lock in stacking order on any count.
+  std::vector<std::unique_ptr<IntervalPlan::Lock>> built(locks.size());
+  auto build_lock = [&](size_t i) -> Status {
     const KeyLock& key = locks[i];
     const std::string name = lock_name(key, i, key_frame);
     if (Status st = check_lock_interior(key, name); !st) return st;
@@ -57,12 +61,17 @@ Status build_key_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double key
     for (const Vec2& q : moved->joints.back()) lock->key_b_joints.push_back(q * scale);
     lock->motion = moved;
     lock->key = std::make_shared<const KeyLock>(std::move(locks[i]));
-    plan.locks.push_back(std::move(lock));
-  }
+    built[i] = std::move(lock);
+    return Status::ok();
+  };
+  const int threads = std::max(1, params.threads);
+  if (Status st = parallel_for_each(int(locks.size()), threads, [&](int i) { return build_lock(size_t(i)); }); !st)
+    return st;
+  for (auto& lock : built) plan.locks.push_back(std::move(lock));
   // The last frame's outlines are the deformed ones (there is no key B).
-  for (size_t l = 0; l < plan.locks.size(); ++l)
-    if (Status st = deformed_contour(plan.locks[l]->key_b_contour, plan, l, plan.frames); !st) return st;
-  return Status::ok();
+  return parallel_for_each(int(plan.locks.size()), threads, [&](int l) {
+    return deformed_contour(plan.locks[size_t(l)]->key_b_contour, plan, size_t(l), plan.frames);
+  });
 }
 
 Status build_free_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double key_frame, int frames,

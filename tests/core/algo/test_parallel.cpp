@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/algo/parallel.h"
@@ -25,4 +26,21 @@ TEST(ParallelFor, RethrowsBodyException) {
                }),
                std::runtime_error);
   parallel_for(5, 5, 4, [](int, int) { FAIL() << "empty range runs nothing"; });
+}
+
+TEST(ParallelForEach, ReportsTheFirstFailureInIndexOrderOnAnyThreadCount) {
+  // Items 7 and 23 fail; 7 is reported whatever the split, and every item
+  // before it ran.
+  for (int threads : {1, 2, 3, 8}) {
+    std::vector<std::atomic<int>> ran(40);
+    const Status s = parallel_for_each(40, threads, [&](int i) {
+      ran[size_t(i)] = 1;
+      return i == 7 || i == 23 ? Status::bad_input("item " + std::to_string(i)) : Status::ok();
+    });
+    ASSERT_FALSE(s) << threads;
+    EXPECT_EQ(s.message(), "item 7") << threads;
+    for (int i = 0; i <= 7; ++i) EXPECT_EQ(ran[size_t(i)], 1) << threads << " " << i;
+  }
+  EXPECT_TRUE(parallel_for_each(0, 2, [](int) { return Status::bad_input("never"); }));
+  EXPECT_TRUE(parallel_for_each(5, 2, [](int) { return Status::ok(); }));
 }
