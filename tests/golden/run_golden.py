@@ -272,6 +272,12 @@ def json_value(text):
         return text
 
 
+def string_params(args, plugin):
+    """The names of the plugin's String parameters, from `celfx info`."""
+    info = subprocess.run([args.celfx, "info", plugin], env=celfx_env(args), capture_output=True, text=True).stdout
+    return set(re.findall(r"^  (\S+)\s+String\s", info, re.M))
+
+
 def node_layers(args, plugin):
     """(layer name, its channels, outputLayer label) of every output layer, from `celfx info`."""
     info = subprocess.run([args.celfx, "info", plugin], env=celfx_env(args), capture_output=True, text=True).stdout
@@ -439,9 +445,11 @@ def run_in_natron(args, case):
         return 1
 
     params = {}
+    strings = string_params(args, job["plugin"])
     for p in job["params"]:
         k, v = p.split("=", 1)
-        params[k] = json_value(v)
+        # A String parameter keeps its text ("keyFrames=1" is not the number 1).
+        params[k] = v if k in strings else json_value(v)
     labels = clip_labels(args, job["plugin"])
     thresholds = dict(DEFAULT_THRESHOLDS, **case.get("thresholds", {}))
     ok = True
