@@ -160,6 +160,9 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
   for (const linkage::Impulse& im : params.impulses)
     if (Status s = sim.add_impulse(im); !s) return s;
 
+  linkage::WindParams calm = params.sim.wind;
+  calm.speed = 0;
+  calm.gust_amplitude = 0;
   std::vector<char> arrived(size_t(n), 0);
   out.arrival.assign(size_t(n), 1.0);
   Eigen::VectorXd inertia = outboard_inertia(sim.chain());
@@ -182,6 +185,12 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
     }
     const Eigen::VectorXd holding = holding_torque(sim.chain(), target, gravity, wind, t);
     add_convergence_torque(springs, cp, frequency, s, target, inertia, holding);
+    // The springs' rest pose held against gravity while the convergence
+    // gain g(s) has not taken over, so key A is the rest state (a lock
+    // drawn at 45 degrees does not droop): (1 - g(s)) times the torque that
+    // holds the rest angles still under gravity alone (wind moves the lock).
+    const double g = convergence_gain_fraction(cp, s);
+    if (g < 1) springs.k_target += (1 - g) * holding_torque(sim.chain(), sim.q_rest(), gravity, calm, t);
   });
 
   auto record = [&] { record_pose(out, sim); };

@@ -6,7 +6,10 @@
 // convergence torque towards B's angles (convergence.h); link lengths and
 // the springs' rest angles go linearly from A's to B's (the thesis
 // interpolates the lengths; moving the rest angles with them keeps eq.
-// 3-16's springs from pulling the lock back to A at the end). The root
+// 3-16's springs from pulling the lock back to A at the end). The rest pose
+// is held against gravity (the torque that keeps it still, weighted by
+// 1 - g(s) as the convergence gain g takes over), so that key A is the rest
+// state: a lock drawn at 45 degrees does not droop at once. The root
 // follows a quintic ease from A's root to B's (still at both keys).
 //
 // Frame f of `frames` lies at time f / fps; the simulation's fixed step h

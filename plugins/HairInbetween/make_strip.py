@@ -32,7 +32,7 @@ def line(img, p, q, col):
 for f in shown:
     b = oiio.ImageBuf(f"{out_dir}/golden/HairInbetween/raster_keys/out.{f:04d}.exr")
     names = b.spec().channelnames
-    px = b.get_pixels(oiio.FLOAT)
+    px = b.get_pixels(oiio.FLOAT, b.roi_full)  # the display window (the data window is the ink)
     rgba = px[:, :, [names.index("hair." + c) for c in "RGBA"]]
     img = rgba[:, :, :3] + (1 - rgba[:, :, 3:4]) * np.array([0.93, 0.93, 0.9])
     for lock in frames["locks"]:

@@ -162,3 +162,21 @@ TEST(Interval, RejectsBadKeys) {
   p.frames = 0;
   EXPECT_EQ(simulate_interval(r, keys, p).code(), StatusCode::BadParam);
 }
+
+TEST(Interval, ALockDrawnAt45DegreesStaysPutBetweenTheSameKeys) {
+  // Key A is the rest state under gravity (issue 23 part 2): with the
+  // springs alone a lock drawn at 45 degrees droops at once and is pulled
+  // back late by the convergence torque; with key A's pose held against
+  // gravity, two identical keys and a still head give a still lock.
+  LockKeys k;
+  for (int i = 0; i <= 7; ++i) k.key_a.push_back(Vec2(10.0 * i, -10.0 * i) / std::sqrt(2.0));
+  k.key_b = k.key_a;
+  IntervalParams p;
+  p.frames = 12;
+  IntervalResult r;
+  ASSERT_TRUE(simulate_interval(r, k, p));
+  double worst = 0;
+  for (const auto& pose : r.joints)
+    for (size_t j = 0; j < pose.size(); ++j) worst = std::max(worst, (pose[j] - k.key_a[j]).norm());
+  EXPECT_LT(worst, 1e-3);
+}
