@@ -165,12 +165,14 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     for (const Vec2& p : lock->key_a_joints) keys.key_a.push_back(p / scale);
     for (const Vec2& p : lock->key_b_joints) keys.key_b.push_back(p / scale);
     hair::IntervalParams ip = params.interval;
+    // featureOversample k: the same interval at k times the frame rate.
     const int k = std::max(1, params.feature_oversample);
     ip.frames = plan.frames * k;
+    ip.fps = params.interval.fps * k;
     ip.head.clear();
     if (path)
       for (const Vec2& h : params.head_path) ip.head.push_back(h / scale);
-    if (Status s = lock_impulses(ip.impulses, params.impulses, int(keys.key_a.size()) - 1, ip.fps,
+    if (Status s = lock_impulses(ip.impulses, params.impulses, int(keys.key_a.size()) - 1, params.interval.fps,
                                  lock_name(la[i], i, frame_a));
         !s)
       return s;

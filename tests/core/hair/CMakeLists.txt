@@ -12,4 +12,5 @@ celfx_add_gtest(test_core_hair
     test_interval_keys.cpp
     test_free_motion.cpp
     test_anchor_track.cpp
+    test_oversample.cpp
   LIBRARIES celfx_hair celfx_skeleton celfx_deform celfx_io)
