@@ -242,6 +242,14 @@ NodeRun node_interval(const Image& a, const Image* b, int frames, int threads, i
   return run;
 }
 
+// The run of median wall time (plan + frames) of `runs` runs.
+NodeRun median_run(int runs, const std::function<NodeRun()>& run) {
+  std::vector<NodeRun> rs;
+  for (int r = 0; r < runs; ++r) rs.push_back(run());
+  std::sort(rs.begin(), rs.end(), [](const NodeRun& x, const NodeRun& y) { return x.plan_s + x.frames_s < y.plan_s + y.frames_s; });
+  return rs[rs.size() / 2];
+}
+
 }  // namespace
 
 bool node_bench(int runs) {
@@ -252,10 +260,7 @@ bool node_bench(int runs) {
   const double len = g_smoke ? 90 : 300;
   const Image ka = strand_key(w, h, locks, len, 0.05, -0.1), kb = strand_key(w, h, locks, len - 10, 0.5, 0.2);
   for (int k : {1, 2}) {
-    std::vector<NodeRun> rs;
-    for (int r = 0; r < runs; ++r) rs.push_back(node_interval(ka, &kb, frames, 2, k));
-    std::sort(rs.begin(), rs.end(), [](const NodeRun& x, const NodeRun& y) { return x.plan_s + x.frames_s < y.plan_s + y.frames_s; });
-    const NodeRun& m = rs[rs.size() / 2];
+    const NodeRun m = median_run(runs, [&] { return node_interval(ka, &kb, frames, 2, k); });
     const double total = m.plan_s + m.frames_s;
     std::printf("  featureOversample %d: %zu locks x %zu links\n"
                 "    wall: plan (locks, skeletons, simulations, selection, meshes) %.3f s + 25 frames x 2 layers "
@@ -278,10 +283,7 @@ bool one_key_bench(int runs) {
   std::printf("(f) one key, free motion: %d locks x 20 links, %d frames, %dx%d, 2 threads (wall time, median of %d)\n",
               locks, frames, w, h, runs);
   const Image ka = strand_key(w, h, locks, g_smoke ? 90 : 300, 0.05, -0.1);
-  std::vector<NodeRun> rs;
-  for (int r = 0; r < runs; ++r) rs.push_back(node_interval(ka, nullptr, frames, 2, 1));
-  std::sort(rs.begin(), rs.end(), [](const NodeRun& x, const NodeRun& y) { return x.plan_s + x.frames_s < y.plan_s + y.frames_s; });
-  const NodeRun& m = rs[rs.size() / 2];
+  const NodeRun m = median_run(runs, [&] { return node_interval(ka, nullptr, frames, 2, 1); });
   const double total = m.plan_s + m.frames_s;
   std::printf("    %zu locks x %zu links; wall: plan (locks, skeletons, simulations, meshes) %.3f s + %d frames x 2 "
               "layers %.3f s = %.3f s (target < 2 s: %s)\n"
