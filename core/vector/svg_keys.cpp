@@ -158,14 +158,15 @@ Status svg_interval(SvgInterval& out, const std::string& spec, double t, const R
   std::vector<std::pair<double, std::string>> svgs;
   if (Status s = parse_key_svg(svgs, spec); !s) return s;
   const Status no_frame = Status::bad_input("keySVG: Keys sets the frame's format: connect an image there");
-  if (first_only && !svgs.empty()) {
+  if (svgs.empty()) return Status::bad_input("keySVG: no key (frame " + hair::frame_name(t) + ")");
+  // parse_key_svg orders them by frame.
+  if (first_only || svgs.size() == 1 || t > svgs.back().first) {
     if (frame.empty()) return no_frame;
-    out.a = out.b = svgs.front().first;  // parse_key_svg orders them by frame
-    return rasterise_svg_locks(out.la, svgs.front().second, frame, out.a);
+    const auto& key = first_only ? svgs.front() : svgs.back();
+    out.a = out.b = key.first;
+    out.one_key = true;
+    return rasterise_svg_locks(out.la, key.second, frame, out.a);
   }
-  if (svgs.size() < 2)
-    return Status::bad_input("keySVG: one key only (frame " + hair::frame_name(svgs.empty() ? t : svgs[0].first) +
-                             "): in-betweens need a key on each side");
   std::vector<double> keys;
   for (const auto& k : svgs) keys.push_back(k.first);
   std::tie(out.a, out.b) = hair::interval_around(keys, t);

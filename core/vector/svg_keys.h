@@ -35,14 +35,16 @@ Status rasterise_svg_locks(std::vector<KeyLock>& locks, const std::string& path,
 
 /// The keys a render at time t draws from keySVG `spec`: the locks of the
 /// interval holding t (hair::interval_around), rasterised over `frame` and
-/// matched by name; or, with `first_only` (Clone motion), the first key's
-/// locks alone (b == a; lb and b_of_a empty). Fails as parse_key_svg and
-/// rasterise_svg_locks do, on fewer than two keys (one with `first_only`)
-/// naming the key, and on an empty `frame` (Keys sets the format).
+/// matched by name; or one key's locks alone (`one_key` set, b == a, lb and
+/// b_of_a empty): with `first_only` (Clone motion) the first key's, and with
+/// one key or a time past the last key the last key's (the free motion).
+/// Fails as parse_key_svg and rasterise_svg_locks do, on no key, and on an
+/// empty `frame` (Keys sets the format).
 struct SvgInterval {
   double a = 0, b = 0;
   std::vector<KeyLock> la, lb;
   std::vector<int> b_of_a;  ///< lb's index of each lock of la
+  bool one_key = false;
 };
 Status svg_interval(SvgInterval& out, const std::string& spec, double t, const Roi& frame, bool first_only);
 

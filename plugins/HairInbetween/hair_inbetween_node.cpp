@@ -266,8 +266,8 @@ class HairInbetweenEffect final : public Effect {
     const Roi frame = ctx.inputs->region_of_definition(kSource, ctx.time);
     SvgInterval keys;
     if (Status s = svg_interval(keys, params.key_svg, ctx.time, frame, clone); !s) fail(s);
-    if (clone)
-      return render_one_key(ctx, layer, dst, params, true, OneKey{std::move(keys.la), "svg", frame, keys.a, nullptr});
+    if (keys.one_key)  // Clone motion, or one key or past the last: the free motion
+      return render_one_key(ctx, layer, dst, params, clone, OneKey{std::move(keys.la), "svg", frame, keys.a, nullptr});
     if (interval) *interval = {keys.a, keys.b};
     read_paths(ctx, params, keys.a, keys.b);
     if (ctx.aborted()) return;
