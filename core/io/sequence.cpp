@@ -160,7 +160,7 @@ Status parse_frame_range(std::vector<int>& dst, const std::string& text) {
       if (last < first)
         return fail("end frame " + std::to_string(last) + " is before start frame " + std::to_string(first));
     }
-    if ((int64_t(last) - first) / step + frames.size() > 10000000) return fail("more than 10 million frames");
+    if ((int64_t(last) - first) / step + 1 + int64_t(frames.size()) > 10000000) return fail("more than 10 million frames");
     for (int64_t f = first; f <= last; f += step) frames.push_back(int(f));
     if (pos == s.size()) break;
     if (s[pos] != ',') return fail("unexpected " + in_quotes(s.substr(pos)));

@@ -116,5 +116,20 @@ TEST(Sequence, BadFrameRanges) {
   EXPECT_EQ(f, std::vector<int>{99});
 }
 
+TEST(Sequence, TenMillionFramesAtMost) {
+  // The limit counts the item's own frames: 0-9999999 is 10,000,000 frames,
+  // 0-10000000 one more (fuzz_frame_pattern found 10,000,001 accepted).
+  std::vector<int> f;
+  EXPECT_TRUE(parse_frame_range(f, "0-9999999"));
+  EXPECT_EQ(f.size(), 10000000u);
+  f = {99};
+  for (const char* bad : {"0-10000000", "020477745-30477745", "1,0-9999999"}) {
+    const Status s = parse_frame_range(f, bad);
+    EXPECT_FALSE(s) << bad;
+    EXPECT_NE(s.message().find("more than 10 million frames"), std::string::npos) << s.message();
+  }
+  EXPECT_EQ(f, std::vector<int>{99});
+}
+
 }  // namespace
 }  // namespace celfx
