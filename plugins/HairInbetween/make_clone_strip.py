@@ -11,7 +11,8 @@ import os
 import sys
 
 import numpy as np
-import OpenImageIO as oiio
+
+from strip import over_background, rgba, write_png
 
 out_dir = sys.argv[1] if len(sys.argv) > 1 else "build/test_output"
 case_out = os.path.join(out_dir, "golden/HairInbetween/clone_motion")
@@ -19,31 +20,13 @@ here = os.path.dirname(os.path.abspath(__file__))
 reference = os.path.join(here, "../../tests/data/hair/reference")
 BACKGROUND = 0.92
 
-
-def rgba(path, layer):
-    """The layer's premultiplied RGBA over the file's display window."""
-    buf = oiio.ImageBuf(path)
-    names = list(buf.spec().channelnames)
-    idx = [names.index(layer + c) for c in "RGBA"]
-    return buf.get_pixels(oiio.FLOAT, buf.roi_full)[..., idx]
-
-
-def over_background(a):
-    return a[..., :3] + (1 - a[..., 3:4]) * BACKGROUND
-
-
 rows = []
 for pattern, layer in ((os.path.join(reference, "ref.%04d.exr"), ""), (os.path.join(case_out, "out.%04d.exr"), "hair.")):
     tiles = []
     for f in range(1, 25, 2):
-        tile = over_background(rgba(pattern % f, layer))
+        tile = over_background(rgba(pattern % f, layer), BACKGROUND)
         tile[:, -1] = 0.75  # a thin grey rule between frames
         tiles.append(tile)
     rows.append(np.concatenate(tiles, axis=1))
-strip = np.ascontiguousarray(np.concatenate(rows, axis=0), dtype=np.float32)
 dst = os.path.join(here, "../../docs/images/hair_clone_strip.png")
-out = oiio.ImageBuf(oiio.ImageSpec(strip.shape[1], strip.shape[0], 3, oiio.UINT8))
-out.set_pixels(oiio.ROI(), strip)
-if not out.write(dst):
-    sys.exit("cannot write " + dst + ": " + out.geterror())
-print("wrote", os.path.normpath(dst))
+write_png(np.concatenate(rows, axis=0), os.path.normpath(dst))

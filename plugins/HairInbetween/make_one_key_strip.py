@@ -10,7 +10,8 @@
 import sys
 
 import numpy as np
-import OpenImageIO as oiio
+
+from strip import over_background, rgba, write_png
 
 out_dir = sys.argv[1] if len(sys.argv) > 1 else "build/test_output"
 shown = [1, 5, 9, 13, 17, 21, 27, 48]
@@ -22,11 +23,8 @@ def head_x(f):  # the case's keyed anchor: 82 -> 112 px over frames 1-13
 
 tiles = []
 for f in shown:
-    b = oiio.ImageBuf(f"{out_dir}/golden/HairInbetween/one_key_moving_head/out.{f:04d}.exr")
-    names = b.spec().channelnames
-    px = b.get_pixels(oiio.FLOAT, b.roi_full)  # the display window (the data window is the ink)
-    rgba = px[:, :, [names.index("hair." + c) for c in "RGBA"]]
-    img = rgba[:, :, :3] + (1 - rgba[:, :, 3:4]) * np.array([0.93, 0.93, 0.9])
+    img = over_background(rgba(f"{out_dir}/golden/HairInbetween/one_key_moving_head/out.{f:04d}.exr", "hair."),
+                          (0.93, 0.93, 0.9))
     h = img.shape[0]
     r = h - 140  # the anchor's y (140 px, y up)
     img[r, int(head_x(1)):int(head_x(f)) + 1] = (0.6, 0.6, 0.6)
@@ -34,8 +32,4 @@ for f in shown:
     img[max(r - 2, 0):r + 3, c - 2:c + 3] = (0.9, 0.1, 0.1)
     img[:, -1] = 0.5
     tiles.append(img)
-strip = np.clip(np.concatenate(tiles, axis=1), 0, 1).astype(np.float32)
-o = oiio.ImageBuf(np.ascontiguousarray(strip))
-o.set_write_format(oiio.UINT8)
-o.write("docs/images/hair_one_key_strip.png")
-print("wrote docs/images/hair_one_key_strip.png", strip.shape)
+write_png(np.concatenate(tiles, axis=1), "docs/images/hair_one_key_strip.png")

@@ -11,7 +11,8 @@ import json
 import sys
 
 import numpy as np
-import OpenImageIO as oiio
+
+from strip import over_background, rgba, write_png
 
 out_dir = sys.argv[1] if len(sys.argv) > 1 else "build/test_output"
 frames = json.load(open(f"{out_dir}/hair_inbetween_frames.json"))
@@ -30,11 +31,7 @@ def line(img, p, q, col):
 
 
 for f in shown:
-    b = oiio.ImageBuf(f"{out_dir}/golden/HairInbetween/raster_keys/out.{f:04d}.exr")
-    names = b.spec().channelnames
-    px = b.get_pixels(oiio.FLOAT, b.roi_full)  # the display window (the data window is the ink)
-    rgba = px[:, :, [names.index("hair." + c) for c in "RGBA"]]
-    img = rgba[:, :, :3] + (1 - rgba[:, :, 3:4]) * np.array([0.93, 0.93, 0.9])
+    img = over_background(rgba(f"{out_dir}/golden/HairInbetween/raster_keys/out.{f:04d}.exr", "hair."), (0.93, 0.93, 0.9))
     for lock in frames["locks"]:
         fr = lock["frames"][f - 1]
         c = fr["contour"]
@@ -48,8 +45,4 @@ for f in shown:
             img[max(r - 1, 0):r + 2, max(cc - 1, 0):cc + 2] = (0.9, 0.1, 0.1)
     img[:, -1] = 0.5
     tiles.append(img)
-strip = np.clip(np.concatenate(tiles, axis=1), 0, 1).astype(np.float32)
-o = oiio.ImageBuf(np.ascontiguousarray(strip))
-o.set_write_format(oiio.UINT8)
-o.write("docs/images/hair_strip.png")
-print("wrote docs/images/hair_strip.png", strip.shape)
+write_png(np.concatenate(tiles, axis=1), "docs/images/hair_strip.png")
