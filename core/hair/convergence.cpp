@@ -68,4 +68,16 @@ void add_convergence_torque(linkage::JointSprings& springs, const ConvergencePar
   }
 }
 
+void add_convergence_torque(linkage::JointSprings& springs, const ConvergenceParams& p, double frequency,
+                            const Eigen::VectorXd& g, const Eigen::VectorXd& target, const Eigen::VectorXd& inertia,
+                            const Eigen::VectorXd& holding) {
+  const double w2 = (kTwoPi * frequency) * (kTwoPi * frequency);
+  for (Eigen::Index i = 0; i < target.size(); ++i) {
+    if (!(g(i) > 0)) continue;
+    if (holding.size()) springs.k_target(i) += g(i) * holding(i);
+    const double k = g(i) * w2 * inertia(i);
+    springs.add(int(i), k, target(i), 2.0 * p.damping_ratio * std::sqrt(k * inertia(i)));
+  }
+}
+
 }  // namespace celfx::hair

@@ -44,7 +44,21 @@ namespace celfx::hair {
 
 using Vec2 = Eigen::Vector2d;
 
+/// When eq. 3-19's torque acts. Blend (the default): from the first step,
+/// with g(s) = s^p, and the springs' rest angles going from A's to B's over
+/// the interval, a damped interpolation. Late (the thesis' "when the
+/// position of the joint is close to the position at the target state"):
+/// the lock moves on its own from key A (its springs' rest pose A's), and
+/// each joint's torque switches on when the joint comes within
+/// late_distance px of where key B's pose hanging from the current root puts
+/// it, or at the latest at s = late_start; from its switch-on s_i its gain
+/// rises as ((s - s_i) / (1 - s_i))^p and its rest angle goes to B's with it.
+enum class ConvergenceSchedule { Blend, Late };
+
 struct ConvergenceParams {
+  ConvergenceSchedule schedule = ConvergenceSchedule::Blend;
+  double late_distance = 8.0;   ///< px (Late)
+  double late_start = 0.6;      ///< s at which every joint has switched on (Late)
   double cycles = 8.0;          ///< f_c T, full-gain cycles per interval
   double min_frequency = 10.0;  ///< f_c's floor, Hz
   double gain_exponent = 2;  ///< p of g(s) = s^p
@@ -74,6 +88,12 @@ Eigen::VectorXd holding_torque(const linkage::SerialChain& chain, const Eigen::V
 /// its damper, plus g(s) `holding` (empty for none), as above.
 void add_convergence_torque(linkage::JointSprings& springs, const ConvergenceParams& p, double frequency, double s,
                             const Eigen::VectorXd& target, const Eigen::VectorXd& inertia,
+                            const Eigen::VectorXd& holding);
+
+/// The same with a gain fraction per joint (`g`, each in [0, 1]: the Late
+/// schedule's), g_i in place of g(s) for joint i.
+void add_convergence_torque(linkage::JointSprings& springs, const ConvergenceParams& p, double frequency,
+                            const Eigen::VectorXd& g, const Eigen::VectorXd& target, const Eigen::VectorXd& inertia,
                             const Eigen::VectorXd& holding);
 
 }  // namespace celfx::hair

@@ -168,12 +168,28 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
   Eigen::VectorXd inertia = outboard_inertia(sim.chain());
   const ConvergenceParams& cp = params.convergence;
   const double frequency = convergence_frequency(cp, span);
+  // The Late schedule: each joint's switch-on fraction s_i (-1: not yet)
+  // and its gain fraction now (convergence.h).
+  const bool late = cp.schedule == ConvergenceSchedule::Late;
+  std::vector<double> switched(size_t(n), -1.0);
+  Eigen::VectorXd late_gain = Eigen::VectorXd::Zero(n);
+  auto switch_on = [&](double s) {
+    const std::vector<Vec2> now = sim.joint_positions();
+    const std::vector<Vec2> at_b = linkage::joint_positions(sim.chain(), sim.base_at(sim.time()), target);
+    for (int i = 0; i < n; ++i) {
+      double& si = switched[size_t(i)];
+      // Joint i turns link i: where its outboard end is against B's.
+      if (si < 0 && (s >= cp.late_start || (now[size_t(i) + 1] - at_b[size_t(i) + 1]).norm() < cp.late_distance))
+        si = s;
+      late_gain(i) = si < 0 ? 0.0 : convergence_gain_fraction(cp, si < 1 ? (s - si) / (1 - si) : 1.0);
+    }
+  };
   sim.set_controller([&](double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, linkage::JointSprings& springs,
                          std::vector<char>& held) {
     const double s = t / span;
     for (int i = 0; i < n; ++i) {
-      if (!arrived[size_t(i)] && s >= cp.arrive_after && std::abs(q(i) - target(i)) < cp.arrive_angle &&
-          std::abs(qd(i)) < cp.arrive_rate) {
+      if (!arrived[size_t(i)] && (!late || switched[size_t(i)] >= 0) && s >= cp.arrive_after &&
+          std::abs(q(i) - target(i)) < cp.arrive_angle && std::abs(qd(i)) < cp.arrive_rate) {
         arrived[size_t(i)] = 1;
         out.arrival[size_t(i)] = s;
       }
@@ -184,6 +200,12 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
       }
     }
     const Eigen::VectorXd holding = holding_torque(sim.chain(), target, gravity, wind, t);
+    if (late) {
+      add_convergence_torque(springs, cp, frequency, late_gain, target, inertia, holding);
+      const Eigen::VectorXd rest_hold = holding_torque(sim.chain(), sim.q_rest(), gravity, calm, t);
+      springs.k_target += (Eigen::VectorXd::Ones(n) - late_gain).cwiseProduct(rest_hold);
+      return;
+    }
     add_convergence_torque(springs, cp, frequency, s, target, inertia, holding);
     // The springs' rest pose held against gravity while the convergence
     // gain g(s) has not taken over, so key A is the rest state (a lock
@@ -203,7 +225,12 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
       for (int i = 0; i < n; ++i)
         lengths[size_t(i)] = chain_a.length[size_t(i)] + s * (chain_b.length[size_t(i)] - chain_a.length[size_t(i)]);
       if (Status st = sim.set_link_lengths(lengths); !st) return st;
-      if (Status st = sim.set_rest_angles(qa + s * (target - qa)); !st) return st;
+      if (late) {
+        switch_on(s);
+        if (Status st = sim.set_rest_angles(qa + late_gain.cwiseProduct(target - qa)); !st) return st;
+      } else if (Status st = sim.set_rest_angles(qa + s * (target - qa)); !st) {
+        return st;
+      }
       inertia = outboard_inertia(sim.chain());
       if (!params.forcing.empty()) {
         set_forcing(sim.time());

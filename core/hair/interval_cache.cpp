@@ -16,7 +16,7 @@ namespace {
 // sizes catch the addition (they are plain structs of 8-byte fields).
 static_assert(sizeof(linkage::JointParams) == 9 * 8, "JointParams changed: update interval_cache_key");
 static_assert(sizeof(linkage::WindParams) == 8 * 8, "WindParams changed: update interval_cache_key");
-static_assert(sizeof(ConvergenceParams) == 7 * 8, "ConvergenceParams changed: update interval_cache_key");
+static_assert(sizeof(ConvergenceParams) == 10 * 8, "ConvergenceParams changed: update interval_cache_key");
 
 }  // namespace
 
@@ -47,6 +47,12 @@ std::string interval_cache_key(const LockKeys& keys, const IntervalParams& p) {
   const ConvergenceParams& c = p.convergence;
   for (double v : {c.cycles, c.min_frequency, c.gain_exponent, c.damping_ratio, c.arrive_after, c.arrive_angle, c.arrive_rate})
     w.put(v);
+  // Late only (so that the keys of Blend, the default, stay what they were).
+  if (c.schedule == ConvergenceSchedule::Late) {
+    w.put(std::uint64_t(1));
+    w.put(c.late_distance);
+    w.put(c.late_start);
+  }
   w.put(std::uint64_t(p.impulses.size()));
   for (const linkage::Impulse& im : p.impulses) {
     w.put(im.link);

@@ -155,6 +155,20 @@ EffectDesc describe() {
   p.push_back(ParamDesc::integer(kGustSeed, "Gust Seed", 1).range(0, 1000000).on_page(kPageWind).not_animated()
                   .with_hint("Seed of the gust noise (the same gusts on every platform)."));
 
+  p.push_back(ParamDesc::choice(kConvergence, "Convergence", {"Blend", "Late (thesis)"}, 0)
+                  .on_page(kPageConvergence).not_animated()
+                  .with_hint("When eq. 3-19's pull towards the next key acts. Blend: from the first frame, rising "
+                             "as s^p, the springs' rest pose going from key A's to key B's (a damped interpolation). "
+                             "Late (thesis): the lock moves on its own from key A (wind and gusts show), and each "
+                             "joint's pull switches on when it comes within Convergence Distance of key B's pose, "
+                             "or at Convergence Start at the latest."));
+  p.push_back(ParamDesc::real(kConvergenceDistance, "Convergence Distance", 8).range(0, 10000).display(0, 50)
+                  .on_page(kPageConvergence).not_animated()
+                  .with_hint("Late: a joint's pull switches on within this many pixels (full resolution) of where "
+                             "key B's pose puts it."));
+  p.push_back(ParamDesc::real(kConvergenceStart, "Convergence Start", 0.6).range(0, 1).on_page(kPageConvergence)
+                  .not_animated()
+                  .with_hint("Late: the fraction of the interval by which every joint's pull has switched on."));
   p.push_back(ParamDesc::real(kConvergenceCycles, "Convergence Cycles", 8).range(0.1, 100).display(1, 20)
                   .on_page(kPageConvergence).not_animated()
                   .with_hint("f_c T of eq. 3-19's gain: cycles of the full-gain pull over the interval."));
@@ -273,6 +287,9 @@ HairParams hair_params(const ParamValues& v, double render_scale) {
   set_forcing(ip, forcing_of(v));
   ip.sim.wind.gust_period = v.real(kGustPeriod);
   ip.sim.wind.gust_seed = std::uint64_t(std::max(0, v.integer(kGustSeed)));
+  ip.convergence.schedule = v.choice(kConvergence) == 1 ? hair::ConvergenceSchedule::Late : hair::ConvergenceSchedule::Blend;
+  ip.convergence.late_distance = v.real(kConvergenceDistance);
+  ip.convergence.late_start = v.real(kConvergenceStart);
   ip.convergence.cycles = v.real(kConvergenceCycles);
   ip.convergence.min_frequency = v.real(kConvergenceMinFrequency);
   ip.convergence.gain_exponent = v.real(kConvergenceExponent);

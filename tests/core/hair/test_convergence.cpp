@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/hair/hair.h"
 
@@ -179,4 +180,37 @@ TEST(Interval, ALockDrawnAt45DegreesStaysPutBetweenTheSameKeys) {
   for (const auto& pose : r.joints)
     for (size_t j = 0; j < pose.size(); ++j) worst = std::max(worst, (pose[j] - k.key_a[j]).norm());
   EXPECT_LT(worst, 1e-3);
+}
+
+TEST(Interval, LateScheduleLetsTheWindShowAndStillLandsOnKeyB) {
+  // Issue 23 part 2 (eq. 3-19 as the thesis applies it): under the Late
+  // schedule the lock moves on its own until its joints come near key B's,
+  // so the wind shows: mid-interval (frames 6-18) the tip's mean distance
+  // from where the same interval without wind puts it is clearly larger
+  // than under Blend, whose convergence pulls from the first step. (The
+  // distance from the straight A -> B blend of the tips does not separate
+  // them: Blend reaches B's neighbourhood by half way, 28 px off the
+  // straight line at this wind, Late 30 px.) Both land on key B.
+  LockKeys keys;
+  keys.key_a = lock({0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, 12);
+  keys.key_b = lock({0.3, 0.35, 0.4, 0.45, 0.5, 0.55}, 12);
+  double shown[2];
+  for (int which = 0; which < 2; ++which) {
+    IntervalParams calm;
+    calm.frames = 24;
+    if (which) calm.convergence.schedule = ConvergenceSchedule::Late;
+    IntervalParams windy = calm;
+    windy.sim.wind.speed = 400;
+    windy.sim.wind.gust_amplitude = 0.5;
+    IntervalResult c, w;
+    ASSERT_TRUE(simulate_interval(c, keys, calm));
+    ASSERT_TRUE(simulate_interval(w, keys, windy));
+    EXPECT_LT(c.final_position_error, 1e-6) << which;
+    EXPECT_LT(w.final_position_error, 1e-6) << which;
+    double sum = 0;
+    for (int f = 6; f <= 18; ++f) sum += (w.joints[size_t(f)].back() - c.joints[size_t(f)].back()).norm();
+    shown[which] = sum / 13;
+  }
+  std::printf("the wind's mean effect on the tip, frames 6-18: Blend %.2f px, Late %.2f px\n", shown[0], shown[1]);
+  EXPECT_GT(shown[1], 1.5 * shown[0]);
 }
