@@ -13,6 +13,7 @@ add_library(celfx_hair STATIC
   key_plan.cpp
   anchor_track.cpp
   free_motion.cpp
+  matte_collider.cpp
   convergence.cpp
   interval.cpp
   interval_cache.cpp

@@ -66,9 +66,7 @@ Status simulate_free_motion(IntervalResult& out, const std::vector<Vec2>& key, c
   linkage::SimulationParams sp = params.sim;
   if (!(sp.wind.still_air > 0)) sp.wind.still_air = kStillAir;
   if (!params.forcing.empty()) set_forcing(sp, forcing_at(params.forcing, frame_time, 0.0));
-  linkage::WindParams calm = sp.wind;
-  calm.speed = 0;
-  calm.gust_amplitude = 0;
+  const linkage::WindParams calm = linkage::calm(sp.wind);
   Vec2 held_gravity = sp.gravity;
   Eigen::VectorXd holding = holding_torque(chain, q_key, held_gravity, calm, 0.0);
 
@@ -76,6 +74,8 @@ Status simulate_free_motion(IntervalResult& out, const std::vector<Vec2>& key, c
   if (Status s = sim.reset(chain.length, q_key, q_key, sp, base); !s) return s;
   for (const linkage::Impulse& im : params.impulses)
     if (Status s = sim.add_impulse(im); !s) return s;
+  // What is drawn over the collider (a root in the scalp) is exempt.
+  if (params.collider) sim.set_collider(params.collider, sim.samples_in_contact(*params.collider, q_key, 0.0));
   sim.set_controller([&](double, Eigen::VectorXd&, Eigen::VectorXd&, linkage::JointSprings& springs,
                          std::vector<char>&) { springs.k_target += holding; });
 

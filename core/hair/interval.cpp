@@ -140,29 +140,24 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
 
   // Gravity and wind now: sim.gravity and sim.wind, or the forcing's
   // frames at the step's time (set before every step).
-  Vec2 gravity = params.sim.gravity;
-  linkage::WindParams wind = params.sim.wind;
-  auto set_forcing = [&](double t) {
-    if (params.forcing.empty()) return;
-    const Forcing f = forcing_at(params.forcing, frame_time, t);
-    gravity = f.gravity;
-    wind.direction = f.wind_direction;
-    wind.speed = f.wind_speed;
-    wind.gust_amplitude = f.gust_amplitude;
-  };
-  set_forcing(0.0);
   linkage::SimulationParams sp = params.sim;
-  sp.gravity = gravity;
-  sp.wind = wind;
+  if (!params.forcing.empty()) set_forcing(sp, forcing_at(params.forcing, frame_time, 0.0));
+  const Vec2& gravity = sp.gravity;
+  const linkage::WindParams& wind = sp.wind;
 
   linkage::LinkageSimulator sim;
   if (Status s = sim.reset(chain_a.length, qa, qa, sp, base); !s) return s;
   for (const linkage::Impulse& im : params.impulses)
     if (Status s = sim.add_impulse(im); !s) return s;
+  if (params.collider) {
+    // Exempt what is drawn over the collider at either key.
+    std::vector<char> exempt = sim.samples_in_contact(*params.collider, qa, 0.0);
+    const std::vector<char> at_b = sim.samples_in_contact(*params.collider, target, span);
+    for (size_t i = 0; i < exempt.size(); ++i) exempt[i] = exempt[i] || at_b[i];
+    sim.set_collider(params.collider, std::move(exempt));
+  }
 
-  linkage::WindParams calm = params.sim.wind;
-  calm.speed = 0;
-  calm.gust_amplitude = 0;
+  const linkage::WindParams calm = linkage::calm(params.sim.wind);
   std::vector<char> arrived(size_t(n), 0);
   out.arrival.assign(size_t(n), 1.0);
   Eigen::VectorXd inertia = outboard_inertia(sim.chain());
@@ -233,8 +228,8 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
       }
       inertia = outboard_inertia(sim.chain());
       if (!params.forcing.empty()) {
-        set_forcing(sim.time());
-        sim.set_environment(gravity, wind);
+        set_forcing(sp, forcing_at(params.forcing, frame_time, sim.time()));
+        sim.set_environment(sp.gravity, sp.wind);
       }
       sim.step();
     }

@@ -18,6 +18,8 @@
 // Frame 0 is key A and frame `frames` is key B (see IntervalResult for the
 // tolerance).
 
+#include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -69,6 +71,13 @@ struct IntervalParams {
   /// or empty for sim.gravity and sim.wind throughout. The wind's other
   /// fields (air density, width, gust period and seed) are sim.wind's.
   std::vector<Forcing> forcing;
+  /// The head and body the links are kept out of (core/linkage/
+  /// collider.h, time 0 at key A), or null for none; collider_id names it
+  /// in cache keys (interval_cache_key) and must change when it does.
+  /// Contact samples inside it in key A's pose, or in key B's at the end,
+  /// are exempt (drawn over it).
+  std::shared_ptr<const linkage::Collider> collider;
+  std::uint64_t collider_id = 0;
 };
 
 /// Sets sp's gravity, wind direction, speed and gust amplitude to `f`

@@ -69,6 +69,11 @@ std::string interval_cache_key(const LockKeys& keys, const IntervalParams& p) {
     w.put(f.wind_speed);
     w.put(f.gust_amplitude);
   }
+  // Put only with a collider (keys without one stay what they were).
+  if (p.collider) {
+    for (char ch : std::string("collider")) w.put(ch);
+    w.put(p.collider_id);
+  }
   return w.take();
 }
 

@@ -9,6 +9,7 @@ add_library(celfx_linkage STATIC
   dense_dynamics.cpp
   joint_torques.cpp
   wind.cpp
+  collider.cpp
   simulator.cpp
 )
 celfx_warnings(celfx_linkage)

@@ -75,6 +75,7 @@ void LinkageSimulator::step() {
   chain_kinematics(kin_, chain_, base.angle, bm.velocity, q_, qd_);
   f_ext_.assign(size_t(n), Force::Zero());
   add_wind_forces(f_ext_, chain_, kin_, params_.wind, t);
+  if (collider_) add_contact_forces(f_ext_, chain_, kin_, base.position, params_.radius, *collider_, t, h, exempt_);
   for (const Impulse& im : impulses_) {
     // The step [t, t + h) that holds the impulse's time takes it whole.
     if (im.time >= t && im.time < t + h) {
@@ -100,6 +101,14 @@ void LinkageSimulator::step() {
   qd_ += h * qdd_;
   q_ += h * qd_;
   ++steps_;
+}
+
+std::vector<char> LinkageSimulator::samples_in_contact(const Collider& collider, const Eigen::VectorXd& q,
+                                                      double t) const {
+  const BaseState base = base_at(t);
+  ChainKinematics k;
+  chain_kinematics(k, chain_, base.angle, Motion::Zero(), q, Eigen::VectorXd::Zero(q.size()));
+  return contact_exemptions(chain_, k, base.position, params_.radius, collider, t);
 }
 
 void LinkageSimulator::advance_to(double t) {

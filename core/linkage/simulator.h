@@ -20,12 +20,14 @@
 // to O(h). Deterministic: the same inputs give bitwise the same states.
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "core/linkage/base_motion.h"
 #include "core/linkage/chain.h"
+#include "core/linkage/collider.h"
 #include "core/linkage/forward_dynamics.h"
 #include "core/linkage/joint_torques.h"
 #include "core/linkage/kinematics.h"
@@ -81,6 +83,16 @@ class LinkageSimulator {
     params_.gravity = gravity;
     params_.wind = wind;
   }
+  /// Keeps the links out of `collider` (collider.h) from the next step on,
+  /// but for the samples `exempt` (samples_in_contact's layout; empty for
+  /// none); null removes it.
+  void set_collider(std::shared_ptr<const Collider> collider, std::vector<char> exempt = {}) {
+    collider_ = std::move(collider);
+    exempt_ = std::move(exempt);
+  }
+  /// The contact samples (collider.h) in contact with `collider` in pose q
+  /// at time t: what to exempt for a pose drawn over the collider.
+  std::vector<char> samples_in_contact(const Collider& collider, const Eigen::VectorXd& q, double t) const;
   /// Overrides the state (q, qd of chain size).
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
     q_ = q;
@@ -112,6 +124,8 @@ class LinkageSimulator {
   BaseTrajectory base_;
   JointController controller_;
   std::vector<Impulse> impulses_;
+  std::shared_ptr<const Collider> collider_;
+  std::vector<char> exempt_;
   Eigen::VectorXd q_rest_, q_, qd_, qdd_, tau_, armature_;
   JointSprings springs_;
   std::vector<char> held_;

@@ -39,6 +39,14 @@ struct WindParams {
   double still_air = 0;
 };
 
+/// `w` with no wind blowing (speed and gusts zero; still air's drag kept):
+/// what the torque holding a pose is computed against.
+inline WindParams calm(WindParams w) {
+  w.speed = 0;
+  w.gust_amplitude = 0;
+  return w;
+}
+
 /// The gust noise g(t) in [-1, 1]: values at knots t = k * period from the
 /// seed, joined by smoothstep (C1) interpolation.
 double gust_noise(const WindParams& w, double t);

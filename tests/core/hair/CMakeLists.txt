@@ -13,4 +13,5 @@ celfx_add_gtest(test_core_hair
     test_free_motion.cpp
     test_anchor_track.cpp
     test_oversample.cpp
+    test_collider.cpp
   LIBRARIES celfx_hair celfx_skeleton celfx_deform celfx_io)
