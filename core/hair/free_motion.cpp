@@ -75,7 +75,11 @@ Status simulate_free_motion(IntervalResult& out, const std::vector<Vec2>& key, c
   for (const linkage::Impulse& im : params.impulses)
     if (Status s = sim.add_impulse(im); !s) return s;
   // What is drawn over the collider (a root in the scalp) is exempt.
-  if (params.collider) sim.set_collider(params.collider, sim.samples_in_contact(*params.collider, q_key, 0.0));
+  if (params.collider)
+    if (Status s = sim.set_collider(params.collider, params.contact_radius,
+                                    sim.samples_in_contact(*params.collider, params.contact_radius, q_key, 0.0));
+        !s)
+      return s;
   sim.set_controller([&](double, Eigen::VectorXd&, Eigen::VectorXd&, linkage::JointSprings& springs,
                          std::vector<char>&) { springs.k_target += holding; });
 

@@ -151,10 +151,11 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
     if (Status s = sim.add_impulse(im); !s) return s;
   if (params.collider) {
     // Exempt what is drawn over the collider at either key.
-    std::vector<char> exempt = sim.samples_in_contact(*params.collider, qa, 0.0);
-    const std::vector<char> at_b = sim.samples_in_contact(*params.collider, target, span);
+    const std::vector<double>& radius = params.contact_radius;
+    std::vector<char> exempt = sim.samples_in_contact(*params.collider, radius, qa, 0.0);
+    const std::vector<char> at_b = sim.samples_in_contact(*params.collider, radius, target, span);
     for (size_t i = 0; i < exempt.size(); ++i) exempt[i] = exempt[i] || at_b[i];
-    sim.set_collider(params.collider, std::move(exempt));
+    if (Status s = sim.set_collider(params.collider, radius, std::move(exempt)); !s) return s;
   }
 
   const linkage::WindParams calm = linkage::calm(params.sim.wind);

@@ -78,6 +78,10 @@ struct IntervalParams {
   /// are exempt (drawn over it).
   std::shared_ptr<const linkage::Collider> collider;
   std::uint64_t collider_id = 0;
+  /// Per link, the capsule radius the collider keeps out (full-resolution
+  /// px; the lock's half-width there, skeleton::link_radii), or empty for
+  /// sim.radius: set per lock.
+  std::vector<double> contact_radius;
 };
 
 /// Sets sp's gravity, wind direction, speed and gust amplitude to `f`

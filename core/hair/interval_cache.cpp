@@ -73,6 +73,8 @@ std::string interval_cache_key(const LockKeys& keys, const IntervalParams& p) {
   if (p.collider) {
     for (char ch : std::string("collider")) w.put(ch);
     w.put(p.collider_id);
+    w.put(std::uint64_t(p.contact_radius.size()));
+    for (double r : p.contact_radius) w.put(r);
   }
   return w.take();
 }

@@ -172,6 +172,8 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     ip.head.clear();
     if (path)
       for (const Vec2& h : params.head_path) ip.head.push_back(h / scale);
+    if (ip.collider)
+      for (double r : skeleton::link_radii(sa)) ip.contact_radius.push_back(r / scale);
     if (Status s = lock_impulses(ip.impulses, params.impulses, int(keys.key_a.size()) - 1, params.interval.fps,
                                  lock_name(la[i], i, frame_a));
         !s)

@@ -48,7 +48,7 @@ Status build_key_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double key
     const std::vector<Vec2> joints(sk.joints.begin(), sk.joints.end());
 
     auto moved = std::make_shared<IntervalResult>();
-    if (Status st = motion(*moved, joints, scale, i); !st) return Status::error(name + ": " + st.message(), st.code());
+    if (Status st = motion(*moved, joints, skeleton::link_radii(sk), scale, i); !st) return Status::error(name + ": " + st.message(), st.code());
     if (moved->joints.size() != size_t(frames) + 1)
       return Status::error(name + ": its motion has " + std::to_string(moved->joints.size()) + " poses for " +
                            std::to_string(frames + 1) + " frames");
@@ -81,7 +81,8 @@ Status build_free_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double ke
     return Status::bad_param("anchor: " + std::to_string(params.head_path.size()) + " positions for the " +
                              std::to_string(frames + 1) + " frames after key frame " + frame_name(key_frame));
   return build_key_plan(plan, std::move(locks), key_frame, frames, params,
-                        [&](IntervalResult& out, const std::vector<Vec2>& joints, double scale, size_t) {
+                        [&](IntervalResult& out, const std::vector<Vec2>& joints, const std::vector<double>& radii,
+                            double scale, size_t) {
                           std::vector<Vec2> key;
                           for (const Vec2& p : joints) key.push_back(p / scale);
                           IntervalParams ip = params.interval;
@@ -89,6 +90,8 @@ Status build_free_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double ke
                           ip.head.clear();
                           if (path)
                             for (const Vec2& h : params.head_path) ip.head.push_back(h / scale);
+                          if (ip.collider)
+                            for (double r : radii) ip.contact_radius.push_back(r / scale);
                           if (Status s = lock_impulses(ip.impulses, params.impulses, int(key.size()) - 1, ip.fps, "it");
                               !s)
                             return s;

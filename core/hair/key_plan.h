@@ -20,10 +20,11 @@ namespace celfx::hair {
 
 /// Lock `lock`'s motion: `frames` + 1 poses (IntervalResult::joints, full
 /// resolution, root first; `angles` as wanted) from its key joints
-/// `joints` (render-scaled by `scale`, root first). A failure is reported
-/// prefixed with the lock's name.
-using KeyLockMotion =
-    std::function<Status(IntervalResult& motion, const std::vector<Vec2>& joints, double scale, size_t lock)>;
+/// `joints` (render-scaled by `scale`, root first) and the lock's
+/// half-width along each link (`radii`, render-scaled: skeleton::
+/// link_radii). A failure is reported prefixed with the lock's name.
+using KeyLockMotion = std::function<Status(IntervalResult& motion, const std::vector<Vec2>& joints,
+                                           const std::vector<double>& radii, double scale, size_t lock)>;
 
 /// The plan of `locks` (at `key_frame`, render-scaled) moved by `motion`
 /// over `frames` (>= 1) frames. Fails naming the frame, lock or parameter.

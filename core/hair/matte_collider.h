@@ -5,59 +5,55 @@
 // frame, moving as the matte moves.
 //
 // Each frame's matte (a channel > 0.5: inside) becomes a signed distance
-// field over a box, the exact Euclidean distance (core/skeleton's feature
-// transform) from each pixel centre to the nearest pixel centre on the
-// other side, less half a pixel so that the boundary is where the pixels
-// meet: negative inside. The distance at a point is bilinear in space and
-// linear in time between the frames; its gradient is the bilinear field's.
-// Outside the box (where no lock reaches, collider_reach) there is no
-// collider.
+// field over its coverage's box grown by a band: the exact Euclidean
+// distance (core/skeleton's feature transform) from each pixel centre to
+// the nearest pixel centre on the other side, less half a pixel so that
+// the boundary is where the pixels meet; negative inside. Outside the box
+// the distance is taken as the band (the contact test only asks whether it
+// is below the capsule radius). The distance at a point is bilinear in
+// space and linear in time between frames; its gradient is the bilinear
+// field's. Memory: one float per pixel of each frame's box.
 //
-// Shapes: the mattes are render-scaled canonical images (y up); points,
-// distances and the box are full-resolution canonical pixels (the
-// simulation's), frame i at time i * frame_time seconds.
+// Shapes: the mattes are render-scaled canonical images (y up); points and
+// distances are full-resolution canonical pixels (the simulation's), frame
+// i at time i * frame_time seconds.
 
 #include <cstdint>
 #include <memory>
 #include <vector>
 
-#include "core/hair/locks.h"
 #include "core/image/image.h"
 #include "core/linkage/collider.h"
 #include "core/status.h"
 
 namespace celfx::hair {
 
-class MatteCollider final : public linkage::Collider {
- public:
-  double distance(const Vec2& p, double t, Vec2& gradient) const override;
-  /// Identifies the collider (its mattes, box, scale and timing): what the
-  /// plan and simulation caches key on.
-  std::uint64_t hash() const { return hash_; }
-  int frames() const { return int(field_.size()); }
+using Vec2 = Eigen::Vector2d;
 
- private:
-  friend Status build_matte_collider(std::shared_ptr<const MatteCollider>&, const std::vector<ConstImageView>&, int,
-                                     double, double, const Roi&, int);
-  Roi box_;            ///< render-scaled pixels of the fields
-  double scale_ = 1;   ///< render scale
-  double frame_time_ = 1;
-  std::vector<std::vector<float>> field_;  ///< per frame, box_ row-major bottom-up, render-scaled px
-  std::uint64_t hash_ = 0;
+/// One frame's field: `box` render-scaled pixels (empty: nothing covered),
+/// `distance` over it row-major bottom-up, render-scaled pixels.
+struct ColliderField {
+  Roi box;
+  std::vector<float> distance;
+  float band = 0;  ///< the value outside the box
 };
 
-/// The collider of `mattes` (frame i at i * frame_time; channel `channel`
-/// of each, which must have it), over `reach` (full-resolution), built on
-/// `threads` threads. Null when no matte covers a pixel of the reach (no
-/// collider). Fails on no frames, a channel a matte lacks or a bad scale or
-/// frame time.
-Status build_matte_collider(std::shared_ptr<const MatteCollider>& out, const std::vector<ConstImageView>& mattes,
-                            int channel, double frame_time, double scale, const Roi& reach, int threads);
+/// The field of channel `channel` of `matte` (which must have it) with a
+/// band of `band` render-scaled pixels (> 0) around its coverage.
+Status collider_field(ColliderField& out, ConstImageView matte, int channel, int band);
 
-/// Where `locks` (render-scaled, at render scale `scale`) can reach with
-/// the head on `head` (full-resolution points; empty: still): the box of
-/// their pixels grown by the largest lock's diagonal, swept along the
-/// head's path, in full-resolution pixels.
-Roi collider_reach(const std::vector<KeyLock>& locks, double scale, const std::vector<Vec2>& head);
+class MatteCollider final : public linkage::Collider {
+ public:
+  /// Frame i of `fields` at i * frame_time (> 0) seconds, at render scale
+  /// `scale` (> 0). Null `out` when no field covers a pixel (no collider).
+  static Status make(std::shared_ptr<const MatteCollider>& out,
+                     std::vector<std::shared_ptr<const ColliderField>> fields, double frame_time, double scale);
+  double distance(const Vec2& p, double t, Vec2& gradient) const override;
+  int frames() const { return int(fields_.size()); }
+
+ private:
+  std::vector<std::shared_ptr<const ColliderField>> fields_;  ///< shared with the node's cache of frames
+  double frame_time_ = 1, scale_ = 1;
+};
 
 }  // namespace celfx::hair

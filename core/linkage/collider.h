@@ -5,7 +5,9 @@
 // penalty force on the links.
 //
 // The thesis names the collision and gives no method; the choice made here:
-//  - Each link is a capsule of the chain's radius r about its axis. It is
+//  - Each link is a capsule of radius r about its axis (the lock's own
+//    half-width there, core/hair; the chain's cylinder radius when none is
+//    given). It is
 //    sampled at kContactSamples points along its length (the outboard end
 //    included, the inboard end being the parent's outboard end); a sample
 //    whose signed distance d to the collider is below r is in contact.
@@ -59,16 +61,17 @@ inline Vec2 contact_sample(const ChainKinematics& k, const SerialChain& chain, c
 }
 
 /// Per sample (link-major, chain.size() x kContactSamples), whether it is
-/// in contact (distance below the radius) in state `k` at time t: the
-/// samples to exempt (OR it with another state's to exempt both).
+/// in contact (distance below its link's `radius`, one per link) in state
+/// `k` at time t: the samples to exempt (OR it with another state's to
+/// exempt both).
 std::vector<char> contact_exemptions(const SerialChain& chain, const ChainKinematics& k, const Vec2& base_position,
-                                     double radius, const Collider& collider, double t);
+                                     const std::vector<double>& radius, const Collider& collider, double t);
 
 /// Adds the contact forces of the samples not `exempt` (empty: none) to f
 /// (spatial forces in the frame of `k`, whose link velocities are world
-/// velocities), for a capsule radius `radius` and the step h.
+/// velocities), for capsule radii `radius` (one per link) and the step h.
 void add_contact_forces(std::vector<Force>& f, const SerialChain& chain, const ChainKinematics& k,
-                        const Vec2& base_position, double radius, const Collider& collider, double t, double h,
-                        const std::vector<char>& exempt);
+                        const Vec2& base_position, const std::vector<double>& radius, const Collider& collider,
+                        double t, double h, const std::vector<char>& exempt);
 
 }  // namespace celfx::linkage

@@ -75,7 +75,7 @@ void LinkageSimulator::step() {
   chain_kinematics(kin_, chain_, base.angle, bm.velocity, q_, qd_);
   f_ext_.assign(size_t(n), Force::Zero());
   add_wind_forces(f_ext_, chain_, kin_, params_.wind, t);
-  if (collider_) add_contact_forces(f_ext_, chain_, kin_, base.position, params_.radius, *collider_, t, h, exempt_);
+  if (collider_) add_contact_forces(f_ext_, chain_, kin_, base.position, contact_radius_, *collider_, t, h, exempt_);
   for (const Impulse& im : impulses_) {
     // The step [t, t + h) that holds the impulse's time takes it whole.
     if (im.time >= t && im.time < t + h) {
@@ -103,12 +103,29 @@ void LinkageSimulator::step() {
   ++steps_;
 }
 
-std::vector<char> LinkageSimulator::samples_in_contact(const Collider& collider, const Eigen::VectorXd& q,
-                                                      double t) const {
+Status LinkageSimulator::set_collider(std::shared_ptr<const Collider> collider, std::vector<double> radius,
+                                      std::vector<char> exempt) {
+  if (radius.empty()) radius.assign(size_t(chain_.size()), params_.radius);
+  if (int(radius.size()) != chain_.size())
+    return Status::bad_input("LinkageSimulator::set_collider: " + std::to_string(radius.size()) + " radii for " +
+                             std::to_string(chain_.size()) + " links");
+  if (!exempt.empty() && exempt.size() != radius.size() * kContactSamples)
+    return Status::bad_input("LinkageSimulator::set_collider: " + std::to_string(exempt.size()) +
+                             " exempt samples for " + std::to_string(radius.size() * kContactSamples));
+  collider_ = std::move(collider);
+  contact_radius_ = std::move(radius);
+  exempt_ = std::move(exempt);
+  return Status::ok();
+}
+
+std::vector<char> LinkageSimulator::samples_in_contact(const Collider& collider, const std::vector<double>& radius,
+                                                      const Eigen::VectorXd& q, double t) const {
   const BaseState base = base_at(t);
   ChainKinematics k;
   chain_kinematics(k, chain_, base.angle, Motion::Zero(), q, Eigen::VectorXd::Zero(q.size()));
-  return contact_exemptions(chain_, k, base.position, params_.radius, collider, t);
+  return contact_exemptions(chain_, k, base.position,
+                            radius.empty() ? std::vector<double>(size_t(chain_.size()), params_.radius) : radius,
+                            collider, t);
 }
 
 void LinkageSimulator::advance_to(double t) {

@@ -83,16 +83,17 @@ class LinkageSimulator {
     params_.gravity = gravity;
     params_.wind = wind;
   }
-  /// Keeps the links out of `collider` (collider.h) from the next step on,
+  /// Keeps the links, capsules of `radius` (one per link; empty: all
+  /// params.radius), out of `collider` (collider.h) from the next step on,
   /// but for the samples `exempt` (samples_in_contact's layout; empty for
-  /// none); null removes it.
-  void set_collider(std::shared_ptr<const Collider> collider, std::vector<char> exempt = {}) {
-    collider_ = std::move(collider);
-    exempt_ = std::move(exempt);
-  }
-  /// The contact samples (collider.h) in contact with `collider` in pose q
-  /// at time t: what to exempt for a pose drawn over the collider.
-  std::vector<char> samples_in_contact(const Collider& collider, const Eigen::VectorXd& q, double t) const;
+  /// none); null removes it. Fails on a radius count other than the links'.
+  Status set_collider(std::shared_ptr<const Collider> collider, std::vector<double> radius = {},
+                      std::vector<char> exempt = {});
+  /// The contact samples (collider.h) of capsules `radius` (as above) in
+  /// contact with `collider` in pose q at time t: what to exempt for a pose
+  /// drawn over the collider.
+  std::vector<char> samples_in_contact(const Collider& collider, const std::vector<double>& radius,
+                                       const Eigen::VectorXd& q, double t) const;
   /// Overrides the state (q, qd of chain size).
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
     q_ = q;
@@ -126,6 +127,7 @@ class LinkageSimulator {
   std::vector<Impulse> impulses_;
   std::shared_ptr<const Collider> collider_;
   std::vector<char> exempt_;
+  std::vector<double> contact_radius_;
   Eigen::VectorXd q_rest_, q_, qd_, qdd_, tau_, armature_;
   JointSprings springs_;
   std::vector<char> held_;

@@ -181,7 +181,8 @@ Status build_clone_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double k
   if (s.reference_lock < 0) return Status::bad_param("referenceLock: negative");
   return hair::build_key_plan(
       plan, std::move(locks), key_frame, F - 1, params,
-      [&](hair::IntervalResult& motion, const std::vector<Vec2>& joints, double scale, size_t i) {
+      [&](hair::IntervalResult& motion, const std::vector<Vec2>& joints, const std::vector<double>&, double scale,
+          size_t i) {
         // The target in full-resolution pixels: link lengths and rest angles.
         CloneTarget target;
         const size_t links = joints.size() - 1;

@@ -353,4 +353,17 @@ Status extract_skeleton(Skeleton& out, const MaskGrid& grid, const SkeletonParam
   return Status::ok();
 }
 
+std::vector<double> link_radii(const Skeleton& s) {
+  std::vector<double> r;
+  for (size_t j = 0; j + 1 < s.joint_trunk_index.size(); ++j) {
+    const int a = std::max(0, s.joint_trunk_index[j]);
+    const int b = std::min(int(s.trunk_radius.size()) - 1, s.joint_trunk_index[j + 1]);
+    double sum = 0;
+    int n = 0;
+    for (int k = a; k <= b; ++k, ++n) sum += s.trunk_radius[size_t(k)];
+    r.push_back(n > 0 ? sum / n : 0.0);
+  }
+  return r;
+}
+
 }  // namespace celfx::skeleton

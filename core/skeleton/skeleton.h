@@ -99,6 +99,12 @@ struct Skeleton {
 /// hang from the same place on it. `a` must have been grown with a root.
 Vec2 corresponding_root(const Skeleton& a, const Skeleton& b);
 
+/// The lock's half-width along each link of `s`'s joints (joints.size() -
+/// 1 values, pixels): the mean EDT radius (trunk_radius) over the trunk
+/// points from the link's first joint to its last. The capsule a collider
+/// keeps out (core/linkage/collider.h).
+std::vector<double> link_radii(const Skeleton& s);
+
 /// The skeleton of the pixels of `mask` whose channel `channel` is > 0.5.
 /// Fails on an empty mask, a bad channel or bad parameters.
 Status extract_skeleton(Skeleton& out, ConstImageView mask, int channel, const SkeletonParams& params = {});

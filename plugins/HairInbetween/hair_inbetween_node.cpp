@@ -16,7 +16,10 @@
 
 #include "core/effect/clip_frames.h"
 #include "core/hair/anchor_track.h"
+#include "core/algo/lru_cache.h"
 #include "core/hair/key_plan.h"
+#include "core/hair/matte_collider.h"
+#include "core/image/hash.h"
 #include "core/motion_clone/plan_cache.h"
 #include "core/motion_clone/track_set.h"
 #include "ofx_support/plugin/bundle.h"
@@ -49,6 +52,7 @@ class HairInbetweenEffect final : public Effect {
       r = roi_union(r, ctx.inputs->region_of_definition(kReference, range.second));
       rois[kReference] = roi_union(r, ctx.inputs->region_of_definition(kReference, ctx.time));
     }
+    if (ctx.inputs->connected(kCollider)) rois[kCollider] = ctx.inputs->region_of_definition(kCollider, ctx.time);
   }
 
   void frames_needed(const ActionContext& ctx, FramesMap& frames) const override {
@@ -58,6 +62,12 @@ class HairInbetweenEffect final : public Effect {
     if (clone && ctx.params->string(kLoadTorques).empty() && ctx.inputs->connected(kReference)) {
       const auto range = ctx.inputs->frame_range(kReference);
       frames[kReference].push_back({range.first, range.second});
+    }
+    // The Collider at every simulated frame: which those are depends on
+    // the keys (known only by fetching): its whole range.
+    if (!clone && ctx.inputs->connected(kCollider)) {
+      const auto range = ctx.inputs->frame_range(kCollider);
+      frames[kCollider].push_back({range.first, range.second});
     }
     auto& f = frames[kSource];
     if (!ctx.params->string(kKeySVG).empty()) {  // Keys only sets the format
@@ -185,6 +195,7 @@ class HairInbetweenEffect final : public Effect {
     const InputImage* ka = &key_image(source, a);
     const InputImage* kb = &key_image(source, b);
     read_paths(ctx, params, a, b);
+    read_collider(ctx, params, a, b);
     if (!lock_layers.empty()) {  // a lock per layer, matched by name
       std::vector<KeyLock> la, lb;
       std::vector<int> b_of_a;
@@ -246,6 +257,49 @@ class HairInbetweenEffect final : public Effect {
     });
   }
 
+  // The Collider over frames a..b (its range's ends held) as the
+  // simulation's collider (core/hair/matte_collider.h), frame a at time 0:
+  // each frame fetched (in the render action only) and hashed, its field
+  // built once per distinct matte (colliders_). None when unconnected or
+  // nothing is covered.
+  void read_collider(const RenderContext& ctx, HairParams& p, double a, double b) {
+    if (!ctx.inputs->connected(kCollider)) return;
+    const auto range = ctx.inputs->frame_range(kCollider);
+    // The field reaches past the capsule's radius (render-scaled) at any scale.
+    const int band = std::max(8, int(std::ceil(p.interval.sim.radius * ctx.render_scale_x)) + 4);
+    std::vector<std::shared_ptr<const ColliderField>> fields;
+    std::uint64_t id = hash_double(ctx.render_scale_x, hash_mix(fnv1a("celfx.hair.collider.1"), std::uint64_t(band)));
+    for (double t = a; t <= b; t += 1) {
+      if (ctx.aborted()) return;
+      const double at = std::clamp(t, range.first, range.second);
+      const Roi rod = ctx.inputs->region_of_definition(kCollider, at);
+      std::optional<InputImage> image = rod.empty() ? std::nullopt : ctx.inputs->fetch(kCollider, at, rod);
+      if (!image) {
+        fields.push_back(std::make_shared<ColliderField>());
+        id = hash_mix(id, 0);
+        continue;
+      }
+      const std::uint64_t frame = hash_pixels(image->view, hash_mix(kFnvOffset, std::uint64_t(band)));
+      id = hash_mix(id, frame);
+      if (std::optional<std::shared_ptr<const ColliderField>> kept = colliders_.find(frame)) {
+        fields.push_back(*kept);
+        continue;
+      }
+      auto field = std::make_shared<ColliderField>();
+      const int alpha = image->view.nchannels() == 4 ? 3 : 0;
+      if (Status s = collider_field(*field, image->view, alpha, band); !s)
+        fail(Status::bad_input("Collider frame " + frame_name(at) + ": " + s.message()));
+      colliders_.insert(frame, field);
+      fields.push_back(std::move(field));
+    }
+    std::shared_ptr<const MatteCollider> collider;
+    if (Status s = MatteCollider::make(collider, std::move(fields), 1.0 / p.interval.fps, ctx.render_scale_x); !s)
+      fail(s);
+    if (!collider) return;
+    p.interval.collider = std::move(collider);
+    p.interval.collider_id = id;
+  }
+
   // Locks found by name in both keys (layers or SVG ids): the interval's
   // plan, cached by the locks' pixels (`kind` and `frame` keep the two
   // sources apart), then the key itself or the in-between at ctx.time.
@@ -270,6 +324,7 @@ class HairInbetweenEffect final : public Effect {
       return render_one_key(ctx, layer, dst, params, clone, OneKey{std::move(keys.la), "svg", frame, keys.a, nullptr});
     if (interval) *interval = {keys.a, keys.b};
     read_paths(ctx, params, keys.a, keys.b);
+    read_collider(ctx, params, keys.a, keys.b);
     if (ctx.aborted()) return;
     render_named_locks(ctx, layer, dst, params, "svg", frame, keys.la, keys.lb, keys.b_of_a, keys.a, keys.b);
   }
@@ -310,6 +365,7 @@ class HairInbetweenEffect final : public Effect {
       p.feature_oversample = 1;
       // One frame beyond the run: the head's spline there is a longer run's.
       read_paths(ctx, p, key.at, key.at + frames + 1);
+      read_collider(ctx, p, key.at, key.at + frames);
       plan_key = PlanKey::of_locks(std::string("free/") + key.kind, key.frame, {&key.locks}, key.at, key.at + frames, p);
       build = [&, frames](IntervalPlan& out) { return build_free_plan(out, key.locks, key.at, frames, p); };
     }
@@ -368,6 +424,9 @@ class HairInbetweenEffect final : public Effect {
   mutable std::mutex sequence_mutex_;
   std::optional<std::pair<double, double>> sequence_;  ///< Begin Sequence Render's range, until a render takes it
   TrackCache tracks_;  ///< Clone motion's measured tracks
+  /// The Collider's fields by the hash of each frame's pixels (and band):
+  /// a sequence builds each frame's once.
+  LruCache<std::uint64_t, std::shared_ptr<const ColliderField>> colliders_{128};
   PlanCache plans_;
 };
 

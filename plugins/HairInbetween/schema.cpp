@@ -45,6 +45,11 @@ EffectDesc describe() {
                      "hair, grass, fire: any matte in alpha). Each connected region of its first frame's alpha is "
                      "one reference lock, followed through the frames.",
                      true, {Components::RGBA}, /*temporal=*/true, false, {}});
+  d.clips.push_back({kCollider, "Collider",
+                     "Optional: a matte (alpha) of the head and body the hair must not enter, per frame (a still "
+                     "frame holds). The links are kept out of it, in the in-betweens and the free motion; what a "
+                     "key draws over it (the roots, a fringe over the face) is left where it is drawn.",
+                     true, {Components::RGBA}, /*temporal=*/true, false, {}});
   d.temporal_access = true;
   d.outputs = {{kHairLayer, {"R", "G", "B", "A"}, "Hair"}, {kMatteLayer, {"R", "G", "B", "A"}, "Hair Matte"}};
 

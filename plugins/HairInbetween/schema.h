@@ -24,6 +24,7 @@ using namespace celfx::vector;
 // Clips.
 inline constexpr const char* kSource = "Source";  // labelled Keys
 inline constexpr const char* kReference = "Reference";  // Clone motion: the sequence whose motion is cloned
+inline constexpr const char* kCollider = "Collider";    // the head and body the hair must not enter (a matte)
 
 // Output layers.
 inline constexpr const char* kHairLayer = "hair";

@@ -545,6 +545,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"autoshade_zero_light", "'{data}/lineart/synthetic/sphere_flats.png' --fx org.celfx.AutoShade lightDirection=0,0,0 --clip 'Normals={data}/lineart/synthetic/sphere_normals.exr'", 1, {"light 1: direction"}},
         // HairInbetween (the same: moved here from its node tests)
         BadCase{"hair_anchor_track_missing", "'{data}/hair/keys.####.exr' --frames 1-3 --fx org.celfx.HairInbetween 'anchorTrack={out}/no_track.txt'", 1, {"anchorTrack: cannot read", "no_track.txt"}},
+        BadCase{"hair_collider_missing_file", "'{data}/hair/keys.####.exr' --frames 1-3 --fx org.celfx.HairInbetween keyFrames=1 --clip 'Collider={out}/no_collider.exr'", 1, {"clip Collider", "no_collider.exr", "no such file"}},
         BadCase{"hair_extra_lock", "'{data}/hair/bad/extra.####.exr' --frames 1-5 --fx org.celfx.HairInbetween", 1, {"lock 3", "key frame"}},
         BadCase{"hair_malformed_svg", "'{data}/hair/plate.exr' --frames 1-5 --fx org.celfx.HairInbetween 'keySVG=1:{data}/hair/svg/a.svg;5:{data}/hair/svg/malformed.svg'", 1, {"keySVG: key frame 5", "malformed.svg", "malformed SVG"}},
         BadCase{"hair_layer_missing", "'{data}/hair/layered/missing.####.exr' --frames 1-13 --fx org.celfx.HairInbetween", 1, {"key frame 13 has no lock 'fringe.left'"}},

@@ -43,11 +43,14 @@ TEST(HairInbetweenSchema, DescribesKeysLayersAndParameters) {
   const EffectDesc d = hair_inbetween::describe();
   ASSERT_TRUE(d.validate()) << d.validate().message();
   EXPECT_EQ(d.id, "org.celfx.HairInbetween");
-  ASSERT_EQ(d.clips.size(), 2u);
+  ASSERT_EQ(d.clips.size(), 3u);
   EXPECT_TRUE(d.clips[0].temporal);
   EXPECT_EQ(d.clips[1].name, "Reference");  // Clone motion's
   EXPECT_TRUE(d.clips[1].optional);
   EXPECT_TRUE(d.clips[1].temporal);
+  EXPECT_EQ(d.clips[2].name, "Collider");  // the head and body, per frame
+  EXPECT_TRUE(d.clips[2].optional);
+  EXPECT_TRUE(d.clips[2].temporal);
   ASSERT_NE(d.find_param("mode"), nullptr);
   EXPECT_EQ(d.find_param("mode")->options, (std::vector<std::string>{"In-between", "Clone motion"}));
   EXPECT_EQ(hair_inbetween::parse_control_joints("0 3,5"), (std::vector<int>{0, 3, 5}));

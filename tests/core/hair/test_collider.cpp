@@ -28,12 +28,15 @@ Image disc_matte(Roi bounds, Vec2 centre, double radius) {
 }
 
 std::shared_ptr<const MatteCollider> disc_collider(const std::vector<Vec2>& centres, double radius, double scale = 1) {
-  std::vector<Image> images;
-  for (const Vec2& c : centres) images.push_back(disc_matte(Roi(0, 0, int(400 * scale), int(400 * scale)), c * scale, radius * scale));
-  std::vector<ConstImageView> views;
-  for (const Image& i : images) views.push_back(i.view());
+  std::vector<std::shared_ptr<const ColliderField>> fields;
+  for (const Vec2& c : centres) {
+    const Image m = disc_matte(Roi(0, 0, int(400 * scale), int(400 * scale)), c * scale, radius * scale);
+    auto f = std::make_shared<ColliderField>();
+    EXPECT_TRUE(collider_field(*f, m.view(), 0, 8));
+    fields.push_back(f);
+  }
   std::shared_ptr<const MatteCollider> c;
-  EXPECT_TRUE(build_matte_collider(c, views, 0, 1.0 / 24, scale, Roi(0, 0, 400, 400), 2));
+  EXPECT_TRUE(MatteCollider::make(c, std::move(fields), 1.0 / 24, scale));
   return c;
 }
 
@@ -84,18 +87,23 @@ TEST(MatteCollider, MovesWithTheMatteLinearlyInTime) {
   const auto c = disc_collider({Vec2(150, 200), Vec2(174, 200)}, 40);
   ASSERT_TRUE(c);
   Vec2 g;
-  EXPECT_NEAR(c->distance(Vec2(200, 200), 0.0, g), 50 - 40, 0.75);
-  EXPECT_NEAR(c->distance(Vec2(200, 200), 1.0 / 24, g), 26 - 40, 0.75);
-  EXPECT_NEAR(c->distance(Vec2(200, 200), 0.5 / 24, g), 38 - 40, 0.75);
-  EXPECT_TRUE(std::isinf(c->distance(Vec2(-50, 200), 0.0, g))) << "outside the reach there is no collider";
+  EXPECT_NEAR(c->distance(Vec2(196, 200), 0.0, g), 46 - 40, 0.75);
+  EXPECT_NEAR(c->distance(Vec2(196, 200), 1.0 / 24, g), 22 - 40, 0.75);
+  EXPECT_NEAR(c->distance(Vec2(196, 200), 0.5 / 24, g), 34 - 40, 0.75);
+  // Beyond the band round the matte: the band's distance, no normal.
+  EXPECT_EQ(c->distance(Vec2(20, 200), 0.0, g), 8.0);
+  EXPECT_EQ(g, Vec2(0, 0));
 }
 
 TEST(MatteCollider, NoCoverageIsNoCollider) {
   Image empty(Roi(0, 0, 64, 64), 1);
+  auto field = std::make_shared<ColliderField>();
+  ASSERT_TRUE(collider_field(*field, empty.view(), 0, 8));
+  EXPECT_TRUE(field->box.empty());
   std::shared_ptr<const MatteCollider> c;
-  ASSERT_TRUE(build_matte_collider(c, {empty.view()}, 0, 1.0 / 24, 1, Roi(0, 0, 64, 64), 1));
+  ASSERT_TRUE(MatteCollider::make(c, {field}, 1.0 / 24, 1));
   EXPECT_FALSE(c);
-  EXPECT_FALSE(build_matte_collider(c, {empty.view()}, 3, 1.0 / 24, 1, Roi(0, 0, 64, 64), 1));
+  EXPECT_FALSE(collider_field(*field, empty.view(), 3, 8)) << "no channel 3";
 }
 
 TEST(Collider, WindBlowsTheLockAgainstTheDiscNotIntoIt) {
@@ -135,4 +143,26 @@ TEST(Collider, ALockDrawnOverTheColliderStaysAsDrawn) {
   ASSERT_TRUE(simulate_free_motion(r, key, p));
   for (const auto& pose : r.joints)
     for (size_t j = 0; j < key.size(); ++j) EXPECT_NEAR((pose[j] - key[j]).norm(), 0.0, 1e-9);
+}
+
+TEST(Collider, AMovingColliderPushesTheLockAside) {
+  // The matte's motion drives the contact: a disc sweeping in from the
+  // right over 24 frames, stopping 10 px past where the lock hangs.
+  const std::vector<Vec2> key = straight(Vec2(100, 300), -M_PI / 2);  // down to (100, 230)
+  auto centre_at = [](int f) { return Vec2(180 - 70 * std::min(1.0, f / 24.0), 250); };
+  std::vector<Vec2> centres;
+  for (int f = 0; f <= 36; ++f) centres.push_back(centre_at(f));
+  IntervalParams p;
+  p.frames = 36;
+  p.collider = disc_collider(centres, 20);
+  p.collider_id = 1;
+  IntervalResult r;
+  ASSERT_TRUE(simulate_free_motion(r, key, p));
+  double deepest = 1e9;
+  for (int f = 0; f <= 36; ++f)
+    for (size_t j = 1; j < key.size(); ++j)
+      deepest = std::min(deepest, (r.joints[size_t(f)][j] - centre_at(f)).norm() - 20);
+  EXPECT_GT(deepest, 0.0) << "no joint inside the disc at any frame";
+  // Pushed: the joints beside the disc's stopping place have moved left.
+  EXPECT_LT(r.joints.back()[5].x(), 100 - 5);
 }

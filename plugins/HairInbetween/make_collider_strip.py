@@ -1,0 +1,32 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
+# Draws docs/images/hair_collider_strip.png for the README: the collider_wind
+# golden case, frames 1, 4, 8, 12, 16 and 24 of one key in a wind of
+# 400 px/s: top row without the Collider (its 'no_collider' variant), bottom
+# row with the disc (light blue) as the Collider. Input: the case's outputs
+# (ctest -R golden.HairInbetween.collider_wind).
+#   python3 plugins/HairInbetween/make_collider_strip.py build/test_output
+import os
+import sys
+
+import numpy as np
+
+from strip import over_background, rgba, write_png
+
+out_dir = sys.argv[1] if len(sys.argv) > 1 else "build/test_output"
+case_out = os.path.join(out_dir, "golden/HairInbetween/collider_wind")
+here = os.path.dirname(os.path.abspath(__file__))
+disc = rgba(os.path.join(here, "../../tests/data/hair/collider/disc.exr"))[..., 3:4] > 0.5
+
+rows = []
+for variant in ("no_collider", ""):
+    tiles = []
+    for f in (1, 4, 8, 12, 16, 24):
+        background = np.where(disc, (0.62, 0.74, 0.92), (0.93, 0.93, 0.9))
+        tile = over_background(rgba(os.path.join(case_out, variant, f"out.{f:04d}.exr"), "hair."), background)
+        tile[:, -1] = 0.5  # a thin grey rule between frames
+        tiles.append(tile)
+    row = np.concatenate(tiles, axis=1)
+    row[-1, :] = 0.5
+    rows.append(row)
+write_png(np.concatenate(rows, axis=0), os.path.normpath(os.path.join(here, "../../docs/images/hair_collider_strip.png")))
