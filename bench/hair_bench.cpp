@@ -185,7 +185,7 @@ NodeRun node_interval(const Image& a, const Image* b, int frames, int threads, i
     p.auto_anchor = false;
     for (int f = 0; f <= frames + 1; ++f)
       p.head_path.push_back(Vec2(frame.width() / 2.0 + 200.0 * std::min(1.0, f / 12.0), frame.height() - 40.0));
-    if (Status s = hair::split_locks(locks, a.cview(), 1); !s || !(s = hair::build_free_plan(plan, locks, 1, frames, p))) {
+    if (Status s = hair::split_locks(locks, a.cview(), 1); !s || !(s = hair::build_free_plan(plan, locks, 1, frames, p, cache))) {
       must(s, "build_free_plan");
       return run;
     }

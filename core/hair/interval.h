@@ -34,7 +34,8 @@ using Vec2 = Eigen::Vector2d;
 
 /// A lock's joints at the two keys: root first, the same count (>= 2) in
 /// both (core/skeleton's resample_at_fractions gives B the joints of A),
-/// canonical frame.
+/// canonical frame. No key B (empty): the free motion from key A
+/// (free_motion.h; IntervalCache and simulationCache keep both kinds).
 struct LockKeys {
   std::vector<Vec2> key_a, key_b;
 };

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "core/hair/interval_cache.h"
 
+#include "core/hair/free_motion.h"
+
 #include "core/hair/byte_writer.h"
 
 #include <cstring>
@@ -109,7 +111,8 @@ Status IntervalCache::get(std::shared_ptr<const IntervalResult>& out, const Lock
     auto result = std::make_shared<IntervalResult>();
     Status s;
     try {
-      s = simulate_interval(*result, keys, params);
+      s = keys.key_b.empty() ? simulate_free_motion(*result, keys.key_a, params)
+                             : simulate_interval(*result, keys, params);
     } catch (const std::bad_alloc&) {
       s = Status::error("simulate_interval: out of memory", StatusCode::OutOfMemory);
     } catch (const std::exception& e) {

@@ -32,7 +32,9 @@ class IntervalCache {
   /// Keeps the `capacity` most recently used results (>= 1).
   explicit IntervalCache(size_t capacity = 64) : capacity_(capacity < 1 ? 1 : capacity) {}
 
-  /// The result of simulate_interval(keys, params). Concurrent callers with
+  /// The result of simulate_interval(keys, params), or with no key B
+  /// (keys.key_b empty) of simulate_free_motion(keys.key_a, params): the
+  /// free motion from one key. Concurrent callers with
   /// the same inputs wait for one computation; a failure is returned to all
   /// of them and not kept.
   Status get(std::shared_ptr<const IntervalResult>& out, const LockKeys& keys, const IntervalParams& params);

@@ -47,8 +47,11 @@ Status build_key_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double key
     if (sk.joints.size() < 2) return Status::bad_input(name + " is too small for a linkage (its skeleton has under two points)");
     const std::vector<Vec2> joints(sk.joints.begin(), sk.joints.end());
 
-    auto moved = std::make_shared<IntervalResult>();
-    if (Status st = motion(*moved, joints, skeleton::link_radii(sk), scale, i); !st) return Status::error(name + ": " + st.message(), st.code());
+    std::shared_ptr<const IntervalResult> moved;
+    std::string simulation_key;
+    if (Status st = motion(moved, simulation_key, joints, skeleton::link_radii(sk), scale, i); !st)
+      return Status::error(name + ": " + st.message(), st.code());
+    if (!moved) return Status::error(name + ": no motion");
     if (moved->joints.size() != size_t(frames) + 1)
       return Status::error(name + ": its motion has " + std::to_string(moved->joints.size()) + " poses for " +
                            std::to_string(frames + 1) + " frames");
@@ -60,6 +63,10 @@ Status build_key_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double key
     lock->id = lock_id(i);
     for (const Vec2& q : moved->joints.back()) lock->key_b_joints.push_back(q * scale);
     lock->motion = moved;
+    if (!simulation_key.empty()) {  // a simulation: what simulationCache stores
+      lock->simulation = moved;
+      lock->simulation_key = std::move(simulation_key);
+    }
     lock->key = std::make_shared<const KeyLock>(std::move(locks[i]));
     built[i] = std::move(lock);
     return Status::ok();
@@ -75,16 +82,17 @@ Status build_key_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double key
 }
 
 Status build_free_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double key_frame, int frames,
-                       const HairParams& params) {
+                       const HairParams& params, IntervalCache& cache) {
   const bool path = !params.auto_anchor && !params.head_path.empty();
   if (path && params.head_path.size() < size_t(frames) + 1)
     return Status::bad_param("anchor: " + std::to_string(params.head_path.size()) + " positions for the " +
                              std::to_string(frames + 1) + " frames after key frame " + frame_name(key_frame));
   return build_key_plan(plan, std::move(locks), key_frame, frames, params,
-                        [&](IntervalResult& out, const std::vector<Vec2>& joints, const std::vector<double>& radii,
-                            double scale, size_t) {
-                          std::vector<Vec2> key;
-                          for (const Vec2& p : joints) key.push_back(p / scale);
+                        [&](std::shared_ptr<const IntervalResult>& out, std::string& simulation_key,
+                            const std::vector<Vec2>& joints, const std::vector<double>& radii, double scale, size_t) {
+                          LockKeys keys;  // no key B: the free motion (IntervalCache::get)
+                          for (const Vec2& p : joints) keys.key_a.push_back(p / scale);
+                          const std::vector<Vec2>& key = keys.key_a;
                           IntervalParams ip = params.interval;
                           ip.frames = frames;
                           ip.head.clear();
@@ -95,7 +103,8 @@ Status build_free_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double ke
                           if (Status s = lock_impulses(ip.impulses, params.impulses, int(key.size()) - 1, ip.fps, "it");
                               !s)
                             return s;
-                          return simulate_free_motion(out, key, ip);
+                          simulation_key = interval_cache_key(keys, ip);
+                          return cache.get(out, keys, ip);
                         });
 }
 

@@ -22,9 +22,13 @@ namespace celfx::hair {
 /// resolution, root first; `angles` as wanted) from its key joints
 /// `joints` (render-scaled by `scale`, root first) and the lock's
 /// half-width along each link (`radii`, render-scaled: skeleton::
-/// link_radii). A failure is reported prefixed with the lock's name.
-using KeyLockMotion = std::function<Status(IntervalResult& motion, const std::vector<Vec2>& joints,
-                                           const std::vector<double>& radii, double scale, size_t lock)>;
+/// link_radii); and for a simulation (the free motion) its
+/// interval_cache_key in `simulation_key` (the plan lock's, which
+/// simulationCache stores), left empty otherwise. A failure is reported
+/// prefixed with the lock's name.
+using KeyLockMotion =
+    std::function<Status(std::shared_ptr<const IntervalResult>& motion, std::string& simulation_key,
+                         const std::vector<Vec2>& joints, const std::vector<double>& radii, double scale, size_t lock)>;
 
 /// The plan of `locks` (at `key_frame`, render-scaled) moved by `motion`
 /// over `frames` (>= 1) frames. Fails naming the frame, lock or parameter.
@@ -37,9 +41,10 @@ Status build_key_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double key
 /// more: sample_interval_paths over key_frame .. key_frame + frames + 1 keeps
 /// every frame the same in a longer run), params.impulses at frames after
 /// the key. featureOversample is unused (there is no key B to select
-/// frames for).
+/// frames for). The simulations are `cache`'s (IntervalCache::get with no
+/// key B), so that build_plan_with_file stores and finds them.
 Status build_free_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double key_frame, int frames,
-                       const HairParams& params);
+                       const HairParams& params, IntervalCache& cache);
 
 /// The frames a free plan covering time t of a key at `key_frame` runs:
 /// 24 doubled until t is within them (24, 48, 96, ...), so that a sequence

@@ -181,8 +181,8 @@ Status build_clone_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double k
   if (s.reference_lock < 0) return Status::bad_param("referenceLock: negative");
   return hair::build_key_plan(
       plan, std::move(locks), key_frame, F - 1, params,
-      [&](hair::IntervalResult& motion, const std::vector<Vec2>& joints, const std::vector<double>&, double scale,
-          size_t i) {
+      [&](std::shared_ptr<const hair::IntervalResult>& out, std::string&, const std::vector<Vec2>& joints,
+          const std::vector<double>&, double scale, size_t i) {
         // The target in full-resolution pixels: link lengths and rest angles.
         CloneTarget target;
         const size_t links = joints.size() - 1;
@@ -196,10 +196,12 @@ Status build_clone_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double k
         ClonedMotion cloned;
         if (Status st = clone_motion(cloned, tracks[which], target, s.clone); !st) return st;
         const Eigen::Vector2d root_px = joints.front() / scale;
+        auto motion = std::make_shared<hair::IntervalResult>();
         for (const Eigen::VectorXd& a : cloned.angles) {
-          motion.joints.push_back(chain_points(root_px, target.lengths, a));
-          motion.angles.push_back(a);
+          motion->joints.push_back(chain_points(root_px, target.lengths, a));
+          motion->angles.push_back(a);
         }
+        out = std::move(motion);
         return Status::ok();
       });
 }

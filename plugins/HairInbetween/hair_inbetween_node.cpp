@@ -7,6 +7,7 @@
 #include <cmath>
 #include <deque>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -17,6 +18,7 @@
 #include "core/effect/clip_frames.h"
 #include "core/hair/anchor_track.h"
 #include "core/algo/lru_cache.h"
+#include "core/hair/interval_file.h"
 #include "core/hair/key_plan.h"
 #include "core/hair/matte_collider.h"
 #include "core/image/hash.h"
@@ -171,6 +173,15 @@ class HairInbetweenEffect final : public Effect {
       if (interval.second <= t) break;  // the last interval
       t = interval.second;
     }
+    // Past the last key, the free motion: one run to the range's end (a
+    // frame within the last interval finds its plan kept).
+    if (ctx.aborted()) return;
+    const ParamValues values = ctx.values_at(range->second);
+    RenderContext at = ctx;
+    at.time = range->second;
+    at.params = &values;
+    at.window = scratch.bounds();
+    render_layer(at, kHairLayer, scratch.view(), false);
   }
 
   void render_layer(const RenderContext& ctx, const std::string& layer, ImageView dst, bool export_contours,
@@ -340,7 +351,7 @@ class HairInbetweenEffect final : public Effect {
   void render_one_key(const RenderContext& ctx, const std::string& layer, ImageView dst, const HairParams& params,
                       bool clone, const OneKey& key) {
     HairParams p = params;
-    p.simulation_cache.clear();  // its files hold intervals between keys
+    if (clone) p.simulation_cache.clear();  // its files hold simulations
     PlanKey plan_key;
     std::function<Status(IntervalPlan&)> build;
     std::shared_ptr<const TrackSet> tracks;
@@ -361,18 +372,51 @@ class HairInbetweenEffect final : public Effect {
       plan_key.reference_lock = settings.reference_lock;
       build = [&](IntervalPlan& out) { return build_clone_plan(out, key.locks, key.at, tracks->tracks, settings, p); };
     } else {
-      const int frames = free_plan_frames(key.at, ctx.time);
+      int frames = free_plan_frames(key.at, ctx.time);
+      // simulationCache: at least the run its file holds, which a longer
+      // run (the sequence's end, the farm's shared work) wrote: any run is
+      // a prefix of a longer one, so the frames are the same, and every
+      // task of a job finds the one run on disk.
+      std::string path;
+      if (!p.simulation_cache.empty()) {
+        if (Status s = interval_file_path(path, p.simulation_cache, key.at); !s) fail(s);
+        frames = free_run_frames(path, frames);
+      }
       p.feature_oversample = 1;
       // One frame beyond the run: the head's spline there is a longer run's.
       read_paths(ctx, p, key.at, key.at + frames + 1);
       read_collider(ctx, p, key.at, key.at + frames);
       plan_key = PlanKey::of_locks(std::string("free/") + key.kind, key.frame, {&key.locks}, key.at, key.at + frames, p);
-      build = [&, frames](IntervalPlan& out) { return build_free_plan(out, key.locks, key.at, frames, p); };
+      build = [&, frames](IntervalPlan& out) {
+        return build_free_plan(out, key.locks, key.at, frames, p, plans_.simulations());
+      };
     }
     std::shared_ptr<const IntervalPlan> plan = cached_plan(ctx, plan_key, build);
     if (ctx.aborted()) return;
+    if (!clone && !p.simulation_cache.empty()) {
+      std::string path;
+      if (interval_file_path(path, p.simulation_cache, key.at)) free_run_frames(path, plan->frames);
+    }
     write_contours(ctx, p, *plan, true);
     draw(ctx, layer, dst, *plan, [&](int) { key.image ? copy_key(*key.image, dst) : composite_locks(key.locks, dst); }, true);
+  }
+
+  // The longer of `frames` and the free-motion run simulationCache's file
+  // `path` holds (its entries' poses; read once, then remembered with the
+  // runs this process builds).
+  int free_run_frames(const std::string& path, int frames) {
+    std::lock_guard<std::mutex> lock(free_runs_mutex_);
+    auto it = free_runs_.find(path);
+    if (it == free_runs_.end()) {
+      std::vector<StoredInterval> stored;
+      bool found = false;
+      int run = 0;
+      if (read_interval_file(stored, found, path))  // unreadable: build_plan_with_file warns
+        for (const StoredInterval& e : stored) run = std::max(run, int(e.result->joints.size()) - 1);
+      it = free_runs_.emplace(path, run).first;
+    }
+    it->second = std::max(it->second, frames);
+    return it->second;
   }
 
   // The tracks to clone, control points applied: read from loadTorques, or
@@ -428,6 +472,8 @@ class HairInbetweenEffect final : public Effect {
   /// a sequence builds each frame's once.
   LruCache<std::uint64_t, std::shared_ptr<const ColliderField>> colliders_{128};
   PlanCache plans_;
+  std::mutex free_runs_mutex_;
+  std::map<std::string, int> free_runs_;  ///< free_run_frames: each simulationCache file's run
 };
 
 }  // namespace

@@ -378,17 +378,18 @@ TEST(Farm, SharedWorkIsAStepRenderDependsOn) {
 }
 
 // HairInbetween with a simulationCache declares shared work: `celfx job`
-// gives the job a SharedWork step that simulates both key intervals once
-// and writes their files; the Render tasks (chunks of 3 frames) read them
-// and rewrite none; the frames have the pixels of a straight render, bit
-// for bit (HairInbetween's EXR keys give the outputs a capture date, so
-// the files' bytes differ by it).
-TEST(Farm, HairInbetweenSimulatesOnceInSharedWork) {
-  const fs::path dir = fresh("hair_shared");
-  fs::copy_file(kData + "/hair/keys.0001.exr", dir / "k.0001.exr");
-  fs::copy_file(kData + "/hair/keys.0013.exr", dir / "k.0005.exr");
-  fs::copy_file(kData + "/hair/keys.0001.exr", dir / "k.0009.exr");
-  const std::string args = q((dir / "k.####.exr").string()) + " --frames 1-9 --fx org.celfx.HairInbetween " +
+// gives the job a SharedWork step that simulates every key interval (and
+// the free motion past the last key) once and writes their files; the
+// Render tasks (chunks of 3 frames) read them and rewrite none; the frames
+// have the pixels of a straight render, bit for bit (HairInbetween's EXR
+// keys give the outputs a capture date, so the files' bytes differ by it).
+// `keys`: frame -> the test key copied there; `files`: the simulation
+// files the shared work must write (sim.<frame>.hsim).
+void check_hair_shared_work(const std::string& name, const std::vector<std::pair<int, std::string>>& keys,
+                            const std::string& frames, int last, const std::vector<int>& files) {
+  const fs::path dir = fresh(name);
+  for (const auto& [frame, key] : keys) fs::copy_file(kData + "/hair/" + key, dir / frame_name("k", frame, "exr"));
+  const std::string args = q((dir / "k.####.exr").string()) + " --frames " + frames + " --fx org.celfx.HairInbetween " +
                            q("simulationCache=" + (dir / "sim.####.hsim").string());
   const fs::path bundle = dir / "bundle";
   CliRun job = run_celfx("job --openjd " + q(bundle.string()) + " " + args + " -o " + q((dir / "out.####.exr").string()));
@@ -403,26 +404,31 @@ TEST(Farm, HairInbetweenSimulatesOnceInSharedWork) {
   const std::string params = " -p file://" + q((bundle / "run_parameters.yaml").string());
   CliRun shared = run_shell(q(kOpenjd) + " run " + tpl + " --step SharedWork" + params);
   ASSERT_EQ(shared.code, 0) << shared.output;
-  EXPECT_TRUE(contains(shared.output, "celfx: shared work of frames 1-9: done")) << shared.output;
-  ASSERT_TRUE(fs::exists(dir / "sim.0001.hsim")) << shared.output;
-  ASSERT_TRUE(fs::exists(dir / "sim.0005.hsim")) << shared.output;
+  EXPECT_TRUE(contains(shared.output, "celfx: shared work of frames " + frames + ": done")) << shared.output;
   EXPECT_FALSE(fs::exists(dir / frame_name("out", 1, "exr"))) << "the shared step writes no frame";
-  const auto written_1 = fs::last_write_time(dir / "sim.0001.hsim"), written_5 = fs::last_write_time(dir / "sim.0005.hsim");
-  const std::string bytes_1 = slurp(dir / "sim.0001.hsim"), bytes_5 = slurp(dir / "sim.0005.hsim");
+  std::vector<fs::file_time_type> written;
+  std::vector<std::string> bytes;
+  for (int f : files) {
+    const fs::path file = dir / frame_name("sim", f, "hsim");
+    ASSERT_TRUE(fs::exists(file)) << file << "\n" << shared.output;
+    written.push_back(fs::last_write_time(file));
+    bytes.push_back(slurp(file));
+  }
 
   CliRun render = run_shell(q(kOpenjd) + " run " + tpl + " --step Render" + params + " -p ChunkSize=3 -p TaskSeconds=0");
   ASSERT_EQ(render.code, 0) << render.output;
-  EXPECT_TRUE(contains(render.output, "celfx: frame 9 done")) << render.output;
+  EXPECT_TRUE(contains(render.output, "celfx: frame " + std::to_string(last) + " done")) << render.output;
   // Read, not simulated again: a task that simulates rewrites the file.
-  EXPECT_TRUE(fs::last_write_time(dir / "sim.0001.hsim") == written_1);
-  EXPECT_TRUE(fs::last_write_time(dir / "sim.0005.hsim") == written_5);
-  EXPECT_EQ(slurp(dir / "sim.0001.hsim"), bytes_1);
-  EXPECT_EQ(slurp(dir / "sim.0005.hsim"), bytes_5);
+  for (size_t i = 0; i < files.size(); ++i) {
+    const fs::path file = dir / frame_name("sim", files[i], "hsim");
+    EXPECT_TRUE(fs::last_write_time(file) == written[i]) << file;
+    EXPECT_EQ(slurp(file), bytes[i]) << file;
+  }
 
-  const std::string plain = q((dir / "k.####.exr").string()) + " --frames 1-9 --fx org.celfx.HairInbetween";
+  const std::string plain = q((dir / "k.####.exr").string()) + " --frames " + frames + " --fx org.celfx.HairInbetween";
   CliRun straight = run_celfx(plain + " -o " + q((dir / "ref.####.exr").string()));
   ASSERT_EQ(straight.code, 0) << straight.output;
-  for (int f = 1; f <= 9; ++f) {
+  for (int f = 1; f <= last; ++f) {
     celfx::LayerSet a, b;
     ASSERT_TRUE(celfx::read_layers(a, (dir / frame_name("out", f, "exr")).string())) << f;
     ASSERT_TRUE(celfx::read_layers(b, (dir / frame_name("ref", f, "exr")).string())) << f;
@@ -440,4 +446,16 @@ TEST(Farm, HairInbetweenSimulatesOnceInSharedWork) {
             << "frame " << f << " layer " << l.name << " row " << y;
     }
   }
+}
+
+TEST(Farm, HairInbetweenSimulatesOnceInSharedWork) {
+  check_hair_shared_work("hair_shared", {{1, "keys.0001.exr"}, {5, "keys.0013.exr"}, {9, "keys.0001.exr"}}, "1-9", 9,
+                         {1, 5});
+}
+
+// Past the last key (frames 6-12 after key 5) the free motion too: its run
+// is simulated once, into sim.0005.hsim, and every task reads it (before,
+// each task simulated it, and the file was not written).
+TEST(Farm, HairInbetweenFreeMotionSimulatesOnceInSharedWork) {
+  check_hair_shared_work("hair_shared_free", {{1, "keys.0001.exr"}, {5, "keys.0013.exr"}}, "1-12", 12, {1, 5});
 }
