@@ -81,7 +81,7 @@ double median_ns(int runs, int reps, const std::function<void()>& f) {
 }
 
 struct ChainCase {
-  linkage::SerialChain chain;
+  linkage::LinkTree chain;
   Eigen::VectorXd q, qd, tau;
   linkage::BaseMotion base;
 };

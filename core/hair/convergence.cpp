@@ -22,27 +22,40 @@ double convergence_gain_fraction(const ConvergenceParams& p, double s) {
   return std::pow(std::clamp(s, 0.0, 1.0), p.gain_exponent);
 }
 
-Eigen::VectorXd outboard_inertia(const linkage::SerialChain& chain) {
+Eigen::VectorXd outboard_inertia(const linkage::LinkTree& chain) {
   const int n = chain.size();
   Eigen::VectorXd I(n);
-  // Along the straightened chain, joint i is at L_i and link j's centre at
-  // c_j = L_j + h_j / 2; sum over j >= i of I_j + m_j (c_j - L_i)^2
+  // Along the straightened linkage (each root-to-tip path laid straight),
+  // joint i is at L_i (L of its parent plus the parent's length) and link
+  // j's centre at c_j = L_j + h_j / 2; over the links j of i's subtree,
+  // sum of I_j + m_j (c_j - L_i)^2
   //   = sum (I_j + m_j c_j^2) - 2 L_i sum m_j c_j + L_i^2 sum m_j.
-  std::vector<double> L(size_t(n) + 1, 0.0);
-  for (int i = 0; i < n; ++i) L[size_t(i) + 1] = L[size_t(i)] + chain.length[size_t(i)];
-  double s0 = 0, s1 = 0, s2 = 0;
+  // The three sums are subtree sums, carried inwards to each parent; for a
+  // serial chain they are the old suffix sums, added in the same order.
+  std::vector<double> L(size_t(n), 0.0), s0(size_t(n), 0.0), s1(size_t(n), 0.0), s2(size_t(n), 0.0);
+  for (int i = 0; i < n; ++i) {
+    const int par = chain.parent[size_t(i)];
+    if (par >= 0) L[size_t(i)] = L[size_t(par)] + chain.length[size_t(par)];
+  }
   for (int i = n - 1; i >= 0; --i) {
-    const double m = chain.mass[size_t(i)], c = L[size_t(i)] + 0.5 * chain.length[size_t(i)];
-    s0 += m;
-    s1 += m * c;
-    s2 += chain.inertia[size_t(i)] + m * c * c;
-    const double Li = L[size_t(i)];
-    I(i) = s2 - 2 * Li * s1 + Li * Li * s0;
+    const size_t u = size_t(i);
+    const double m = chain.mass[u], c = L[u] + 0.5 * chain.length[u];
+    s0[u] += m;
+    s1[u] += m * c;
+    s2[u] += chain.inertia[u] + m * c * c;
+    const double Li = L[u];
+    I(i) = s2[u] - 2 * Li * s1[u] + Li * Li * s0[u];
+    const int par = chain.parent[u];
+    if (par >= 0) {
+      s0[size_t(par)] += s0[u];
+      s1[size_t(par)] += s1[u];
+      s2[size_t(par)] += s2[u];
+    }
   }
   return I;
 }
 
-Eigen::VectorXd holding_torque(const linkage::SerialChain& chain, const Eigen::VectorXd& target, const Vec2& gravity,
+Eigen::VectorXd holding_torque(const linkage::LinkTree& chain, const Eigen::VectorXd& target, const Vec2& gravity,
                                const linkage::WindParams& wind, double t) {
   const Eigen::Index n = target.size();
   const linkage::BaseMotion still = linkage::base_motion(linkage::BaseState{}, gravity);

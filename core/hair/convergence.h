@@ -74,13 +74,15 @@ double convergence_frequency(const ConvergenceParams& p, double duration);
 /// g(s) = clamp(s, 0, 1)^p.
 double convergence_gain_fraction(const ConvergenceParams& p, double s);
 
-/// I_i of every joint: the inertia about joint i of links i..n-1 laid out
-/// straight (an upper bound over poses), O(n) by suffix sums.
-Eigen::VectorXd outboard_inertia(const linkage::SerialChain& chain);
+/// I_i of every joint: the inertia about joint i of the links beyond it
+/// (links i..n-1 of a serial chain, link i's subtree of a tree) laid out
+/// straight (an upper bound over poses), O(n) by subtree sums.
+Eigen::VectorXd outboard_inertia(const linkage::LinkTree& chain);
 
-/// The torques that hold the chain still at joint angles `target` (base
-/// angle 0, base still) under `gravity` and the wind of time t.
-Eigen::VectorXd holding_torque(const linkage::SerialChain& chain, const Eigen::VectorXd& target, const Vec2& gravity,
+/// The torques that hold the linkage (chain or tree) still at joint angles
+/// `target` (base angle 0, base still) under `gravity` and the wind of
+/// time t.
+Eigen::VectorXd holding_torque(const linkage::LinkTree& chain, const Eigen::VectorXd& target, const Vec2& gravity,
                                const linkage::WindParams& wind, double t);
 
 /// Adds eq. 3-19's torque at fraction s towards `target` to `springs`:

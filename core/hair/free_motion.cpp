@@ -33,7 +33,7 @@ Status simulate_free_motion(IntervalResult& out, const std::vector<Vec2>& key, c
     return Status::bad_param("simulate_free_motion: the forcing has " + std::to_string(params.forcing.size()) +
                              " frames for " + std::to_string(params.frames + 1));
 
-  linkage::SerialChain chain;
+  linkage::LinkTree chain;
   Eigen::VectorXd q_key;
   if (Status s = linkage::chain_from_joints(chain, q_key, key, 0.0, params.sim.radius, params.sim.density); !s)
     return Status::bad_input("simulate_free_motion: the key: " + s.message());

@@ -101,7 +101,7 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
     return Status::bad_param("simulate_interval: the forcing has " + std::to_string(params.forcing.size()) +
                              " frames for " + std::to_string(params.frames + 1));
 
-  linkage::SerialChain chain_a, chain_b;
+  linkage::LinkTree chain_a, chain_b;
   Eigen::VectorXd qa, qb;
   if (Status s = linkage::chain_from_joints(chain_a, qa, keys.key_a, 0.0, params.sim.radius, params.sim.density); !s)
     return Status::bad_input("simulate_interval: key A: " + s.message());

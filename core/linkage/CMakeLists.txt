@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
-# core/linkage: the planar serial linkage of a hair lock (thesis §3.2.31-32):
+# core/linkage: the planar linkage of a hair lock, a serial chain or a tree
+# (thesis §3.2.31-32, Fig. 3-11):
 # cylinder links, joint springs, wind, soft limits, a moving base,
 # Featherstone's articulated-body forward dynamics and the time stepping.
 add_library(celfx_linkage STATIC

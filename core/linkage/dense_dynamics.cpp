@@ -7,17 +7,22 @@ namespace celfx::linkage {
 
 Eigen::MatrixXd joint_space_inertia(const ChainKinematics& k) {
   const Eigen::Index n = Eigen::Index(k.joint.size());
-  Eigen::MatrixXd M(n, n);
-  // Composite inertia of links j..n-1 (a serial chain: each link's
-  // subtree is the links beyond it).
-  SpatialInertia Ic = SpatialInertia::Zero();
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
+  // Composite inertia Ic_j of link j's subtree (Featherstone 2008, Table
+  // 6.2), built inwards: each link's passed to its parent once complete.
+  // F = Ic_j S_j acts on joint j and on every ancestor i of j: M(i, j) =
+  // S_i . F; M(i, j) is zero where neither is the other's ancestor (the
+  // branches of a fork do not load each other through the joint space).
+  // For a serial chain Ic_j = I_{n-1} + ... + I_j, summed in the old order.
+  std::vector<SpatialInertia> Ic(k.inertia.begin(), k.inertia.end());
   for (Eigen::Index j = n; j-- > 0;) {
-    Ic += k.inertia[size_t(j)];
-    const Force F = Ic * k.axis[size_t(j)];
-    for (Eigen::Index i = 0; i <= j; ++i) {
+    const Force F = Ic[size_t(j)] * k.axis[size_t(j)];
+    for (Eigen::Index i = j; i >= 0; i = k.parent[size_t(i)]) {
       M(i, j) = k.axis[size_t(i)].dot(F);
       M(j, i) = M(i, j);
     }
+    const int par = k.parent[size_t(j)];
+    if (par >= 0) Ic[size_t(par)] += Ic[size_t(j)];
   }
   return M;
 }
@@ -26,19 +31,26 @@ Eigen::VectorXd inverse_dynamics(const ChainKinematics& k, const BaseMotion& bas
                                  const Eigen::VectorXd& qdd, const std::vector<Force>& f_ext) {
   const size_t n = k.joint.size();
   std::vector<Force> f(n);
-  Motion a = base.acceleration;
+  std::vector<Motion> a(n);
+  // Outwards: each link's acceleration from its parent's (the base's for a
+  // root link; Featherstone 2008, Table 5.1).
   for (size_t i = 0; i < n; ++i) {
     const Motion& v = k.velocity[i];
     const Motion& S = k.axis[i];
-    a = a + S * qdd(Eigen::Index(i)) + cross_motion(v, S * qd(Eigen::Index(i)));
-    f[i] = k.inertia[i] * a + cross_force(v, k.inertia[i] * v);
+    const int par = k.parent[i];
+    const Motion& ap = par < 0 ? base.acceleration : a[size_t(par)];
+    a[i] = ap + S * qdd(Eigen::Index(i)) + cross_motion(v, S * qd(Eigen::Index(i)));
+    f[i] = k.inertia[i] * a[i] + cross_force(v, k.inertia[i] * v);
     if (!f_ext.empty()) f[i] -= f_ext[i];
   }
+  // Inwards: each link's force, its subtree's by now, carried to its
+  // parent. For a serial chain f_i + (f_{i+1} + ...) is the old running
+  // sum, added in the same order (a + b == b + a exactly).
   Eigen::VectorXd tau(static_cast<Eigen::Index>(n));
-  Force carried = Force::Zero();
   for (size_t i = n; i-- > 0;) {
-    carried += f[i];
-    tau(Eigen::Index(i)) = k.axis[i].dot(carried);
+    tau(Eigen::Index(i)) = k.axis[i].dot(f[i]);
+    const int par = k.parent[i];
+    if (par >= 0) f[size_t(par)] += f[i];
   }
   return tau;
 }

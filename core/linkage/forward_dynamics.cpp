@@ -5,7 +5,10 @@ namespace celfx::linkage {
 
 // Written out in scalars: the 3x3 articulated inertias are symmetric and
 // the axes (1, p_y, -p_x) sparse in structure, and at 20 links the whole
-// step must stay within a microsecond (bench/hair_bench.cpp). The same
+// step must stay within a microsecond (bench/hair_bench.cpp). For a tree
+// (chain.h) the only change is where each link's sums go, so a serial
+// chain (parent[i] = i - 1) does the serial algorithm's floating-point
+// operations in its order, bitwise (the HairInbetween goldens pin them). The same
 // algorithm in spatial-vector form is dense_dynamics.cpp's inverse
 // dynamics read backwards; the tests hold the two to 1e-9.
 void articulated_body_forward_dynamics(Eigen::VectorXd& qdd, const ChainKinematics& k, const BaseMotion& base,
@@ -19,6 +22,7 @@ void articulated_body_forward_dynamics(Eigen::VectorXd& qdd, const ChainKinemati
   ws.U.resize(n);
   ws.D.resize(n);
   ws.u.resize(n);
+  ws.a.resize(n);
   qdd.resize(Eigen::Index(n));
   const bool has_f = !f_ext.empty();
   const bool has_arm = armature.size() != 0;
@@ -44,7 +48,12 @@ void articulated_body_forward_dynamics(Eigen::VectorXd& qdd, const ChainKinemati
     }
     ws.pA[i] = p;
   }
-  // Pass 2, inwards: articulated-body inertias and bias forces.
+  // Pass 2, inwards: articulated-body inertias and bias forces, each link's
+  // passed to its parent (Featherstone 2008, Table 7.1: to lambda(i); for a
+  // serial chain lambda(i) = i - 1, the sums of the serial algorithm).
+  // Children come after their parent, so a link has received all of its
+  // subtree's when the loop reaches it.
+  const std::vector<int>& parent = k.parent;
   for (size_t i = n; i-- > 0;) {
     const double s1 = k.axis[i](1), s2 = k.axis[i](2);
     const auto& A = ws.IA[i];  // a b c d e f
@@ -60,12 +69,13 @@ void articulated_body_forward_dynamics(Eigen::VectorXd& qdd, const ChainKinemati
     ws.U[i] = {U0, U1, U2};
     ws.D[i] = invD;
     ws.u[i] = u;
-    if (i == 0) break;
+    const int par = parent[i];
+    if (par < 0) continue;
     // Ia = IA - U U^T / D, passed to the parent with pa = p + Ia c + U u / D.
     const double W0 = U0 * invD, W1 = U1 * invD, W2 = U2 * invD;
     const double a = A[0] - U0 * W0, b = A[1] - U0 * W1, c = A[2] - U0 * W2;
     const double d = A[3] - U1 * W1, e = A[4] - U1 * W2, f = A[5] - U2 * W2;
-    auto& P = ws.IA[i - 1];
+    auto& P = ws.IA[size_t(par)];
     P[0] += a;
     P[1] += b;
     P[2] += c;
@@ -74,14 +84,25 @@ void articulated_body_forward_dynamics(Eigen::VectorXd& qdd, const ChainKinemati
     P[5] += f;
     const auto& ci = ws.c[i];  // ci[0] is 0
     const double ub = u * invD;
-    auto& pp = ws.pA[i - 1];
+    auto& pp = ws.pA[size_t(par)];
     pp[0] += p[0] + b * ci[1] + c * ci[2] + U0 * ub;
     pp[1] += p[1] + d * ci[1] + e * ci[2] + U1 * ub;
     pp[2] += p[2] + e * ci[1] + f * ci[2] + U2 * ub;
   }
-  // Pass 3, outwards: accelerations.
-  double a0 = base.acceleration(0), a1 = base.acceleration(1), a2 = base.acceleration(2);
+  // Pass 3, outwards: accelerations, each link's from its parent's (the
+  // base's for a root link): a_i = a_parent + c_i, qdd_i, then a_i += S_i
+  // qdd_i. The serial algorithm's running a0, a1, a2 are these, the same
+  // sums in the same order. a_i's angular part gets no c (c_i[0] is 0).
+  const double b0 = base.acceleration(0), b1 = base.acceleration(1), b2 = base.acceleration(2);
   for (size_t i = 0; i < n; ++i) {
+    const int par = parent[i];
+    double a0 = b0, a1 = b1, a2 = b2;
+    if (par >= 0) {
+      const auto& ap = ws.a[size_t(par)];
+      a0 = ap[0];
+      a1 = ap[1];
+      a2 = ap[2];
+    }
     a1 += ws.c[i][1];
     a2 += ws.c[i][2];
     const auto& U = ws.U[i];
@@ -90,6 +111,7 @@ void articulated_body_forward_dynamics(Eigen::VectorXd& qdd, const ChainKinemati
     a0 += qi;
     a1 += k.axis[i](1) * qi;
     a2 += k.axis[i](2) * qi;
+    ws.a[i] = {a0, a1, a2};
   }
 }
 

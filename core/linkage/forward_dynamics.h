@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// Forward dynamics of the serial chain by Featherstone's articulated-body
+// Forward dynamics of the link tree (chain.h) by Featherstone's articulated-body
 // algorithm (§3.2.32; the thesis' Appendix A is missing, this is the
 // standard ABA of Featherstone 2008, Table 7.1, in a world-fixed frame):
 // three O(n) passes give the joint accelerations
@@ -27,9 +27,10 @@ struct AbaWorkspace {
   std::vector<std::array<double, 6>> IA;
   std::vector<std::array<double, 3>> pA, c, U;
   std::vector<double> D, u;  ///< D holds 1 / D_i
+  std::vector<std::array<double, 3>> a;  ///< link i's spatial acceleration (pass 3)
 };
 
-/// qdd for the chain in state `k` (chain_kinematics) with joint torques tau
+/// qdd for the tree in state `k` (chain_kinematics) with joint torques tau
 /// and external forces f_ext on the links (spatial forces in the frame of
 /// spatial2d.h; empty for none), armature added to each joint's inertia
 /// (empty for none), on a base moving with `base` (gravity folded in).

@@ -10,16 +10,34 @@ ChainPart chain_part(int joint, int n) {
   return ChainPart(std::clamp(3 * joint / n, 0, 2));
 }
 
-void add_joint_springs(JointSprings& s, const SerialChain& chain, const JointParams& p, const Eigen::VectorXd& q_rest) {
+void tree_parts(std::vector<ChainPart>& parts, const LinkTree& tree) {
+  const size_t n = size_t(tree.size());
+  std::vector<int> depth(n, 0), height(n, 0);
+  for (size_t i = 0; i < n; ++i)
+    if (tree.parent[i] >= 0) depth[i] = depth[size_t(tree.parent[i])] + 1;
+  for (size_t i = n; i-- > 0;) {
+    const int par = tree.parent[i];
+    if (par >= 0) height[size_t(par)] = std::max(height[size_t(par)], height[i] + 1);
+  }
+  parts.resize(n);
+  for (size_t i = 0; i < n; ++i) parts[i] = chain_part(depth[i], depth[i] + 1 + height[i]);
+}
+
+void add_joint_springs(JointSprings& s, const LinkTree& chain, const JointParams& p, const Eigen::VectorXd& q_rest) {
   const int n = chain.size();
+  // A serial chain's parts are chain_part(i, n), as before the tree; a
+  // branched one's come from its depths and heights (tree_parts).
+  std::vector<ChainPart> parts;
+  const bool serial = chain.is_serial();
+  if (!serial) tree_parts(parts, chain);
   for (int i = 0; i < n; ++i) {
     const double h3 = chain.length[size_t(i)] * chain.length[size_t(i)] * chain.length[size_t(i)];
-    const double part = p.part_gain[size_t(chain_part(i, n))];
+    const double part = p.part_gain[size_t(serial ? chain_part(i, n) : parts[size_t(i)])];
     s.add(i, part * p.ks * h3, q_rest(i), part * p.kd * h3);
   }
 }
 
-void add_soft_limits(JointSprings& s, const SerialChain& chain, const JointParams& p, const Eigen::VectorXd& q_rest,
+void add_soft_limits(JointSprings& s, const LinkTree& chain, const JointParams& p, const Eigen::VectorXd& q_rest,
                      const Eigen::VectorXd& q) {
   for (int i = 0; i < chain.size(); ++i) {
     const double h3 = chain.length[size_t(i)] * chain.length[size_t(i)] * chain.length[size_t(i)];

@@ -7,6 +7,7 @@
 // treat them implicitly (simulator.h).
 
 #include <array>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -40,6 +41,12 @@ struct JointSprings {
 enum class ChainPart { Root = 0, Middle = 1, Tip = 2 };
 ChainPart chain_part(int joint, int n);
 
+/// The part of each joint of a tree: joint i is joint depth_i (its number
+/// of ancestor links) of the longest root-to-tip path through it, of
+/// depth_i + 1 + height_i links (height_i: the most links below it), so a
+/// serial chain gets chain_part(i, n). Sizes `parts` to tree.size().
+void tree_parts(std::vector<ChainPart>& parts, const LinkTree& tree);
+
 struct JointParams {
   double ks = 1500;  ///< K_s of eq. 3-14, per cubic pixel of link length
   double kd = 15;    ///< K_d of eq. 3-15, likewise
@@ -54,13 +61,15 @@ struct JointParams {
 };
 
 /// Adds eq. 3-16's spring towards `q_rest` (the key's angles) and damper,
-/// with K_s^i = K_part K_s h_i^3 (3-14), K_d^i = K_part K_d h_i^3 (3-15).
-void add_joint_springs(JointSprings& s, const SerialChain& chain, const JointParams& p, const Eigen::VectorXd& q_rest);
+/// with K_s^i = K_part K_s h_i^3 (3-14), K_d^i = K_part K_d h_i^3 (3-15),
+/// the part of joint i that of tree_parts (of chain_part for a serial
+/// chain, which needs no scratch; a branched tree allocates its parts).
+void add_joint_springs(JointSprings& s, const LinkTree& chain, const JointParams& p, const Eigen::VectorXd& q_rest);
 
 /// Adds eq. 3-18's constraint spring and damper at each joint whose angle
 /// q lies outside [q_rest + limit_low, q_rest + limit_high], pulling it
 /// back to the limit it crossed.
-void add_soft_limits(JointSprings& s, const SerialChain& chain, const JointParams& p, const Eigen::VectorXd& q_rest,
+void add_soft_limits(JointSprings& s, const LinkTree& chain, const JointParams& p, const Eigen::VectorXd& q_rest,
                      const Eigen::VectorXd& q);
 
 }  // namespace celfx::linkage

@@ -7,30 +7,43 @@
 
 namespace celfx::linkage {
 
-void chain_kinematics(ChainKinematics& k, const SerialChain& chain, double base_angle, const Motion& base_velocity,
+void chain_kinematics(ChainKinematics& k, const LinkTree& tree, double base_angle, const Motion& base_velocity,
                       const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
-  const size_t n = size_t(chain.size());
+  const size_t n = size_t(tree.size());
+  k.parent.assign(tree.parent.begin(), tree.parent.end());
+  k.angle.resize(n);
   k.joint.resize(n);
   k.com.resize(n);
   k.direction.resize(n);
   k.axis.resize(n);
   k.velocity.resize(n);
   k.inertia.resize(n);
-  Vec2 p(0, 0);
-  double theta = base_angle;
-  Motion v = base_velocity;
+  // Each link starts from its parent's angle, end and velocity (the base's
+  // for a root link). For a serial chain these are the running sums of the
+  // old serial loop, formed by the same operations in the same order
+  // (theta += q_i, p += h d, v += S qd), so the results are bitwise those.
   for (size_t i = 0; i < n; ++i) {
+    const int par = tree.parent[i];
+    Vec2 p(0, 0);
+    double theta = base_angle;
+    Motion v = base_velocity;
+    if (par >= 0) {
+      const size_t j = size_t(par);
+      p = k.joint[j] + tree.length[j] * k.direction[j];
+      theta = k.angle[j];
+      v = k.velocity[j];
+    }
     theta += q(Eigen::Index(i));
     const SinCos sc = sincos_of(theta);
     const Vec2 d(sc.c, sc.s);
+    k.angle[i] = theta;
     k.joint[i] = p;
     k.direction[i] = d;
-    k.com[i] = p + 0.5 * chain.length[i] * d;
+    k.com[i] = p + 0.5 * tree.length[i] * d;
     k.axis[i] = revolute_axis(p);
     v += k.axis[i] * qd(Eigen::Index(i));
     k.velocity[i] = v;
-    k.inertia[i] = rigid_body_inertia(chain.mass[i], k.com[i], chain.inertia[i]);
-    p += chain.length[i] * d;
+    k.inertia[i] = rigid_body_inertia(tree.mass[i], k.com[i], tree.inertia[i]);
   }
 }
 

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// core/linkage: the planar serial linkage HairInbetween simulates for each
-// hair lock (thesis §3.2.3: §3.2.31 physical properties, §3.2.32 forward
-// dynamics with a moving base).
+// core/linkage: the planar linkage HairInbetween simulates for each hair
+// lock, a serial chain or a tree for a forked lock (Fig. 3-11) (thesis
+// §3.2.3: §3.2.31 physical properties, §3.2.32 forward dynamics with a
+// moving base).
 //
 // Rules every function of the module follows; each states its exceptions:
 //  - Units: lengths in pixels of the canonical frame (x right, y UP), time
@@ -10,9 +11,11 @@
 //    3-13 with a density per cubic pixel, so forces and torques are in
 //    those units too (gravity defaults to 980 px/s^2: a pixel is a
 //    centimetre).
-//  - Joint i (0-based) sits at the inboard end of link i; q(i) is link i's
-//    angle relative to link i - 1 (link -1 is the base), so the absolute
-//    angle of link i is base angle + q(0) + ... + q(i).
+//  - The linkage is a tree (chain.h; a serial chain is the tree with
+//    parent[i] = i - 1). Joint i (0-based) sits at the inboard end of link
+//    i, the end of link parent[i]; q(i) is link i's angle relative to its
+//    parent link (to the base for a root link), so the absolute angle of
+//    link i is the base angle plus the q of i and of all its ancestors.
 //  - Spatial quantities are planar spatial vectors (spatial2d.h) in a
 //    world-fixed frame whose origin is the base point at that instant.
 //  - The destination comes first. Hot-loop functions (the dynamics) do not

@@ -9,9 +9,17 @@ namespace celfx::linkage {
 
 Status LinkageSimulator::reset(const std::vector<double>& lengths, const Eigen::VectorXd& q_rest,
                                const Eigen::VectorXd& q0, const SimulationParams& params, BaseTrajectory base) {
+  std::vector<int> parent(lengths.size());
+  for (size_t i = 0; i < parent.size(); ++i) parent[i] = int(i) - 1;
+  return reset(lengths, parent, q_rest, q0, params, std::move(base));
+}
+
+Status LinkageSimulator::reset(const std::vector<double>& lengths, const std::vector<int>& parent,
+                               const Eigen::VectorXd& q_rest, const Eigen::VectorXd& q0, const SimulationParams& params,
+                               BaseTrajectory base) {
   if (!(params.step > 0) || !std::isfinite(params.step))
     return Status::bad_param("LinkageSimulator: the step must be positive");
-  if (Status s = make_cylinder_chain(chain_, lengths, params.radius, params.density); !s) return s;
+  if (Status s = make_cylinder_tree(chain_, lengths, parent, params.radius, params.density); !s) return s;
   const Eigen::Index n = Eigen::Index(lengths.size());
   if (q_rest.size() != n || q0.size() != n)
     return Status::bad_input("LinkageSimulator: " + std::to_string(lengths.size()) + " links but " +

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// LinkageSimulator: the time stepping of one lock's chain (§3.2.31-32).
+// LinkageSimulator: the time stepping of one lock's linkage, a serial chain
+// or a tree (chain.h) (§3.2.31-32).
 //
 // Numerics. A fixed internal step h (default 1/1200 s: 50 steps a frame at
 // 24 fps, and a whole number of steps per frame at 24, 25, 30, 48, 50 and
@@ -69,6 +70,10 @@ class LinkageSimulator {
   /// zero rates. Fails on bad lengths, sizes or parameters.
   Status reset(const std::vector<double>& lengths, const Eigen::VectorXd& q_rest, const Eigen::VectorXd& q0,
                const SimulationParams& params, BaseTrajectory base = {});
+  /// The same for a tree of links hanging from `parent` (chain.h; a forked
+  /// lock, Fig. 3-11). With parent[i] = i - 1 it is the serial reset.
+  Status reset(const std::vector<double>& lengths, const std::vector<int>& parent, const Eigen::VectorXd& q_rest,
+               const Eigen::VectorXd& q0, const SimulationParams& params, BaseTrajectory base = {});
 
   void set_controller(JointController controller) { controller_ = std::move(controller); }
   /// Changes the links' lengths (and so masses and inertias), keeping q.
@@ -97,17 +102,17 @@ class LinkageSimulator {
   const Eigen::VectorXd& q() const { return q_; }
   const Eigen::VectorXd& qd() const { return qd_; }
   const Eigen::VectorXd& q_rest() const { return q_rest_; }
-  const SerialChain& chain() const { return chain_; }
+  const LinkTree& chain() const { return chain_; }
   const SimulationParams& params() const { return params_; }
   BaseState base_at(double t) const { return base_ ? base_(t) : BaseState{}; }
-  /// World joint positions now: n + 1 points, the root first.
+  /// World points now: n + 1, the root first, then each link's end (chain.h).
   std::vector<Vec2> joint_positions() const { return linkage::joint_positions(chain_, base_at(time()), q_); }
   /// Kinetic plus gravitational potential energy now (world frame, for
   /// tests of the integrator; meaningful for a still base).
   double energy() const;
 
  private:
-  SerialChain chain_;
+  LinkTree chain_;
   SimulationParams params_;
   BaseTrajectory base_;
   JointController controller_;

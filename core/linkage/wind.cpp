@@ -36,7 +36,7 @@ double wind_speed(const WindParams& w, double t) {
   return w.speed * std::max(0.0, 1.0 + w.gust_amplitude * gust_noise(w, t));
 }
 
-void add_wind_forces(std::vector<Force>& f, const SerialChain& chain, const ChainKinematics& k, const WindParams& w,
+void add_wind_forces(std::vector<Force>& f, const LinkTree& chain, const ChainKinematics& k, const WindParams& w,
                      double t) {
   const double speed = wind_speed(w, t);
   if (!(speed > 0) && !(w.still_air > 0)) return;

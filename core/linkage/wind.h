@@ -48,7 +48,7 @@ double wind_speed(const WindParams& w, double t);
 
 /// Adds each link's wind force to f (size chain.size(), spatial forces in
 /// the frame of `k`, whose link velocities are world velocities).
-void add_wind_forces(std::vector<Force>& f, const SerialChain& chain, const ChainKinematics& k, const WindParams& w,
+void add_wind_forces(std::vector<Force>& f, const LinkTree& chain, const ChainKinematics& k, const WindParams& w,
                      double t);
 
 }  // namespace celfx::linkage

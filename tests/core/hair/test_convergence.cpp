@@ -47,7 +47,7 @@ TEST(Convergence, GainRisesFromZeroToOne) {
 
 // The suffix-sum inertia equals the direct sum over the outboard links.
 TEST(Convergence, OutboardInertiaMatchesDirectSum) {
-  linkage::SerialChain c;
+  linkage::LinkTree c;
   ASSERT_TRUE(linkage::make_cylinder_chain(c, {5, 9, 13, 4, 7}, 1.5, 2.0));
   const Eigen::VectorXd I = outboard_inertia(c);
   for (int i = 0; i < c.size(); ++i) {

@@ -19,7 +19,7 @@ using namespace celfx::linkage;
 namespace {
 
 struct RandomCase {
-  SerialChain chain;
+  LinkTree chain;
   BaseState base;
   Eigen::VectorXd q, qd, tau, armature;
   std::vector<Force> f_ext;
@@ -98,7 +98,7 @@ TEST(ForwardDynamics, InverseDynamicsUndoesAba) {
 // The joint-space inertia is symmetric positive definite; for one link it
 // is the pivot inertia M h^2 / 3 of eq. 3-13's rod.
 TEST(ForwardDynamics, JointSpaceInertia) {
-  SerialChain one;
+  LinkTree one;
   ASSERT_TRUE(make_cylinder_chain(one, {30.0}, 2.0, 1.5));
   const LinkInertia li = cylinder_link_inertia(30.0, 2.0, 1.5);
   EXPECT_NEAR(li.mass, 1.5 * 3.14159265358979323846 * 4.0 * 30.0, 1e-9);
@@ -137,7 +137,7 @@ TEST(ForwardDynamics, MovingBaseActsLikeGravity) {
 // Eqs. 3-14, 3-15: K = K_part K h^3 per part; eq. 3-18: the limit spring
 // acts only outside the range and pulls back to the limit crossed.
 TEST(JointTorques, SpringsScaleWithLengthCubedAndPart) {
-  SerialChain chain;
+  LinkTree chain;
   ASSERT_TRUE(make_cylinder_chain(chain, {10, 10, 10, 20, 20, 20}, 1.0, 1.0));
   JointParams p;
   p.ks = 3;
@@ -172,7 +172,7 @@ TEST(JointTorques, SpringsScaleWithLengthCubedAndPart) {
 
 TEST(Chain, FromJointsRoundTrips) {
   const std::vector<Vec2> joints{Vec2(10, 50), Vec2(20, 40), Vec2(25, 20), Vec2(24, 0)};
-  SerialChain chain;
+  LinkTree chain;
   Eigen::VectorXd q;
   ASSERT_TRUE(chain_from_joints(chain, q, joints, 0.3, 2.0, 1.0));
   BaseState b;

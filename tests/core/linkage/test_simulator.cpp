@@ -130,7 +130,7 @@ TEST(Simulator, WindBendsDownwind) {
   EXPECT_GT(more, some + 5.0);
 
   // Eq. 3-17 on a still vertical link: rho W L V^2 sin(90 deg), along +x.
-  SerialChain chain;
+  LinkTree chain;
   ASSERT_TRUE(make_cylinder_chain(chain, {10.0}, 2.0, 1.0));
   ChainKinematics k;
   chain_kinematics(k, chain, 0, Motion::Zero(), Eigen::VectorXd::Constant(1, kDown), Eigen::VectorXd::Zero(1));
