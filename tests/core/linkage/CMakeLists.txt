@@ -3,4 +3,6 @@ celfx_add_gtest(test_core_linkage
   SOURCES
     test_dynamics.cpp
     test_simulator.cpp
+    test_tree.cpp
+    test_tree_simulator.cpp
   LIBRARIES celfx_linkage)
