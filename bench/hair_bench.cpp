@@ -5,6 +5,8 @@
 //   (a) forward dynamics of a chain of 5, 20 and 50 links: kinematics plus
 //       the articulated-body algorithm, beside kinematics plus the dense
 //       route (CRBA mass matrix, RNEA bias, Eigen LDLT) of the same chain;
+//   (a') the same at 20 links for a tree (a trunk of 10, two branches of 5,
+//       Fig. 3-11's forked lock) beside the serial chain of 20, same run;
 //   (b) one full simulator step (springs, limits, wind, ABA, integration);
 //   (c) ARAP on a ~2,000-vertex lock mesh: one frame's solve with the
 //       factorisation made once, beside building (factorising) it again
@@ -20,7 +22,8 @@
 //       key_plan.h) over 48 frames under a moving head, 30 locks x 20 links
 //       at 1920x1080, the method and peer of (e) (--one-key runs it alone).
 // Prints the median of several runs and the ratios the issue targets:
-// ABA <= 1 us per step at 20 links, dense / ABA >= 5 at 50 links, (e) < 2 s.
+// ABA <= 1 us per step at 20 links, dense / ABA >= 5 at 50 links, tree /
+// serial ABA <= 1.3 at 20 links, (e) < 2 s.
 // --smoke: every case once, one repetition, (e) on a 320x180 frame of 3
 // locks x 4 frames; no timing asserted; exits 1 when a timed call fails
 // (ctest bench_smoke.hair_bench, so the bench cannot rot).
@@ -333,6 +336,37 @@ int main(int argc, char** argv) {
     if (n == 50) ratio50 = dense / aba;
   }
 
+  // The forked lock (Fig. 3-11): a tree of 20 links, a trunk of 10 and two
+  // branches of 5 from its end, against the serial chain of 20 measured
+  // here, in the same run (its peer), steps per second and the ratio.
+  std::printf("\n(a') tree ABA at 20 links (trunk of 10, two branches of 5) against the serial ABA at 20 links,\n"
+              "     kinematics + ABA per step, same run\n");
+  double tree_ratio = 0;
+  {
+    ChainCase serial = chain_case(20);
+    ChainCase tree = chain_case(20);
+    std::vector<int> parent(20);
+    for (int i = 0; i < 20; ++i) parent[size_t(i)] = i - 1;
+    parent[15] = 9;  // the second branch leaves the trunk's end joint too
+    must(linkage::make_cylinder_tree(tree.chain, std::vector<double>(20, 12.0), parent, 2.0, 1.0),
+         "make_cylinder_tree");
+    linkage::ChainKinematics k;
+    linkage::AbaWorkspace ws;
+    Eigen::VectorXd qdd;
+    auto step_of = [&](const ChainCase& c) {
+      return median_ns(7, 10000, [&] {
+        linkage::chain_kinematics(k, c.chain, 0.0, c.base.velocity, c.q, c.qd);
+        linkage::articulated_body_forward_dynamics(qdd, k, c.base, c.qd, c.tau, {}, Eigen::VectorXd(), ws);
+        g_sink = g_sink + qdd(0);
+      });
+    };
+    const double serial_ns = step_of(serial), tree_ns = step_of(tree);
+    tree_ratio = tree_ns / serial_ns;
+    std::printf("    serial %8.0f ns/step %10.0f steps/s\n", serial_ns, 1e9 / serial_ns);
+    std::printf("    tree   %8.0f ns/step %10.0f steps/s; tree / serial %.2fx (target <= 1.3: %s)\n", tree_ns,
+                1e9 / tree_ns, tree_ratio, tree_ratio <= 1.3 ? "met" : "MISSED");
+  }
+
   std::printf("\n(b) simulator step (springs, limits, wind, ABA, integration)\n");
   for (int n : {5, 20, 50}) {
     linkage::SimulationParams p;
@@ -399,6 +433,8 @@ int main(int argc, char** argv) {
   std::printf("\nTargets: kinematics + ABA at 20 links %.0f ns (<= 1000: %s); dense/ABA at 50 links %.1f (>= 5: %s)\n",
               aba20,
               aba20 <= 1000 ? "met" : "MISSED", ratio50, ratio50 >= 5 ? "met" : "MISSED");
+  std::printf("         tree / serial ABA at 20 links (a') %.2fx (<= 1.3: %s)\n", tree_ratio,
+              tree_ratio <= 1.3 ? "met" : "MISSED");
   std::printf("         node interval (e) at featureOversample 1 < 2 s: %s\n", node_met ? "met" : "MISSED");
   std::printf("         one key (f), 48 frames < 2 s: %s\n", one_key_met ? "met" : "MISSED");
   if (g_failures) std::printf("FAIL: %d timed call(s) failed\n", g_failures.load());

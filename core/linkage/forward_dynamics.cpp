@@ -89,19 +89,25 @@ void articulated_body_forward_dynamics(Eigen::VectorXd& qdd, const ChainKinemati
     pp[1] += p[1] + d * ci[1] + e * ci[2] + U1 * ub;
     pp[2] += p[2] + e * ci[1] + f * ci[2] + U2 * ub;
   }
-  // Pass 3, outwards: accelerations, each link's from its parent's (the
-  // base's for a root link): a_i = a_parent + c_i, qdd_i, then a_i += S_i
-  // qdd_i. The serial algorithm's running a0, a1, a2 are these, the same
-  // sums in the same order. a_i's angular part gets no c (c_i[0] is 0).
-  const double b0 = base.acceleration(0), b1 = base.acceleration(1), b2 = base.acceleration(2);
+  // Pass 3, outwards: accelerations. The serial algorithm's running
+  // acceleration carries on along each run of links where parent[i] =
+  // i - 1, and restarts from the parent's (kept in ws.a; the base's for a
+  // root link) where a branch starts, as chain_kinematics does: the same
+  // operations in the same order as the serial chain's.
+  double a0 = base.acceleration(0), a1 = base.acceleration(1), a2 = base.acceleration(2);
   for (size_t i = 0; i < n; ++i) {
     const int par = parent[i];
-    double a0 = b0, a1 = b1, a2 = b2;
-    if (par >= 0) {
-      const auto& ap = ws.a[size_t(par)];
-      a0 = ap[0];
-      a1 = ap[1];
-      a2 = ap[2];
+    if (par != int(i) - 1) {
+      if (par < 0) {
+        a0 = base.acceleration(0);
+        a1 = base.acceleration(1);
+        a2 = base.acceleration(2);
+      } else {
+        const auto& ap = ws.a[size_t(par)];
+        a0 = ap[0];
+        a1 = ap[1];
+        a2 = ap[2];
+      }
     }
     a1 += ws.c[i][1];
     a2 += ws.c[i][2];

@@ -18,20 +18,28 @@ void chain_kinematics(ChainKinematics& k, const LinkTree& tree, double base_angl
   k.axis.resize(n);
   k.velocity.resize(n);
   k.inertia.resize(n);
-  // Each link starts from its parent's angle, end and velocity (the base's
-  // for a root link). For a serial chain these are the running sums of the
-  // old serial loop, formed by the same operations in the same order
-  // (theta += q_i, p += h d, v += S qd), so the results are bitwise those.
+  // The running angle, point and velocity of the serial loop carry on
+  // along each run of links where parent[i] = i - 1; where a branch starts
+  // they restart from its parent's (the base's for a root link). The
+  // restart values are the ones the run had at that link (the same
+  // operations), so a serial chain and every run of a tree do the old
+  // serial arithmetic, bitwise, and keep it in registers (speed).
+  Vec2 p(0, 0);
+  double theta = base_angle;
+  Motion v = base_velocity;
   for (size_t i = 0; i < n; ++i) {
     const int par = tree.parent[i];
-    Vec2 p(0, 0);
-    double theta = base_angle;
-    Motion v = base_velocity;
-    if (par >= 0) {
-      const size_t j = size_t(par);
-      p = k.joint[j] + tree.length[j] * k.direction[j];
-      theta = k.angle[j];
-      v = k.velocity[j];
+    if (par != int(i) - 1) {
+      if (par < 0) {
+        p = Vec2(0, 0);
+        theta = base_angle;
+        v = base_velocity;
+      } else {
+        const size_t j = size_t(par);
+        p = k.joint[j] + tree.length[j] * k.direction[j];
+        theta = k.angle[j];
+        v = k.velocity[j];
+      }
     }
     theta += q(Eigen::Index(i));
     const SinCos sc = sincos_of(theta);
@@ -44,6 +52,7 @@ void chain_kinematics(ChainKinematics& k, const LinkTree& tree, double base_angl
     v += k.axis[i] * qd(Eigen::Index(i));
     k.velocity[i] = v;
     k.inertia[i] = rigid_body_inertia(tree.mass[i], k.com[i], tree.inertia[i]);
+    p += tree.length[i] * d;
   }
 }
 
