@@ -61,6 +61,60 @@ TEST(Convergence, OutboardInertiaMatchesDirectSum) {
   }
 }
 
+// On a tree (a forked lock, Fig. 3-11) the outboard inertia of a joint is
+// over its subtree, each path laid straight from the joint: the direct sum
+// with the distance along the path to each link's centre.
+TEST(Convergence, OutboardInertiaOfTreeIsOverSubtree) {
+  // Trunk 0-1, branch 2-3 from the trunk's end, branch 4 from link 0's end.
+  const std::vector<int> parent{-1, 0, 1, 2, 0};
+  linkage::LinkTree c;
+  ASSERT_TRUE(linkage::make_cylinder_tree(c, {5, 9, 13, 4, 7}, parent, 1.5, 2.0));
+  const Eigen::VectorXd I = outboard_inertia(c);
+  // Path length from the base to each link's joint, by walking up.
+  auto at = [&](int j) {
+    double L = 0;
+    for (int a = parent[size_t(j)]; a >= 0; a = parent[size_t(a)]) L += c.length[size_t(a)];
+    return L;
+  };
+  for (int i = 0; i < c.size(); ++i) {
+    double direct = 0;
+    for (int j = 0; j < c.size(); ++j) {
+      bool below = false;
+      for (int a = j; a >= 0; a = parent[size_t(a)]) below = below || a == i;
+      if (!below) continue;
+      const double d = at(j) - at(i) + 0.5 * c.length[size_t(j)];
+      direct += c.inertia[size_t(j)] + c.mass[size_t(j)] * d * d;
+    }
+    EXPECT_NEAR(I(i), direct, 1e-9 * direct) << i;
+  }
+}
+
+// The holding torque of a still tree in gravity is minus gravity's moment
+// about each joint of the links beyond it (its subtree), each link's weight
+// at its centre, from the points alone.
+TEST(Convergence, HoldingTorqueOfTreeBalancesSubtreeWeight) {
+  const std::vector<int> parent{-1, 0, 1, 1, 3, 0};
+  const std::vector<Vec2> pts{Vec2(0, 0),   Vec2(2, -10),  Vec2(4, -22), Vec2(-6, -30),
+                              Vec2(9, -31), Vec2(14, -40), Vec2(-5, -18)};
+  linkage::LinkTree c;
+  Eigen::VectorXd q;
+  ASSERT_TRUE(linkage::tree_from_joints(c, q, pts, parent, 0.0, 2.0, 1.0));
+  const Vec2 g(0, -980);
+  const Eigen::VectorXd tau = holding_torque(c, q, g, linkage::WindParams{}, 0.0);
+  for (int i = 0; i < c.size(); ++i) {
+    const Vec2 joint = pts[size_t(parent[size_t(i)] + 1)];
+    double moment = 0;
+    for (int j = 0; j < c.size(); ++j) {
+      bool below = false;
+      for (int a = j; a >= 0; a = parent[size_t(a)]) below = below || a == i;
+      if (!below) continue;
+      const Vec2 centre = 0.5 * (pts[size_t(parent[size_t(j)] + 1)] + pts[size_t(j) + 1]);
+      moment += linkage::cross2(centre - joint, c.mass[size_t(j)] * g);
+    }
+    EXPECT_NEAR(tau(i), -moment, 1e-9 * std::abs(moment) + 1e-9) << i;
+  }
+}
+
 // Key A hangs straight, key B is bent to the side, with other link lengths
 // and a root moved by (20, 5): frame 0 is A, the last frame B (1e-6 px),
 // every joint arrived on its own before the end (no snap needed), and no
