@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # core/skeleton: skeletons of hair locks (thesis §3.2.21): DCE, EDT,
-# skeleton growing, DSE pruning, trunk and joints. Used by HairInbetween and
+# skeleton growing, DSE pruning, trunk and joints, a forked lock's tree of
+# joints. Used by HairInbetween and
 # by AutoShade's hair strokes (§4.1.5).
 add_library(celfx_skeleton STATIC
   polyline.cpp
@@ -11,6 +12,7 @@ add_library(celfx_skeleton STATIC
   skeleton_graph.cpp
   dse.cpp
   skeleton.cpp
+  lock_tree.cpp
 )
 celfx_warnings(celfx_skeleton)
 celfx_module_headers(celfx_skeleton core/skeleton)

@@ -35,6 +35,8 @@
 //     shorter than half the mean link (DCE keeps any sharp turn, even a
 //     two-pixel thinning hook) is merged and the longest link split
 //     instead, so the joint count stays as asked.
+// A forked lock's branches become child chains of those joints in
+// lock_tree.h (Fig. 3-11's tree linkage).
 
 #include <optional>
 #include <vector>

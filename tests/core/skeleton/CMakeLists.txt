@@ -4,4 +4,5 @@ celfx_add_gtest(test_core_skeleton
     test_dce.cpp
     test_distance_transform.cpp
     test_skeleton.cpp
-  LIBRARIES celfx_skeleton)
+    test_lock_tree.cpp
+  LIBRARIES celfx_skeleton celfx_linkage)
