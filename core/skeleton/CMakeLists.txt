@@ -1,8 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # core/skeleton: skeletons of hair locks (thesis §3.2.21): DCE, EDT,
 # skeleton growing, DSE pruning, trunk and joints, a forked lock's tree of
-# joints. Used by HairInbetween and
-# by AutoShade's hair strokes (§4.1.5).
+# joints. Used by HairInbetween and by AutoShade's hair strokes (§4.1.5).
 add_library(celfx_skeleton STATIC
   polyline.cpp
   dce.cpp
