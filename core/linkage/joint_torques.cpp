@@ -23,18 +23,19 @@ void tree_parts(std::vector<ChainPart>& parts, const LinkTree& tree) {
   for (size_t i = 0; i < n; ++i) parts[i] = chain_part(depth[i], depth[i] + 1 + height[i]);
 }
 
-void add_joint_springs(JointSprings& s, const LinkTree& chain, const JointParams& p, const Eigen::VectorXd& q_rest) {
-  const int n = chain.size();
-  // A serial chain's parts are chain_part(i, n), as before the tree; a
-  // branched one's come from its depths and heights (tree_parts).
-  std::vector<ChainPart> parts;
-  const bool serial = chain.is_serial();
-  if (!serial) tree_parts(parts, chain);
-  for (int i = 0; i < n; ++i) {
+void add_joint_springs(JointSprings& s, const LinkTree& chain, const JointParams& p, const Eigen::VectorXd& q_rest,
+                       const std::vector<ChainPart>& parts) {
+  for (int i = 0; i < chain.size(); ++i) {
     const double h3 = chain.length[size_t(i)] * chain.length[size_t(i)] * chain.length[size_t(i)];
-    const double part = p.part_gain[size_t(serial ? chain_part(i, n) : parts[size_t(i)])];
+    const double part = p.part_gain[size_t(parts[size_t(i)])];
     s.add(i, part * p.ks * h3, q_rest(i), part * p.kd * h3);
   }
+}
+
+void add_joint_springs(JointSprings& s, const LinkTree& chain, const JointParams& p, const Eigen::VectorXd& q_rest) {
+  std::vector<ChainPart> parts;
+  tree_parts(parts, chain);
+  add_joint_springs(s, chain, p, q_rest, parts);
 }
 
 void add_soft_limits(JointSprings& s, const LinkTree& chain, const JointParams& p, const Eigen::VectorXd& q_rest,

@@ -62,9 +62,13 @@ struct JointParams {
 
 /// Adds eq. 3-16's spring towards `q_rest` (the key's angles) and damper,
 /// with K_s^i = K_part K_s h_i^3 (3-14), K_d^i = K_part K_d h_i^3 (3-15),
-/// the part of joint i that of tree_parts (of chain_part for a serial
-/// chain, which needs no scratch; a branched tree allocates its parts).
+/// the part of joint i that of tree_parts (chain_part(i, n) for a serial
+/// chain).
 void add_joint_springs(JointSprings& s, const LinkTree& chain, const JointParams& p, const Eigen::VectorXd& q_rest);
+/// The same with the parts given (tree_parts(chain)'s, kept by the
+/// simulator so that its step computes them once, at reset).
+void add_joint_springs(JointSprings& s, const LinkTree& chain, const JointParams& p, const Eigen::VectorXd& q_rest,
+                       const std::vector<ChainPart>& parts);
 
 /// Adds eq. 3-18's constraint spring and damper at each joint whose angle
 /// q lies outside [q_rest + limit_low, q_rest + limit_high], pulling it

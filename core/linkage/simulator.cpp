@@ -20,6 +20,7 @@ Status LinkageSimulator::reset(const std::vector<double>& lengths, const std::ve
   if (!(params.step > 0) || !std::isfinite(params.step))
     return Status::bad_param("LinkageSimulator: the step must be positive");
   if (Status s = make_cylinder_tree(chain_, lengths, parent, params.radius, params.density); !s) return s;
+  tree_parts(parts_, chain_);
   const Eigen::Index n = Eigen::Index(lengths.size());
   if (q_rest.size() != n || q0.size() != n)
     return Status::bad_input("LinkageSimulator: " + std::to_string(lengths.size()) + " links but " +
@@ -75,7 +76,7 @@ void LinkageSimulator::step() {
   const BaseMotion bm = base_motion(base, params_.gravity);
 
   springs_.reset(n);
-  add_joint_springs(springs_, chain_, params_.joints, q_rest_);
+  add_joint_springs(springs_, chain_, params_.joints, q_rest_, parts_);
   add_soft_limits(springs_, chain_, params_.joints, q_rest_, q_);
   held_.assign(size_t(n), 0);
   if (controller_) controller_(t, q_, qd_, springs_, held_);

@@ -119,6 +119,7 @@ class LinkageSimulator {
   std::vector<Impulse> impulses_;
   Eigen::VectorXd q_rest_, q_, qd_, qdd_, tau_, armature_;
   JointSprings springs_;
+  std::vector<ChainPart> parts_;  ///< tree_parts(chain_), the topology's, fixed at reset
   std::vector<char> held_;
   std::vector<Force> f_ext_;
   ChainKinematics kin_;
