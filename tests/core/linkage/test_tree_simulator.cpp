@@ -2,7 +2,7 @@
 // Time stepping of tree linkages (forked locks, Fig. 3-11): an undamped
 // tree keeps its energy to O(h), and a Y-shaped lock on a base that moves
 // sideways and stops follows it with its branches lagging the trunk, then
-// settles back to rest.
+// settles back to rest; wind bends both branches downwind.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -112,4 +112,29 @@ TEST(TreeSimulator, YLockBranchesLagTrunkAndSettle) {
   const std::vector<Vec2> after = sim.joint_positions();
   for (size_t i = 0; i < after.size(); ++i)
     EXPECT_LT((after[i] - before[i] - Vec2(D, 0)).norm(), 0.1) << "point " << i;
+}
+
+// Wind to +x (eq. 3-17) on the sprung Y: after 4 s every point of both
+// branches and of the trunk lies downwind of where it hangs in still air,
+// the tips most.
+TEST(TreeSimulator, WindBendsBothBranchesDownwind) {
+  Eigen::VectorXd rest = Eigen::VectorXd::Zero(10);
+  rest(0) = kDown;
+  rest(4) = 0.35;
+  rest(7) = -0.35;
+  auto points_after = [&](double speed) {
+    SimulationParams p;
+    p.joints.ks = 30;
+    p.joints.kd = 5;
+    p.wind.speed = speed;
+    p.wind.still_air = 5;
+    LinkageSimulator sim;
+    EXPECT_TRUE(sim.reset(std::vector<double>(10, 12.0), kYParent, rest, rest, p));
+    sim.advance_to(4.0);
+    return sim.joint_positions();
+  };
+  const std::vector<Vec2> still = points_after(0), windy = points_after(200);
+  for (size_t i = 1; i < still.size(); ++i) EXPECT_GT(windy[i].x(), still[i].x()) << "point " << i;
+  EXPECT_GT(windy[kTipA].x() - still[kTipA].x(), windy[kTrunkEnd].x() - still[kTrunkEnd].x());
+  EXPECT_GT(windy[kTipB].x() - still[kTipB].x(), windy[kTrunkEnd].x() - still[kTrunkEnd].x());
 }
