@@ -360,7 +360,11 @@ int main(int argc, char** argv) {
         g_sink = g_sink + qdd(0);
       });
     };
-    const double serial_ns = step_of(serial), tree_ns = step_of(tree);
+    // Alternated, twice each, the better of each kept: neither is measured
+    // only on a cold cache or only after the other.
+    double serial_ns = step_of(serial), tree_ns = step_of(tree);
+    serial_ns = std::min(serial_ns, step_of(serial));
+    tree_ns = std::min(tree_ns, step_of(tree));
     tree_ratio = tree_ns / serial_ns;
     std::printf("    serial %8.0f ns/step %10.0f steps/s\n", serial_ns, 1e9 / serial_ns);
     std::printf("    tree   %8.0f ns/step %10.0f steps/s; tree / serial %.2fx (target <= 1.3: %s)\n", tree_ns,
