@@ -5,12 +5,13 @@ namespace celfx::linkage {
 
 // Written out in scalars: the 3x3 articulated inertias are symmetric and
 // the axes (1, p_y, -p_x) sparse in structure, and at 20 links the whole
-// step must stay within a microsecond (bench/hair_bench.cpp). For a tree
-// (chain.h) the only change is where each link's sums go, so a serial
-// chain (parent[i] = i - 1) does the serial algorithm's floating-point
-// operations in its order, bitwise (the HairInbetween goldens pin them). The same
+// step must stay within a microsecond (bench/hair_bench.cpp). The same
 // algorithm in spatial-vector form is dense_dynamics.cpp's inverse
-// dynamics read backwards; the tests hold the two to 1e-9.
+// dynamics read backwards; the tests hold the two to 1e-9. For a tree
+// (chain.h) the only change is where each link's sums go and where its
+// acceleration comes from, so a serial chain (parent[i] = i - 1) does the
+// serial algorithm's floating-point operations in its order, bitwise (the
+// HairInbetween goldens pin them).
 void articulated_body_forward_dynamics(Eigen::VectorXd& qdd, const ChainKinematics& k, const BaseMotion& base,
                                        const Eigen::VectorXd& qd, const Eigen::VectorXd& tau,
                                        const std::vector<Force>& f_ext, const Eigen::VectorXd& armature,
