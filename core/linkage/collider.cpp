@@ -3,7 +3,7 @@
 
 namespace celfx::linkage {
 
-std::vector<char> contact_exemptions(const SerialChain& chain, const ChainKinematics& k, const Vec2& base_position,
+std::vector<char> contact_exemptions(const LinkTree& chain, const ChainKinematics& k, const Vec2& base_position,
                                      const std::vector<double>& radius, const Collider& collider, double t) {
   std::vector<char> exempt(size_t(chain.size()) * kContactSamples, 0);
   Vec2 g;
@@ -14,7 +14,7 @@ std::vector<char> contact_exemptions(const SerialChain& chain, const ChainKinema
   return exempt;
 }
 
-void add_contact_forces(std::vector<Force>& f, const SerialChain& chain, const ChainKinematics& k,
+void add_contact_forces(std::vector<Force>& f, const LinkTree& chain, const ChainKinematics& k,
                         const Vec2& base_position, const std::vector<double>& radius, const Collider& collider,
                         double t, double h, const std::vector<char>& exempt) {
   const double omega = kContactOmega / h;

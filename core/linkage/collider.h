@@ -55,7 +55,7 @@ constexpr double kContactOmega = 0.5;
 constexpr double kContactDamping = 0.5;
 
 /// World position of sample s (0 .. kContactSamples - 1) of link i.
-inline Vec2 contact_sample(const ChainKinematics& k, const SerialChain& chain, const Vec2& base_position, size_t i,
+inline Vec2 contact_sample(const ChainKinematics& k, const LinkTree& chain, const Vec2& base_position, size_t i,
                            int s) {
   return base_position + k.joint[i] + (double(s + 1) / kContactSamples) * chain.length[i] * k.direction[i];
 }
@@ -64,13 +64,13 @@ inline Vec2 contact_sample(const ChainKinematics& k, const SerialChain& chain, c
 /// in contact (distance below its link's `radius`, one per link) in state
 /// `k` at time t: the samples to exempt (OR it with another state's to
 /// exempt both).
-std::vector<char> contact_exemptions(const SerialChain& chain, const ChainKinematics& k, const Vec2& base_position,
+std::vector<char> contact_exemptions(const LinkTree& chain, const ChainKinematics& k, const Vec2& base_position,
                                      const std::vector<double>& radius, const Collider& collider, double t);
 
 /// Adds the contact forces of the samples not `exempt` (empty: none) to f
 /// (spatial forces in the frame of `k`, whose link velocities are world
 /// velocities), for capsule radii `radius` (one per link) and the step h.
-void add_contact_forces(std::vector<Force>& f, const SerialChain& chain, const ChainKinematics& k,
+void add_contact_forces(std::vector<Force>& f, const LinkTree& chain, const ChainKinematics& k,
                         const Vec2& base_position, const std::vector<double>& radius, const Collider& collider,
                         double t, double h, const std::vector<char>& exempt);
 
