@@ -18,6 +18,11 @@ constexpr double kStillAir = 60;
 }  // namespace
 
 Status simulate_free_motion(IntervalResult& out, const std::vector<Vec2>& key, const IntervalParams& params) {
+  return simulate_free_motion(out, key, {}, params);
+}
+
+Status simulate_free_motion(IntervalResult& out, const std::vector<Vec2>& key, const std::vector<int>& parent,
+                            const IntervalParams& params) {
   out = IntervalResult{};
   if (key.size() < 2)
     return Status::bad_input("simulate_free_motion: the key has " + std::to_string(key.size()) +
@@ -35,7 +40,10 @@ Status simulate_free_motion(IntervalResult& out, const std::vector<Vec2>& key, c
 
   linkage::LinkTree chain;
   Eigen::VectorXd q_key;
-  if (Status s = linkage::chain_from_joints(chain, q_key, key, 0.0, params.sim.radius, params.sim.density); !s)
+  if (Status s = parent.empty()
+                     ? linkage::chain_from_joints(chain, q_key, key, 0.0, params.sim.radius, params.sim.density)
+                     : linkage::tree_from_joints(chain, q_key, key, parent, 0.0, params.sim.radius, params.sim.density);
+      !s)
     return Status::bad_input("simulate_free_motion: the key: " + s.message());
   const double frame_time = 1.0 / params.fps;
   const Vec2 root = key.front();
@@ -71,7 +79,7 @@ Status simulate_free_motion(IntervalResult& out, const std::vector<Vec2>& key, c
   Eigen::VectorXd holding = holding_torque(chain, q_key, held_gravity, calm, 0.0);
 
   linkage::LinkageSimulator sim;
-  if (Status s = sim.reset(chain.length, q_key, q_key, sp, base); !s) return s;
+  if (Status s = sim.reset(chain.length, chain.parent, q_key, q_key, sp, base); !s) return s;
   for (const linkage::Impulse& im : params.impulses)
     if (Status s = sim.add_impulse(im); !s) return s;
   // What is drawn over the collider (a root in the scalp) is exempt.

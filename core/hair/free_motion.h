@@ -29,8 +29,9 @@
 //    long as it likes.
 //
 // Shapes: key n + 1 joints (root first, canonical frame, full-resolution
-// pixels); the result frames + 1 poses of n + 1 joints and n absolute
-// angles; `arrival` empty.
+// pixels; a forked lock's in the tree convention of core/linkage/chain.h);
+// the result frames + 1 poses of n + 1 joints and n absolute angles;
+// `arrival` empty.
 
 #include <vector>
 
@@ -45,5 +46,10 @@ namespace celfx::hair {
 /// sim.gravity and sim.wind); its convergence is unused. Fails on a bad key
 /// (under two joints, coincident joints) or parameters.
 Status simulate_free_motion(IntervalResult& out, const std::vector<Vec2>& key, const IntervalParams& params);
+/// The same for a forked lock: `key` in the tree convention of
+/// core/linkage/chain.h (the root, then each link's end), link i hanging
+/// from link parent[i] (empty: serial).
+Status simulate_free_motion(IntervalResult& out, const std::vector<Vec2>& key, const std::vector<int>& parent,
+                            const IntervalParams& params);
 
 }  // namespace celfx::hair

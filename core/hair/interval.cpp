@@ -62,8 +62,11 @@ void record_pose(IntervalResult& out, const linkage::LinkageSimulator& sim) {
   out.joints.push_back(sim.joint_positions());
   const Eigen::Index n = sim.q().size();
   Eigen::VectorXd abs_angle(n);
-  double a = 0;
-  for (Eigen::Index i = 0; i < n; ++i) abs_angle(i) = a += sim.q()(i);
+  const std::vector<int>& parent = sim.chain().parent;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int up = parent.empty() ? int(i) - 1 : parent[size_t(i)];
+    abs_angle(i) = (up < 0 ? 0.0 : abs_angle(up)) + sim.q()(i);
+  }
   out.angles.push_back(abs_angle);
 }
 
@@ -87,6 +90,8 @@ Forcing forcing_at(const std::vector<Forcing>& forcing, double frame_time, doubl
 
 Status simulate_interval(IntervalResult& out, const LockKeys& keys, const IntervalParams& params) {
   out = IntervalResult{};
+  if (!keys.parent.empty())
+    return Status::bad_input("simulate_interval: forked locks move between keys along their trunk only");
   if (keys.key_a.size() < 2 || keys.key_a.size() != keys.key_b.size())
     return Status::bad_input("simulate_interval: key A has " + std::to_string(keys.key_a.size()) +
                              " joints and key B " + std::to_string(keys.key_b.size()) +

@@ -38,6 +38,10 @@ using Vec2 = Eigen::Vector2d;
 /// (free_motion.h; IntervalCache and simulationCache keep both kinds).
 struct LockKeys {
   std::vector<Vec2> key_a, key_b;
+  /// A forked lock (Fig. 3-11): link i hangs from link parent[i] (-1: the
+  /// root), key_a's points in core/linkage/chain.h's tree convention (the
+  /// root, then each link's end); empty: a serial chain.
+  std::vector<int> parent;
 };
 
 /// Gravity and the wind at one frame of the interval (animated
@@ -122,7 +126,8 @@ struct IntervalResult {
 };
 
 /// Appends the simulator's pose now to `out`: its joint positions and
-/// absolute link angles (the sums of the joint angles).
+/// absolute link angles (each link's joint angle plus its parent's
+/// absolute angle: for a chain, the sums of the joint angles).
 void record_pose(IntervalResult& out, const linkage::LinkageSimulator& sim);
 
 /// Simulates the interval. Fails on mismatched or degenerate keys (joint

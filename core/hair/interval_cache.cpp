@@ -29,6 +29,12 @@ std::string interval_cache_key(const LockKeys& keys, const IntervalParams& p) {
     w.put(std::uint64_t(key->size()));
     for (const Vec2& v : *key) w.put(v);
   }
+  // A forked lock's links (only then, so that serial keys stay what they were).
+  if (!keys.parent.empty()) {
+    for (char ch : std::string("tree")) w.put(ch);
+    w.put(std::uint64_t(keys.parent.size()));
+    for (int q : keys.parent) w.put(q);
+  }
   w.put(p.frames);
   w.put(p.fps);
   const linkage::SimulationParams& s = p.sim;
@@ -111,7 +117,7 @@ Status IntervalCache::get(std::shared_ptr<const IntervalResult>& out, const Lock
     auto result = std::make_shared<IntervalResult>();
     Status s;
     try {
-      s = keys.key_b.empty() ? simulate_free_motion(*result, keys.key_a, params)
+      s = keys.key_b.empty() ? simulate_free_motion(*result, keys.key_a, keys.parent, params)
                              : simulate_interval(*result, keys, params);
     } catch (const std::bad_alloc&) {
       s = Status::error("simulate_interval: out of memory", StatusCode::OutOfMemory);

@@ -420,7 +420,8 @@ bool same_plan_params(const HairParams& x, const HairParams& y) {
     return u.lock == v.lock && same_bits(u.key, v.key) && u.any_key == v.any_key && same_vec(u.at, v.at);
   };
   return same_bits(x.render_scale, y.render_scale) && x.auto_anchor == y.auto_anchor && same_vec(x.anchor, y.anchor) &&
-         x.joint_count == y.joint_count && same_bits(x.mesh_spacing, y.mesh_spacing) &&
+         x.joint_count == y.joint_count && x.forked_locks == y.forked_locks &&
+         same_bits(x.mesh_spacing, y.mesh_spacing) &&
          x.arap_iterations == y.arap_iterations && x.feature_oversample == y.feature_oversample &&
          std::equal(x.impulses.begin(), x.impulses.end(), y.impulses.begin(), y.impulses.end(), same_impulse) &&
          std::equal(x.head_path.begin(), x.head_path.end(), y.head_path.begin(), y.head_path.end(), same_vec) &&

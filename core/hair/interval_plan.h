@@ -46,6 +46,10 @@ struct HairParams {
   std::string contour_export;   ///< contourExport: a path pattern, empty for none
   std::string simulation_cache;  ///< simulationCache: a path (pattern), empty for none
   int joint_count = 8;
+  /// forkedLocks: a lock whose skeleton forks moves as a tree (Fig. 3-11,
+  /// skeleton::lock_tree_joints) in the free motion; between keys, and in
+  /// Clone motion, along its trunk.
+  bool forked_locks = true;
   double mesh_spacing = 4;    ///< render-scaled pixels
   int arap_iterations = 8;
   int feature_oversample = 1;

@@ -8,9 +8,40 @@
 
 #include "core/algo/parallel.h"
 #include "core/hair/free_motion.h"
+#include "core/skeleton/lock_tree.h"
 #include "core/skeleton/skeleton.h"
 
 namespace celfx::hair {
+
+namespace {
+
+// The key lock's linkage from its skeleton: the trunk's joints, or with
+// `forks` its tree (a branch's links take the half-width of the trunk link
+// they hang from: the skeleton keeps no radius along its branches).
+Status key_lock_linkage(KeyLockLinkage& out, const skeleton::Skeleton& sk, bool forks) {
+  out = KeyLockLinkage{};
+  const std::vector<double> trunk_radii = skeleton::link_radii(sk);
+  skeleton::LockTree tree;
+  if (forks) {
+    if (Status s = skeleton::lock_tree_joints(tree, sk); !s) return s;
+  }
+  if (!forks || tree.branches.empty()) {
+    out.joints.assign(sk.joints.begin(), sk.joints.end());
+    out.radii = trunk_radii;
+    return Status::ok();
+  }
+  out.joints.assign(tree.points.begin(), tree.points.end());
+  out.parent = tree.parent;
+  out.radii = trunk_radii;
+  for (size_t i = trunk_radii.size(); i < tree.parent.size(); ++i) {
+    int up = tree.parent[i];
+    while (up >= int(trunk_radii.size())) up = tree.parent[size_t(up)];
+    out.radii.push_back(trunk_radii.empty() ? 0.0 : trunk_radii[size_t(std::max(0, up))]);
+  }
+  return Status::ok();
+}
+
+}  // namespace
 
 Status build_key_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double key_frame, int frames,
                       const HairParams& params, const KeyLockMotion& motion) {
@@ -45,11 +76,14 @@ Status build_key_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double key
     if (Status st = rooted_skeleton(sk, key, root, params.joint_count, scale); !st)
       return Status::bad_input(name + ": skeleton: " + st.message());
     if (sk.joints.size() < 2) return Status::bad_input(name + " is too small for a linkage (its skeleton has under two points)");
-    const std::vector<Vec2> joints(sk.joints.begin(), sk.joints.end());
+    KeyLockLinkage linkage;
+    if (Status st = key_lock_linkage(linkage, sk, params.forked_locks); !st)
+      return Status::bad_input(name + ": " + st.message());
+    const std::vector<Vec2>& joints = linkage.joints;
 
     std::shared_ptr<const IntervalResult> moved;
     std::string simulation_key;
-    if (Status st = motion(moved, simulation_key, joints, skeleton::link_radii(sk), scale, i); !st)
+    if (Status st = motion(moved, simulation_key, linkage, scale, i); !st)
       return Status::error(name + ": " + st.message(), st.code());
     if (!moved) return Status::error(name + ": no motion");
     if (moved->joints.size() != size_t(frames) + 1)
@@ -89,9 +123,10 @@ Status build_free_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double ke
                              std::to_string(frames + 1) + " frames after key frame " + frame_name(key_frame));
   return build_key_plan(plan, std::move(locks), key_frame, frames, params,
                         [&](std::shared_ptr<const IntervalResult>& out, std::string& simulation_key,
-                            const std::vector<Vec2>& joints, const std::vector<double>& radii, double scale, size_t) {
+                            const KeyLockLinkage& linkage, double scale, size_t) {
                           LockKeys keys;  // no key B: the free motion (IntervalCache::get)
-                          for (const Vec2& p : joints) keys.key_a.push_back(p / scale);
+                          for (const Vec2& p : linkage.joints) keys.key_a.push_back(p / scale);
+                          keys.parent = linkage.parent;
                           const std::vector<Vec2>& key = keys.key_a;
                           IntervalParams ip = params.interval;
                           ip.frames = frames;
@@ -99,7 +134,7 @@ Status build_free_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double ke
                           if (path)
                             for (const Vec2& h : params.head_path) ip.head.push_back(h / scale);
                           if (ip.collider)
-                            for (double r : radii) ip.contact_radius.push_back(r / scale);
+                            for (double r : linkage.radii) ip.contact_radius.push_back(r / scale);
                           if (Status s = lock_impulses(ip.impulses, params.impulses, int(key.size()) - 1, ip.fps, "it");
                               !s)
                             return s;

@@ -18,20 +18,28 @@
 
 namespace celfx::hair {
 
+/// A key lock's linkage: its joints (render-scaled, root first; a forked
+/// lock's in core/linkage/chain.h's tree convention, with `parent`, else
+/// `parent` empty) and its half-width along each link (render-scaled).
+struct KeyLockLinkage {
+  std::vector<Vec2> joints;
+  std::vector<int> parent;
+  std::vector<double> radii;
+};
+
 /// Lock `lock`'s motion: `frames` + 1 poses (IntervalResult::joints, full
-/// resolution, root first; `angles` as wanted) from its key joints
-/// `joints` (render-scaled by `scale`, root first) and the lock's
-/// half-width along each link (`radii`, render-scaled: skeleton::
-/// link_radii); and for a simulation (the free motion) its
-/// interval_cache_key in `simulation_key` (the plan lock's, which
-/// simulationCache stores), left empty otherwise. A failure is reported
-/// prefixed with the lock's name.
-using KeyLockMotion =
-    std::function<Status(std::shared_ptr<const IntervalResult>& motion, std::string& simulation_key,
-                         const std::vector<Vec2>& joints, const std::vector<double>& radii, double scale, size_t lock)>;
+/// resolution, in its joints' order; `angles` as wanted) from its linkage
+/// at the key (render-scaled by `scale`); and for a simulation (the free
+/// motion) its interval_cache_key in `simulation_key` (the plan lock's,
+/// which simulationCache stores), left empty otherwise. A failure is
+/// reported prefixed with the lock's name.
+using KeyLockMotion = std::function<Status(std::shared_ptr<const IntervalResult>& motion, std::string& simulation_key,
+                                           const KeyLockLinkage& linkage, double scale, size_t lock)>;
 
 /// The plan of `locks` (at `key_frame`, render-scaled) moved by `motion`
-/// over `frames` (>= 1) frames. Fails naming the frame, lock or parameter.
+/// over `frames` (>= 1) frames: with params.forked_locks, a forked lock's
+/// linkage is its tree (skeleton::lock_tree_joints), else its trunk. Fails
+/// naming the frame, lock or parameter.
 Status build_key_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double key_frame, int frames,
                       const HairParams& params, const KeyLockMotion& motion);
 

@@ -179,10 +179,14 @@ Status build_clone_plan(IntervalPlan& plan, std::vector<KeyLock> locks, double k
     return Status::bad_param("referenceLock: " + std::to_string(s.reference_lock) + ", but the reference has " +
                              std::to_string(tracks.size()) + " lock" + (tracks.size() == 1 ? "" : "s"));
   if (s.reference_lock < 0) return Status::bad_param("referenceLock: negative");
+  // A reference lock's track is a chain's: a forked key lock clones along its trunk.
+  HairParams serial = params;
+  serial.forked_locks = false;
   return hair::build_key_plan(
-      plan, std::move(locks), key_frame, F - 1, params,
-      [&](std::shared_ptr<const hair::IntervalResult>& out, std::string&, const std::vector<Vec2>& joints,
-          const std::vector<double>&, double scale, size_t i) {
+      plan, std::move(locks), key_frame, F - 1, serial,
+      [&](std::shared_ptr<const hair::IntervalResult>& out, std::string&, const hair::KeyLockLinkage& linkage,
+          double scale, size_t i) {
+        const std::vector<Vec2>& joints = linkage.joints;  // serial: clone_plan turns forks off
         // The target in full-resolution pixels: link lengths and rest angles.
         CloneTarget target;
         const size_t links = joints.size() - 1;

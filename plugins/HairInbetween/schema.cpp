@@ -110,6 +110,12 @@ EffectDesc describe() {
   p.push_back(ParamDesc::string(kCelfxParamSharedWorkSwitch, "Shared Work Switch", kSimulationCache).not_animated().hidden());
   p.push_back(ParamDesc::integer(kJointCount, "Joints", 8).range(2, 40).display(3, 20).on_page(kPageKeys).not_animated()
                   .with_hint("Joints of each lock's linkage, root and tip included (DCE of the trunk)."));
+  p.push_back(ParamDesc::boolean(kForkedLocks, "Forked Locks", true).on_page(kPageKeys).not_animated()
+                  .with_hint("A lock whose skeleton forks (a branch over a quarter of the trunk's length) moves as a "
+                             "tree (thesis Fig. 3-11): each branch a chain of links hanging from the trunk joint it "
+                             "leaves from, its joints handles of the mesh. Used by the free motion (one key, and "
+                             "after the last key); between keys and in Clone motion a lock moves along its trunk. "
+                             "Off: every lock along its trunk."));
   p.push_back(ParamDesc::real(kMeshSpacing, "Mesh Spacing", 4).range(1, 64).display(2, 16).spatial()
                   .on_page(kPageKeys).not_animated()
                   .with_hint("Spacing of the lock mesh's interior grid and contour points, in pixels."));
@@ -274,6 +280,7 @@ HairParams hair_params(const ParamValues& v, double render_scale) {
   h.contour_export = v.string(kContourExport);
   h.simulation_cache = v.string(kSimulationCache);
   h.joint_count = v.integer(kJointCount);
+  h.forked_locks = v.boolean(kForkedLocks);
   h.mesh_spacing = std::max(1.0, v.real(kMeshSpacing));
   h.arap_iterations = v.integer(kArapIterations);
   h.feature_oversample = v.integer(kFeatureOversample);

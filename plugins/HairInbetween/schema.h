@@ -42,6 +42,7 @@ inline constexpr const char* kLockRoots = "lockRoots";
 inline constexpr const char* kContourExport = "contourExport";
 inline constexpr const char* kSimulationCache = "simulationCache";
 inline constexpr const char* kJointCount = "jointCount";
+inline constexpr const char* kForkedLocks = "forkedLocks";
 inline constexpr const char* kMeshSpacing = "meshSpacing";
 inline constexpr const char* kArapIterations = "arapIterations";
 inline constexpr const char* kFps = "fps";

@@ -8,7 +8,8 @@
 #   keys.0013.exr  key B: both locks blown to the right (about 40 degrees)
 #   bad/line.0001.exr, bad/line.0005.exr: key B's second lock is a 1 px line
 #   bad/extra.0001.exr, bad/extra.0005.exr: key B has a third lock
-# Run: python3 make_keys.py (needs numpy and OpenImageIO's Python module).
+# Run: python3 make_keys.py (needs numpy and OpenImageIO's Python module);
+# make_forked.py draws with its strand(), draw() and render().
 import math
 import os
 
@@ -71,14 +72,19 @@ def render(strands, path):
     out.close()
 
 
-ROOTS = [(58.0, 14.0), (104.0, 14.0)]
-key_a = [strand(ROOTS[0], 0.10, -0.25), strand(ROOTS[1], -0.05, 0.30)]
-key_b = [strand(ROOTS[0], -0.75, 0.35, length=96), strand(ROOTS[1], -0.70, 0.20, length=96)]
-render(key_a, "keys.0001.exr")
-render(key_b, "keys.0013.exr")
+def main():
+    roots = [(58.0, 14.0), (104.0, 14.0)]
+    key_a = [strand(roots[0], 0.10, -0.25), strand(roots[1], -0.05, 0.30)]
+    key_b = [strand(roots[0], -0.75, 0.35, length=96), strand(roots[1], -0.70, 0.20, length=96)]
+    render(key_a, "keys.0001.exr")
+    render(key_b, "keys.0013.exr")
 
-line = strand(ROOTS[1], -0.5, 0.0, width=0.0)
-render(key_a, "bad/line.0001.exr")
-render([key_b[0], (line[0], np.full(len(line[1]), 0.5))], "bad/line.0005.exr")
-render(key_a, "bad/extra.0001.exr")
-render(key_b + [strand((150.0, 60.0), 0.0, 0.0, length=40, width=8)], "bad/extra.0005.exr")
+    line = strand(roots[1], -0.5, 0.0, width=0.0)
+    render(key_a, "bad/line.0001.exr")
+    render([key_b[0], (line[0], np.full(len(line[1]), 0.5))], "bad/line.0005.exr")
+    render(key_a, "bad/extra.0001.exr")
+    render(key_b + [strand((150.0, 60.0), 0.0, 0.0, length=40, width=8)], "bad/extra.0005.exr")
+
+
+if __name__ == "__main__":
+    main()
