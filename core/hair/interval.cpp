@@ -90,8 +90,6 @@ Forcing forcing_at(const std::vector<Forcing>& forcing, double frame_time, doubl
 
 Status simulate_interval(IntervalResult& out, const LockKeys& keys, const IntervalParams& params) {
   out = IntervalResult{};
-  if (!keys.parent.empty())
-    return Status::bad_input("simulate_interval: forked locks move between keys along their trunk only");
   if (keys.key_a.size() < 2 || keys.key_a.size() != keys.key_b.size())
     return Status::bad_input("simulate_interval: key A has " + std::to_string(keys.key_a.size()) +
                              " joints and key B " + std::to_string(keys.key_b.size()) +
@@ -108,10 +106,13 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
 
   linkage::LinkTree chain_a, chain_b;
   Eigen::VectorXd qa, qb;
-  if (Status s = linkage::chain_from_joints(chain_a, qa, keys.key_a, 0.0, params.sim.radius, params.sim.density); !s)
-    return Status::bad_input("simulate_interval: key A: " + s.message());
-  if (Status s = linkage::chain_from_joints(chain_b, qb, keys.key_b, 0.0, params.sim.radius, params.sim.density); !s)
-    return Status::bad_input("simulate_interval: key B: " + s.message());
+  auto linkage_of = [&](linkage::LinkTree& tree, Eigen::VectorXd& q, const std::vector<Vec2>& points) {
+    return keys.parent.empty()
+               ? linkage::chain_from_joints(tree, q, points, 0.0, params.sim.radius, params.sim.density)
+               : linkage::tree_from_joints(tree, q, points, keys.parent, 0.0, params.sim.radius, params.sim.density);
+  };
+  if (Status s = linkage_of(chain_a, qa, keys.key_a); !s) return Status::bad_input("simulate_interval: key A: " + s.message());
+  if (Status s = linkage_of(chain_b, qb, keys.key_b); !s) return Status::bad_input("simulate_interval: key B: " + s.message());
   const int n = chain_a.size();
   // The target the short way round from A, joint by joint.
   Eigen::VectorXd target(n);
@@ -151,7 +152,7 @@ Status simulate_interval(IntervalResult& out, const LockKeys& keys, const Interv
   const linkage::WindParams& wind = sp.wind;
 
   linkage::LinkageSimulator sim;
-  if (Status s = sim.reset(chain_a.length, qa, qa, sp, base); !s) return s;
+  if (Status s = sim.reset(chain_a.length, chain_a.parent, qa, qa, sp, base); !s) return s;
   for (const linkage::Impulse& im : params.impulses)
     if (Status s = sim.add_impulse(im); !s) return s;
   if (params.collider) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "core/hair/interval_plan.h"
 
+#include "core/skeleton/lock_tree.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -142,6 +144,26 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     auto lock = std::make_unique<IntervalPlan::Lock>();
     lock->key_a_joints.assign(sa.joints.begin(), sa.joints.end());
     lock->key_b_joints.assign(jb.begin(), jb.end());
+    // A forked lock whose keys fork alike moves as a tree (Fig. 3-11),
+    // key B's branches matched to key A's; else along its trunk.
+    std::vector<int> parent;
+    std::vector<double> radii = skeleton::link_radii(sa);
+    if (params.forked_locks) {
+      skeleton::LockTree ta, tb;
+      bool matched = false;
+      if (Status s = skeleton::lock_tree_joints(ta, sa); !s)
+        return Status::bad_input(lock_name(la[i], i, frame_a) + ": " + s.message());
+      if (!ta.branches.empty()) {
+        if (Status s = skeleton::corresponding_tree(tb, matched, ta, sb, jb); !s)
+          return Status::bad_input(lock_name(lb[j], j, frame_b) + ": " + s.message());
+      }
+      if (matched) {
+        lock->key_a_joints.assign(ta.points.begin(), ta.points.end());
+        lock->key_b_joints.assign(tb.points.begin(), tb.points.end());
+        parent = ta.parent;
+        radii = skeleton::tree_link_radii(sa, ta);
+      }
+    }
 
     if (Status s = init_lock_mesh(*lock, la[i], params.mesh_spacing); !s)
       return Status::bad_input(lock_name(la[i], i, frame_a) + ": " + s.message());
@@ -164,6 +186,7 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     hair::LockKeys keys;
     for (const Vec2& p : lock->key_a_joints) keys.key_a.push_back(p / scale);
     for (const Vec2& p : lock->key_b_joints) keys.key_b.push_back(p / scale);
+    keys.parent = parent;
     hair::IntervalParams ip = params.interval;
     // featureOversample k: the same interval at k times the frame rate.
     const int k = std::max(1, params.feature_oversample);
@@ -173,7 +196,7 @@ Status build_interval_plan_from_locks(IntervalPlan& plan, std::vector<KeyLock> l
     if (path)
       for (const Vec2& h : params.head_path) ip.head.push_back(h / scale);
     if (ip.collider)
-      for (double r : skeleton::link_radii(sa)) ip.contact_radius.push_back(r / scale);
+      for (double r : radii) ip.contact_radius.push_back(r / scale);
     if (Status s = lock_impulses(ip.impulses, params.impulses, int(keys.key_a.size()) - 1, params.interval.fps,
                                  lock_name(la[i], i, frame_a));
         !s)

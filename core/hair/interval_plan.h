@@ -47,8 +47,9 @@ struct HairParams {
   std::string simulation_cache;  ///< simulationCache: a path (pattern), empty for none
   int joint_count = 8;
   /// forkedLocks: a lock whose skeleton forks moves as a tree (Fig. 3-11,
-  /// skeleton::lock_tree_joints) in the free motion; between keys, and in
-  /// Clone motion, along its trunk.
+  /// skeleton::lock_tree_joints): in the free motion, and between keys
+  /// whose drawings fork alike (skeleton::corresponding_tree; else along
+  /// its trunk). Clone motion moves it along its trunk.
   bool forked_locks = true;
   double mesh_spacing = 4;    ///< render-scaled pixels
   int arap_iterations = 8;

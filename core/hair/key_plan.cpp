@@ -16,28 +16,21 @@ namespace celfx::hair {
 namespace {
 
 // The key lock's linkage from its skeleton: the trunk's joints, or with
-// `forks` its tree (a branch's links take the half-width of the trunk link
-// they hang from: the skeleton keeps no radius along its branches).
+// `forks` its tree.
 Status key_lock_linkage(KeyLockLinkage& out, const skeleton::Skeleton& sk, bool forks) {
   out = KeyLockLinkage{};
-  const std::vector<double> trunk_radii = skeleton::link_radii(sk);
   skeleton::LockTree tree;
   if (forks) {
     if (Status s = skeleton::lock_tree_joints(tree, sk); !s) return s;
   }
   if (!forks || tree.branches.empty()) {
     out.joints.assign(sk.joints.begin(), sk.joints.end());
-    out.radii = trunk_radii;
+    out.radii = skeleton::link_radii(sk);
     return Status::ok();
   }
   out.joints.assign(tree.points.begin(), tree.points.end());
   out.parent = tree.parent;
-  out.radii = trunk_radii;
-  for (size_t i = trunk_radii.size(); i < tree.parent.size(); ++i) {
-    int up = tree.parent[i];
-    while (up >= int(trunk_radii.size())) up = tree.parent[size_t(up)];
-    out.radii.push_back(trunk_radii.empty() ? 0.0 : trunk_radii[size_t(std::max(0, up))]);
-  }
+  out.radii = skeleton::tree_link_radii(sk, tree);
   return Status::ok();
 }
 

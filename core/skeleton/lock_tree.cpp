@@ -98,4 +98,73 @@ Status lock_tree_joints(LockTree& out, const Skeleton& s, const LockTreeParams& 
   return Status::ok();
 }
 
+namespace {
+
+// The side of the trunk a branch leaves to: the sign of the turn from the
+// trunk's direction at its attachment joint to the branch's chord.
+int branch_side(const LockTree& t, const LockBranch& br) {
+  const int j = br.attach_joint;
+  const Vec2& at = t.points[size_t(j)];
+  const Vec2 along = j > 0 ? at - t.points[size_t(j - 1)] : t.points[1] - at;
+  const Vec2 chord = t.points[size_t(br.first_link + br.links)] - at;
+  const double turn = along.x() * chord.y() - along.y() * chord.x();
+  return turn >= 0 ? 1 : -1;
+}
+
+}  // namespace
+
+Status corresponding_tree(LockTree& out, bool& matched, const LockTree& a, const Skeleton& b, const Polyline& b_joints,
+                          const LockTreeParams& params) {
+  out = LockTree{};
+  matched = false;
+  if (b_joints.size() < 2) return Status::bad_input("corresponding_tree: b_joints: under two joints");
+  Skeleton at_b = b;
+  at_b.joints = b_joints;
+  LockTree own;
+  if (Status s = lock_tree_joints(own, at_b, params); !s) return s;
+  if (own.branches.size() != a.branches.size()) return Status::ok();
+  out.points = b_joints;
+  out.parent = a.parent;
+  std::vector<char> taken(own.branches.size(), 0);
+  for (const LockBranch& ab : a.branches) {
+    const int side = branch_side(a, ab);
+    int best = -1, best_gap = 0;
+    for (size_t k = 0; k < own.branches.size(); ++k) {
+      if (taken[k] || branch_side(own, own.branches[k]) != side) continue;
+      const int gap = std::abs(own.branches[k].attach_joint - ab.attach_joint);
+      if (best < 0 || gap < best_gap) best = int(k), best_gap = gap;
+    }
+    if (best < 0) {
+      out = LockTree{};
+      return Status::ok();
+    }
+    taken[size_t(best)] = 1;
+    const LockBranch& bb = own.branches[size_t(best)];
+    Polyline path = b.branches[size_t(bb.skeleton_branch)];
+    if ((path.back() - bb.fork).norm() < (path.front() - bb.fork).norm()) std::reverse(path.begin(), path.end());
+    std::vector<double> fractions;
+    for (int k = 1; k <= ab.links; ++k) fractions.push_back(double(k) / double(ab.links));
+    const Polyline joints = resample_at_fractions(path, fractions);
+    LockBranch mb = bb;
+    mb.attach_joint = ab.attach_joint;  // the parent array is a's
+    mb.first_link = ab.first_link;
+    mb.links = ab.links;
+    for (const Vec2& p : joints) out.points.push_back(p);
+    out.branches.push_back(mb);
+  }
+  matched = true;
+  return Status::ok();
+}
+
+std::vector<double> tree_link_radii(const Skeleton& s, const LockTree& t) {
+  std::vector<double> r = link_radii(s);
+  const size_t trunk_links = r.size();
+  for (size_t i = trunk_links; i < t.parent.size(); ++i) {
+    int up = t.parent[i];
+    while (up >= int(trunk_links)) up = t.parent[size_t(up)];
+    r.push_back(trunk_links ? r[size_t(std::max(0, up))] : 0.0);
+  }
+  return r;
+}
+
 }  // namespace celfx::skeleton

@@ -58,4 +58,22 @@ struct LockTree {
 /// A plain lock (no branch long enough) gives its trunk's joints alone.
 Status lock_tree_joints(LockTree& out, const Skeleton& s, const LockTreeParams& params = {});
 
+/// The same tree in another drawing of the lock (key B of an interval):
+/// `b`'s skeleton with its trunk joints `b_joints` (key A's resampled onto
+/// it, so the trunk's points correspond one to one), and each of `a`'s
+/// branches matched to one of `b`'s (lock_tree_joints of `b` at those
+/// joints): the branch hanging nearest the same trunk joint on the same
+/// side, resampled at `a`'s branch joints' fractions. So `out` has `a`'s
+/// parent array, point for point. `matched` is false (and `out` empty)
+/// when the drawings fork differently (another number of branches, or a
+/// branch with no partner on its side): the caller then moves the lock
+/// along its trunk.
+Status corresponding_tree(LockTree& out, bool& matched, const LockTree& a, const Skeleton& b, const Polyline& b_joints,
+                          const LockTreeParams& params = {});
+
+/// Each link's half-width (tree_link_radii[i], pixels): the trunk's links
+/// link_radii's, a branch's links that of the trunk link they hang from
+/// (the skeleton keeps no radius along its branches).
+std::vector<double> tree_link_radii(const Skeleton& s, const LockTree& t);
+
 }  // namespace celfx::skeleton

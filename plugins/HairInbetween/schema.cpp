@@ -113,9 +113,9 @@ EffectDesc describe() {
   p.push_back(ParamDesc::boolean(kForkedLocks, "Forked Locks", true).on_page(kPageKeys).not_animated()
                   .with_hint("A lock whose skeleton forks (a branch over a quarter of the trunk's length) moves as a "
                              "tree (thesis Fig. 3-11): each branch a chain of links hanging from the trunk joint it "
-                             "leaves from, its joints handles of the mesh. Used by the free motion (one key, and "
-                             "after the last key); between keys and in Clone motion a lock moves along its trunk. "
-                             "Off: every lock along its trunk."));
+                             "leaves from, its joints handles of the mesh. Between keys, when both keys fork alike (as many "
+                             "branches, each on the same side near the same joint); otherwise, and in Clone motion, "
+                             "the lock moves along its trunk. Off: every lock along its trunk."));
   p.push_back(ParamDesc::real(kMeshSpacing, "Mesh Spacing", 4).range(1, 64).display(2, 16).spatial()
                   .on_page(kPageKeys).not_animated()
                   .with_hint("Spacing of the lock mesh's interior grid and contour points, in pixels."));

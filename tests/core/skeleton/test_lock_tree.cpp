@@ -169,3 +169,46 @@ TEST(LockTree, NamesBadArguments) {
   EXPECT_NE(bad.message().find("min_branch_fraction"), std::string::npos) << bad.message();
 }
 
+
+// Key B of an interval: a Y swung 0.2 rad about its root. Its tree
+// corresponds to key A's point for point (a's parents), the branch's
+// points along B's own left arm; a key B that does not fork (the left arm
+// not drawn) does not correspond, so the lock moves along its trunk.
+TEST(LockTree, CorrespondingTreeFollowsTheSameArmInKeyB) {
+  // Arms of 47 and 72 px, so that the trunk takes the right one in both.
+  const Vec2 root(70, 185), fork(70, 100);
+  const Segment stem{root, fork}, left{fork, Vec2(45, 60)}, right{fork, Vec2(110, 40)};
+  const Skeleton sa = skeleton_of({stem, left, right}, {8, 5, 5});
+  auto swung = [&](const Vec2& p) -> Vec2 {
+    const double c = std::cos(0.2), s = std::sin(0.2);
+    const Vec2 d = p - root;
+    return root + Vec2(c * d.x() - s * d.y(), s * d.x() + c * d.y());
+  };
+  const Segment stem_b{root, swung(fork)}, left_b{swung(fork), swung(left.second)},
+      right_b{swung(fork), swung(right.second)};
+  const Skeleton sb = skeleton_of({stem_b, left_b, right_b}, {8, 5, 5});
+  LockTree ta, tb;
+  ASSERT_TRUE(lock_tree_joints(ta, sa));
+  ASSERT_EQ(ta.branches.size(), 1u);
+  const Polyline jb = resample_at_fractions(sb.trunk, arclength_fractions(sa.joints));
+  bool matched = false;
+  ASSERT_TRUE(corresponding_tree(tb, matched, ta, sb, jb));
+  ASSERT_TRUE(matched);
+  EXPECT_EQ(tb.parent, ta.parent);
+  ASSERT_EQ(tb.points.size(), ta.points.size());
+  for (size_t k = 0; k < jb.size(); ++k) EXPECT_EQ(tb.points[k], jb[k]);
+  const LockBranch& b = ta.branches[0];
+  for (int k = 0; k < b.links; ++k)
+    EXPECT_LT(distance_to_segment(tb.points[size_t(b.first_link + k + 1)], left_b), 5.0) << "branch point " << k;
+  EXPECT_LT((tb.points.back() - left_b.second).norm(), 10.0) << "the branch reaches B's arm's end";
+  // The radii: one per link, the branch's from the trunk link it hangs from.
+  const std::vector<double> r = tree_link_radii(sa, ta);
+  ASSERT_EQ(r.size(), ta.parent.size());
+  EXPECT_EQ(r[size_t(b.first_link)], r[size_t(b.attach_joint - 1)]);
+
+  const Skeleton plain = skeleton_of({stem_b, right_b}, {8, 5});
+  const Polyline jp = resample_at_fractions(plain.trunk, arclength_fractions(sa.joints));
+  ASSERT_TRUE(corresponding_tree(tb, matched, ta, plain, jp));
+  EXPECT_FALSE(matched);
+  EXPECT_TRUE(tb.points.empty());
+}
