@@ -1,0 +1,31 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
+# Draws docs/images/hair_forked_strip.png for the README: a forked lock
+# (tests/data/hair/forked, thesis Fig. 3-11). Top row: the one_key_forked
+# golden case, one key in a wind of 300 px/s, frames 1, 3, 6, 9, 12 and 24;
+# bottom row: the forked_keys case, the in-betweens from key 1 to key 13,
+# frames 1, 3, 5, 7, 9 and 13. Input: the cases' outputs
+# (ctest -R "golden.HairInbetween.(one_key_forked|forked_keys)").
+#   python3 plugins/HairInbetween/make_forked_strip.py build/test_output
+import os
+import sys
+
+import numpy as np
+
+from strip import over_background, rgba, write_png
+
+out_dir = sys.argv[1] if len(sys.argv) > 1 else "build/test_output"
+here = os.path.dirname(os.path.abspath(__file__))
+
+rows = []
+for case, frames in (("one_key_forked", (1, 3, 6, 9, 12, 24)), ("forked_keys", (1, 3, 5, 7, 9, 13))):
+    tiles = []
+    for f in frames:
+        path = os.path.join(out_dir, "golden/HairInbetween", case, f"out.{f:04d}.exr")
+        tile = over_background(rgba(path, "hair."), (0.93, 0.93, 0.9))
+        tile[:, -1] = 0.5  # a thin grey rule between frames
+        tiles.append(tile)
+    row = np.concatenate(tiles, axis=1)
+    row[-1, :] = 0.5
+    rows.append(row)
+write_png(np.concatenate(rows, axis=0), os.path.normpath(os.path.join(here, "../../docs/images/hair_forked_strip.png")))
