@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
@@ -253,19 +254,34 @@ class HairInbetweenEffect final : public Effect {
   // (sample_interval_paths; values_at interpolates within a frame when
   // featureOversample asks for more than one a frame). anchorTrack, when
   // set, is the anchor (render-scaled here) and Auto Anchor is off.
-  static void read_paths(const RenderContext& ctx, HairParams& p, double a, double b) {
-    AnchorTrack track;
+  void read_paths(const RenderContext& ctx, HairParams& p, double a, double b) {
     const std::string file = ctx.params->string(kAnchorTrack);
+    std::shared_ptr<const AnchorTrack> track;
     if (!file.empty()) {
-      if (Status s = read_anchor_track(track, file); !s) fail(s);
+      track = anchor_track(file);
       p.auto_anchor = false;
     }
     sample_interval_paths(p, a, b, [&](double t) {
       const ParamValues v = ctx.values_at(t);
       const Vec2 anchor = file.empty() ? Vec2(v.real(kAnchor, 0), v.real(kAnchor, 1))
-                                       : Vec2(anchor_track_at(track, t) * ctx.render_scale_x);
+                                       : Vec2(anchor_track_at(*track, t) * ctx.render_scale_x);
       return AnimatedValues{anchor, forcing_of(v)};
     });
+  }
+
+  // anchorTrack's file, parsed once per path, size and modification time
+  // (read again when the tracker exports it anew).
+  std::shared_ptr<const AnchorTrack> anchor_track(const std::string& file) {
+    std::error_code ec;
+    const auto stamp = std::filesystem::last_write_time(file, ec);
+    const auto size = ec ? std::uintmax_t(0) : std::filesystem::file_size(file, ec);
+    const TrackFileKey key{file, ec ? 0 : std::int64_t(stamp.time_since_epoch().count()), ec ? 0 : size};
+    if (!ec)
+      if (auto kept = anchor_tracks_.find(key)) return *kept;
+    auto track = std::make_shared<AnchorTrack>();
+    if (Status s = read_anchor_track(*track, file); !s) fail(s);
+    if (!ec) anchor_tracks_.insert(key, track);
+    return track;
   }
 
   // The Collider over frames a..b (its range's ends held) as the
@@ -362,7 +378,10 @@ class HairInbetweenEffect final : public Effect {
       if (!tracks) return;  // aborted
       // The roots are picked at the key: an animated anchor's value there,
       // so that every frame, rendered alone or in any order, clones the same.
-      if (!p.auto_anchor) {
+      if (const std::string file = ctx.params->string(kAnchorTrack); !file.empty()) {
+        p.auto_anchor = false;  // the tracked head at the key
+        p.anchor = Vec2(anchor_track_at(*anchor_track(file), key.at) * ctx.render_scale_x);
+      } else if (!p.auto_anchor) {
         const ParamValues at_key = ctx.values_at(key.at);
         p.anchor = Vec2(at_key.real(kAnchor, 0), at_key.real(kAnchor, 1));
       }
@@ -472,6 +491,13 @@ class HairInbetweenEffect final : public Effect {
   /// a sequence builds each frame's once.
   LruCache<std::uint64_t, std::shared_ptr<const ColliderField>> colliders_{128};
   PlanCache plans_;
+  struct TrackFileKey {
+    std::string path;
+    std::int64_t stamp = 0;
+    std::uintmax_t size = 0;
+    bool operator==(const TrackFileKey& o) const { return path == o.path && stamp == o.stamp && size == o.size; }
+  };
+  LruCache<TrackFileKey, std::shared_ptr<const AnchorTrack>> anchor_tracks_{4};  ///< anchor_track's files
   std::mutex free_runs_mutex_;
   std::map<std::string, int> free_runs_;  ///< free_run_frames: each simulationCache file's run
 };

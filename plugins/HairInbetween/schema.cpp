@@ -80,7 +80,8 @@ EffectDesc describe() {
                   .with_hint("The head's path from a tracker instead of Anchor (and Auto Anchor): a text file of "
                              "'frame x y' rows (full-resolution pixels as Anchor: origin bottom left, y up; "
                              "blanks, tabs or commas between the numbers, '#' comments), linear between rows and "
-                             "held before the first and after the last."));
+                             "held before the first and after the last. Clone motion roots the locks at the "
+                             "tracked head's position at the key."));
   p.push_back(ParamDesc::string(kLockRoots, "Lock Roots", "").on_page(kPageKeys).not_animated()
                   .with_hint("Roots given per lock, instead of the anchor: 'lock=x,y' entries separated by ';' "
                              "(pixels as Anchor: origin bottom left, y up), 'lock@frame=x,y' for one key only. A "
