@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: Apache-2.0
 # Draws docs/images/hair_collider_strip.png for the README: the collider_wind
-# golden case, frames 1, 4, 8, 12, 16 and 24 of one key in a wind of
+# golden case, frames 1, 4, 8, 10, 12 and 16 of one key in a wind of
 # 400 px/s: top row without the Collider (its 'no_collider' variant), bottom
 # row with the disc (light blue) as the Collider. Input: the case's outputs
 # (ctest -R golden.HairInbetween.collider_wind).
@@ -21,7 +21,7 @@ disc = rgba(os.path.join(here, "../../tests/data/hair/collider/disc.exr"))[..., 
 rows = []
 for variant in ("no_collider", ""):
     tiles = []
-    for f in (1, 4, 8, 12, 16, 24):
+    for f in (1, 4, 8, 10, 12, 16):
         background = np.where(disc, (0.62, 0.74, 0.92), (0.93, 0.93, 0.9))
         tile = over_background(rgba(os.path.join(case_out, variant, f"out.{f:04d}.exr"), "hair."), background)
         tile[:, -1] = 0.5  # a thin grey rule between frames

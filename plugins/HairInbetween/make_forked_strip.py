@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # Draws docs/images/hair_forked_strip.png for the README: a forked lock
 # (tests/data/hair/forked, thesis Fig. 3-11). Top row: the one_key_forked
-# golden case, one key in a wind of 300 px/s, frames 1, 3, 6, 9, 12 and 24;
+# golden case, one key in a wind of 300 px/s, frames 1, 3, 6, 9, 12 and 16;
 # bottom row: the forked_keys case, the in-betweens from key 1 to key 13,
 # frames 1, 3, 5, 7, 9 and 13. Input: the cases' outputs
 # (ctest -R "golden.HairInbetween.(one_key_forked|forked_keys)").
@@ -18,7 +18,7 @@ out_dir = sys.argv[1] if len(sys.argv) > 1 else "build/test_output"
 here = os.path.dirname(os.path.abspath(__file__))
 
 rows = []
-for case, frames in (("one_key_forked", (1, 3, 6, 9, 12, 24)), ("forked_keys", (1, 3, 5, 7, 9, 13))):
+for case, frames in (("one_key_forked", (1, 3, 6, 9, 12, 16)), ("forked_keys", (1, 3, 5, 7, 9, 13))):
     tiles = []
     for f in frames:
         path = os.path.join(out_dir, "golden/HairInbetween", case, f"out.{f:04d}.exr")
