@@ -12,48 +12,17 @@
 
 #include "core/linkage/linkage.h"
 #include "core/linkage/sincos.h"
+#include "random_linkage.h"
 
 using namespace celfx;
 using namespace celfx::linkage;
 
 namespace {
 
-struct RandomCase {
-  LinkTree chain;
-  BaseState base;
-  Eigen::VectorXd q, qd, tau, armature;
-  std::vector<Force> f_ext;
-};
+using test_cases::RandomLinkage;
+using test_cases::relative_error;
 
-RandomCase random_case(std::mt19937& rng, int n) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0), len(3.0, 40.0);
-  RandomCase c;
-  std::vector<double> lengths;
-  for (int i = 0; i < n; ++i) lengths.push_back(len(rng));
-  EXPECT_TRUE(make_cylinder_chain(c.chain, lengths, 1.0 + 0.5 * (u(rng) + 1), 1.0));
-  c.base.position = Vec2(200 * u(rng), 200 * u(rng));
-  c.base.velocity = Vec2(100 * u(rng), 100 * u(rng));
-  c.base.acceleration = Vec2(500 * u(rng), 500 * u(rng));
-  c.base.angle = 3 * u(rng);
-  c.base.angular_velocity = 2 * u(rng);
-  c.base.angular_acceleration = 5 * u(rng);
-  c.q.resize(n);
-  c.qd.resize(n);
-  c.tau.resize(n);
-  c.armature.resize(n);
-  for (int i = 0; i < n; ++i) {
-    c.q(i) = 3 * u(rng);
-    c.qd(i) = 4 * u(rng);
-    c.tau(i) = 1e5 * u(rng);
-    c.armature(i) = 50 * (u(rng) + 1);
-    c.f_ext.push_back(Force(1e4 * u(rng), 1e3 * u(rng), 1e3 * u(rng)));
-  }
-  return c;
-}
-
-double relative_error(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  return (a - b).norm() / std::max(b.norm(), 1e-300);
-}
+RandomLinkage random_case(std::mt19937& rng, int n) { return test_cases::random_linkage(rng, test_cases::serial_parents(n)); }
 
 }  // namespace
 
@@ -64,11 +33,11 @@ TEST(ForwardDynamics, AbaMatchesDenseSolve) {
   AbaWorkspace ws;
   for (int trial = 0; trial < 200; ++trial) {
     const int n = 1 + trial % 40;
-    RandomCase c = random_case(rng, n);
+    RandomLinkage c = random_case(rng, n);
     const Vec2 g(0, -980);
     const BaseMotion bm = base_motion(c.base, g);
     ChainKinematics k;
-    chain_kinematics(k, c.chain, c.base.angle, bm.velocity, c.q, c.qd);
+    chain_kinematics(k, c.tree, c.base.angle, bm.velocity, c.q, c.qd);
     const bool with_extras = trial % 2 == 0;
     const std::vector<Force> fe = with_extras ? c.f_ext : std::vector<Force>{};
     const Eigen::VectorXd arm = with_extras ? c.armature : Eigen::VectorXd();
@@ -84,10 +53,10 @@ TEST(ForwardDynamics, InverseDynamicsUndoesAba) {
   std::mt19937 rng(5);
   AbaWorkspace ws;
   for (int trial = 0; trial < 50; ++trial) {
-    RandomCase c = random_case(rng, 1 + trial % 25);
+    RandomLinkage c = random_case(rng, 1 + trial % 25);
     const BaseMotion bm = base_motion(c.base, Vec2(0, -980));
     ChainKinematics k;
-    chain_kinematics(k, c.chain, c.base.angle, bm.velocity, c.q, c.qd);
+    chain_kinematics(k, c.tree, c.base.angle, bm.velocity, c.q, c.qd);
     Eigen::VectorXd qdd;
     articulated_body_forward_dynamics(qdd, k, bm, c.qd, c.tau, c.f_ext, Eigen::VectorXd(), ws);
     const Eigen::VectorXd tau = inverse_dynamics(k, bm, c.qd, qdd, c.f_ext);
@@ -107,8 +76,8 @@ TEST(ForwardDynamics, JointSpaceInertia) {
   chain_kinematics(k, one, 0.7, Motion::Zero(), Eigen::VectorXd::Constant(1, 0.3), Eigen::VectorXd::Zero(1));
   EXPECT_NEAR(joint_space_inertia(k)(0, 0), li.mass * 900.0 / 3.0, 1e-6);
   std::mt19937 rng(9);
-  RandomCase c = random_case(rng, 12);
-  chain_kinematics(k, c.chain, 0.0, Motion::Zero(), c.q, c.qd);
+  RandomLinkage c = random_case(rng, 12);
+  chain_kinematics(k, c.tree, 0.0, Motion::Zero(), c.q, c.qd);
   const Eigen::MatrixXd M = joint_space_inertia(k);
   EXPECT_LT((M - M.transpose()).norm(), 1e-9 * M.norm());
   EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff(), 0.0);
@@ -118,7 +87,7 @@ TEST(ForwardDynamics, JointSpaceInertia) {
 // base: the same accelerations.
 TEST(ForwardDynamics, MovingBaseActsLikeGravity) {
   std::mt19937 rng(3);
-  RandomCase c = random_case(rng, 8);
+  RandomLinkage c = random_case(rng, 8);
   AbaWorkspace ws;
   BaseState moving;
   moving.acceleration = Vec2(120, 500);
@@ -126,8 +95,8 @@ TEST(ForwardDynamics, MovingBaseActsLikeGravity) {
   ChainKinematics km, ks;
   const BaseMotion bm = base_motion(moving, Vec2(0, -980));
   const BaseMotion bs = base_motion(still, Vec2(-120, -1480));
-  chain_kinematics(km, c.chain, 0.0, bm.velocity, c.q, c.qd);
-  chain_kinematics(ks, c.chain, 0.0, bs.velocity, c.q, c.qd);
+  chain_kinematics(km, c.tree, 0.0, bm.velocity, c.q, c.qd);
+  chain_kinematics(ks, c.tree, 0.0, bs.velocity, c.q, c.qd);
   Eigen::VectorXd a, b;
   articulated_body_forward_dynamics(a, km, bm, c.qd, c.tau, {}, Eigen::VectorXd(), ws);
   articulated_body_forward_dynamics(b, ks, bs, c.qd, c.tau, {}, Eigen::VectorXd(), ws);

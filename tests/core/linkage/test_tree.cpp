@@ -15,6 +15,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/linkage/linkage.h"
+#include "random_linkage.h"
 
 using namespace celfx;
 using namespace celfx::linkage;
@@ -60,43 +61,8 @@ std::vector<int> shape_parents(int shape, int n, std::mt19937& rng) {
   return parent;
 }
 
-struct TreeCase {
-  LinkTree tree;
-  BaseState base;
-  Eigen::VectorXd q, qd, tau, armature;
-  std::vector<Force> f_ext;
-};
-
-TreeCase random_tree_case(std::mt19937& rng, const std::vector<int>& parent) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0), len(3.0, 40.0);
-  const int n = int(parent.size());
-  TreeCase c;
-  std::vector<double> lengths;
-  for (int i = 0; i < n; ++i) lengths.push_back(len(rng));
-  EXPECT_TRUE(make_cylinder_tree(c.tree, lengths, parent, 1.0 + 0.5 * (u(rng) + 1), 1.0));
-  c.base.position = Vec2(200 * u(rng), 200 * u(rng));
-  c.base.velocity = Vec2(100 * u(rng), 100 * u(rng));
-  c.base.acceleration = Vec2(500 * u(rng), 500 * u(rng));
-  c.base.angle = 3 * u(rng);
-  c.base.angular_velocity = 2 * u(rng);
-  c.base.angular_acceleration = 5 * u(rng);
-  c.q.resize(n);
-  c.qd.resize(n);
-  c.tau.resize(n);
-  c.armature.resize(n);
-  for (int i = 0; i < n; ++i) {
-    c.q(i) = 3 * u(rng);
-    c.qd(i) = 4 * u(rng);
-    c.tau(i) = 1e5 * u(rng);
-    c.armature(i) = 50 * (u(rng) + 1);
-    c.f_ext.push_back(Force(1e4 * u(rng), 1e3 * u(rng), 1e3 * u(rng)));
-  }
-  return c;
-}
-
-double relative_error(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  return (a - b).norm() / std::max(b.norm(), 1e-300);
-}
+using test_cases::RandomLinkage;
+using test_cases::relative_error;
 
 bool is_ancestor(const std::vector<int>& parent, int a, int j) {
   for (int i = j; i >= 0; i = parent[size_t(i)])
@@ -116,7 +82,7 @@ TEST(TreeDynamics, AbaMatchesDenseSolve) {
     for (int trial = 0; trial < 60; ++trial) {
       const int n = 2 + trial % 19;
       const std::vector<int> parent = shape_parents(shape, n, rng);
-      TreeCase c = random_tree_case(rng, parent);
+      RandomLinkage c = test_cases::random_linkage(rng, parent);
       const BaseMotion bm = base_motion(c.base, Vec2(0, -980));
       ChainKinematics k;
       chain_kinematics(k, c.tree, c.base.angle, bm.velocity, c.q, c.qd);
@@ -143,7 +109,7 @@ TEST(TreeDynamics, BranchesDecoupleInJointSpaceInertia) {
   std::mt19937 rng(12);
   for (int shape = 0; shape < 4; ++shape) {
     const std::vector<int> parent = shape_parents(shape, 14, rng);
-    TreeCase c = random_tree_case(rng, parent);
+    RandomLinkage c = test_cases::random_linkage(rng, parent);
     ChainKinematics k;
     chain_kinematics(k, c.tree, 0.4, Motion::Zero(), c.q, c.qd);
     const Eigen::MatrixXd M = joint_space_inertia(k);
