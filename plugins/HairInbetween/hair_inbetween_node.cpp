@@ -371,6 +371,7 @@ class HairInbetweenEffect final : public Effect {
     PlanKey plan_key;
     std::function<Status(IntervalPlan&)> build;
     std::shared_ptr<const TrackSet> tracks;
+    std::string free_file;  // the free motion's simulationCache file
     CloneSettings settings;
     if (clone) {
       settings = clone_settings(*ctx.params);
@@ -396,10 +397,9 @@ class HairInbetweenEffect final : public Effect {
       // run (the sequence's end, the farm's shared work) wrote: any run is
       // a prefix of a longer one, so the frames are the same, and every
       // task of a job finds the one run on disk.
-      std::string path;
       if (!p.simulation_cache.empty()) {
-        if (Status s = interval_file_path(path, p.simulation_cache, key.at); !s) fail(s);
-        frames = free_run_frames(path, frames);
+        if (Status s = interval_file_path(free_file, p.simulation_cache, key.at); !s) fail(s);
+        frames = free_run_frames(free_file, frames);
       }
       p.feature_oversample = 1;
       // One frame beyond the run: the head's spline there is a longer run's.
@@ -412,10 +412,7 @@ class HairInbetweenEffect final : public Effect {
     }
     std::shared_ptr<const IntervalPlan> plan = cached_plan(ctx, plan_key, build);
     if (ctx.aborted()) return;
-    if (!clone && !p.simulation_cache.empty()) {
-      std::string path;
-      if (interval_file_path(path, p.simulation_cache, key.at)) free_run_frames(path, plan->frames);
-    }
+    if (!free_file.empty()) free_run_frames(free_file, plan->frames);
     write_contours(ctx, p, *plan, true);
     draw(ctx, layer, dst, *plan, [&](int) { key.image ? copy_key(*key.image, dst) : composite_locks(key.locks, dst); }, true);
   }

@@ -100,7 +100,8 @@ EffectDesc describe() {
                   .with_hint("A file keeping each key interval's simulation, so that renders (farm tasks, frames "
                              "in any order, later runs) share one: a path with a frame token ('sim/hair.####.hsim': "
                              "key A's frame) or without ('sim/hair.hsim': '.<key A>' is appended), one file per "
-                             "interval. A render reads it when it holds this interval's simulation of these keys "
+                             "interval (the free motion past the last key: the file of the last key). A render reads it "
+                             "when it holds this interval's simulation of these keys "
                              "and parameters, and otherwise simulates and (re)writes it; the pixels are the same "
                              "either way. `celfx job` runs the simulations once, in a SharedWork step. Empty: off."));
   // The farm's shared work (core/effect/effect.h): declared for celfx, on
