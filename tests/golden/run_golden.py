@@ -222,9 +222,37 @@ def parse_case_args(argv):
             job["input"] = a; i += 1
     if not job["plugin"]:
         return None, "no --fx node"
-    if any("@" in p.split("=", 1)[1] for p in job["params"] if "=" in p and re.search(r"@-?\d", p)):
-        return None, "keyframed parameters"
     return job, ""
+
+
+def keyed_value(text):
+    """celfx's keyed text ("82,140@1;112,140@13") as [[frame, [values]], ...];
+    None for a constant."""
+    if not re.search(r"@-?\d", text):
+        return None
+    keys = []
+    for key in text.split(";"):
+        value, frame = key.rsplit("@", 1)
+        keys.append([float(frame), [float(v) for v in value.split(",")]])
+    return keys
+
+
+def natron_with_keys(render, keys, work):
+    """natron-render with keyframes: a folder of links to the shared Natron
+    whose graph.py is natron_keys.py (natron-render reads the graph beside
+    itself), and the keys in the environment."""
+    here = os.path.dirname(os.path.realpath(render))
+    host = os.path.join(work, "natron_keyed_host")
+    os.makedirs(host, exist_ok=True)
+    for name in os.listdir(here):
+        link = os.path.join(host, name)
+        if name != "graph.py" and not os.path.lexists(link):
+            os.symlink(os.path.join(here, name), link)
+    graph = os.path.join(host, "graph.py")
+    if not os.path.lexists(graph):
+        os.symlink(os.path.join(os.path.dirname(os.path.abspath(__file__)), "natron_keys.py"), graph)
+    env = {"CELFX_NATRON_GRAPH": os.path.join(here, "graph.py"), "CELFX_NATRON_KEYS": json.dumps(keys)}
+    return os.path.join(host, "natron-render"), env
 
 
 def frame_pattern(path):
@@ -444,12 +472,19 @@ def run_in_natron(args, case):
         print("FAIL: celfx failed on the converted inputs")
         return 1
 
-    params = {}
+    params, keys = {}, {}
     strings = string_params(args, job["plugin"])
     for p in job["params"]:
         k, v = p.split("=", 1)
         # A String parameter keeps its text ("keyFrames=1" is not the number 1).
-        params[k] = v if k in strings else json_value(v)
+        if k not in strings and keyed_value(v) is not None:
+            keys[k] = keyed_value(v)  # set as Natron keyframes (natron_keys.py)
+        else:
+            params[k] = v if k in strings else json_value(v)
+    render_env = natron_env
+    if keys:
+        render, extra = natron_with_keys(render, keys, args.out)
+        render_env = dict(natron_env, **extra)
     labels = clip_labels(args, job["plugin"])
     thresholds = dict(DEFAULT_THRESHOLDS, **case.get("thresholds", {}))
     ok = True
@@ -468,7 +503,7 @@ def run_in_natron(args, case):
             cmd += ["--clip", f"{labels.get(name, name)}={path}"]
         cmd += [source, nat_out]
         print("$", " ".join(cmd), flush=True)
-        rendered, said = run_natron(cmd, natron_env)
+        rendered, said = run_natron(cmd, render_env)
         if not rendered:
             print(f"FAIL: Natron did not render layer {layer}")
             ok = False
