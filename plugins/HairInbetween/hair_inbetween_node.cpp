@@ -19,6 +19,7 @@
 #include "core/effect/clip_frames.h"
 #include "core/hair/anchor_track.h"
 #include "core/algo/lru_cache.h"
+#include "core/algo/same_bits.h"
 #include "core/hair/interval_file.h"
 #include "core/hair/key_plan.h"
 #include "core/hair/matte_collider.h"
@@ -116,11 +117,15 @@ class HairInbetweenEffect final : public Effect {
   void begin_sequence(double first, double last) override {
     std::lock_guard<std::mutex> lock(sequence_mutex_);
     sequence_ = std::make_pair(first, last);
+    in_sequence_ = true;
+    sequence_colliders_.clear();
     tracks_.begin_sequence();
   }
   void end_sequence() override {
     std::lock_guard<std::mutex> lock(sequence_mutex_);
     sequence_.reset();
+    in_sequence_ = false;
+    sequence_colliders_.clear();
     tracks_.end_sequence();
   }
 
@@ -287,13 +292,26 @@ class HairInbetweenEffect final : public Effect {
   // The Collider over frames a..b (its range's ends held) as the
   // simulation's collider (core/hair/matte_collider.h), frame a at time 0:
   // each frame fetched (in the render action only) and hashed, its field
-  // built once per distinct matte (colliders_). None when unconnected or
-  // nothing is covered.
+  // built once per distinct matte (colliders_). Within a sequence (Begin
+  // to End Sequence Render: the inputs do not change) the collider of a
+  // range is kept, so a sequence fetches each range's frames once, not on
+  // every frame's render. None when unconnected or nothing is covered.
   void read_collider(const RenderContext& ctx, HairParams& p, double a, double b) {
     if (!ctx.inputs->connected(kCollider)) return;
     const auto range = ctx.inputs->frame_range(kCollider);
     // The field reaches past the capsule's radius (render-scaled) at any scale.
     const int band = std::max(8, int(std::ceil(p.interval.sim.radius * ctx.render_scale_x)) + 4);
+    const ColliderRange kept_as{a, b, ctx.render_scale_x, band};
+    {
+      std::lock_guard<std::mutex> lock(sequence_mutex_);
+      if (in_sequence_)
+        for (const auto& [r, c] : sequence_colliders_)
+          if (r == kept_as) {
+            p.interval.collider = c.first;
+            p.interval.collider_id = c.second;
+            return;
+          }
+    }
     std::vector<std::shared_ptr<const ColliderField>> fields;
     std::uint64_t id = hash_double(ctx.render_scale_x, hash_mix(fnv1a("celfx.hair.collider.1"), std::uint64_t(band)));
     for (double t = a; t <= b; t += 1) {
@@ -322,6 +340,10 @@ class HairInbetweenEffect final : public Effect {
     std::shared_ptr<const MatteCollider> collider;
     if (Status s = MatteCollider::make(collider, std::move(fields), 1.0 / p.interval.fps, ctx.render_scale_x); !s)
       fail(s);
+    {
+      std::lock_guard<std::mutex> lock(sequence_mutex_);
+      if (in_sequence_) sequence_colliders_.push_back({kept_as, {collider, id}});
+    }
     if (!collider) return;
     p.interval.collider = std::move(collider);
     p.interval.collider_id = id;
@@ -483,6 +505,17 @@ class HairInbetweenEffect final : public Effect {
 
   mutable std::mutex sequence_mutex_;
   std::optional<std::pair<double, double>> sequence_;  ///< Begin Sequence Render's range, until a render takes it
+  bool in_sequence_ = false;  ///< between Begin and End Sequence Render
+  /// read_collider's colliders within a sequence, by the frames, scale and band (null: nothing covered).
+  struct ColliderRange {
+    double a = 0, b = 0, scale = 1;
+    int band = 0;
+    bool operator==(const ColliderRange& o) const {
+      return same_bits(a, o.a) && same_bits(b, o.b) && same_bits(scale, o.scale) && band == o.band;
+    }
+  };
+  std::vector<std::pair<ColliderRange, std::pair<std::shared_ptr<const MatteCollider>, std::uint64_t>>>
+      sequence_colliders_;
   TrackCache tracks_;  ///< Clone motion's measured tracks
   /// The Collider's fields by the hash of each frame's pixels (and band):
   /// a sequence builds each frame's once.

@@ -5,6 +5,7 @@
 // keyFrames for hosts that fill gaps; render scale; and bad input failing with the key frame and lock named, nothing written.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -377,4 +378,44 @@ TEST(HairInbetweenCli, ContourExportFailsClearly) {
       EXPECT_FALSE(fs::exists(dir / (name + file))) << name << file;
     }
   }
+}
+
+// The Collider clip within a sequence (Begin to End Sequence Render, where
+// the inputs do not change) is fetched once per simulated run, not on every
+// frame's render; outside a sequence each render fetches the run's frames
+// (a host may change them between renders). The pixels are the same.
+TEST(HairInbetweenNode, ColliderIsFetchedOncePerRunWithinASequence) {
+  const Frames keys{hair_test::draw_keys(hair_test::hanging())};
+  auto disc = std::make_shared<Image>(Roi(0, 0, 160, 144), 4);
+  for (int y = 0; y < 144; ++y)
+    for (int x = 0; x < 160; ++x)
+      if (std::hypot(x + 0.5 - 132, y + 0.5 - 96) < 20)
+        for (int c = 0; c < 4; ++c) disc->pixel(x, y)[c] = 1;
+  auto counting = [&](int& fetches) {
+    ClipSource s = ClipSource::still(disc, 1, 30);
+    auto inner = s.fetch;
+    s.fetch = [inner, &fetches](double t) {
+      ++fetches;
+      return inner(t);
+    };
+    return s;
+  };
+  int in_seq = 0, alone = 0;
+  Node a(keys), b(keys);
+  ASSERT_TRUE(a.fx && b.fx);
+  ASSERT_TRUE(a.fx->connect("Collider", counting(in_seq)).is_ok());
+  ASSERT_TRUE(b.fx->connect("Collider", counting(alone)).is_ok());
+  for (Node* n : {&a, &b}) {
+    ASSERT_TRUE(n->fx->set_value("keyFrames", std::string("1")).is_ok());
+    ASSERT_TRUE(n->fx->set_value("windSpeed", 400.0).is_ok());
+  }
+  ASSERT_TRUE(a.fx->begin_sequence(2, 12).status().is_ok());
+  std::vector<Image> seq;
+  for (int t = 2; t <= 12; ++t) seq.push_back(a.render(t));
+  ASSERT_TRUE(a.fx->end_sequence(2, 12).status().is_ok());
+  for (int t = 2; t <= 12; ++t) EXPECT_TRUE(same(seq[size_t(t - 2)], b.render(t))) << "frame " << t;
+  // One run of 24 frames after the key: its 25 frames, fetched once
+  // (the frames_needed and region actions fetch nothing).
+  EXPECT_EQ(in_seq, 25);
+  EXPECT_EQ(alone, 11 * 25);
 }
