@@ -49,7 +49,6 @@ class MatteCollider final : public linkage::Collider {
   static Status make(std::shared_ptr<const MatteCollider>& out,
                      std::vector<std::shared_ptr<const ColliderField>> fields, double frame_time, double scale);
   double distance(const Vec2& p, double t, Vec2& gradient) const override;
-  int frames() const { return int(fields_.size()); }
 
  private:
   std::vector<std::shared_ptr<const ColliderField>> fields_;  ///< shared with the node's cache of frames

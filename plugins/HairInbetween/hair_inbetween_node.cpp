@@ -167,27 +167,26 @@ class HairInbetweenEffect final : public Effect {
     }
     if (!range) return;
     Image scratch(Roi{0, 0, 1, 1}, 4);
-    for (double t = std::ceil(range->first); t <= range->second;) {
-      if (ctx.aborted()) return;
+    // One pixel of the frame at t, with t's parameter values: builds its plan.
+    auto simulate_at = [&](double t, std::pair<double, double>* interval) {
       const ParamValues values = ctx.values_at(t);
       RenderContext at = ctx;
       at.time = t;
       at.params = &values;
       at.window = scratch.bounds();
+      render_layer(at, kHairLayer, scratch.view(), false, interval);
+    };
+    for (double t = std::ceil(range->first); t <= range->second;) {
+      if (ctx.aborted()) return;
       std::pair<double, double> interval{t, t};
-      render_layer(at, kHairLayer, scratch.view(), false, &interval);
+      simulate_at(t, &interval);
       if (interval.second <= t) break;  // the last interval
       t = interval.second;
     }
     // Past the last key, the free motion: one run to the range's end (a
     // frame within the last interval finds its plan kept).
     if (ctx.aborted()) return;
-    const ParamValues values = ctx.values_at(range->second);
-    RenderContext at = ctx;
-    at.time = range->second;
-    at.params = &values;
-    at.window = scratch.bounds();
-    render_layer(at, kHairLayer, scratch.view(), false);
+    simulate_at(range->second, nullptr);
   }
 
   void render_layer(const RenderContext& ctx, const std::string& layer, ImageView dst, bool export_contours,

@@ -11,7 +11,7 @@ import sys
 
 import numpy as np
 
-from strip import over_background, rgba, write_png
+from strip import over_background, rgba, ruled_strip, write_png
 
 out_dir = sys.argv[1] if len(sys.argv) > 1 else "build/test_output"
 case_out = os.path.join(out_dir, "golden/HairInbetween/collider_wind")
@@ -24,9 +24,6 @@ for variant in ("no_collider", ""):
     for f in (1, 4, 8, 10, 12, 16):
         background = np.where(disc, (0.62, 0.74, 0.92), (0.93, 0.93, 0.9))
         tile = over_background(rgba(os.path.join(case_out, variant, f"out.{f:04d}.exr"), "hair."), background)
-        tile[:, -1] = 0.5  # a thin grey rule between frames
         tiles.append(tile)
-    row = np.concatenate(tiles, axis=1)
-    row[-1, :] = 0.5
-    rows.append(row)
-write_png(np.concatenate(rows, axis=0), os.path.normpath(os.path.join(here, "../../docs/images/hair_collider_strip.png")))
+    rows.append(tiles)
+write_png(ruled_strip(rows), os.path.normpath(os.path.join(here, "../../docs/images/hair_collider_strip.png")))

@@ -10,9 +10,7 @@
 import os
 import sys
 
-import numpy as np
-
-from strip import over_background, rgba, write_png
+from strip import over_background, rgba, ruled_strip, write_png
 
 out_dir = sys.argv[1] if len(sys.argv) > 1 else "build/test_output"
 here = os.path.dirname(os.path.abspath(__file__))
@@ -23,9 +21,6 @@ for case, frames in (("one_key_forked", (1, 3, 6, 9, 12, 16)), ("forked_keys", (
     for f in frames:
         path = os.path.join(out_dir, "golden/HairInbetween", case, f"out.{f:04d}.exr")
         tile = over_background(rgba(path, "hair."), (0.93, 0.93, 0.9))
-        tile[:, -1] = 0.5  # a thin grey rule between frames
         tiles.append(tile)
-    row = np.concatenate(tiles, axis=1)
-    row[-1, :] = 0.5
-    rows.append(row)
-write_png(np.concatenate(rows, axis=0), os.path.normpath(os.path.join(here, "../../docs/images/hair_forked_strip.png")))
+    rows.append(tiles)
+write_png(ruled_strip(rows), os.path.normpath(os.path.join(here, "../../docs/images/hair_forked_strip.png")))

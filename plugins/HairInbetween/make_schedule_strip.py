@@ -9,9 +9,7 @@
 import os
 import sys
 
-import numpy as np
-
-from strip import over_background, rgba, write_png
+from strip import over_background, rgba, ruled_strip, write_png
 
 out_dir = sys.argv[1] if len(sys.argv) > 1 else "build/test_output"
 case_out = os.path.join(out_dir, "golden/HairInbetween/raster_keys")
@@ -22,9 +20,6 @@ for variant in ("wind", "late_wind"):
     tiles = []
     for f in range(1, 14, 2):
         tile = over_background(rgba(os.path.join(case_out, variant, f"out.{f:04d}.exr"), "hair."), (0.93, 0.93, 0.9))
-        tile[:, -1] = 0.5  # a thin grey rule between frames
         tiles.append(tile)
-    row = np.concatenate(tiles, axis=1)
-    row[-1, :] = 0.5
-    rows.append(row)
-write_png(np.concatenate(rows, axis=0), os.path.normpath(os.path.join(here, "../../docs/images/hair_schedules_strip.png")))
+    rows.append(tiles)
+write_png(ruled_strip(rows), os.path.normpath(os.path.join(here, "../../docs/images/hair_schedules_strip.png")))
