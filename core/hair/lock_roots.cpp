@@ -101,12 +101,16 @@ Image full_resolution_alpha(const KeyLock& lock, double scale) {
 
 }  // namespace
 
+// The lock's tip ends where less than this much ink (pixels of alpha) lies
+// across it: past the medial axis's end, well above what a proxy's box
+// filter blurs (test_render_scale.cpp measured 1, 1.5, 2, 2.5 and 3).
+constexpr double kTipWidth = 2.0;
+
 Status rooted_skeleton(skeleton::Skeleton& out, const KeyLock& lock, const SkeletonRoot& root, int joint_count,
                        double scale) {
   if (scale < 1 && scale > 0) {
     // A proxy: the skeleton is grown at full resolution and brought back,
-    // so that its ends (a pixel inside the contour, where a pointed tip is
-    // 3 px wide) and the joints DCE picks are those of the full-size
+    // so that its ends and the joints DCE picks are those of the full-size
     // render, not of a drawing scale times as coarse.
     const Image full = full_resolution_alpha(lock, scale);
     KeyLock full_lock;
@@ -124,8 +128,18 @@ Status rooted_skeleton(skeleton::Skeleton& out, const KeyLock& lock, const Skele
     out = scaled_skeleton(std::move(grown), scale);
     return Status::ok();
   }
+  // The alpha itself where the lock has one (the mask is its > 0.5): the
+  // tip and the root are placed on its values (SkeletonParams::tip_width).
+  const bool rgba = lock.pixels.nchannels() == 4;
+  const ConstImageView alpha = rgba ? lock.pixels.cview() : lock.mask.cview();
+  const int channel = rgba ? 3 : 0;
   skeleton::SkeletonParams sp;
   sp.joint_count = joint_count;
+  // The ends placed on the alpha's values, not on the thresholded mask's
+  // cells, so that a proxy's skeleton is the full-size one (the tip: while
+  // 2 px of ink lie across the lock; test_render_scale.cpp).
+  sp.tip_width = kTipWidth;
+  sp.root_on_alpha = true;
   // A point inside the lock is the root itself when it is exact; otherwise
   // (or just off the lock) the contour point nearest it.
   auto set_root = [&sp, &lock](const Vec2& p, bool exact) {
@@ -139,12 +153,12 @@ Status rooted_skeleton(skeleton::Skeleton& out, const KeyLock& lock, const Skele
     skeleton::SkeletonParams grown = sp;
     grown.root_hint = root.anchor;
     skeleton::Skeleton g;
-    if (Status s = skeleton::extract_skeleton(g, lock.mask.cview(), 0, grown); !s) return s;
+    if (Status s = skeleton::extract_skeleton(g, alpha, channel, grown); !s) return s;
     set_root(skeleton::corresponding_root(*root.follow, g), root.follow_exact);
   } else {
     set_root(root.anchor, false);
   }
-  return skeleton::extract_skeleton(out, lock.mask.cview(), 0, sp);
+  return skeleton::extract_skeleton(out, alpha, channel, sp);
 }
 
 }  // namespace celfx::hair

@@ -262,12 +262,25 @@ Status match_locks_by_name(std::vector<int>& b_of_a, const std::vector<KeyLock>&
 }
 
 Vec2 top_centre(const std::vector<KeyLock>& locks) {
+  // The ink's extent to a fraction of a pixel: an outermost row or column
+  // of ink reaches as far into its pixel as its largest alpha (the
+  // coverage of an antialiased or box-filtered edge), so a proxy's anchor
+  // is the full-size one scaled, not moved by whole proxy pixels.
   double x1 = 1e300, x2 = -1e300, y2 = -1e300;
   for (const KeyLock& l : locks) {
-    const Roi& b = l.pixels.bounds();
-    x1 = std::min(x1, double(b.x1 + kLockMargin));
-    x2 = std::max(x2, double(b.x2 - kLockMargin));
-    y2 = std::max(y2, double(b.y2 - kLockMargin));
+    if (l.pixels.empty()) continue;
+    const ConstImageView px = l.pixels.cview();
+    const Roi& b = px.bounds();
+    const int a = px.nchannels() - 1;
+    for (int y = b.y1; y < b.y2; ++y)
+      for (int x = b.x1; x < b.x2; ++x) {
+        const double v = px.pixel(x, y)[a];
+        if (!(v > 0)) continue;
+        const double cover = std::min(v, 1.0);
+        x1 = std::min(x1, x + 1 - cover);
+        x2 = std::max(x2, x + cover);
+        y2 = std::max(y2, y + cover);
+      }
   }
   return Vec2(0.5 * (x1 + x2), y2);
 }

@@ -90,7 +90,9 @@ Status present_layer_locks(std::vector<KeyLock>& locks, const std::vector<std::s
 Status find_key_frames(std::vector<double>& keys, double first, double last, const std::function<bool(double)>& is_key,
                        const std::function<bool()>& aborted);
 
-/// The top centre of the union of a key's locks: the automatic head anchor.
+/// The top centre of the union of a key's locks (their ink's extent, to a
+/// fraction of a pixel: an edge pixel reaches as far as its alpha): the
+/// automatic head anchor.
 Vec2 top_centre(const std::vector<KeyLock>& locks);
 /// The lock has an interior (a 3x3 block inside it): not a line or a dot.
 /// Fails naming it as `what` (e.g. lock_name's) and its first pixel.

@@ -101,6 +101,8 @@ Status measure_reference(std::vector<TorqueTrack>& tracks, std::vector<std::stri
     } else {
       of = follow_locks(last_seen, found);
     }
+    // The head's place on the first frame, before the loop hands its locks on.
+    const Vec2 top = t == 0 && p.auto_anchor ? hair::top_centre(found) : p.anchor;
     for (size_t l = 0; l < nl; ++l) {
       if (of[l] < 0) continue;
       KeyLock& lock = found[size_t(of[l])];
@@ -115,7 +117,7 @@ Status measure_reference(std::vector<TorqueTrack>& tracks, std::vector<std::stri
       // so that the root slides with the lock as a head moves. (Mapping the
       // first frame's root onto each frame, as key B's is, put the root at
       // the tip on a frame whose trunk grew from the other end.)
-      const Vec2 near = t == 0 ? (p.auto_anchor ? hair::top_centre(found) : p.anchor) : last_root[l];
+      const Vec2 near = t == 0 ? top : last_root[l];
       hair::SkeletonRoot root{std::nullopt, near, nullptr, false};
       auto s_t = std::make_unique<skeleton::Skeleton>();
       if (Status s = hair::rooted_skeleton(*s_t, lock, root, p.joint_count, scale); !s)

@@ -147,6 +147,126 @@ void reaim_front(Polyline& trunk, std::vector<double>& radius, const MaskGrid& s
   radius = std::move(r);
 }
 
+// The tip carried on along the lock's centre line (SkeletonParams::
+// tip_width): from the trunk's end, a step of kTipStep px along its
+// direction, then the point moved across it to the alpha-weighted centre of
+// the cross-section there (bilinear alpha over +-kTipReach px, a line of
+// kTipSamples), while that cross-section holds tip_width px of ink. The
+// ink across a lock and its centre are what a box filter keeps (a proxy's
+// pixels average it), so the end found on a proxy's alpha is the one found
+// at full size; a thresholded mask's width, which moves by whole pixels
+// along a slowly tapering tail, is not.
+constexpr double kTipStep = 1.0;
+constexpr double kTipReach = 6.0;
+constexpr int kTipSamples = 49;
+constexpr int kTipMaxSteps = 4096;
+
+double bilinear(ConstImageView img, int channel, const Vec2& p) {
+  const double fx = p.x() - 0.5, fy = p.y() - 0.5;
+  const int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
+  const double ax = fx - x0, ay = fy - y0;
+  auto at = [&](int x, int y) {
+    const float* v = img.pixel_checked(x, y);
+    return v && std::isfinite(v[channel]) ? double(v[channel]) : 0.0;
+  };
+  return (1 - ay) * ((1 - ax) * at(x0, y0) + ax * at(x0 + 1, y0)) + ay * ((1 - ax) * at(x0, y0 + 1) + ax * at(x0 + 1, y0 + 1));
+}
+
+// The ink across the lock at `q` (alpha summed along the normal of `dir`,
+// pixels) and its centre's offset along that normal.
+std::pair<double, double> cross_section(ConstImageView alpha, int channel, const Vec2& q, const Vec2& dir) {
+  const Vec2 nrm(-dir.y(), dir.x());
+  const double dt = 2 * kTipReach / (kTipSamples - 1);
+  double ink = 0, moment = 0;
+  for (int k = 0; k < kTipSamples; ++k) {
+    const double t = -kTipReach + k * dt;
+    const double a = bilinear(alpha, channel, q + t * nrm) * dt;
+    ink += a;
+    moment += a * t;
+  }
+  return {ink, ink > 0 ? moment / ink : 0.0};
+}
+
+void march_tip(Polyline& trunk, std::vector<double>& radius, ConstImageView alpha, int channel, double tip_width) {
+  auto end_direction = [&trunk]() {
+    const Vec2 d = trunk.back() - trunk[trunk.size() - 4];
+    return d.norm() < 1e-9 ? Vec2(0, 0) : Vec2(d.normalized());
+  };
+  if (trunk.size() < 4) return;
+  // An end already past where the ink is tip_width wide is cut back to it.
+  while (trunk.size() > 4) {
+    const Vec2 d = end_direction();
+    if (d.isZero() || cross_section(alpha, channel, trunk.back(), d).first >= tip_width) break;
+    trunk.pop_back();
+    radius.pop_back();
+  }
+  Vec2 dir = end_direction();
+  if (dir.isZero()) return;
+  // The end on the centre of its cross-section, then on along the lock.
+  const auto [ink0, off0] = cross_section(alpha, channel, trunk.back(), dir);
+  if (ink0 >= tip_width) trunk.back() += off0 * Vec2(-dir.y(), dir.x());
+  Vec2 p = trunk.back();
+  for (int step = 0; step < kTipMaxSteps; ++step) {
+    const Vec2 q = p + kTipStep * dir;
+    const auto [ink, off] = cross_section(alpha, channel, q, dir);
+    if (ink < tip_width) break;
+    const Vec2 next = q + off * Vec2(-dir.y(), dir.x());
+    const Vec2 d = next - p;
+    if (d.norm() < 1e-9) break;
+    dir = (0.5 * dir + 0.5 * d.normalized()).normalized();  // damped: one noisy section does not turn it
+    p = next;
+    trunk.push_back(p);
+    radius.push_back(0.5 * ink);
+  }
+}
+
+// A root on the contour (SkeletonParams::root_on_contour) refined on the
+// alpha: from the nearest boundary cell's centre `c`, the point of the
+// alpha's 0.5 line nearest `anchor` (Newton steps onto the line along the
+// gradient, then along its tangent to the anchor's foot), half a pixel
+// inside it as a boundary cell's centre is. The cell centre moves by whole
+// pixels with the drawing's sampling (2.2 px between a key and its proxy),
+// the line does not. `c` itself when the alpha has no usable line there.
+Vec2 refine_root_on_alpha(const Vec2& c, const Vec2& anchor, ConstImageView alpha, int channel) {
+  auto value_at = [&](double x, double y) { return bilinear(alpha, channel, Vec2(x, y)) - 0.5; };
+  auto gradient = [&](const Vec2& q) {
+    const double h = 0.25, x = q.x(), y = q.y();
+    const double gx = (value_at(x + h, y) - value_at(x - h, y)) / (2 * h);
+    const double gy = (value_at(x, y + h) - value_at(x, y - h)) / (2 * h);
+    return Vec2(gx, gy);
+  };
+  // q moved onto the 0.5 line along the gradient; false when it does not get there.
+  auto onto_line = [&](Vec2& q) {
+    for (int k = 0; k < 8; ++k) {
+      const Vec2 g = gradient(q);
+      if (g.squaredNorm() < 1e-6) return false;
+      Vec2 d = (value_at(q.x(), q.y()) / g.squaredNorm()) * g;
+      if (d.norm() > 0.5) d *= 0.5 / d.norm();
+      q -= d;
+    }
+    return std::abs(value_at(q.x(), q.y())) < 0.01;
+  };
+  Vec2 p = c;
+  if (!onto_line(p)) return c;
+  for (int it = 0; it < 32; ++it) {
+    const Vec2 n = gradient(p).normalized(), t(-n.y(), n.x());
+    double along = t.dot(anchor - p);
+    along = std::clamp(along, -0.5, 0.5);
+    bool moved = false;
+    for (int half = 0; half < 6 && !moved; ++half, along *= 0.5) {
+      Vec2 q = p + along * t;
+      if (onto_line(q) && (q - anchor).norm() < (p - anchor).norm() - 1e-4) {
+        p = q;
+        moved = true;
+      }
+    }
+    if (!moved) break;
+  }
+  if ((p - c).norm() > 3) return c;
+  const Vec2 g = gradient(p);
+  return g.squaredNorm() < 1e-6 ? c : Vec2(p + 0.5 * g.normalized());
+}
+
 void smooth_polyline(Polyline& p) {
   const int n = int(p.size());
   for (int pass = 0; pass < kSmoothPasses; ++pass) {
@@ -242,10 +362,15 @@ Vec2 corresponding_root(const Skeleton& a, const Skeleton& b) {
   return pb + off.dot(ua) * ub + off.dot(na) * nb;
 }
 
+namespace {
+Status extract(Skeleton& out, const MaskGrid& grid, const SkeletonParams& params, const ConstImageView* alpha,
+               int channel);
+}
+
 Status extract_skeleton(Skeleton& out, ConstImageView mask, int channel, const SkeletonParams& params) {
   MaskGrid grid;
   if (Status s = mask_grid_from_image(grid, mask, channel); !s) return s;
-  return extract_skeleton(out, grid, params);
+  return extract(out, grid, params, &mask, channel);
 }
 
 Status extract_skeleton(Skeleton& out, const Polyline& contour, const SkeletonParams& params) {
@@ -255,6 +380,12 @@ Status extract_skeleton(Skeleton& out, const Polyline& contour, const SkeletonPa
 }
 
 Status extract_skeleton(Skeleton& out, const MaskGrid& grid, const SkeletonParams& params) {
+  return extract(out, grid, params, nullptr, 0);
+}
+
+namespace {
+Status extract(Skeleton& out, const MaskGrid& grid, const SkeletonParams& params, const ConstImageView* alpha,
+               int channel) {
   out = Skeleton{};
   if (Status s = check_params(params); !s) return s;
   // 1. The lock: its largest component, filled, and its boundary cells.
@@ -317,6 +448,7 @@ Status extract_skeleton(Skeleton& out, const MaskGrid& grid, const SkeletonParam
     for (size_t i = 1; i < out.contour.size(); ++i)
       if ((out.contour[i] - *root).squaredNorm() < (out.contour[best] - *root).squaredNorm()) best = i;
     root = out.contour[best];
+    if (alpha && params.root_on_alpha) root = refine_root_on_alpha(*root, *params.root, *alpha, channel);
   }
   const std::optional<Vec2> hint = root ? root : params.root_hint;
   if (hint) {
@@ -338,6 +470,7 @@ Status extract_skeleton(Skeleton& out, const MaskGrid& grid, const SkeletonParam
     std::reverse(out.trunk.begin(), out.trunk.end());
     std::reverse(out.trunk_radius.begin(), out.trunk_radius.end());
   }
+  if (alpha && params.tip_width > 0) march_tip(out.trunk, out.trunk_radius, *alpha, channel, params.tip_width);
   smooth_polyline(out.trunk);
   if (root) {
     out.grown_trunk = out.trunk;
@@ -352,6 +485,7 @@ Status extract_skeleton(Skeleton& out, const MaskGrid& grid, const SkeletonParam
   for (int k : out.joint_trunk_index) out.joints.push_back(out.trunk[size_t(k)]);
   return Status::ok();
 }
+}  // namespace
 
 std::vector<double> link_radii(const Skeleton& s) {
   std::vector<double> r;

@@ -30,7 +30,9 @@
 //     re-aimed along the trunk's direction out to the boundary, and the
 //     pixel staircase smoothed: the two keys of a lock then agree. An end
 //     stays a pixel inside the contour, so a pointed tip's trunk stops
-//     where the lock is 3 px wide;
+//     where the lock is about 4 px wide, unless tip_width carries it on
+//     along the centre of the alpha's cross-sections (and root_on_alpha
+//     puts a contour root on the alpha's 0.5 line);
 //  7. DCE again on the trunk: the joints of the serial linkage; a link
 //     shorter than half the mean link (DCE keeps any sharp turn, even a
 //     two-pixel thinning hook) is merged and the longest link split
@@ -74,6 +76,18 @@ struct SkeletonParams {
   /// nearest to `root` instead of `root` itself (HairInbetween's automatic
   /// root: the contour point nearest the head anchor).
   bool root_on_contour = false;
+  /// > 0, with a mask image (not a polygon): the tip is carried on along
+  /// the lock's centre line past where the medial axis and the re-aimed end
+  /// stop (step 6), while a cross-section of the image's channel holds this
+  /// many pixels of ink (its alpha summed across the lock). Meant for
+  /// HairInbetween, whose keys may be a proxy's: the ink and its centre
+  /// survive a box filter, a thresholded width does not. 0: off.
+  double tip_width = 0;
+  /// With root_on_contour and a mask image: the root is the point of the
+  /// image's 0.5 line (bilinear) nearest `root`, half a pixel inside it,
+  /// instead of the nearest boundary cell's centre, which moves by whole
+  /// pixels with the drawing's sampling.
+  bool root_on_alpha = false;
 };
 
 struct Skeleton {

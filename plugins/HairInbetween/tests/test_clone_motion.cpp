@@ -196,10 +196,13 @@ TEST(CloneGlue, SeveralReferenceLocksDriveTheKeysLocksByOrder) {
     hb.segment(4 * t, 4) = motion_clone::resample_acceleration(tracks[1], t, at);
   const double corr = (ha.array() - ha.mean()).matrix().dot((hb.array() - hb.mean()).matrix()) /
                       ((ha.array() - ha.mean()).matrix().norm() * (hb.array() - hb.mean()).matrix().norm());
-  // Measured -0.65: the skeletons of the two drawings are not pixel mirrors
-  // of each other (the first frame's joints land at other fractions), and a
-  // second difference of measured angles is noisy; the same motion gives +1.
-  EXPECT_LT(corr, -0.5);
+  // Measured -0.47 (-0.65 while the trunk stopped where the strand is 4 px
+  // wide; carried on to 2 px of ink it reaches into the thin tip, where
+  // the two drawings' sampling differs most): the skeletons of the two
+  // drawings are not pixel mirrors of each other (the first frame's joints
+  // land at other fractions), and a second difference of measured angles
+  // is noisy; the same motion gives +1.
+  EXPECT_LT(corr, -0.4);
 
   std::vector<KeyLock> target;
   ASSERT_TRUE(split_locks(target, hair_test::draw_keys(hair_test::hanging())->cview(), 1));

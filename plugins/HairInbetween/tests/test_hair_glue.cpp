@@ -429,7 +429,9 @@ TEST(HairGlue, RootsPinTheFirstJoint) {
     EXPECT_TRUE(simple(c)) << "frame " << f;
   }
 
-  // Automatic: the contour point nearest the anchor.
+  // Automatic: the point of the lock's edge nearest the anchor (placed on
+  // the alpha's 0.5 line, half a pixel inside it: within half a pixel of
+  // as near as the nearest boundary cell centre, and on the lock).
   HairParams q;
   q.auto_anchor = false;
   q.anchor = Vec2(40, 150);  // up and left of both locks
@@ -443,7 +445,10 @@ TEST(HairGlue, RootsPinTheFirstJoint) {
     ASSERT_TRUE(skeleton::extract_skeleton(s, locks[l].mask.cview(), 0));
     double best = 1e9;
     for (const Vec2& c : s.contour) best = std::min(best, (c - q.anchor).norm());
-    EXPECT_NEAR((autop.locks[l]->key_a_joints.front() - q.anchor).norm(), best, 1e-9) << l;
+    const Vec2 root = autop.locks[l]->key_a_joints.front();
+    EXPECT_NEAR((root - q.anchor).norm(), best, 0.5) << l;
+    const float* m = locks[l].mask.cview().pixel_checked(int(std::floor(root.x())), int(std::floor(root.y())));
+    EXPECT_TRUE(m && m[0] > 0.5f) << l;
     for (int f = 0; f <= autop.frames; ++f) {
       std::vector<Vec2> c;
       ASSERT_TRUE(deformed_contour(c, autop, l, f));

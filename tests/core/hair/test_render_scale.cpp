@@ -97,6 +97,7 @@ double polyline_distance(const std::vector<Vec2>& x, const std::vector<Vec2>& y)
 struct Distances {
   double pose = 0;  ///< polyline_distance, largest over locks and frames
   double root = 0;  ///< the first joints', largest over locks and frames
+  double keys = 0;  ///< polyline_distance at the two keys (the skeletons themselves)
 };
 
 // How far two plans' linkages are apart; infinity when their shapes differ.
@@ -109,6 +110,7 @@ Distances plan_distances(const Tracks& x, const Tracks& y) {
       const std::vector<Vec2>&a = x.joints[l][f], &b = y.joints[l][f];
       if (a.size() < 2 || b.size() < 2) return {INFINITY, INFINITY};
       d.pose = std::max(d.pose, polyline_distance(a, b));
+      if (f == 0 || f + 1 == x.joints[l].size()) d.keys = std::max(d.keys, polyline_distance(a, b));
       d.root = std::max(d.root, (a.front() - b.front()).norm());
     }
   }
@@ -117,23 +119,31 @@ Distances plan_distances(const Tracks& x, const Tracks& y) {
 
 }  // namespace
 
-// Measured: at 0.5 the linkages lie within 8.05 px of the full-size ones
-// and the roots within 2.24 px; at 0.25 within 8.71 and 3.00 px (a root is
-// placed on the drawing's outline, known to about a proxy pixel). Before the
-// skeleton was grown at full resolution (lock_roots.h) they were 33 px
-// apart at 0.5, and 0.25 failed ("joint 5 lies outside the contour"). What
-// is left is the trunk's tip: on a tail that stays 3 px wide for 20 px the
-// end the skeleton picks (skeleton.h, step 6) moves along it with the
-// pixels; the joints DCE picks along a straight run move too, which is why
-// the linkage is compared as a curve and not joint by joint.
+// Measured: at 0.5 the linkages lie within 2.20 px of the full-size ones
+// on every frame, 1.40 px at the keys, and the roots within 1.40 px; at
+// 0.25 within 2.53, 1.81 and 1.42 px. (With the ends on the thresholded
+// mask they were 8.05 and 8.71 px apart, the roots 2.24 and 3.00 px, with
+// the anchor on whole proxy pixels 1.2 px more: a trunk stopped where the
+// lock was 4 px wide, which on a tail that thins by a pixel in 8 moved
+// with the pixels; and before the skeleton was grown at full resolution
+// (lock_roots.h) 33 px at 0.5, while 0.25 failed, "joint 5 lies outside
+// the contour".) What is left at the keys is the root: the corner of the
+// lock nearest the anchor, which a proxy's box filter rounds. The joints
+// DCE picks along a straight run move too, which is why the linkage is
+// compared as a curve and not joint by joint.
 TEST(RenderScale, ProxyKeysGiveTheFullSizeLinkages) {
   const Tracks full = plan_tracks(1), half = plan_tracks(2), quarter = plan_tracks(4);
   ASSERT_EQ(full.joints.size(), 2u);
   const Distances h = plan_distances(full, half), q = plan_distances(full, quarter);
   std::printf("linkages against the full-size plan's, largest over locks and frames: scale 0.5 %.2f px "
-              "(roots %.2f px), scale 0.25 %.2f px (roots %.2f px)\n", h.pose, h.root, q.pose, q.root);
-  EXPECT_LT(h.pose, 10.0);
-  EXPECT_LT(q.pose, 10.0);
-  EXPECT_LT(h.root, 1.5 * 2);  // 1.5 proxy pixels
-  EXPECT_LT(q.root, 1.5 * 4);
+              "(keys %.2f, roots %.2f px), scale 0.25 %.2f px (keys %.2f, roots %.2f px)\n",
+              h.pose, h.keys, h.root, q.pose, q.keys, q.root);
+  // Full-resolution pixels: at the keys within 0.9 proxy pixels at 0.5 and
+  // 0.5 at 0.25; on every frame within 1.75 and 1.
+  EXPECT_LT(h.keys, 1.8);
+  EXPECT_LT(q.keys, 2.0);
+  EXPECT_LT(h.pose, 3.5);
+  EXPECT_LT(q.pose, 4.0);
+  EXPECT_LT(h.root, 2.0);
+  EXPECT_LT(q.root, 2.0);
 }

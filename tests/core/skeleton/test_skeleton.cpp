@@ -130,6 +130,51 @@ TEST(Skeleton, TaperedLockIsRootedAtItsThickEnd) {
   EXPECT_GT(s.trunk.back().x(), 112.0);
 }
 
+// tip_width carries the tip along the antialiased alpha to where the ink
+// across the lock falls under that many pixels: on a wedge whose width
+// falls by 0.2 px a pixel (0.2 (130 - x)), 2 px of ink is at x = 120, a
+// point of the drawing, not of its pixels (the mask's trunk stops near
+// x = 113, where the width is about 3.4 px, moving with the sampling).
+// Tilted by 0.1 rad so that no row lines up with the axis.
+TEST(Skeleton, TipWidthEndsWhereTheInkIsThatWide) {
+  const double c = std::cos(0.1), sn = std::sin(0.1);
+  auto inside = [&](double x, double y) {
+    const double u = c * (x - 10) + sn * (y - 30) + 10, v = -sn * (x - 10) + c * (y - 30);
+    return u >= 10 && u <= 130 && std::abs(v) <= 12.0 * (130 - u) / 120.0;
+  };
+  const Image m = coverage_of(Roi(0, 0, 140, 60), inside);
+  for (double width : {2.0, 4.0}) {
+    SkeletonParams p;
+    p.root_hint = Vec2(0, 30);
+    p.tip_width = width;
+    Skeleton s;
+    ASSERT_TRUE(extract_skeleton(s, m.cview(), 0, p));
+    const Vec2 tip = s.trunk.back();
+    const double u = c * (tip.x() - 10) + sn * (tip.y() - 30) + 10, v = -sn * (tip.x() - 10) + c * (tip.y() - 30);
+    EXPECT_NEAR(u, 130 - width / 0.2, 1.0) << "tip_width " << width;
+    EXPECT_LT(std::abs(v), 0.5) << "tip_width " << width;  // on the centre line
+  }
+}
+
+// root_on_alpha puts a contour root on the alpha's 0.5 line, half a pixel
+// inside: a bar whose left edge is at x = 10.3 (antialiased), rooted from
+// a point level with its middle, starts at (10.8, 20.3); the nearest
+// boundary cell's centre is (10.5, 20.5) or (10.5, 19.5).
+TEST(Skeleton, RootOnAlphaIsOnTheEdgeNotOnACell) {
+  const Image m = coverage_of(Roi(0, 0, 130, 40), [](double x, double y) { return in_rect(x, y, 10.3, 10.3, 110.3, 30.3); });
+  SkeletonParams p;
+  p.root = Vec2(0, 20.3);
+  p.root_on_contour = true;
+  p.root_on_alpha = true;
+  Skeleton s;
+  ASSERT_TRUE(extract_skeleton(s, m.cview(), 0, p));
+  EXPECT_NEAR(s.root.x(), 10.8, 0.1);
+  EXPECT_NEAR(s.root.y(), 20.3, 0.1);
+  p.root_on_alpha = false;
+  ASSERT_TRUE(extract_skeleton(s, m.cview(), 0, p));
+  EXPECT_NEAR(s.root.x(), 10.5, 1e-9);
+}
+
 // A root (where the lock hangs from the head) starts the trunk: given
 // inside the lock it is the first trunk point and joint exactly, the trunk
 // reaching it by a run of about a pixel a step; with root_on_contour it is
