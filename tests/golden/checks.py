@@ -154,13 +154,18 @@ def median_x(a, t=0.5):
 
 
 def box(a, k):
+    """A k x k box average of an image read top row first, each box the mean
+    of the pixels it holds. Boxes are counted as a host's proxy counts them:
+    from the left column and the BOTTOM row (OFX's canonical origin), so on a
+    height no k divides the partial row is the top one."""
     a = np.asarray(a, dtype=np.float64)
     h, w = a.shape
     H, W = -(-h // k), -(-w // k)
+    rows = (np.arange(h)[:, None] + (-h) % k) // k
     s = np.zeros((H, W))
     n = np.zeros((H, W))
-    np.add.at(s, (np.arange(h)[:, None] // k, np.arange(w)[None, :] // k), a)
-    np.add.at(n, (np.arange(h)[:, None] // k, np.arange(w)[None, :] // k), 1)
+    np.add.at(s, (rows, np.arange(w)[None, :] // k), a)
+    np.add.at(n, (rows, np.arange(w)[None, :] // k), 1)
     return s / n
 
 

@@ -81,6 +81,16 @@ class Harness(unittest.TestCase):
             self.assertEqual(f.read(), b"the reference before --update", "--update wrote a reference: " + said)
         self.assertIn("no reference written", said)
 
+    def test_box_counts_rows_from_the_bottom_as_a_proxy_does(self):
+        # A host's proxy boxes start at OFX's canonical origin, the bottom
+        # left: on 5 rows at k = 4 the top row is the partial box, alone.
+        import numpy as np
+        a = np.arange(5.0)[:, None] * np.ones((1, 4))
+        b = checks.box(a, 4)
+        self.assertEqual(b.shape, (2, 1))
+        self.assertEqual(b[0, 0], 0.0)          # row 0 (the top) alone
+        self.assertEqual(b[1, 0], (1 + 2 + 3 + 4) / 4)
+
     def test_case_without_checks_fails(self):
         case = self.case_copy(lambda c: c.pop("checks", None))
         rc, said = self.golden(case)
