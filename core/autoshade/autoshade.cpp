@@ -227,6 +227,48 @@ Status validate(const AutoShadeGeometryParams& p) {
   return Status::ok();
 }
 
+namespace {
+// The pixels of line art: those whose strength reaches the threshold, and
+// the stronger of two neighbours (along x or y), both under it, that hold a
+// line's whole crossing: together they reach the threshold and hold more
+// than either pair they overlap along that axis. A line narrower than a
+// pixel (any line of a proxy at 0.25) spreads its ink over two pixels
+// according to where it falls on the grid: 0.75 in one, or 0.375 in each
+// when it lies a pixel and a half further; by the first rule alone it is
+// there or not with the drawing's position (on the T-junction at 0.25 the
+// shade's overlap with the full render fell from 0.82 to 0.55 with a 1-3 px
+// shift). The soft edge of a line wider than a pixel is no such pair (the
+// pair it overlaps inwards holds more). Ties go to the first pixel in index
+// order.
+std::vector<uint8_t> line_pixels(const std::vector<float>& strength, const GridShape& s, float threshold) {
+  auto at = [&](int x, int y) {
+    return x < 0 || y < 0 || x >= s.width || y >= s.height ? 0.0f : strength[s.index(x, y)];
+  };
+  std::vector<uint8_t> line(s.size());
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) {
+      const size_t i = s.index(x, y);
+      const float v = strength[i];
+      if (v >= threshold) {
+        line[i] = 1;
+        continue;
+      }
+      if (!(v > 0)) continue;
+      // The pair of (x, y) and (x + dx, y + dy).
+      auto holds_a_crossing = [&](int dx, int dy) {
+        const int nx = x + dx, ny = y + dy;
+        if (nx < 0 || ny < 0 || nx >= s.width || ny >= s.height) return false;
+        const size_t j = s.index(nx, ny);
+        const float w = strength[j];
+        if (w >= threshold || v + w < threshold || v < w || (v == w && j < i)) return false;
+        return v + w >= v + at(x - dx, y - dy) && v + w >= w + at(nx + dx, ny + dy);
+      };
+      line[i] = holds_a_crossing(-1, 0) || holds_a_crossing(1, 0) || holds_a_crossing(0, -1) || holds_a_crossing(0, 1);
+    }
+  return line;
+}
+}  // namespace
+
 Status estimate_surface(AutoShadeGeometry& out, ConstImageView flats, ConstImageView lines,
                         const AutoShadeOptionalInputs& optional, const AutoShadeGeometryParams& params, int nthreads,
                         const std::function<bool()>& aborted) {
@@ -245,8 +287,7 @@ Status estimate_surface(AutoShadeGeometry& out, ConstImageView flats, ConstImage
 
   // 1. Lines, regions, strokes.
   const std::vector<float> strength = line_strength(lines, params.lines_from);
-  std::vector<uint8_t> line(s.size());
-  for (size_t i = 0; i < s.size(); ++i) line[i] = strength[i] >= params.line_threshold;
+  const std::vector<uint8_t> line = line_pixels(strength, s, params.line_threshold);
   Regions regions =
       find_regions(flats, line, params.flat_tolerance, params.min_region_pixels, params.flats_alpha_threshold);
   const int colour_regions = regions.count;
