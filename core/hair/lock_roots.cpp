@@ -79,23 +79,8 @@ Image full_resolution_alpha(const KeyLock& lock, double scale) {
                  int(std::ceil(b.y2 / scale)));
   Image out(full, 1);
   const ConstImageView px = lock.pixels.cview();
-  auto alpha = [&px](int x, int y) {
-    const float* p = px.pixel_checked(x, y);
-    return p ? double(p[3]) : 0.0;
-  };
-  for (int y = full.y1; y < full.y2; ++y) {
-    const double v = (y + 0.5) * scale - 0.5;
-    const int y0 = int(std::floor(v));
-    const double fy = v - y0;
-    for (int x = full.x1; x < full.x2; ++x) {
-      const double u = (x + 0.5) * scale - 0.5;
-      const int x0 = int(std::floor(u));
-      const double fx = u - x0;
-      const double a = (1 - fy) * ((1 - fx) * alpha(x0, y0) + fx * alpha(x0 + 1, y0)) +
-                       fy * ((1 - fx) * alpha(x0, y0 + 1) + fx * alpha(x0 + 1, y0 + 1));
-      out.pixel(x, y)[0] = float(a);
-    }
-  }
+  for (int y = full.y1; y < full.y2; ++y)
+    for (int x = full.x1; x < full.x2; ++x) out.pixel(x, y)[0] = float(sample_bilinear(px, 3, (x + 0.5) * scale, (y + 0.5) * scale));
   return out;
 }
 

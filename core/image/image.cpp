@@ -2,9 +2,21 @@
 #include "core/image/image.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace celfx {
+
+double sample_bilinear(ConstImageView img, int channel, double x, double y) {
+  const double fx = x - 0.5, fy = y - 0.5;
+  const int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
+  const double ax = fx - x0, ay = fy - y0;
+  auto at = [&](int i, int j) {
+    const float* v = img.pixel_checked(i, j);
+    return v && std::isfinite(v[channel]) ? double(v[channel]) : 0.0;
+  };
+  return (1 - ay) * ((1 - ax) * at(x0, y0) + ax * at(x0 + 1, y0)) + ay * ((1 - ax) * at(x0, y0 + 1) + ax * at(x0 + 1, y0 + 1));
+}
 
 Image image_copy(ConstImageView src) {
   Image dst(src.bounds(), src.nchannels());

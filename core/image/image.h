@@ -120,6 +120,11 @@ class Image {
 /// Copies `src` into a new Image with the same bounds and channels.
 Image image_copy(ConstImageView src);
 
+/// Channel `channel` of `img` at the canonical point (x, y), bilinear
+/// between pixel centres (pixel (i, j) stands for (i + 0.5, j + 0.5));
+/// pixels outside the image, and non-finite values, read as 0.
+double sample_bilinear(ConstImageView img, int channel, double x, double y);
+
 /// The smallest region holding every pixel of `src` with a channel that is
 /// not 0 (NaN and Inf count as not 0; -0 counts as 0); empty when there is
 /// none. It reads the zero borders and little more: rows from the bottom and

@@ -161,16 +161,7 @@ constexpr double kTipReach = 6.0;
 constexpr int kTipSamples = 49;
 constexpr int kTipMaxSteps = 4096;
 
-double bilinear(ConstImageView img, int channel, const Vec2& p) {
-  const double fx = p.x() - 0.5, fy = p.y() - 0.5;
-  const int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
-  const double ax = fx - x0, ay = fy - y0;
-  auto at = [&](int x, int y) {
-    const float* v = img.pixel_checked(x, y);
-    return v && std::isfinite(v[channel]) ? double(v[channel]) : 0.0;
-  };
-  return (1 - ay) * ((1 - ax) * at(x0, y0) + ax * at(x0 + 1, y0)) + ay * ((1 - ax) * at(x0, y0 + 1) + ax * at(x0 + 1, y0 + 1));
-}
+double bilinear(ConstImageView img, int channel, const Vec2& p) { return sample_bilinear(img, channel, p.x(), p.y()); }
 
 // The ink across the lock at `q` (alpha summed along the normal of `dir`,
 // pixels) and its centre's offset along that normal.

@@ -77,5 +77,24 @@ TEST(ImageCrop, KeepsEveryPixelOfTheCroppedRegionWhereItWas) {
   }
 }
 
+// sample_bilinear: a pixel's value at its centre, the mean of four at their
+// common corner, linear along a row, 0 beyond the image (half-way at its
+// edge's centre line) and for a non-finite pixel.
+TEST(SampleBilinear, PixelCentresCornersAndEdges) {
+  Image img(Roi(10, 20, 12, 22), 2);
+  const float v[4] = {1, 2, 3, 4};  // (10,20) (11,20) (10,21) (11,21)
+  for (int k = 0; k < 4; ++k) img.pixel(10 + k % 2, 20 + k / 2)[1] = v[k];
+  const ConstImageView c = img.cview();
+  EXPECT_DOUBLE_EQ(sample_bilinear(c, 1, 10.5, 20.5), 1.0);
+  EXPECT_DOUBLE_EQ(sample_bilinear(c, 1, 11.5, 21.5), 4.0);
+  EXPECT_DOUBLE_EQ(sample_bilinear(c, 1, 11.0, 21.0), 2.5);
+  EXPECT_DOUBLE_EQ(sample_bilinear(c, 1, 10.75, 20.5), 1.25);
+  EXPECT_DOUBLE_EQ(sample_bilinear(c, 1, 10.0, 20.5), 0.5);  // half-way to the outside's 0
+  EXPECT_DOUBLE_EQ(sample_bilinear(c, 1, 30.0, 30.0), 0.0);
+  EXPECT_DOUBLE_EQ(sample_bilinear(c, 0, 11.0, 21.0), 0.0);
+  img.pixel(10, 20)[1] = std::nanf("");
+  EXPECT_DOUBLE_EQ(sample_bilinear(img.cview(), 1, 10.5, 20.5), 0.0);
+}
+
 }  // namespace
 }  // namespace celfx
