@@ -55,7 +55,9 @@ EffectDesc describe() {
       "Anime-style shade and highlight for line art and flat colours (Sugisaki 2010, section 4.1). Vectors "
       "are set on the strokes, inpainted over each region with a divergence-free constraint (eq. 4.2), "
       "integrated into a surface, and toon-shaded with a 2D texture indexed by s = N.L and t = N.E "
-      "(four colours: line, shade, base, highlight). A Normals input skips the geometry (2.5D relight). "
+      "(the thesis' four colours are line, shade, base, highlight; the default, made from each pixel's flat "
+      "colour, draws shade and base with a stylised highlight and no line band: rimThreshold=0.2 "
+      "highlightStyle=1 (Band) gives the four). A Normals input skips the geometry (2.5D relight). "
       "Outputs: shaded (default), N, height, shade and highlight mattes, vectors (orientation map).";
   d.clips.push_back({kSource, "Flats", "Flat colours of the character (RGBA; alpha = the character).", false,
                      {Components::RGBA}});
