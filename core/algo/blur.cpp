@@ -270,6 +270,49 @@ void kernel_sse16(const float* in, float* out, int len, int lanes, const std::ve
 }
 #endif
 
+#if defined(CELFX_BLUR_AVX2)
+// kernel_sse16 with eight-wide registers and four output samples at a time:
+// eight independent sums instead of four, so the adds no longer wait on
+// each other's latency, each lane still summing w[k] * x in the order of k
+// from zero, with no fused multiply-add (the target enables AVX2 only), so
+// the same bits. Samples beyond a multiple of four take one at a time.
+__attribute__((target("avx2"))) void kernel_avx2_16(const float* in, float* out, int len, int lanes,
+                                                    const std::vector<float>& w) {
+  const int taps = int(w.size()), radius = taps / 2;
+  int i = 0;
+  for (; i + 4 <= len; i += 4) {
+    __m256 a[8];
+    for (__m256& v : a) v = _mm256_setzero_ps();
+    const float* x = in + std::ptrdiff_t(i - radius) * lanes;
+    for (int k = 0; k < taps; ++k, x += lanes) {
+      const __m256 wk = _mm256_set1_ps(w[size_t(k)]);
+      for (int j = 0; j < 4; ++j) {
+        const float* xj = x + std::ptrdiff_t(j) * lanes;
+        a[2 * j] = _mm256_add_ps(a[2 * j], _mm256_mul_ps(wk, _mm256_loadu_ps(xj)));
+        a[2 * j + 1] = _mm256_add_ps(a[2 * j + 1], _mm256_mul_ps(wk, _mm256_loadu_ps(xj + 8)));
+      }
+    }
+    for (int j = 0; j < 4; ++j) {
+      float* o = out + std::ptrdiff_t(i + j) * lanes;
+      _mm256_storeu_ps(o, a[2 * j]);
+      _mm256_storeu_ps(o + 8, a[2 * j + 1]);
+    }
+  }
+  for (; i < len; ++i) {
+    __m256 a0 = _mm256_setzero_ps(), a1 = a0;
+    const float* x = in + std::ptrdiff_t(i - radius) * lanes;
+    for (int k = 0; k < taps; ++k, x += lanes) {
+      const __m256 wk = _mm256_set1_ps(w[size_t(k)]);
+      a0 = _mm256_add_ps(a0, _mm256_mul_ps(wk, _mm256_loadu_ps(x)));
+      a1 = _mm256_add_ps(a1, _mm256_mul_ps(wk, _mm256_loadu_ps(x + 8)));
+    }
+    float* o = out + std::ptrdiff_t(i) * lanes;
+    _mm256_storeu_ps(o, a0);
+    _mm256_storeu_ps(o + 8, a1);
+  }
+}
+#endif
+
 // The cascade over all lanes of a line (in chunks of at most
 // kMaxStackLanes); `scratch` is resized as needed.
 void box_line(const float* in, float* out, int len, int lanes, const ExtendedBox& b, std::vector<float>& scratch) {
@@ -286,6 +329,10 @@ void box_line(const float* in, float* out, int len, int lanes, const ExtendedBox
 
 void kernel_line(const float* in, float* out, int len, int lanes, const std::vector<float>& w) {
   int l0 = 0;
+#if defined(CELFX_BLUR_AVX2)
+  if (has_avx2())
+    for (; l0 + 16 <= lanes; l0 += 16) kernel_avx2_16(in + l0, out + l0, len, lanes, w);
+#endif
 #if defined(__SSE2__)
   for (; l0 + 16 <= lanes; l0 += 16) kernel_sse16(in + l0, out + l0, len, lanes, w);
 #endif
