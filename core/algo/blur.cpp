@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/algo/blur_scratch.h"
+#include "core/algo/cpu.h"
 #include "core/algo/parallel.h"
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -144,7 +145,7 @@ void step_sse(float* sums, const StepPtrs& p, int k0, int k1, int n, float ci, f
 }
 #endif
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(CELFX_AVX2_TARGET)
 #define CELFX_BLUR_AVX2 1
 __attribute__((target("avx2"))) void step_avx2(float* sums, const StepPtrs& p, int k0, int k1, int n, float ci,
                                                float co) {
@@ -164,18 +165,13 @@ __attribute__((target("avx2"))) void step_avx2(float* sums, const StepPtrs& p, i
     }
   }
 }
-
-bool has_avx2() {
-  static const bool yes = __builtin_cpu_supports("avx2");
-  return yes;
-}
 #endif
 
 // The widest step for n lanes: AVX2 for multiples of 8, SSE2 for
 // multiples of 4, else plain.
 StepFn step_for(int n) {
 #if defined(CELFX_BLUR_AVX2)
-  if (n % 8 == 0 && has_avx2()) return step_avx2;
+  if (n % 8 == 0 && cpu_has_avx2()) return step_avx2;
 #endif
 #if defined(__SSE2__)
   if (n % 4 == 0) return step_sse;
@@ -330,7 +326,7 @@ void box_line(const float* in, float* out, int len, int lanes, const ExtendedBox
 void kernel_line(const float* in, float* out, int len, int lanes, const std::vector<float>& w) {
   int l0 = 0;
 #if defined(CELFX_BLUR_AVX2)
-  if (has_avx2())
+  if (cpu_has_avx2())
     for (; l0 + 16 <= lanes; l0 += 16) kernel_avx2_16(in + l0, out + l0, len, lanes, w);
 #endif
 #if defined(__SSE2__)

@@ -37,8 +37,13 @@ class BilinearSampler {
     const double u = x - 0.5 - b_.x1, v = y - 0.5 - b_.y1;
     if (!(u > -1.0 && v > -1.0 && u < double(w_) && v < double(h_))) return 0.0f;  // also NaN
     const double fu = std::floor(u), fv = std::floor(v);
-    const int i = int(fu), j = int(fv);
-    const float ax = float(u - fu), ay = float(v - fv);
+    return blend(int(fu), int(fv), float(u - fu), float(v - fv));
+  }
+
+  /// The mix of the four taps from (i, j) (relative to the bounds' corner)
+  /// with weights ax, ay: `at` once its point is inside and floored (a
+  /// vectorised caller computes those itself, shadow_on_plane.cpp).
+  float blend(int i, int j, float ax, float ay) const {
     float t00, t10, t01, t11;
     if (i >= 0 && j >= 0 && i + 1 < w_ && j + 1 < h_) {
       const float* p0 = row(j) + std::ptrdiff_t(i) * nch_ + c_;

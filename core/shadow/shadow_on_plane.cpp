@@ -6,9 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "core/algo/cpu.h"
 #include "core/algo/parallel.h"
 #include "core/shadow/bilinear.h"
 #include "core/shadow/crossing_map.h"
+
+#if defined(CELFX_AVX2_TARGET)
+#include <immintrin.h>
+#endif
 
 namespace celfx::shadow {
 namespace {
@@ -159,6 +164,75 @@ float coverage(const CrossingMap& m, const RowMap& centre_row, const BilinearSam
   return sum / float(nx * ny);
 }
 
+// One centre sample per pixel of a row, where the map shrinks nothing
+// (row_may_shrink false): vals[x - i0] for x in [i0, i1] is the alpha at Q
+// of the centre x + 0.5, or 0 where there is no crossing (adding that 0 to
+// a sum of non-negative samples leaves its bits as they were).
+void centre_samples_plain(const RowMap& r, const BilinearSampler& alpha, int i0, int i1, float* vals) {
+  for (int x = i0; x <= i1; ++x) {
+    double qx = 0, qy = 0;
+    vals[x - i0] = r.crossing(x + 0.5, qx, qy) ? alpha.at(qx, qy) : 0.0f;
+  }
+}
+
+#if defined(CELFX_AVX2_TARGET)
+// centre_samples_plain four pixels at a time: the crossing and the
+// sampler's point (RowMap::crossing, BilinearSampler::at: the same double
+// operations in the same order, one lane each, the divisions and floors
+// exact in either) computed in AVX2 registers, then each lane's taps mixed
+// by BilinearSampler::blend, the scalar code itself. The projection was
+// the largest stage of a large character's frame at 4K (issue 20's
+// profile: 26-38%), its scalar divisions and floors the bulk of it. A lane
+// whose Q is not finite fails the sampler's range test, as it fails
+// crossing()'s finiteness test, so both read 0 there.
+// f(x) for four x, as RowFn computes it: f.c + f.a * x.
+__attribute__((target("avx2"))) inline __m256d at(const RowFn& f, __m256d x) {
+  return _mm256_add_pd(_mm256_set1_pd(f.c), _mm256_mul_pd(_mm256_set1_pd(f.a), x));
+}
+
+__attribute__((target("avx2"))) void centre_samples_avx2(const RowMap& r, const BilinearSampler& alpha, int i0,
+                                                         int i1, float* vals) {
+  const Roi& b = alpha.bounds();
+  const __m256d half = _mm256_set1_pd(0.5), zero = _mm256_setzero_pd(), minus_one = _mm256_set1_pd(-1.0);
+  const __m256d bx = _mm256_set1_pd(double(b.x1)), by = _mm256_set1_pd(double(b.y1));
+  const __m256d bw = _mm256_set1_pd(double(b.width())), bh = _mm256_set1_pd(double(b.height()));
+  const __m128i lanes = _mm_setr_epi32(0, 1, 2, 3);
+  int x = i0;
+  for (; x + 3 <= i1; x += 4) {
+    const __m256d cx = _mm256_add_pd(_mm256_cvtepi32_pd(_mm_add_epi32(_mm_set1_epi32(x), lanes)), half);
+    const __m256d w = at(r.w, cx), side = at(r.side, cx), d = at(r.qw, cx);
+    __m256d ok = _mm256_and_pd(_mm256_cmp_pd(w, zero, _CMP_GT_OQ), _mm256_cmp_pd(side, zero, _CMP_GE_OQ));
+    ok = _mm256_and_pd(ok, _mm256_cmp_pd(d, zero, _CMP_GT_OQ));
+    const __m256d qx = _mm256_div_pd(at(r.qx, cx), d), qy = _mm256_div_pd(at(r.qy, cx), d);
+    const __m256d u = _mm256_sub_pd(_mm256_sub_pd(qx, half), bx), v = _mm256_sub_pd(_mm256_sub_pd(qy, half), by);
+    ok = _mm256_and_pd(ok, _mm256_and_pd(_mm256_cmp_pd(u, minus_one, _CMP_GT_OQ),
+                                         _mm256_cmp_pd(v, minus_one, _CMP_GT_OQ)));
+    ok = _mm256_and_pd(ok, _mm256_and_pd(_mm256_cmp_pd(u, bw, _CMP_LT_OQ), _mm256_cmp_pd(v, bh, _CMP_LT_OQ)));
+    const int mask = _mm256_movemask_pd(ok);
+    if (!mask) {
+      _mm_storeu_ps(vals + (x - i0), _mm_setzero_ps());
+      continue;
+    }
+    const __m256d fu = _mm256_floor_pd(u), fv = _mm256_floor_pd(v);
+    alignas(16) int ii[4], jj[4];
+    alignas(16) float ax[4], ay[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(ii), _mm256_cvttpd_epi32(fu));
+    _mm_store_si128(reinterpret_cast<__m128i*>(jj), _mm256_cvttpd_epi32(fv));
+    _mm_store_ps(ax, _mm256_cvtpd_ps(_mm256_sub_pd(u, fu)));
+    _mm_store_ps(ay, _mm256_cvtpd_ps(_mm256_sub_pd(v, fv)));
+    for (int l = 0; l < 4; ++l) vals[x - i0 + l] = (mask >> l) & 1 ? alpha.blend(ii[l], jj[l], ax[l], ay[l]) : 0.0f;
+  }
+  if (x <= i1) centre_samples_plain(r, alpha, x, i1, vals + (x - i0));
+}
+#endif
+
+void centre_samples(const RowMap& r, const BilinearSampler& alpha, int i0, int i1, float* vals) {
+#if defined(CELFX_AVX2_TARGET)
+  if (cpu_has_avx2()) return centre_samples_avx2(r, alpha, i0, i1, vals);
+#endif
+  centre_samples_plain(r, alpha, i0, i1, vals);
+}
+
 Status run(ImageView dst, ImageView distances, ConstImageView caster_alpha, const Scene& scene, Roi roi,
            int nthreads) {
   const char* fn = "shadow_on_plane";
@@ -191,6 +265,7 @@ Status run(ImageView dst, ImageView distances, ConstImageView caster_alpha, cons
     const int width = roi.width();
     std::vector<unsigned> recv(size_t(width), 0);
     std::vector<float> acc(static_cast<size_t>(width));
+    std::vector<float> vals(static_cast<size_t>(width));
     std::vector<double> dsum(want_dist ? size_t(width) * 2 : 0);
     std::vector<unsigned> dcount(want_dist ? size_t(width) : 0);
     for (int y = ya; y < yb; ++y) {
@@ -226,10 +301,10 @@ Status run(ImageView dst, ImageView distances, ConstImageView caster_alpha, cons
                 if (recv[i] == k) acc[i] += coverage(m, rm, alpha, x, y);
               }
             } else {
+              centre_samples(rm, alpha, i0, i1, vals.data());
               for (int x = i0; x <= i1; ++x) {
                 const size_t i = size_t(x - roi.x1);
-                double qx = 0, qy = 0;
-                if (recv[i] == k && rm.crossing(x + 0.5, qx, qy)) acc[i] += alpha.at(qx, qy);
+                if (recv[i] == k) acc[i] += vals[size_t(x - i0)];
               }
             }
           }
