@@ -323,14 +323,67 @@ void box_line(const float* in, float* out, int len, int lanes, const ExtendedBox
   }
 }
 
+using Kernel16 = void (*)(const float* in, float* out, int len, int lanes, const std::vector<float>& w);
+
+#if defined(__SSE2__)
+// Whether the 16 values at x are all equal (NaN equals nothing).
+inline bool same16(const float* x) {
+  const __m128 v = _mm_set1_ps(x[0]);
+  const __m128 a = _mm_and_ps(_mm_cmpeq_ps(_mm_loadu_ps(x), v), _mm_cmpeq_ps(_mm_loadu_ps(x + 4), v));
+  const __m128 b = _mm_and_ps(_mm_cmpeq_ps(_mm_loadu_ps(x + 8), v), _mm_cmpeq_ps(_mm_loadu_ps(x + 12), v));
+  return _mm_movemask_ps(_mm_and_ps(a, b)) == 0xF;
+}
+
+// A 16-lane kernel over one line, skipping the windows that hold one value.
+// Where every input of an output's window, in all 16 lanes, is the same
+// value v (mattes are 0 or 1 away from their edges, and RGBA images 0
+// outside what they show), each lane's output is the same sum of w[k] * v
+// in the order of k from a +0 start, so it is computed once and stored to
+// every lane: the same bits as the kernel's (v = -0 gives +0 either way;
+// NaN is equal to nothing, so it never makes a window uniform). The test
+// costs one compare a value against the kernel's 2 radius + 1 products
+// (issue 20's profile: the sigma-2 kernel was 14% of a large character's
+// 4K frame, its mattes mostly uniform). `run` is scratch.
+void kernel_uniform_spans16(const float* in, float* out, int len, int lanes, const std::vector<float>& w,
+                            Kernel16 kernel, std::vector<int>& run) {
+  const int radius = int(w.size() / 2), taps = 2 * radius + 1;
+  // run[s + radius]: how many samples up to s, s included, hold in every
+  // lane the value lane 0 of s holds (0 when s' lanes differ).
+  run.resize(size_t(len + 2 * radius));
+  int prev = 0;
+  float prev_v = 0;
+  for (int s = -radius; s < len + radius; ++s) {
+    const float* x = in + std::ptrdiff_t(s) * lanes;
+    const bool same = same16(x);
+    prev = same ? (prev > 0 && x[0] == prev_v ? prev + 1 : 1) : 0;
+    prev_v = x[0];
+    run[size_t(s + radius)] = prev;
+  }
+  // Output i's window ends at sample i + radius: run index i + 2 radius.
+  auto uniform = [&](int i) { return run[size_t(i + 2 * radius)] >= taps; };
+  for (int i = 0; i < len;) {
+    int j = i;
+    while (j < len && !uniform(j)) ++j;
+    if (j > i) kernel(in + std::ptrdiff_t(i) * lanes, out + std::ptrdiff_t(i) * lanes, j - i, lanes, w);
+    if (j == len) break;
+    // A span of uniform windows holds one value (consecutive windows overlap).
+    const float v = in[std::ptrdiff_t(j) * lanes];
+    float acc = 0.0f;
+    for (int k = 0; k < taps; ++k) acc += w[size_t(k)] * v;
+    for (i = j; i < len && uniform(i); ++i) std::fill_n(out + std::ptrdiff_t(i) * lanes, 16, acc);
+  }
+}
+#endif
+
 void kernel_line(const float* in, float* out, int len, int lanes, const std::vector<float>& w) {
   int l0 = 0;
+  std::vector<int> run;
 #if defined(CELFX_BLUR_AVX2)
   if (cpu_has_avx2())
-    for (; l0 + 16 <= lanes; l0 += 16) kernel_avx2_16(in + l0, out + l0, len, lanes, w);
+    for (; l0 + 16 <= lanes; l0 += 16) kernel_uniform_spans16(in + l0, out + l0, len, lanes, w, kernel_avx2_16, run);
 #endif
 #if defined(__SSE2__)
-  for (; l0 + 16 <= lanes; l0 += 16) kernel_sse16(in + l0, out + l0, len, lanes, w);
+  for (; l0 + 16 <= lanes; l0 += 16) kernel_uniform_spans16(in + l0, out + l0, len, lanes, w, kernel_sse16, run);
 #endif
   for (; l0 < lanes; l0 += kMaxStackLanes)
     kernel_plain(in + l0, out + l0, len, lanes, std::min(kMaxStackLanes, lanes - l0), w);
