@@ -2,9 +2,52 @@
 #include "core/image/image.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
 namespace celfx {
+
+namespace image_detail {
+
+#if defined(__linux__)
+// Blocks this large are mapped fresh (zero pages the system gives on first
+// write); calloc would do so only above its mmap threshold, which glibc
+// moves up to 32 MB as blocks are freed, and below it writes zeros over
+// reused memory.
+constexpr size_t kMapBytes = size_t(4) << 20;
+
+void* zeroed_alloc(size_t bytes) {
+  if (bytes < kMapBytes) return std::calloc(bytes ? bytes : 1, 1);
+  void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  return p == MAP_FAILED ? nullptr : p;
+}
+
+void zeroed_free(void* p, size_t bytes) {
+  if (!p) return;
+  if (bytes < kMapBytes) std::free(p);
+  else munmap(p, bytes);
+}
+
+void zeroed_release(void* block, size_t block_bytes, size_t from, size_t to) {
+  if (block_bytes < kMapBytes || to <= from) return;
+  static const size_t page = size_t(sysconf(_SC_PAGESIZE));
+  const std::uintptr_t b = reinterpret_cast<std::uintptr_t>(block);
+  const std::uintptr_t a = (b + from + page - 1) / page * page, e = (b + to) / page * page;
+  if (e > a) madvise(reinterpret_cast<void*>(a), e - a, MADV_DONTNEED);
+}
+#else
+void* zeroed_alloc(size_t bytes) { return std::calloc(bytes ? bytes : 1, 1); }
+void zeroed_free(void* p, size_t) { std::free(p); }
+void zeroed_release(void*, size_t, size_t, size_t) {}
+#endif
+
+}  // namespace image_detail
 
 Image image_copy(ConstImageView src) {
   Image dst(src.bounds(), src.nchannels());
@@ -23,9 +66,29 @@ void Image::crop(const Roi& r) {
   }
   // Destination row k starts at k * new_row <= the source row's offset, and
   // rows go in increasing order, so each move reads ahead of what it writes.
+  // Memory behind what is written and before the next row read is given
+  // back as the rows move (in steps of at least kReleaseStep), and what lies
+  // past the kept pixels at the end: so cropping an image mostly of zeros
+  // (a node's output over its region of definition) costs no more memory
+  // than the image did, and leaves what the kept pixels need.
+  constexpr size_t kReleaseStep = size_t(2) << 20;
   const size_t row = size_t(keep.width()) * size_t(nchannels_);
-  float* dst = pixels_.data();
-  for (int y = keep.y1; y < keep.y2; ++y, dst += row) std::memmove(dst, pixel(keep.x1, y), row * sizeof(float));
+  float* const base = pixels_.data();
+  const size_t block_bytes = pixels_.capacity() * sizeof(float);
+  float* dst = base;
+  size_t released = 0;  // bytes of the block before this are given back or kept
+  for (int y = keep.y1; y < keep.y2; ++y, dst += row) {
+    std::memmove(dst, pixel(keep.x1, y), row * sizeof(float));
+    const size_t written = size_t(dst + row - base) * sizeof(float);
+    const size_t next_read =
+        y + 1 < keep.y2 ? size_t(pixel(keep.x1, y + 1) - base) * sizeof(float) : block_bytes;
+    released = std::max(released, written);
+    if (next_read >= released + kReleaseStep) {
+      image_detail::zeroed_release(base, block_bytes, released, next_read);
+      released = next_read;
+    }
+  }
+  image_detail::zeroed_release(base, block_bytes, std::max(released, size_t(dst - base) * sizeof(float)), block_bytes);
   pixels_.resize(size_t(keep.npixels()) * size_t(nchannels_));
   bounds_ = keep;
 }

@@ -12,9 +12,11 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "core/image/roi.h"
@@ -79,13 +81,57 @@ class BasicImageView {
 using ImageView = BasicImageView<float>;
 using ConstImageView = BasicImageView<const float>;
 
+namespace image_detail {
+
+/// Memory that reads as zeros without being written: large blocks fresh
+/// from the system (pages of zeros that take no memory until written), small
+/// ones from calloc. Defined in image.cpp.
+void* zeroed_alloc(size_t bytes);
+void zeroed_free(void* p, size_t bytes);
+/// Gives back the whole pages of bytes [from, to) of a block of block_bytes
+/// from zeroed_alloc (they read as zeros again); nothing for small blocks.
+void zeroed_release(void* block, size_t block_bytes, size_t from, size_t to);
+
+/// Image's pixel allocator: a new Image is all zeros, and the pages it
+/// never writes take no memory. A node's output over its region of
+/// definition (a bound, often several times what it covers: ShadowCaster's)
+/// then costs what its pixels cover, once the node skips writing zeros over
+/// zeros (core/shadow/layers.cpp). So value-initialisation writes nothing:
+/// that is right only for memory fresh from allocate, and Image never
+/// grows its vector after shrinking it (crop only shrinks).
+template <class T>
+struct ZeroedAllocator {
+  using value_type = T;
+  ZeroedAllocator() = default;
+  template <class U>
+  ZeroedAllocator(const ZeroedAllocator<U>&) noexcept {}
+  T* allocate(size_t n) {
+    void* p = zeroed_alloc(n * sizeof(T));
+    if (!p) throw std::bad_alloc();
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, size_t n) noexcept { zeroed_free(p, n * sizeof(T)); }
+  template <class U>
+  void construct(U*) noexcept {}  // already zero (see above)
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+  template <class U>
+  bool operator==(const ZeroedAllocator<U>&) const noexcept { return true; }
+  template <class U>
+  bool operator!=(const ZeroedAllocator<U>&) const noexcept { return false; }
+};
+
+}  // namespace image_detail
+
 /// An owning float image; rows bottom-up, tightly packed, zero-initialised.
 class Image {
  public:
   Image() = default;
   Image(const Roi& bounds, int nchannels)
       : bounds_(bounds), nchannels_(nchannels),
-        pixels_(size_t(bounds.npixels()) * size_t(nchannels > 0 ? nchannels : 0), 0.0f) {
+        pixels_(size_t(bounds.npixels()) * size_t(nchannels > 0 ? nchannels : 0)) {
     if (nchannels <= 0) throw std::invalid_argument("Image: nchannels must be positive");
   }
 
@@ -105,7 +151,8 @@ class Image {
 
   /// Shrinks the image to `r` intersected with its bounds, keeping those
   /// pixels where they are in the canonical frame; rows are moved down in
-  /// place (no new allocation). An empty intersection leaves an empty Image.
+  /// place (no new allocation) and the memory they leave is given back as
+  /// they go. An empty intersection leaves an empty Image.
   void crop(const Roi& r);
 
   float* pixel(int x, int y) { return view().pixel(x, y); }
@@ -114,7 +161,7 @@ class Image {
  private:
   Roi bounds_;
   int nchannels_ = 0;
-  std::vector<float> pixels_;
+  std::vector<float, image_detail::ZeroedAllocator<float>> pixels_;
 };
 
 /// Copies `src` into a new Image with the same bounds and channels.

@@ -2,6 +2,8 @@
 #include "core/shadow/layers.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 
 #include "core/shadow/bilinear.h"
 
@@ -27,6 +29,35 @@ struct RowSpan {
   const float* at(int x) const { return p + std::ptrdiff_t(x - xa) * 4; }
 };
 
+
+#if defined(__SSE2__)
+// Stores pixel v at d, except where both are all zero bits: d then holds v
+// already, and a page no one writes stays unallocated. A host's output
+// image fresh from the system (celfx's Image) reads as zeros and takes
+// memory only where written; the layers cover a fraction of the region of
+// definition they are asked for (the shadow, the character), so skipping
+// zeros over zeros keeps the rest of them free (issue 20: ShadowCaster's
+// three layers over its region of definition were 4 RGBA frames of a
+// 1080p render's peak). Reading d costs a load; any host gets the same
+// pixels.
+inline void store_unless_zeros(float* d, __m128 v) {
+  const __m128i z = _mm_setzero_si128();
+  if (_mm_movemask_epi8(_mm_cmpeq_epi32(_mm_castps_si128(v), z)) == 0xFFFF &&
+      _mm_movemask_epi8(_mm_cmpeq_epi32(_mm_castps_si128(_mm_loadu_ps(d)), z)) == 0xFFFF)
+    return;
+  _mm_storeu_ps(d, v);
+}
+#else
+// The four values of v at d, unless they and d are all zero bits (the SSE2
+// version says why).
+inline void store_unless_zeros(float* d, const float* v) {
+  std::uint32_t vb[4], db[4];
+  std::memcpy(vb, v, sizeof vb);
+  std::memcpy(db, d, sizeof db);
+  if ((vb[0] | vb[1] | vb[2] | vb[3] | db[0] | db[1] | db[2] | db[3]) == 0) return;
+  std::memcpy(d, v, sizeof vb);
+}
+#endif
 
 }  // namespace
 
@@ -55,14 +86,14 @@ void write_layers(const ShadowCasterOutputs& dst, ConstImageView character, Cons
       const float a = (x >= ma && x < mz) ? opacity * clean_unit(m[x - mb.x1]) : 0.0f;
       const __m128 va = _mm_set1_ps(a);
       const __m128 s = _mm_mul_ps(cv, va);
-      if (so) _mm_storeu_ps(so + std::ptrdiff_t(i) * 4, s);
+      if (so) store_unless_zeros(so + std::ptrdiff_t(i) * 4, s);
       const __m128 c = ch.has(x) ? _mm_loadu_ps(ch.at(x)) : _mm_setzero_ps();
-      if (co) _mm_storeu_ps(co + std::ptrdiff_t(i) * 4, c);
+      if (co) store_unless_zeros(co + std::ptrdiff_t(i) * 4, c);
       if (!cp) continue;
       const __m128 b = bg.has(x) ? _mm_loadu_ps(bg.at(x)) : _mm_setzero_ps();
       const __m128 sb = _mm_add_ps(s, _mm_mul_ps(_mm_sub_ps(one, va), b));
       const __m128 ca = _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 3, 3));
-      _mm_storeu_ps(cp + std::ptrdiff_t(i) * 4, _mm_add_ps(c, _mm_mul_ps(_mm_sub_ps(one, ca), sb)));
+      store_unless_zeros(cp + std::ptrdiff_t(i) * 4, _mm_add_ps(c, _mm_mul_ps(_mm_sub_ps(one, ca), sb)));
     }
 #else
     static const float kZero[4] = {0, 0, 0, 0};
@@ -72,11 +103,11 @@ void write_layers(const ShadowCasterOutputs& dst, ConstImageView character, Cons
       const float s[4] = {colour[0] * a, colour[1] * a, colour[2] * a, a};
       const float* c = ch.has(x) ? ch.at(x) : kZero;
       const float* b = bg.has(x) ? bg.at(x) : kZero;
-      for (int k = 0; k < 4; ++k) {
-        if (so) so[i + k] = s[k];
-        if (co) co[i + k] = c[k];
-        if (cp) cp[i + k] = c[k] + (1.0f - c[3]) * (s[k] + (1.0f - a) * b[k]);
-      }
+      float comp[4];
+      for (int k = 0; k < 4; ++k) comp[k] = c[k] + (1.0f - c[3]) * (s[k] + (1.0f - a) * b[k]);
+      if (so) store_unless_zeros(so + i, s);
+      if (co) store_unless_zeros(co + i, c);
+      if (cp) store_unless_zeros(cp + i, comp);
     }
 #endif
   }

@@ -494,10 +494,9 @@ Status Pipeline::render_node(Stack& out, Node& node, double time) {
       const Roi in_frame = roi_intersection(image.bounds(), out.display_window);
       const Roi& b = in_frame.empty() ? image.bounds() : in_frame;
       const Roi keep = covered.empty() ? Roi(b.x1, b.y1, b.x1 + 1, b.y1 + 1) : covered;
-      // A copy of what is kept, not Image::crop: that moves rows down in
-      // place and keeps the whole allocation, so a shadow layer cropped from
-      // a region of definition four frames large still held four frames.
-      if (keep != image.bounds()) image = image_copy(image.cview().cropped(roi_intersection(keep, image.bounds())));
+      // Image::crop, which gives back the memory it leaves as rows move (a
+      // copy would hold the kept pixels twice, beside the whole output).
+      image.crop(keep);
     }
     layer->image = std::move(image);
     if (std::find(out.node_outputs.begin(), out.node_outputs.end(), o.name) == out.node_outputs.end())
