@@ -13,11 +13,6 @@
 namespace celfx::runner {
 namespace {
 
-// Recent frames kept per reader: enough for nodes that look a few frames
-// around the one rendered without holding a whole sequence in memory.
-constexpr size_t kCachedFrames = 8;
-
-
 }  // namespace
 
 Status load_linear_frame(LayerSet& dst, const std::string& path, const std::string& colorspace) {
@@ -95,7 +90,7 @@ Status FrameReader::read(std::shared_ptr<const LayerSet>& dst, int frame) {
     return s;
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  if (cache_.size() >= kCachedFrames) {
+  if (cache_.size() >= keep_) {
     // Drop the frame farthest from the one asked for.
     auto far = std::max_element(cache_.begin(), cache_.end(), [&](const auto& a, const auto& b) {
       return std::abs(a.first - key) < std::abs(b.first - key);
@@ -105,6 +100,12 @@ Status FrameReader::read(std::shared_ptr<const LayerSet>& dst, int frame) {
   cache_[key] = set;
   dst = set;
   return Status::ok();
+}
+
+void FrameReader::keep_frames(size_t n) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  keep_ = std::max<size_t>(1, n);
+  while (cache_.size() > keep_) cache_.erase(cache_.begin());
 }
 
 std::shared_ptr<const Layer> find_layer_nocase(const std::vector<std::shared_ptr<const Layer>>& layers,

@@ -30,8 +30,12 @@ class FrameReader {
   std::pair<int, int> frame_range(std::pair<int, int> fallback) const;
 
   /// Reads `frame` (a single file answers every frame). dst is null when a
-  /// sequence has no file at that frame. Keeps the few most recent frames.
+  /// sequence has no file at that frame. Keeps the few most recent frames
+  /// (keep_frames): 8 by default, enough for nodes that look a few frames
+  /// around the one rendered without holding a whole sequence in memory.
   Status read(std::shared_ptr<const LayerSet>& dst, int frame);
+  /// How many recent frames read() keeps (default 8; at least 1).
+  void keep_frames(size_t n);
 
  private:
   FrameReader() = default;
@@ -40,6 +44,7 @@ class FrameReader {
   std::string colorspace_;
   std::mutex mutex_;
   std::map<int, std::shared_ptr<const LayerSet>> cache_;
+  size_t keep_ = 8;
 };
 
 /// Reads `path` into dst as the runner feeds nodes: RGB of the main layer

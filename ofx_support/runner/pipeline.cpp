@@ -228,6 +228,7 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
     if (options.gpu && desc.find_param(kCelfxParamUseGPU))
       if (Status s = fxi.set_value(kCelfxParamUseGPU, true); !s) return s;
 
+    std::vector<std::pair<std::string, FrameReader*>> node_readers;  // this node's --clip readers
     for (const host::ClipInfo& clip : desc.clips) {
       if (clip.name == "Output") continue;
       host::ClipSource src;
@@ -282,6 +283,7 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
           f.planes = planes_of(set->layers, [&set](const Layer& x) { return std::shared_ptr<const Layer>(set, &x); });
           return f;
         };
+        node_readers.emplace_back(clip.name, r);
         self->attached_.push_back(std::move(reader));
       } else {
         const bool is_source = clip.name == "Source";
@@ -347,6 +349,24 @@ Status Pipeline::create(std::unique_ptr<Pipeline>& dst, const Job& job, host::Pl
         };
       }
       if (Status s = fxi.connect(clip.name, std::move(src)); !s) return s;
+    }
+    // A --clip file the node reads at the frame rendered only (frames
+    // needed: that frame alone; ShadowCaster's Background) keeps one frame,
+    // not eight: frames are rendered in order, the writer has its own copy,
+    // and a frame asked for again is read again. Issue 20: the plate's
+    // cache was one RGBA float frame per frame rendered, up to 8, of a
+    // ShadowCaster render's memory.
+    if (!node_readers.empty()) {
+      const double t = double(range.first);
+      if (auto needed = fxi.frames_needed(t); needed) {
+        for (const auto& [name, reader] : node_readers) {
+          auto it = needed.value().find(name);
+          bool current_only = it != needed.value().end() && !it->second.empty();
+          if (current_only)
+            for (const auto& [a, b] : it->second) current_only = current_only && a == t && b == t;
+          if (current_only) reader->keep_frames(1);
+        }
+      }
     }
     // Multi-plane: all output layers at once, when the node's planes are
     // its layers (CELFX_HOST_NO_MULTIPLANE=1 turns the suite off: the
