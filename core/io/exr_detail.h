@@ -24,8 +24,12 @@ using OIIO::TypeDesc;
 
 // Pixels move between files and layers in strips of about this many bytes
 // (native file layout): large enough for OpenEXR to compress or decompress
-// many chunks in parallel, small enough to stay out of the way.
-constexpr size_t kStripBytes = size_t(64) << 20;
+// many chunks in parallel (a 4K frame of 16 half channels: 136 rows, 8 zip
+// chunks), small enough to stay out of the way: the strip is held beside the
+// frame being written while the next one renders (issue 20: at 64 MB it was
+// a whole 1080p 16-channel frame, 2 RGBA float frames of a ShadowCaster
+// render's peak).
+constexpr size_t kStripBytes = size_t(16) << 20;
 
 std::string in_quotes(const std::string& s);
 /// OIIO's error text without its trailing blanks ("unknown error" if none).
