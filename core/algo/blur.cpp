@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/algo/blur_scratch.h"
+#include "core/algo/cpu.h"
 #include "core/algo/parallel.h"
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -144,7 +145,7 @@ void step_sse(float* sums, const StepPtrs& p, int k0, int k1, int n, float ci, f
 }
 #endif
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(CELFX_AVX2_TARGET)
 #define CELFX_BLUR_AVX2 1
 __attribute__((target("avx2"))) void step_avx2(float* sums, const StepPtrs& p, int k0, int k1, int n, float ci,
                                                float co) {
@@ -164,18 +165,13 @@ __attribute__((target("avx2"))) void step_avx2(float* sums, const StepPtrs& p, i
     }
   }
 }
-
-bool has_avx2() {
-  static const bool yes = __builtin_cpu_supports("avx2");
-  return yes;
-}
 #endif
 
 // The widest step for n lanes: AVX2 for multiples of 8, SSE2 for
 // multiples of 4, else plain.
 StepFn step_for(int n) {
 #if defined(CELFX_BLUR_AVX2)
-  if (n % 8 == 0 && has_avx2()) return step_avx2;
+  if (n % 8 == 0 && cpu_has_avx2()) return step_avx2;
 #endif
 #if defined(__SSE2__)
   if (n % 4 == 0) return step_sse;
@@ -270,6 +266,49 @@ void kernel_sse16(const float* in, float* out, int len, int lanes, const std::ve
 }
 #endif
 
+#if defined(CELFX_BLUR_AVX2)
+// kernel_sse16 with eight-wide registers and four output samples at a time:
+// eight independent sums instead of four, so the adds no longer wait on
+// each other's latency, each lane still summing w[k] * x in the order of k
+// from zero, with no fused multiply-add (the target enables AVX2 only), so
+// the same bits. Samples beyond a multiple of four take one at a time.
+__attribute__((target("avx2"))) void kernel_avx2_16(const float* in, float* out, int len, int lanes,
+                                                    const std::vector<float>& w) {
+  const int taps = int(w.size()), radius = taps / 2;
+  int i = 0;
+  for (; i + 4 <= len; i += 4) {
+    __m256 a[8];
+    for (__m256& v : a) v = _mm256_setzero_ps();
+    const float* x = in + std::ptrdiff_t(i - radius) * lanes;
+    for (int k = 0; k < taps; ++k, x += lanes) {
+      const __m256 wk = _mm256_set1_ps(w[size_t(k)]);
+      for (int j = 0; j < 4; ++j) {
+        const float* xj = x + std::ptrdiff_t(j) * lanes;
+        a[2 * j] = _mm256_add_ps(a[2 * j], _mm256_mul_ps(wk, _mm256_loadu_ps(xj)));
+        a[2 * j + 1] = _mm256_add_ps(a[2 * j + 1], _mm256_mul_ps(wk, _mm256_loadu_ps(xj + 8)));
+      }
+    }
+    for (int j = 0; j < 4; ++j) {
+      float* o = out + std::ptrdiff_t(i + j) * lanes;
+      _mm256_storeu_ps(o, a[2 * j]);
+      _mm256_storeu_ps(o + 8, a[2 * j + 1]);
+    }
+  }
+  for (; i < len; ++i) {
+    __m256 a0 = _mm256_setzero_ps(), a1 = a0;
+    const float* x = in + std::ptrdiff_t(i - radius) * lanes;
+    for (int k = 0; k < taps; ++k, x += lanes) {
+      const __m256 wk = _mm256_set1_ps(w[size_t(k)]);
+      a0 = _mm256_add_ps(a0, _mm256_mul_ps(wk, _mm256_loadu_ps(x)));
+      a1 = _mm256_add_ps(a1, _mm256_mul_ps(wk, _mm256_loadu_ps(x + 8)));
+    }
+    float* o = out + std::ptrdiff_t(i) * lanes;
+    _mm256_storeu_ps(o, a0);
+    _mm256_storeu_ps(o + 8, a1);
+  }
+}
+#endif
+
 // The cascade over all lanes of a line (in chunks of at most
 // kMaxStackLanes); `scratch` is resized as needed.
 void box_line(const float* in, float* out, int len, int lanes, const ExtendedBox& b, std::vector<float>& scratch) {
@@ -284,10 +323,67 @@ void box_line(const float* in, float* out, int len, int lanes, const ExtendedBox
   }
 }
 
+using Kernel16 = void (*)(const float* in, float* out, int len, int lanes, const std::vector<float>& w);
+
+#if defined(__SSE2__)
+// Whether the 16 values at x are all equal (NaN equals nothing).
+inline bool same16(const float* x) {
+  const __m128 v = _mm_set1_ps(x[0]);
+  const __m128 a = _mm_and_ps(_mm_cmpeq_ps(_mm_loadu_ps(x), v), _mm_cmpeq_ps(_mm_loadu_ps(x + 4), v));
+  const __m128 b = _mm_and_ps(_mm_cmpeq_ps(_mm_loadu_ps(x + 8), v), _mm_cmpeq_ps(_mm_loadu_ps(x + 12), v));
+  return _mm_movemask_ps(_mm_and_ps(a, b)) == 0xF;
+}
+
+// A 16-lane kernel over one line, skipping the windows that hold one value.
+// Where every input of an output's window, in all 16 lanes, is the same
+// value v (mattes are 0 or 1 away from their edges, and RGBA images 0
+// outside what they show), each lane's output is the same sum of w[k] * v
+// in the order of k from a +0 start, so it is computed once and stored to
+// every lane: the same bits as the kernel's (v = -0 gives +0 either way;
+// NaN is equal to nothing, so it never makes a window uniform). The test
+// costs one compare a value against the kernel's 2 radius + 1 products
+// (issue 20's profile: the sigma-2 kernel was 14% of a large character's
+// 4K frame, its mattes mostly uniform). `run` is scratch.
+void kernel_uniform_spans16(const float* in, float* out, int len, int lanes, const std::vector<float>& w,
+                            Kernel16 kernel, std::vector<int>& run) {
+  const int radius = int(w.size() / 2), taps = 2 * radius + 1;
+  // run[s + radius]: how many samples up to s, s included, hold in every
+  // lane the value lane 0 of s holds (0 when s' lanes differ).
+  run.resize(size_t(len + 2 * radius));
+  int prev = 0;
+  float prev_v = 0;
+  for (int s = -radius; s < len + radius; ++s) {
+    const float* x = in + std::ptrdiff_t(s) * lanes;
+    const bool same = same16(x);
+    prev = same ? (prev > 0 && x[0] == prev_v ? prev + 1 : 1) : 0;
+    prev_v = x[0];
+    run[size_t(s + radius)] = prev;
+  }
+  // Output i's window ends at sample i + radius: run index i + 2 radius.
+  auto uniform = [&](int i) { return run[size_t(i + 2 * radius)] >= taps; };
+  for (int i = 0; i < len;) {
+    int j = i;
+    while (j < len && !uniform(j)) ++j;
+    if (j > i) kernel(in + std::ptrdiff_t(i) * lanes, out + std::ptrdiff_t(i) * lanes, j - i, lanes, w);
+    if (j == len) break;
+    // A span of uniform windows holds one value (consecutive windows overlap).
+    const float v = in[std::ptrdiff_t(j) * lanes];
+    float acc = 0.0f;
+    for (int k = 0; k < taps; ++k) acc += w[size_t(k)] * v;
+    for (i = j; i < len && uniform(i); ++i) std::fill_n(out + std::ptrdiff_t(i) * lanes, 16, acc);
+  }
+}
+#endif
+
 void kernel_line(const float* in, float* out, int len, int lanes, const std::vector<float>& w) {
   int l0 = 0;
+  std::vector<int> run;
+#if defined(CELFX_BLUR_AVX2)
+  if (cpu_has_avx2())
+    for (; l0 + 16 <= lanes; l0 += 16) kernel_uniform_spans16(in + l0, out + l0, len, lanes, w, kernel_avx2_16, run);
+#endif
 #if defined(__SSE2__)
-  for (; l0 + 16 <= lanes; l0 += 16) kernel_sse16(in + l0, out + l0, len, lanes, w);
+  for (; l0 + 16 <= lanes; l0 += 16) kernel_uniform_spans16(in + l0, out + l0, len, lanes, w, kernel_sse16, run);
 #endif
   for (; l0 < lanes; l0 += kMaxStackLanes)
     kernel_plain(in + l0, out + l0, len, lanes, std::min(kMaxStackLanes, lanes - l0), w);
