@@ -27,7 +27,10 @@ double sample_bilinear(ConstImageView img, int channel, double x, double y) {
 
 namespace image_detail {
 
-#if defined(__linux__)
+// Under AddressSanitizer every block comes from calloc, which it guards with
+// redzones (an mmap block has none, so an overrun of a large image would go
+// unseen): the sanitizer build checks the memory, not its footprint.
+#if defined(__linux__) && !defined(__SANITIZE_ADDRESS__)
 // Blocks this large are mapped fresh (zero pages the system gives on first
 // write); calloc would do so only above its mmap threshold, which glibc
 // moves up to 32 MB as blocks are freed, and below it writes zeros over
